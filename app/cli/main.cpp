@@ -1,0 +1,35 @@
+// fieldlens: the GUI by default, scriptable subcommands otherwise.
+#include <CLI/CLI.hpp>
+
+#include "app/cli/commands.h"
+
+int main(int argc, char** argv) {
+  using namespace fieldlens::cli;
+  CLI::App root{"fieldlens: visual debugger and field analyser for RoboCup Soccer Simulation 2D"};
+  root.require_subcommand(0, 1);
+  root.fallthrough(false);
+
+  GuiOptions gui;
+  root.add_option("log", gui.log_path, "Game log (.rcg or .rcg.gz) to open in the GUI");
+  root.add_option("--connect", gui.connect_host, "Connect live to rcssserver as a monitor")
+      ->expected(0, 1)
+      ->default_str("127.0.0.1:6000");
+
+  CommandRunner run;
+  add_eval_command(root, run);
+  add_bench_command(root, run);
+  add_info_command(root, run);
+  add_record_command(root, run);
+  add_render_command(root, run);
+
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = root.exit(e);
+    return code == 0 ? kExitOk : kExitBadUsage;
+  }
+  if (run) return run();
+  gui.connect = root.count("--connect") > 0;
+  if (gui.connect && gui.connect_host.empty()) gui.connect_host = "127.0.0.1:6000";
+  return run_gui(gui);
+}

@@ -1,0 +1,1 @@
+# Tests of app/ (filled in with the code they test).

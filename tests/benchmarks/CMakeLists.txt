@@ -1,0 +1,1 @@
+# Tests of benchmarks/ (filled in with the code they test).

@@ -1,0 +1,1 @@
+# Tests of model/ (filled in with the code they test).

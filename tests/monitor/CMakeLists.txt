@@ -1,0 +1,1 @@
+# Tests of monitor/ (filled in with the code they test).
