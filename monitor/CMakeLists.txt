@@ -1,8 +1,24 @@
 # fieldlens_monitor: everything that speaks rcssserver (S-expressions, decoders, UDP
 # monitor client, .rcg logs, the game timeline). Depends on fieldlens_model only.
 add_library(fieldlens_monitor STATIC
-  placeholder.cpp
+  # --- monitor logs: S-expressions, decoders, timeline, .rcg ---
+  sexpr.cpp
+  show_decoder.cpp
+  message_decoder.cpp
+  compact_show.cpp
+  timeline.cpp
+  rcg_reader.cpp
+  rcg_writer.cpp
 )
+# --- monitor live: append the live client's sources below with target_sources ---
+
 target_include_directories(fieldlens_monitor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_monitor PUBLIC fieldlens_model ZLIB::ZLIB Threads::Threads
                       PRIVATE fieldlens_warnings)
+target_sources(fieldlens_monitor PRIVATE
+  udp_socket.cpp
+  monitor_commands.cpp
+  monitor_client.cpp
+  capture_file.cpp
+)
+target_link_libraries(fieldlens_monitor PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,245 @@
+#include "monitor/rcg_reader.h"
+
+#include <zlib.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "monitor/message_decoder.h"
+
+namespace monitor {
+namespace {
+
+constexpr std::size_t kInflateChunk = 1 << 20;
+
+// Cuts the unpacked text into lines and applies each; stops at the first fault.
+class LineFeeder {
+ public:
+  LineFeeder(Timeline& timeline, LoadResult& result) : timeline_(timeline), result_(result) {}
+
+  // Feeds more text; false once a fault was recorded.
+  bool feed(std::string_view bytes) {
+    if (failed()) return false;
+    if (!pending_.empty()) {
+      const std::size_t nl = bytes.find('\n');
+      if (nl == std::string_view::npos) {
+        pending_.append(bytes);
+        return true;
+      }
+      pending_.append(bytes.substr(0, nl));
+      const std::string line = std::move(pending_);
+      pending_.clear();
+      if (!line_done(line, line.size() + 1)) return false;
+      bytes.remove_prefix(nl + 1);
+    }
+    while (!bytes.empty()) {
+      const void* hit = std::memchr(bytes.data(), '\n', bytes.size());
+      if (hit == nullptr) {
+        pending_.assign(bytes);
+        return true;
+      }
+      const std::size_t nl = static_cast<std::size_t>(static_cast<const char*>(hit) - bytes.data());
+      if (!line_done(bytes.substr(0, nl), nl + 1)) return false;
+      bytes.remove_prefix(nl + 1);
+    }
+    return true;
+  }
+
+  // The end of input: a last line without newline is still a line.
+  bool finish() {
+    if (failed()) return false;
+    if (!pending_.empty()) {
+      const std::string line = std::move(pending_);
+      pending_.clear();
+      if (!line_done(line, line.size())) return false;
+    }
+    if (line_no_ == 0) fail(0, "empty log");
+    return !failed();
+  }
+
+  void fail(std::uint64_t offset, std::string message) {
+    if (failed()) return;
+    result_.error = LoadError{offset, line_no_, std::move(message)};
+  }
+  bool failed() const { return result_.error.has_value(); }
+  std::uint64_t offset() const { return offset_; }
+
+ private:
+  bool line_done(std::string_view line, std::size_t consumed) {
+    ++line_no_;
+    const std::uint64_t start = offset_;
+    offset_ += consumed;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line_no_ == 1) return header(line, start);
+    if (line.empty()) return true;
+    const DecodeOutcome out = apply_datagram(line, timeline_);
+    if (out.kind == DecodeOutcome::Error) {
+      fail(start, "line " + std::to_string(line_no_) + " (byte " + std::to_string(start) +
+                      "): " + out.detail);
+      return false;
+    }
+    return true;
+  }
+
+  bool header(std::string_view line, std::uint64_t start) {
+    if (line.size() >= 4 && line.substr(0, 3) == "ULG") {
+      const char v = line[3];
+      if (v == '4' || v == '5' || v == '6') {
+        result_.log_version = v - '0';
+        if (line.size() == 4) return true;
+      } else if (v >= 1 && v <= 3) {
+        fail(start, "binary game log (version " + std::to_string(int(v)) +
+                        ") is not supported; only text logs ULG4/5/6");
+        return false;
+      }
+    }
+    fail(start, "line 1 (byte 0): not a text game log (expected ULG4, ULG5 or ULG6)");
+    return false;
+  }
+
+  Timeline& timeline_;
+  LoadResult& result_;
+  std::string pending_;
+  std::uint64_t offset_ = 0;
+  std::uint64_t line_no_ = 0;
+};
+
+bool is_gzip(std::string_view bytes) {
+  return bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
+         static_cast<unsigned char>(bytes[1]) == 0x8b;
+}
+
+// Streams gzip (concatenated members too) through the feeder.
+class GzipSource {
+ public:
+  GzipSource() {
+    std::memset(&zs_, 0, sizeof(zs_));
+    ok_ = inflateInit2(&zs_, 15 + 16) == Z_OK;
+    out_.resize(kInflateChunk);
+  }
+  ~GzipSource() { inflateEnd(&zs_); }
+  bool ok() const { return ok_; }
+
+  // Inflates `in` (one piece of the file); `last` when no more follows.
+  bool push(std::string_view in, bool last, LineFeeder& feeder, std::uint64_t& packed_done) {
+    zs_.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+    zs_.avail_in = static_cast<uInt>(in.size());
+    while (zs_.avail_in > 0 || (last && !ended_)) {
+      if (ended_) {
+        // Another gzip member follows (or trailing junk).
+        if (!is_gzip(std::string_view(reinterpret_cast<const char*>(zs_.next_in), zs_.avail_in))) {
+          if (zs_.avail_in == 1 && last) break;  // a lone byte is not a member
+          feeder.fail(feeder.offset(), "junk after the gzip stream at packed byte " +
+                                            std::to_string(packed_done + (in.size() - zs_.avail_in)));
+          return false;
+        }
+        inflateReset(&zs_);
+        ended_ = false;
+      }
+      zs_.next_out = reinterpret_cast<Bytef*>(out_.data());
+      zs_.avail_out = static_cast<uInt>(out_.size());
+      const int rc = inflate(&zs_, Z_NO_FLUSH);
+      const std::size_t produced = out_.size() - zs_.avail_out;
+      if (produced > 0 && !feeder.feed(std::string_view(out_.data(), produced))) return false;
+      if (rc == Z_STREAM_END) {
+        ended_ = true;
+        continue;
+      }
+      if (rc == Z_BUF_ERROR || (rc == Z_OK && produced == 0 && zs_.avail_in == 0)) {
+        if (last) {
+          feeder.fail(feeder.offset(), "the gzip stream is truncated (after " +
+                                           std::to_string(feeder.offset()) + " unpacked bytes)");
+          return false;
+        }
+        break;  // needs more input
+      }
+      if (rc != Z_OK) {
+        feeder.fail(feeder.offset(),
+                    std::string("the gzip stream is corrupt (") + (zs_.msg ? zs_.msg : "zlib error") +
+                        ") after " + std::to_string(feeder.offset()) + " unpacked bytes");
+        return false;
+      }
+    }
+    packed_done += in.size();
+    return true;
+  }
+
+ private:
+  z_stream zs_;
+  bool ok_ = false;
+  bool ended_ = false;
+  std::string out_;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline> timeline,
+                               const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LoadResult result;
+  result.timeline = timeline ? std::move(timeline) : std::make_shared<Timeline>();
+  LineFeeder feeder(*result.timeline, result);
+  const std::uint64_t total = bytes.size();
+  constexpr std::size_t kStep = 4 << 20;
+  if (is_gzip(bytes)) {
+    result.gzip = true;
+    GzipSource gz;
+    std::uint64_t done = 0;
+    bool ok = gz.ok();
+    if (!ok) feeder.fail(0, "zlib could not start");
+    while (ok) {
+      const std::string_view piece = bytes.substr(done, kStep);
+      const bool last = done + piece.size() >= total;
+      ok = gz.push(piece, last, feeder, done);
+      if (progress) progress(done, total);
+      if (last) break;
+    }
+    if (ok) feeder.finish();
+  } else {
+    for (std::size_t at = 0; at < bytes.size(); at += kStep) {
+      if (!feeder.feed(bytes.substr(at, kStep))) break;
+      if (progress) progress(std::min<std::uint64_t>(at + kStep, total), total);
+    }
+    feeder.finish();
+  }
+  result.text_bytes = feeder.offset();
+  result.seconds = seconds_since(t0);
+  return result;
+}
+
+LoadResult load_rcg_bytes(std::string_view bytes, const Progress& progress) {
+  return load_rcg_bytes_into(bytes, nullptr, progress);
+}
+
+LoadResult load_rcg_file(const std::string& path, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    LoadResult r;
+    r.timeline = std::make_shared<Timeline>();
+    r.error = LoadError{0, 0, "cannot open '" + path + "': " + std::strerror(errno)};
+    return r;
+  }
+  std::fseek(f, 0, SEEK_END);
+  const long size = std::ftell(f);
+  std::fseek(f, 0, SEEK_SET);
+  std::string bytes;
+  if (size > 0) {
+    bytes.resize(static_cast<std::size_t>(size));
+    bytes.resize(std::fread(bytes.data(), 1, bytes.size(), f));
+  }
+  const bool read_error = std::ferror(f) != 0;
+  std::fclose(f);
+  LoadResult r = load_rcg_bytes(bytes, progress);
+  if (read_error && !r.error) r.error = LoadError{bytes.size(), 0, "read error in '" + path + "'"};
+  r.seconds = seconds_since(t0);
+  return r;
+}
+
+}  // namespace monitor
