@@ -1,9 +1,23 @@
 # fieldlens_model: world state, geometry and the paper's decision model. Pure C++ and
-# Eigen: no GL, no sockets, no files.
+# Eigen (nlohmann-json only to parse formation text handed in): no GL, no sockets, no files.
 add_library(fieldlens_model STATIC
   play_mode.cpp
   field_geometry.cpp
   world_state.cpp
+  kick_ability.cpp
+  visual_angle.cpp
+  evaluation.cpp
+  interference.cpp
+  iso_angle_arc.cpp
+  shot_evaluation.cpp
+  possession.cpp
+  formation.cpp
+  offense.cpp
+  defense.cpp
+  world_decisions.cpp
+  decision_text.cpp
+  shooting_grid.cpp
 )
 target_include_directories(fieldlens_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fieldlens_model PUBLIC Eigen3::Eigen PRIVATE fieldlens_warnings)
+target_link_libraries(fieldlens_model PUBLIC Eigen3::Eigen
+                      PRIVATE nlohmann_json::nlohmann_json fieldlens_warnings)

@@ -1,1 +1,19 @@
-# Tests of model/ (filled in with the code they test).
+# Tests of model/: the paper's functions, the grid against its scalar oracle, formations,
+# possession and every decision branch; and the `fieldlens eval` command end to end.
+add_executable(model_tests
+  evaluation_test.cpp
+  interference_test.cpp
+  formation_test.cpp
+  decisions_test.cpp
+)
+target_link_libraries(model_tests PRIVATE fieldlens_model GTest::gtest_main fieldlens_warnings)
+target_compile_definitions(model_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(model_tests DISCOVERY_MODE PRE_TEST)
+
+# `fieldlens eval` run as a process: exit codes and the JSON keys.
+add_executable(eval_command_tests eval_command_test.cpp)
+target_link_libraries(eval_command_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
+                      fieldlens_warnings)
+target_compile_definitions(eval_command_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>")
+add_dependencies(eval_command_tests fieldlens)
+gtest_discover_tests(eval_command_tests DISCOVERY_MODE PRE_TEST)
