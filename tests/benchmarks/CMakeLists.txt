@@ -1,1 +1,6 @@
-# Tests of benchmarks/ (filled in with the code they test).
+# Google Benchmark executables, one per area (model_*, monitor_*, app_*). Not run by ctest.
+# To add one: add_executable(NAME NAME.cpp) + target_link_libraries(... benchmark::benchmark).
+
+add_executable(model_grid_benchmark model_grid_benchmark.cpp)
+target_link_libraries(model_grid_benchmark PRIVATE fieldlens_model benchmark::benchmark
+                      fieldlens_warnings)
