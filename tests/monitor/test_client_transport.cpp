@@ -1,0 +1,291 @@
+// The live client's transport: handshake and ports, wrong-port datagrams, silence and
+// reconnect, bursts, compression and the init port's bare errors. The server side is the
+// loopback peer replaying real captures; only the refusal tests use a bare socket.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "monitor/capture_file.h"
+#include "monitor/monitor_client.h"
+#include "tests/monitor/loopback_server.h"
+#include "tests/monitor/test_client_support.h"
+
+namespace monitor {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::CollectingSink;
+using testing::fixture_path;
+using testing::LoopbackServer;
+using testing::ReceivedCommand;
+using testing::wait_until;
+
+const std::string kDispinit("(dispinit version 5)\0", 21);
+const std::string kDispbye("(dispbye)\0", 10);
+
+std::optional<std::vector<CaptureRecord>> load_records(const std::string& name) {
+  const auto path = fixture_path(name);
+  if (!path) return std::nullopt;
+  CaptureLoad load = load_capture(*path);
+  if (load.error) return std::nullopt;
+  return std::move(load.records);
+}
+
+#define REQUIRE_CAPTURE(var, name)                                                        \
+  auto var = load_records(name);                                                          \
+  if (!var) GTEST_SKIP() << "fixture " << name << " not found under FIELDLENS_FIXTURES_DIR"
+
+// Index and start of the first datagram that differs (or a length mismatch), for
+// failure messages that fit on a screen.
+std::optional<std::string> first_difference(const std::vector<std::string>& got,
+                                            const std::vector<std::string>& want) {
+  for (std::size_t i = 0; i < std::min(got.size(), want.size()); ++i)
+    if (got[i] != want[i])
+      return "datagram " + std::to_string(i) + ": got '" + got[i].substr(0, 60) + "' want '" +
+             want[i].substr(0, 60) + "'";
+  if (got.size() != want.size())
+    return "got " + std::to_string(got.size()) + " datagrams, want " + std::to_string(want.size());
+  return std::nullopt;
+}
+
+TEST(ClientTransport, HandshakeCommandsToTheDedicatedPortAndByeOnStop) {
+  REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
+  const std::size_t total = records->size();
+  LoopbackServer server(std::move(*records));
+  ASSERT_TRUE(server.start());
+  CollectingSink sink;
+  MonitorClient client(testing::options_for(server.init_endpoint()), sink.sink());
+  ASSERT_TRUE(client.start());
+
+  ASSERT_TRUE(wait_until([&] { return client.status().datagrams == total; }));
+  const ClientStatus st = client.status();
+  EXPECT_EQ(st.state, ConnectionState::Connected);
+  ASSERT_TRUE(st.dedicated);
+  EXPECT_EQ(st.dedicated->port, server.dedicated_port());
+  EXPECT_NE(st.dedicated->port, server.init_endpoint().port);
+  EXPECT_EQ(st.connects, 1u);
+  EXPECT_EQ(st.ignored, 0u);
+  EXPECT_TRUE(st.handshake_rtt_ms);
+  EXPECT_GT(st.receive_buffer_bytes, 0);
+
+  ASSERT_TRUE(client.send(format_dispstart()));
+  ASSERT_TRUE(client.send(*format_move_player(model::Side::Left, 1, 10, 10, 45)));
+  ASSERT_TRUE(server.wait_for_received(
+      [](auto& got) { return got.size() >= 3; }, 5s));
+  client.stop();
+  ASSERT_TRUE(server.wait_for_received([](auto& got) { return got.size() >= 4; }, 5s));
+
+  const auto got = server.received();
+  ASSERT_EQ(got.size(), 4u);
+  EXPECT_EQ(got[0].text, kDispinit);  // with its NUL, on the init port
+  EXPECT_TRUE(got[0].on_init_port);
+  EXPECT_EQ(got[1].text, std::string("(dispstart)\0", 12));
+  EXPECT_FALSE(got[1].on_init_port);
+  EXPECT_EQ(got[2].text, std::string("(dispplayer 1 1 160 160 45)\0", 28));
+  EXPECT_FALSE(got[2].on_init_port);
+  EXPECT_EQ(got[3].text, kDispbye);
+  EXPECT_FALSE(got[3].on_init_port);
+  for (const auto& c : got) EXPECT_EQ(c.from, got[0].from);  // one socket throughout
+  EXPECT_EQ(client.status().state, ConnectionState::Disconnected);
+  EXPECT_FALSE(client.send(format_dispstart()));  // stopped: refused, not queued
+}
+
+TEST(ClientTransport, DatagramsFromAnotherPortAreIgnoredAndCounted) {
+  REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
+  const std::size_t total = records->size();
+  const std::string real_show = (*records)[25].bytes;
+  LoopbackServer server(std::move(*records));
+  server.pause_at(20);
+  ASSERT_TRUE(server.start());
+  CollectingSink sink;
+  MonitorClient client(testing::options_for(server.init_endpoint()), sink.sink());
+  ASSERT_TRUE(client.start());
+  ASSERT_TRUE(wait_until([&] { return client.status().datagrams == 20; }));
+
+  for (int i = 0; i < 3; ++i) server.send_from_stray_port(real_show);
+  ASSERT_TRUE(wait_until([&] { return client.status().ignored == 3; }));
+  server.resume();
+  ASSERT_TRUE(wait_until([&] { return client.status().datagrams == total; }));
+  EXPECT_EQ(client.status().ignored, 3u);
+  EXPECT_EQ(sink.size(), total);  // the stray copies never reached the sink
+}
+
+TEST(ClientTransport, SilenceThenRestartReconnectsAndKeepsTheData) {
+  REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
+  const std::vector<CaptureRecord> all = *records;
+  LoopbackServer server(std::move(*records));
+  server.pause_at(150);
+  ASSERT_TRUE(server.start());
+  CollectingSink sink;
+  MonitorClient client(testing::options_for(server.init_endpoint()), sink.sink());
+  ASSERT_TRUE(client.start());
+  ASSERT_TRUE(wait_until([&] { return client.status().datagrams == 150; }));
+  const std::uint16_t first_port = client.status().dedicated->port;
+
+  // Silence past the 200 ms threshold: Waiting, and a dispinit goes to the init port.
+  ASSERT_TRUE(wait_until([&] { return client.status().state == ConnectionState::Waiting; }));
+  ASSERT_TRUE(server.wait_for_received(
+      [](auto& got) {
+        return std::count_if(got.begin(), got.end(),
+                             [](auto& c) { return c.on_init_port && c.text == kDispinit; }) >= 2;
+      },
+      5s));
+  // This server still knows the client, so the re-sent dispinit gets the bare error,
+  // which the client surfaces.
+  std::vector<ServerReply> replies;
+  ASSERT_TRUE(wait_until([&] {
+    for (auto& r : client.take_replies()) replies.push_back(r);
+    return !replies.empty();
+  }));
+  EXPECT_EQ(replies[0].text, "(error only_init_allowed_on_init_port)");
+  EXPECT_TRUE(replies[0].bare());
+  EXPECT_EQ(replies[0].kind, ServerReply::Kind::Error);
+
+  // The server restarts: the next dispinit opens a new dedicated port.
+  server.restart();
+  ASSERT_TRUE(wait_until([&] { return server.records_sent() == all.size(); }));
+  ASSERT_TRUE(wait_until([&] {
+    const auto st = client.status();
+    return st.state == ConnectionState::Connected && st.connects == 2 &&
+           st.dedicated->port != first_port;
+  }));
+  // Everything before and after the gap reached the sink, in order; the restarted
+  // server sent its 20 init datagrams again.
+  std::vector<std::string> expected;
+  for (std::size_t i = 0; i < 150; ++i) expected.push_back(all[i].bytes);
+  for (std::size_t i = 0; i < 20; ++i) expected.push_back(all[i].bytes);
+  for (std::size_t i = 150; i < all.size(); ++i) expected.push_back(all[i].bytes);
+  ASSERT_TRUE(wait_until([&] { return sink.size() >= expected.size() + replies.size(); }));
+  std::vector<std::string> got;
+  for (auto& d : sink.snapshot()) {
+    const auto reply = parse_server_reply(d);
+    if (!reply || !reply->bare()) got.push_back(d);
+  }
+  EXPECT_EQ(got.size(), expected.size());
+  EXPECT_EQ(first_difference(got, expected), std::nullopt);
+  EXPECT_EQ(server.dedicated_port(), client.status().dedicated->port);
+}
+
+TEST(ClientTransport, BurstOfFiveThousandShowsLosesNothing) {
+  REQUIRE_CAPTURE(records, "game1_monitor_v5.bin.gz");
+  std::vector<CaptureRecord> burst;
+  for (auto& r : *records)
+    if (r.bytes.starts_with("(show ") && burst.size() < 5000) burst.push_back(r);
+  ASSERT_EQ(burst.size(), 5000u);
+  LoopbackServer server(burst);  // speed 0: back to back
+  ASSERT_TRUE(server.start());
+  CollectingSink sink;
+  MonitorClient client(testing::options_for(server.init_endpoint()), sink.sink());
+  ASSERT_TRUE(client.start());
+  ASSERT_TRUE(server.wait_for_sent(5000, 20s));
+  // Generous: the datagrams are already in the socket buffer or the client's queue.
+  wait_until([&] { return sink.size() == 5000; }, 20s);
+  const auto got = sink.snapshot();
+  ASSERT_EQ(got.size(), 5000u) << "granted receive buffer " << client.status().receive_buffer_bytes;
+  std::vector<std::string> want;
+  for (auto& r : burst) want.push_back(r.bytes);
+  EXPECT_EQ(first_difference(got, want), std::nullopt);
+  EXPECT_EQ(client.status().datagrams, 5000u);
+}
+
+TEST(ClientTransport, CompressedDatagramsAreInflatedAndCommandsCompressedBack) {
+  REQUIRE_CAPTURE(records, "nogame_commands_monitor_v5.bin.gz");
+  const std::vector<CaptureRecord> all = *records;
+  LoopbackServer server(std::move(*records));
+  ASSERT_TRUE(server.start());
+  CollectingSink sink;
+  MonitorClient client(testing::options_for(server.init_endpoint()), sink.sink());
+  ASSERT_TRUE(client.start());
+  ASSERT_TRUE(wait_until([&] { return sink.size() == all.size(); }));
+  EXPECT_EQ(client.status().sink_errors, 0u);
+  EXPECT_TRUE(client.status().compression);
+
+  const auto got = sink.snapshot();
+  std::size_t inflated = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i].tok == "?") {
+      ++inflated;
+      EXPECT_TRUE(got[i].starts_with("(show ")) << i;
+      EXPECT_EQ(got[i].back(), '\0');
+    } else {
+      EXPECT_EQ(got[i], all[i].bytes) << i;
+    }
+  }
+  EXPECT_EQ(inflated, 11u);
+
+  // Every reply in the capture was surfaced: 7 msg-wrapped and the bare one.
+  const auto replies = client.take_replies();
+  ASSERT_EQ(replies.size(), 8u);
+  EXPECT_EQ(std::count_if(replies.begin(), replies.end(), [](auto& r) { return r.bare(); }), 1);
+  EXPECT_EQ(replies.back().text, "(ok compression 3)");
+
+  // After (ok compression 3) the server only understands compressed commands.
+  ASSERT_TRUE(client.send(format_dispstart()));
+  client.stop();
+  ASSERT_TRUE(server.wait_for_received([](auto& got) { return got.size() >= 3; }, 5s));
+  const auto sent = server.received();
+  EXPECT_FALSE(sent[0].compressed);
+  EXPECT_EQ(sent[1].text, std::string("(dispstart)\0", 12));
+  EXPECT_TRUE(sent[1].compressed);
+  EXPECT_EQ(sent[2].text, kDispbye);
+  EXPECT_TRUE(sent[2].compressed);
+}
+
+TEST(ClientTransport, ZlibHelpersRoundTrip) {
+  const std::string text("(dispstart)\0", 12);
+  const std::string packed = deflate_datagram(text, 3);
+  EXPECT_TRUE(looks_like_zlib(packed));
+  EXPECT_FALSE(looks_like_zlib(text));
+  EXPECT_FALSE(looks_like_zlib("{\"show\":1}"));
+  EXPECT_EQ(inflate_datagram(packed), text);
+  EXPECT_FALSE(inflate_datagram(packed.substr(0, 2)));
+  std::string garbage = packed;
+  garbage[3] = static_cast<char>(garbage[3] ^ 0x55);
+  garbage[4] = static_cast<char>(garbage[4] ^ 0x55);
+  const auto bad = inflate_datagram(garbage);
+  EXPECT_TRUE(!bad || *bad != text);
+}
+
+// A bare socket playing the init port of a server that refuses the version.
+TEST(ClientTransport, IllegalVersionIsSurfacedAndStopsRetrying) {
+  auto fake = UdpSocket::bind(UdpEndpoint{kLoopbackIp, 0});
+  ASSERT_TRUE(fake);
+  auto options = testing::options_for(fake->local_endpoint());
+  options.version = 7;
+  MonitorClient client(options, {});
+  ASSERT_TRUE(client.start());
+  char buffer[256];
+  const auto d = fake->receive(buffer, sizeof buffer, 5000ms);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(std::string(buffer, d->size), std::string("(dispinit version 7)\0", 21));
+  fake->send_to(d->from, std::string("(error illegal_client_version)\0", 31));
+  std::vector<ServerReply> replies;
+  ASSERT_TRUE(wait_until([&] {
+    for (auto& r : client.take_replies()) replies.push_back(r);
+    return !replies.empty();
+  }));
+  EXPECT_EQ(replies[0].text, "(error illegal_client_version)");
+  EXPECT_TRUE(replies[0].bare());
+  const auto st = client.status();
+  EXPECT_EQ(st.state, ConnectionState::Disconnected);
+  EXPECT_NE(st.last_error.find("illegal_client_version"), std::string::npos);
+  EXPECT_FALSE(st.dedicated);
+}
+
+TEST(ClientTransport, NoServerKeepsRetryingTheInitPort) {
+  auto fake = UdpSocket::bind(UdpEndpoint{kLoopbackIp, 0});
+  ASSERT_TRUE(fake);
+  MonitorClient client(testing::options_for(fake->local_endpoint()), {});
+  ASSERT_TRUE(client.start());
+  char buffer[256];
+  for (int i = 0; i < 3; ++i) {
+    const auto d = fake->receive(buffer, sizeof buffer, 5000ms);
+    ASSERT_TRUE(d) << "dispinit " << i;
+    EXPECT_EQ(std::string(buffer, d->size), kDispinit);
+  }
+  EXPECT_EQ(client.status().state, ConnectionState::Connecting);
+  EXPECT_EQ(client.status().datagrams, 0u);
+}
+
+}  // namespace
+}  // namespace monitor
