@@ -19,7 +19,6 @@ namespace monitor::detail {
 
 inline constexpr int kSlots = 2 * model::kMaxPlayersPerSide;
 inline constexpr int kCounters = static_cast<int>(model::Counter::Count);
-inline constexpr int kCounterGroupBits = 8;  // counters' base per 256 shows
 
 struct PackedPlayer {
   std::uint8_t state[3];
@@ -41,6 +40,7 @@ struct PackedShow {
   std::uint8_t play_mode = 0;
   std::uint8_t flags = 0;  // kWhole: kept as a WorldState aside
   std::uint16_t teams = 0;
+  std::uint16_t counter_base = 0;
   std::uint8_t ball[12];
   PackedPlayer players[kSlots];
   static constexpr std::uint8_t kWhole = 1;

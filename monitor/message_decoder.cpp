@@ -80,6 +80,15 @@ DecodeOutcome apply_datagram(std::string_view raw, Timeline& timeline) {
   if (head == "error" || head == "ok" || head == "warning" || head == "init") {
     return {DecodeOutcome::Reply, std::string(text)};
   }
+  // Unknown kinds are skipped, but only when they are well-formed (not a cut record).
+  sexpr::Reader reader(text);
+  while (true) {
+    const sexpr::Token t = reader.next();
+    if (t.kind == sexpr::TokenKind::End) break;
+    if (t.kind == sexpr::TokenKind::Error)
+      return {DecodeOutcome::Error, std::string(head.substr(0, 64)) + ": " + std::string(reader.error()) +
+                                        " (at byte " + std::to_string(reader.error_offset()) + ")"};
+  }
   return {DecodeOutcome::Ignored, std::string(head.substr(0, 64))};
 }
 

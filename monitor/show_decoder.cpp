@@ -125,20 +125,21 @@ std::optional<DecodeError> read_player(Cursor& c, model::Player& p) {
   const auto word = sexpr::parse_state_word(state);
   if (!word) return error_at(c.reader().offset() - state.size(), "bad player state word");
   p.state = *word;
-  double n[10];
+  // x y vx vy body neck [pointX pointY]: with type and state, 8 or 10 numbers.
+  double n[8];
   int count = 0;
   while (c.peek().kind == TokenKind::Atom) {
-    if (count == 10) return error_at(c.peek().offset, "too many player numbers");
+    if (count == 8) return error_at(c.peek().offset, "too many player numbers");
     if (!c.number(n[count], err, "player number")) return err;
     ++count;
   }
-  if (count != 8 && count != 10)
+  if (count != 6 && count != 8)
     return error_at(c.peek().offset, "a player needs 8 or 10 numbers before (v");
   p.position = model::Vec2(n[0], n[1]);
   p.velocity = model::Vec2(n[2], n[3]);
   p.body_deg = n[4];
   p.neck_deg = n[5];
-  if (count == 10) p.point_to = model::Vec2(n[6], n[7]);
+  if (count == 8) p.point_to = model::Vec2(n[6], n[7]);
   while (true) {
     const Token t = c.next();
     if (t.kind == TokenKind::Close) return std::nullopt;

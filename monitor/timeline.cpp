@@ -12,7 +12,7 @@ namespace detail {
 
 struct ShowStore {
   AppendOnlyArray<PackedShow, 8, 8192> shows;                 // up to 2M shows
-  AppendOnlyArray<CounterBase, 0, 8192> counter_bases;        // one per 256 shows
+  AppendOnlyArray<CounterBase, 4, 4096> counter_bases;        // uint16 index
   AppendOnlyArray<PlayerAttrs, 10, 64> attrs;                 // uint16 index
   AppendOnlyArray<std::array<model::Team, 2>, 6, 1024> teams;  // uint16 index
   // Writer-side lookups.
@@ -62,9 +62,33 @@ struct ShowStore {
     return true;
   }
 
+  static bool counters_fit(const model::WorldState& w, const CounterBase& base) {
+    for (int s = 0; s < kSlots; ++s)
+      for (int c = 0; c < kCounters; ++c) {
+        const std::int64_t d = std::int64_t{w.players[s].counters[c]} - base[s][c];
+        if (d < 0 || d > 255) return false;
+      }
+    return true;
+  }
+
+  // The base the show's counters are stored against, snapshotting a new one if needed.
+  bool counter_base_for(const model::WorldState& w, std::uint16_t& index) {
+    const std::size_t n = counter_bases.size();
+    if (n > 0 && counters_fit(w, counter_bases[n - 1])) {
+      index = static_cast<std::uint16_t>(n - 1);
+      return true;
+    }
+    if (n >= 65535) return false;
+    CounterBase base{};
+    for (int s = 0; s < kSlots; ++s)
+      for (int c = 0; c < kCounters; ++c) base[s][c] = w.players[s].counters[c];
+    if (!counter_bases.push_back(base)) return false;
+    index = static_cast<std::uint16_t>(n);
+    return true;
+  }
+
   // Packs everything but the header's cycle/sub_step; false when something does not fit.
-  bool pack(const model::WorldState& w, std::size_t index, PackedShow& out,
-            const CounterBase* base) {
+  bool pack(const model::WorldState& w, PackedShow& out) {
     const int mode = static_cast<int>(w.play_mode);
     if (mode < 0 || mode > 255) return false;
     out.play_mode = static_cast<std::uint8_t>(mode);
@@ -79,7 +103,8 @@ struct ShowStore {
     if (!fixed(w.ball.position.x(), kPos, out.ball) || !fixed(w.ball.position.y(), kPos, out.ball + 3) ||
         !fixed(w.ball.velocity.x(), kPos, out.ball + 6) || !fixed(w.ball.velocity.y(), kPos, out.ball + 9))
       return false;
-    (void)index;
+    if (!counter_base_for(w, out.counter_base)) return false;
+    const CounterBase* base = &counter_bases[out.counter_base];
     for (int s = 0; s < kSlots; ++s) {
       const model::Player& p = w.players[s];
       PackedPlayer& q = out.players[s];
@@ -120,7 +145,7 @@ struct ShowStore {
       std::lock_guard lock(whole_mutex);
       return whole.at(index);
     }
-    const CounterBase& base = counter_bases[index >> kCounterGroupBits];
+    const CounterBase& base = counter_bases[r.counter_base];
     model::WorldState w;
     w.cycle = r.cycle;
     w.play_mode = static_cast<model::PlayMode>(r.play_mode);
@@ -213,14 +238,7 @@ void Timeline::append_show(const model::WorldState& world) {
     }
     if (world.cycle < prev.cycle) st.keys_sorted = false;
   }
-  if ((index & ((std::size_t{1} << detail::kCounterGroupBits) - 1)) == 0) {
-    detail::CounterBase base{};
-    for (int s = 0; s < detail::kSlots; ++s)
-      for (int c = 0; c < detail::kCounters; ++c) base[s][c] = world.players[s].counters[c];
-    st.counter_bases.push_back(base);
-  }
-  const detail::CounterBase* base = &st.counter_bases[index >> detail::kCounterGroupBits];
-  if (!st.pack(world, index, rec, base)) {
+  if (!st.pack(world, rec)) {
     rec.flags |= PackedShow::kWhole;
     std::lock_guard lock(st.whole_mutex);
     st.whole[index] = world;

@@ -1,5 +1,15 @@
 # Tests of monitor/ (filled in with the code they test).
 
+# ---- monitor logs: S-expressions, decoders, timeline, .rcg (monitor logs helper) ----
+function(fieldlens_monitor_logs_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE fieldlens_monitor GTest::gtest_main ZLIB::ZLIB
+                        Threads::Threads fieldlens_warnings)
+  target_compile_definitions(${name} PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+endfunction()
+fieldlens_monitor_logs_test(test_rcg_reader test_rcg_reader.cpp)
+
 # ---- live monitor client (monitor live helper) ----
 add_library(fieldlens_loopback_server STATIC loopback_server.cpp)
 target_link_libraries(fieldlens_loopback_server PUBLIC fieldlens_monitor PRIVATE fieldlens_warnings)
@@ -9,6 +19,7 @@ target_compile_definitions(fieldlens_loopback_server PUBLIC
 add_executable(test_monitor_live
   test_client_commands.cpp
   test_client_transport.cpp
+  test_client_playback.cpp
   test_capture_file.cpp
 )
 target_link_libraries(test_monitor_live PRIVATE fieldlens_loopback_server GTest::gtest_main
