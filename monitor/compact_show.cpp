@@ -27,7 +27,8 @@ bool encode_fixed(double value, double scale, std::int32_t& m) {
   const double scaled = value * scale;
   if (!(scaled > -kMax24 - 0.5 && scaled < kMax24 + 0.5)) return false;  // also NaN
   m = static_cast<std::int32_t>(std::lround(scaled));
-  return m / scale == value;
+  if (m == 0 && std::signbit(value)) m = kNegativeZero;
+  return m == kNegativeZero ? value == 0 : m / scale == value;
 }
 
 bool encode_decimal24(double value, std::int32_t& packed) {

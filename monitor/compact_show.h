@@ -75,9 +75,13 @@ inline std::uint32_t getu24(const std::uint8_t* p) {
   return p[0] | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16);
 }
 
-// value == m / scale exactly, |m| < 2^23. False when it is not so.
+// value == m / scale exactly, |m| < 2^23. False when it is not so. The server prints
+// "-0" for tiny negative velocities: -0.0 gets the spare code -2^23 so it prints back.
+inline constexpr std::int32_t kNegativeZero = -(1 << 23);
 bool encode_fixed(double value, double scale, std::int32_t& m);
-inline double decode_fixed(std::int32_t m, double scale) { return m / scale; }
+inline double decode_fixed(std::int32_t m, double scale) {
+  return m == kNegativeZero ? -0.0 : m / scale;
+}
 // value == m / 10^k, k in 0..7, |m| < 2^20: packed as (m << 3) | k.
 bool encode_decimal24(double value, std::int32_t& packed);
 double decode_decimal24(std::int32_t packed);

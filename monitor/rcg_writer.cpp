@@ -226,7 +226,7 @@ bool RcgWriter::open(const std::string& path, bool gzip) {
   close();
   auto sink = std::make_unique<Sink>();
   if (gzip) {
-    sink->gz = gzopen(path.c_str(), "wb6");
+    sink->gz = gzopen(path.c_str(), "wb3");
     if (sink->gz == nullptr) {
       error_ = "cannot create '" + path + "'";
       return false;

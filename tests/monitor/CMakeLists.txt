@@ -9,6 +9,8 @@ function(fieldlens_monitor_logs_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()
 fieldlens_monitor_logs_test(test_rcg_reader test_rcg_reader.cpp)
+fieldlens_monitor_logs_test(test_decoder_captures test_decoder_captures.cpp)
+fieldlens_monitor_logs_test(test_rcg_writer test_rcg_writer.cpp)
 
 # ---- live monitor client (monitor live helper) ----
 add_library(fieldlens_loopback_server STATIC loopback_server.cpp)
