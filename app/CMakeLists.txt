@@ -1,6 +1,73 @@
-# The fieldlens executable: the GUI, the headless renderer and the CLI.
+# The fieldlens executable (GUI, headless renderer, CLI) and the app libraries under it:
+#   fieldlens_embedded  shaders/, assets/sample/, assets/formations/ compiled in
+#   fieldlens_view      view state, field<->screen transforms, playback, picking (no GL)
+#   fieldlens_render    the frame (field layers, heatmap GPU pass, ImGui panels) + headless EGL
+#   fieldlens_gui       the GLFW window and settings
+
+# ---- embedded files: regenerated when a file is added, removed or changed ----
+set(FIELDLENS_EMBED_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/embed/embed_files.cmake)
+function(fieldlens_embed group)
+  set(files ${ARGN})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/embedded_${group}.cpp)
+  list(JOIN files "|" joined)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${out} -DGROUP=${group} "-DFILES=${files}" -P ${FIELDLENS_EMBED_SCRIPT}
+    DEPENDS ${files} ${FIELDLENS_EMBED_SCRIPT}
+    COMMENT "Embedding ${group}"
+    VERBATIM)
+  set(FIELDLENS_EMBED_${group} ${out} PARENT_SCOPE)
+endfunction()
+file(GLOB FIELDLENS_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl
+     ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+file(GLOB FIELDLENS_SAMPLE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/sample/*.rcg.gz)
+file(GLOB FIELDLENS_FORMATION_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/formations/*.json)
+fieldlens_embed(shaders ${FIELDLENS_SHADER_FILES})
+fieldlens_embed(samples ${FIELDLENS_SAMPLE_FILES})
+fieldlens_embed(formations ${FIELDLENS_FORMATION_FILES})
+
+add_library(fieldlens_embedded STATIC embed/embedded_files.cpp
+            ${FIELDLENS_EMBED_shaders} ${FIELDLENS_EMBED_samples} ${FIELDLENS_EMBED_formations})
+target_include_directories(fieldlens_embedded PUBLIC ${PROJECT_SOURCE_DIR})
+
+# ---- view logic, no GL ----
+add_library(fieldlens_view STATIC
+  view/field_transform.cpp
+  view/view_state.cpp
+  view/playback.cpp
+  view/picking.cpp
+  view/timeline_source.cpp
+  view/game_loading.cpp
+)
+target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded PRIVATE fieldlens_warnings)
+
+# ---- the frame: GL + ImGui, used by the window and the headless context ----
+add_library(fieldlens_render STATIC
+  render/gl.cpp
+  render/frame_renderer.cpp
+  render/heatmap_inputs.cpp
+  render/heatmap_renderer.cpp
+  render/heatmap_layer.cpp
+  render/pitch_layer.cpp
+  render/player_layers.cpp
+  render/scoreboard_layer.cpp
+  ui/main_menu.cpp
+  ui/timeline_panel.cpp
+  ui/inspector_panel.cpp
+  ui/player_types_panel.cpp
+  ui/help_panel.cpp
+  headless/egl_context.cpp
+  headless/headless_renderer.cpp
+  headless/image.cpp
+)
+target_compile_definitions(fieldlens_render PUBLIC GL_GLEXT_PROTOTYPES)
+target_link_libraries(fieldlens_render PUBLIC fieldlens_view fieldlens_embedded PkgConfig::IMGUI
+                      OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS} PRIVATE fieldlens_warnings)
+
+# ---- the executable ----
 file(GLOB FIELDLENS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(fieldlens ${FIELDLENS_CLI_SOURCES})
 target_include_directories(fieldlens PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fieldlens PRIVATE fieldlens_monitor fieldlens_model CLI11::CLI11
+target_link_libraries(fieldlens PRIVATE fieldlens_render fieldlens_monitor fieldlens_model CLI11::CLI11
                       nlohmann_json::nlohmann_json fieldlens_warnings)

@@ -1,0 +1,50 @@
+#pragma once
+// The field as an ordered list of named layers (soccerwindow2's painters): each draws one
+// thing from (world, geometry, view config) into an ImDrawList, with no state of its own.
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "imgui.h"
+
+#include "app/view/field_transform.h"
+#include "app/view/view_state.h"
+#include "model/field_geometry.h"
+#include "model/player_type.h"
+#include "model/world_state.h"
+
+namespace fieldlens::render {
+
+class HeatmapRenderer;
+struct HeatmapInputs;
+
+struct LayerContext {
+  const model::WorldState& world;
+  const model::FieldGeometry& field;
+  const model::PlayerTypes& types;
+  const view::FieldTransform& transform;
+  const view::ViewState& view;
+  ImDrawList& draw;
+  std::string_view live_status;             // "connected to ..." / "" for a log
+  const HeatmapRenderer* heatmap = nullptr;  // set when the heatmap overlay is on and ready
+  const HeatmapInputs* heatmap_inputs = nullptr;
+};
+
+class FieldLayer {
+ public:
+  virtual ~FieldLayer() = default;
+  virtual std::string_view name() const = 0;
+  virtual void draw(const LayerContext& context) const = 0;
+};
+
+// pitch, heatmap, pitch-lines, players, ball, scoreboard: in drawing order.
+std::vector<std::unique_ptr<FieldLayer>> default_layers();
+
+ImVec2 to_im(const model::Vec2& v);
+// The viridis-like colour the heatmap uses, t in [0, 1] (same polynomial as colormap.frag).
+ImU32 viridis(double t);
+// Team colours (rcssmonitor's convention: left yellow, right red).
+ImU32 team_colour(model::Side side, bool goalie);
+
+}  // namespace fieldlens::render

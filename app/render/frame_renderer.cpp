@@ -1,0 +1,166 @@
+#include "app/render/frame_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "imgui.h"
+
+#include "app/render/heatmap_renderer.h"
+#include "app/ui/panels.h"
+#include "app/view/keys.h"
+#include "app/view/picking.h"
+#include "app/view/playback.h"
+
+namespace fieldlens::render {
+namespace {
+
+model::Vec2 to_vec(ImVec2 v) { return {v.x, v.y}; }
+
+bool pressed(int key) { return ImGui::IsKeyPressed(key, true); }
+
+}  // namespace
+
+FrameRenderer::FrameRenderer() : layers_(default_layers()) {}
+FrameRenderer::~FrameRenderer() = default;
+
+const model::WorldState& FrameRenderer::fetch_world(const view::ShowSource& source, std::size_t index) {
+  if (source.size() == 0) {
+    world_ = model::WorldState{};
+    cached_index_.reset();
+    return world_;
+  }
+  index = std::min(index, source.size() - 1);
+  if (!cached_index_ || *cached_index_ != index || cached_revision_ != source.revision()) {
+    world_ = source.world(index);
+    cached_index_ = index;
+    cached_revision_ = source.revision();
+  }
+  return world_;
+}
+
+void FrameRenderer::handle_shortcuts(view::ViewState& view, const view::ShowSource& source,
+                                     UiRequests& requests) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard) return;
+  namespace k = view::keys;
+  const std::size_t size = source.size();
+  const bool ctrl = io.KeyCtrl;
+  if (pressed(k::kSpace)) {
+    if (!view.playing && size > 0 && view.current + 1 >= size) view.current = 0;  // replay
+    view.playing = !view.playing && size > 1;
+  }
+  if (pressed(k::kRight)) view::step(view, ctrl ? 10 : 1, size);
+  if (pressed(k::kLeft)) view::step(view, ctrl ? -10 : -1, size);
+  if (pressed(k::kHome)) view::seek(view, 0, size);
+  if (pressed(k::kEnd)) view::seek(view, size == 0 ? 0 : size - 1, size);
+  if (ctrl && pressed(k::kUp)) view::change_speed(view, +1);
+  if (ctrl && pressed(k::kDown)) view::change_speed(view, -1);
+  if (pressed(k::letter('G'))) {
+    const auto marks = source.marks();
+    const auto target = ctrl ? view::previous_goal(marks, view.current) : view::next_goal(marks, view.current);
+    if (target) {
+      view.playing = false;
+      view::seek(view, *target, size);
+    }
+  }
+  if (pressed(k::letter('I'))) view.camera = view::fit(view.camera);
+  if (pressed(k::letter('S')) && !ctrl) view.camera = view::swap_sides(view.camera);
+  if (pressed(k::letter('A'))) view.auto_select = !view.auto_select;
+  if (pressed(k::letter('U'))) {
+    view.selected.reset();
+    view.auto_select = false;
+  }
+  if (ctrl && pressed(k::letter('H'))) view.show_player_types = !view.show_player_types;
+  if (ctrl && pressed(k::letter('K'))) requests.kick_off = true;
+  if (ctrl && pressed(k::letter('L'))) {
+    view.follow_live = true;
+    if (size > 0) view.current = size - 1;
+  }
+  if (pressed(k::kF1)) view.show_help = !view.show_help;
+  // 1..9, 0, - select unum 1..11 (Ctrl: the right team).
+  for (int unum = 1; unum <= 11; ++unum) {
+    const int key = unum <= 9 ? k::kDigit0 + unum : unum == 10 ? k::kDigit0 : k::kMinus;
+    if (pressed(key)) {
+      view.selected = model::PlayerRef{ctrl ? model::Side::Right : model::Side::Left, unum};
+      view.auto_select = false;
+    }
+  }
+}
+
+void FrameRenderer::handle_field_mouse(view::ViewState& view, const model::FieldGeometry& field) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const model::Vec2 mouse = to_vec(io.MousePos);
+  const bool over_field = field_viewport_.contains(mouse) && !io.WantCaptureMouse;
+  if (over_field && io.MouseWheel != 0.0f)
+    view.camera = view::zoom_about(view.camera, field_viewport_, field, mouse, std::pow(1.15, io.MouseWheel));
+  if (over_field && (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ImGui::IsMouseClicked(ImGuiMouseButton_Middle)))
+    dragging_field_ = true;
+  if (!io.MouseDown[ImGuiMouseButton_Right] && !io.MouseDown[ImGuiMouseButton_Middle]) dragging_field_ = false;
+  if (dragging_field_ && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
+    view.camera = view::pan(view.camera, field_viewport_, field, to_vec(io.MouseDelta));
+  if (over_field && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    const view::FieldTransform t(field_viewport_, field, view.camera);
+    const double reach = std::max(12.0, t.to_screen_length(1.5));
+    view.selected = view::pick_player(world_, t, mouse, reach);
+    view.auto_select = false;
+  }
+}
+
+UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& source, const FrameStatus& status) {
+  const view::ViewState before = view;
+  UiRequests requests;
+  const ImGuiIO& io = ImGui::GetIO();
+  const model::FieldGeometry field = source.geometry();
+  const model::PlayerTypes types = source.player_types();
+  const std::size_t size = source.size();
+  if (status.live && view.follow_live && size > 0) view.current = size - 1;
+  if (size > 0) view.current = std::min(view.current, size - 1);
+
+  float top = 0, bottom = 0;
+  if (view.show_ui) top = ui::main_menu(view, status, requests, open_path_buffer_);
+  if (view.show_ui) bottom = ui::kTimelineHeight;
+  field_viewport_ = view::Viewport{{0.0, top}, {io.DisplaySize.x, std::max(1.0f, io.DisplaySize.y - top - bottom)}};
+
+  handle_shortcuts(view, source, requests);
+  fetch_world(source, view.current);
+  handle_field_mouse(view, field);
+  if (view.auto_select) view.selected = view::nearest_to_ball(world_);
+
+  heatmap_inputs_.reset();
+  if (view.overlays[view::Overlay::Heatmap] && size > 0) {
+    heatmap_inputs_ = heatmap_inputs(world_, field, types, view.selected, view.d_unit);
+    if (heatmap_inputs_) {
+      if (!heatmap_) heatmap_ = std::make_unique<HeatmapRenderer>();
+      heatmap_->update(*heatmap_inputs_);
+    }
+  }
+
+  const view::FieldTransform transform(field_viewport_, field, view.camera);
+  ImDrawList& draw = *ImGui::GetBackgroundDrawList();
+  draw.PushClipRect(to_im(field_viewport_.origin), to_im(field_viewport_.origin + field_viewport_.size), true);
+  const LayerContext context{world_, field, types, transform, view, draw, status.live_status,
+                             heatmap_inputs_ ? heatmap_.get() : nullptr,
+                             heatmap_inputs_ ? &*heatmap_inputs_ : nullptr};
+  for (const auto& layer : layers_) layer->draw(context);
+  draw.PopClipRect();
+
+  scrubber_rect_ = {};
+  if (view.show_ui) {
+    const auto marks = source.marks();
+    const ui::ScrubberRect r = ui::timeline_panel(view, source, marks, status);
+    scrubber_rect_ = {r.x, r.y, r.width, r.height};
+    if (view.show_inspector && view.selected) ui::inspector_panel(view, world_, types);
+    if (view.show_player_types) ui::player_types_panel(view, types);
+    if (view.show_help) ui::help_panel(view);
+  }
+
+  view_changed_ = view.current != before.current || !(view.camera == before.camera) ||
+                  view.selected != before.selected || !(view.overlays == before.overlays) ||
+                  view.show_ui != before.show_ui || view.playing != before.playing ||
+                  view.show_stamina != before.show_stamina || view.speed_step != before.speed_step ||
+                  view.show_help != before.show_help || view.show_player_types != before.show_player_types ||
+                  view.show_inspector != before.show_inspector;
+  return requests;
+}
+
+}  // namespace fieldlens::render

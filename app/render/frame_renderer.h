@@ -1,0 +1,82 @@
+#pragma once
+// The whole picture, for the GLFW window and the headless EGL context alike: handles the
+// frame's input (ImGui io), draws the field layers and the UI into the current framebuffer's
+// ImGui draw lists. Call draw() between ImGui::NewFrame() and ImGui::Render().
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/render/field_layers.h"
+#include "app/render/heatmap_inputs.h"
+#include "app/view/show_source.h"
+#include "app/view/view_state.h"
+
+namespace fieldlens::render {
+
+class HeatmapRenderer;
+
+// What the host (window, headless) tells the UI about itself.
+struct FrameStatus {
+  std::string source_label;        // log path or "sample"
+  std::string live_status;         // "connected to 127.0.0.1:6000, 2 ms" / "waiting for server ..."
+  bool live = false;               // a live connection is the source
+  bool server_offer = false;       // a server answered the probe: offer to connect
+  bool recording = false;
+  std::vector<std::string> recent_files;
+};
+
+// What the user asked the host to do this frame (menus, shortcuts).
+struct UiRequests {
+  std::optional<std::string> open_path;
+  std::optional<std::string> save_screenshot;  // PNG path
+  bool connect = false;
+  bool disconnect = false;
+  bool kick_off = false;
+  bool drop_ball = false;
+  bool toggle_record = false;
+  bool quit = false;
+  bool any() const {
+    return open_path || save_screenshot || connect || disconnect || kick_off || drop_ball ||
+           toggle_record || quit;
+  }
+};
+
+class FrameRenderer {
+ public:
+  FrameRenderer();
+  ~FrameRenderer();
+
+  UiRequests draw(view::ViewState& view, const view::ShowSource& source, const FrameStatus& status);
+
+  // The field's viewport of the last frame (below the menu, above the timeline).
+  const view::Viewport& field_viewport() const { return field_viewport_; }
+  // The world drawn last (empty world when the source was empty).
+  const model::WorldState& world() const { return world_; }
+  const HeatmapRenderer* heatmap() const { return heatmap_.get(); }
+  // True when the last draw changed what the next frame shows (index, camera, overlays ...).
+  bool view_changed() const { return view_changed_; }
+  // Where the timeline's scrubber was drawn last (zero size without UI): x, y, width, height.
+  const std::array<float, 4>& scrubber_rect() const { return scrubber_rect_; }
+
+ private:
+  void handle_shortcuts(view::ViewState& view, const view::ShowSource& source, UiRequests& requests);
+  void handle_field_mouse(view::ViewState& view, const model::FieldGeometry& field);
+  const model::WorldState& fetch_world(const view::ShowSource& source, std::size_t index);
+
+  std::vector<std::unique_ptr<FieldLayer>> layers_;
+  std::unique_ptr<HeatmapRenderer> heatmap_;
+  std::optional<HeatmapInputs> heatmap_inputs_;
+  view::Viewport field_viewport_;
+  model::WorldState world_;
+  std::optional<std::size_t> cached_index_;
+  std::size_t cached_revision_ = 0;
+  bool view_changed_ = false;
+  std::array<float, 4> scrubber_rect_{};
+  bool dragging_field_ = false;
+  std::string open_path_buffer_;
+};
+
+}  // namespace fieldlens::render

@@ -1,0 +1,65 @@
+#include "app/render/gl.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "app/embed/embedded_files.h"
+
+namespace fieldlens::render {
+namespace {
+
+GLuint compile(GLenum kind, std::string_view source, std::string& error) {
+  const GLuint shader = glCreateShader(kind);
+  const char* text = source.data();
+  const GLint length = static_cast<GLint>(source.size());
+  glShaderSource(shader, 1, &text, &length);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    GLint log_length = 0;
+    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &log_length);
+    std::vector<char> log(static_cast<std::size_t>(log_length) + 1, '\0');
+    glGetShaderInfoLog(shader, log_length, nullptr, log.data());
+    error = log.data();
+    glDeleteShader(shader);
+    return 0;
+  }
+  return shader;
+}
+
+}  // namespace
+
+GLuint link_program(std::string_view vertex_source, std::string_view fragment_source,
+                    std::string& error) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source, error);
+  if (!vs) return 0;
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source, error);
+  if (!fs) {
+    glDeleteShader(vs);
+    return 0;
+  }
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    error = log;
+    glDeleteProgram(program);
+    return 0;
+  }
+  return program;
+}
+
+std::string_view shader_source(std::string_view name) {
+  if (auto text = embedded::find(embedded::shaders(), name)) return *text;
+  throw std::runtime_error("embedded shader not found: shaders/" + std::string(name));
+}
+
+}  // namespace fieldlens::render

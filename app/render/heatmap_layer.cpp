@@ -1,0 +1,81 @@
+// The Shooting_Success heatmap (the texture HeatmapRenderer made) as one quad over the
+// pitch, and its legend bar (log scale).
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+#include "app/render/field_layers.h"
+#include "app/render/heatmap_renderer.h"
+
+namespace fieldlens::render {
+namespace {
+
+class HeatmapLayer final : public FieldLayer {
+ public:
+  std::string_view name() const override { return "heatmap"; }
+  void draw(const LayerContext& c) const override {
+    if (!c.heatmap || !c.heatmap_inputs) return;
+    const double hl = c.field.pitch_length / 2, hw = c.field.pitch_width / 2;
+    const model::Vec2 a = c.transform.to_screen({-hl, -hw}), b = c.transform.to_screen({hl, hw});
+    // Texture row 0 is y = -hw (top when not swapped); a swap turns the picture round.
+    const bool swapped = c.view.camera.swapped;
+    const ImTextureID tex = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(c.heatmap->colour_texture()));
+    c.draw.AddImage(tex, to_im(a.cwiseMin(b)), to_im(a.cwiseMax(b)), swapped ? ImVec2(1, 1) : ImVec2(0, 0),
+                    swapped ? ImVec2(0, 0) : ImVec2(1, 1));
+    draw_legend(c);
+  }
+
+ private:
+  static void draw_legend(const LayerContext& c) {
+    const auto& vp = c.transform.viewport();
+    const float x1 = static_cast<float>(vp.origin.x() + vp.size.x()) - 46.0f;
+    const float y0 = static_cast<float>(vp.origin.y() + vp.size.y()) - 190.0f;
+    const float h = 150.0f, w = 12.0f;
+    c.draw.AddRectFilled(ImVec2(x1 - 40, y0 - 22), ImVec2(x1 + w + 40, y0 + h + 8), IM_COL32(0, 0, 0, 150), 4.0f);
+    const int steps = 50;
+    for (int i = 0; i < steps; ++i) {
+      const double t = 1.0 - (i + 0.5) / steps;
+      const float ya = y0 + h * i / steps, yb = y0 + h * (i + 1) / steps;
+      c.draw.AddRectFilled(ImVec2(x1, ya), ImVec2(x1 + w, yb + 0.5f), viridis(t));
+    }
+    char label[48];
+    std::snprintf(label, sizeof label, "S %c%d", model::side_char(c.heatmap_inputs->shooter.side),
+                  c.heatmap_inputs->shooter.unum);
+    c.draw.AddText(ImVec2(x1 - 30, y0 - 18), IM_COL32(255, 255, 255, 255), label);
+    const int decades = static_cast<int>(-kHeatmapLogMin);
+    for (int k = 0; k <= decades; k += 1) {
+      const float y = y0 + h * k / decades;
+      c.draw.AddLine(ImVec2(x1 - 3, y), ImVec2(x1, y), IM_COL32(255, 255, 255, 255));
+      char tick[16];
+      if (k == 0) std::snprintf(tick, sizeof tick, "1");
+      else std::snprintf(tick, sizeof tick, "1e-%d", k);
+      c.draw.AddText(ImVec2(x1 + w + 4, y - 7), IM_COL32(255, 255, 255, 255), tick);
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<FieldLayer> make_heatmap_layer() { return std::make_unique<HeatmapLayer>(); }
+
+ImU32 viridis(double t) {
+  // The colormap.frag polynomial, for the legend.
+  static constexpr double c[7][3] = {
+      {0.2777273272234177, 0.005407344544966578, 0.3340998053353061},
+      {0.1050930431085774, 1.404613529898575, 1.384590162594685},
+      {-0.3308618287255563, 0.214847559468213, 0.09509516302823659},
+      {-4.634230498983486, -5.799100973351585, -19.33244095627987},
+      {6.228269936347081, 14.17993336680509, 56.69055260068105},
+      {4.776384997670288, -13.74514537774601, -65.35303263337234},
+      {-5.435455855934631, 4.645852612178535, 26.3124352495832}};
+  t = std::clamp(t, 0.0, 1.0);
+  int rgb[3];
+  for (int k = 0; k < 3; ++k) {
+    double v = c[6][k];
+    for (int i = 5; i >= 0; --i) v = c[i][k] + t * v;
+    rgb[k] = static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255));
+  }
+  return IM_COL32(rgb[0], rgb[1], rgb[2], 255);
+}
+
+}  // namespace fieldlens::render

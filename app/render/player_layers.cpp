@@ -1,0 +1,72 @@
+// Players (discs in team colours, body direction, unum, goalie mark, optional stamina bar,
+// selection ring) and the ball with where its velocity takes it.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/render/field_layers.h"
+
+namespace fieldlens::render {
+namespace {
+
+constexpr double kBallDecay = 0.94;       // server default ball_decay
+constexpr double kStaminaMax = 8000.0;    // server default stamina_max
+
+class PlayersLayer final : public FieldLayer {
+ public:
+  std::string_view name() const override { return "players"; }
+  void draw(const LayerContext& c) const override {
+    const float r = static_cast<float>(std::max(4.5, c.transform.to_screen_length(0.75)));
+    for (const model::Player& p : c.world.players) {
+      if (!p.on_pitch()) continue;
+      const ImVec2 s = to_im(c.transform.to_screen(p.position));
+      const bool selected = c.view.selected && *c.view.selected == p.ref();
+      c.draw.AddCircleFilled(s, r, team_colour(p.side, p.is_goalie()), 24);
+      c.draw.AddCircle(s, r, p.is_goalie() ? IM_COL32(255, 255, 255, 255) : IM_COL32(0, 0, 0, 255), 24,
+                       p.is_goalie() ? 2.0f : 1.0f);
+      if (selected) c.draw.AddCircle(s, r + 3.0f, IM_COL32(255, 255, 255, 255), 24, 2.0f);
+      const double a = c.transform.screen_angle_rad(p.body_deg);
+      c.draw.AddLine(s, ImVec2(s.x + r * static_cast<float>(std::cos(a)), s.y + r * static_cast<float>(std::sin(a))),
+                     IM_COL32(0, 0, 0, 255), 2.0f);
+      char label[8];
+      std::snprintf(label, sizeof label, "%d", p.unum);
+      c.draw.AddText(ImVec2(s.x + r * 0.8f, s.y - r - 11.0f), IM_COL32(255, 255, 255, 255), label);
+      if (c.view.show_stamina) {
+        const float frac = static_cast<float>(std::clamp(p.stamina / kStaminaMax, 0.0, 1.0));
+        const ImVec2 b0(s.x - r, s.y + r + 2.0f), b1(s.x + r, s.y + r + 5.0f);
+        c.draw.AddRectFilled(b0, b1, IM_COL32(0, 0, 0, 200));
+        const ImU32 fill = frac > 0.5f ? IM_COL32(60, 220, 60, 255)
+                           : frac > 0.25f ? IM_COL32(240, 200, 40, 255) : IM_COL32(230, 50, 40, 255);
+        c.draw.AddRectFilled(b0, ImVec2(b0.x + (b1.x - b0.x) * frac, b1.y), fill);
+      }
+    }
+  }
+};
+
+class BallLayer final : public FieldLayer {
+ public:
+  std::string_view name() const override { return "ball"; }
+  void draw(const LayerContext& c) const override {
+    const model::Ball& b = c.world.ball;
+    const ImVec2 s = to_im(c.transform.to_screen(b.position));
+    // Where the ball stops if nobody touches it: p + v / (1 - decay).
+    const model::Vec2 rest = b.position + b.velocity / (1.0 - kBallDecay);
+    if (b.velocity.squaredNorm() > 1e-8)
+      c.draw.AddLine(s, to_im(c.transform.to_screen(rest)), IM_COL32(255, 255, 255, 160), 1.5f);
+    const float r = static_cast<float>(std::max(3.5, c.transform.to_screen_length(c.field.ball_size * 3)));
+    c.draw.AddCircleFilled(s, r, IM_COL32(255, 255, 255, 255), 16);
+    c.draw.AddCircle(s, r, IM_COL32(0, 0, 0, 255), 16, 1.0f);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<FieldLayer> make_players_layer() { return std::make_unique<PlayersLayer>(); }
+std::unique_ptr<FieldLayer> make_ball_layer() { return std::make_unique<BallLayer>(); }
+
+ImU32 team_colour(model::Side side, bool goalie) {
+  if (side == model::Side::Left) return goalie ? IM_COL32(60, 200, 90, 255) : IM_COL32(255, 215, 0, 255);
+  return goalie ? IM_COL32(200, 80, 220, 255) : IM_COL32(225, 45, 45, 255);
+}
+
+}  // namespace fieldlens::render

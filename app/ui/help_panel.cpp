@@ -1,0 +1,48 @@
+// F1: every shortcut.
+#include "imgui.h"
+
+#include "app/ui/panels.h"
+
+namespace fieldlens::ui {
+
+const std::vector<Shortcut>& shortcuts() {
+  static const std::vector<Shortcut> list = {
+      {"Space", "play / pause"},
+      {"Left / Right", "step one show (Ctrl: 10)"},
+      {"Home / End", "first / last show"},
+      {"G / Ctrl+G", "next / previous goal"},
+      {"Ctrl+Up / Ctrl+Down", "faster / slower (0.25x .. 16x)"},
+      {"click", "select the player under the cursor"},
+      {"1..9, 0, -", "select left player 1..11 (Ctrl: right team)"},
+      {"A", "auto-select the player nearest the ball"},
+      {"U", "unselect"},
+      {"wheel", "zoom about the cursor"},
+      {"right / middle drag", "pan"},
+      {"I", "fit the pitch"},
+      {"S", "swap sides"},
+      {"Ctrl+H", "player-type table"},
+      {"Ctrl+K", "kick off (live)"},
+      {"Ctrl+L", "back to live"},
+      {"F1", "this help"},
+  };
+  return list;
+}
+
+void help_panel(view::ViewState& view) {
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x / 2, 80), ImGuiCond_FirstUseEver, ImVec2(0.5f, 0));
+  if (ImGui::Begin("Shortcuts", &view.show_help, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+      for (const Shortcut& s : shortcuts()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(s.keys);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(s.action);
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace fieldlens::ui

@@ -1,0 +1,100 @@
+// File / View / Server / Help menus.
+#include <string>
+
+#include "imgui.h"
+
+#include "app/ui/panels.h"
+#include "app/view/playback.h"
+
+namespace fieldlens::ui {
+namespace {
+
+void open_dialog(view::ViewState& view, render::UiRequests& requests, std::string& path) {
+  if (!view.show_open_dialog) return;
+  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x / 2, 120), ImGuiCond_Appearing, ImVec2(0.5f, 0));
+  if (ImGui::Begin("Open game log", &view.show_open_dialog, ImGuiWindowFlags_NoCollapse)) {
+    char buffer[1024];
+    path.copy(buffer, sizeof buffer - 1);
+    buffer[std::min(path.size(), sizeof buffer - 1)] = '\0';
+    ImGui::TextUnformatted("Path of a .rcg or .rcg.gz:");
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool enter = ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+    path = buffer;
+    if ((enter || ImGui::Button("Open")) && !path.empty()) {
+      requests.open_path = path;
+      view.show_open_dialog = false;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) view.show_open_dialog = false;
+  }
+  ImGui::End();
+}
+
+}  // namespace
+
+float main_menu(view::ViewState& view, const render::FrameStatus& status, render::UiRequests& requests,
+                std::string& open_path_buffer) {
+  float height = 0;
+  if (ImGui::BeginMainMenuBar()) {
+    if (ImGui::BeginMenu("File")) {
+      if (ImGui::MenuItem("Open log...")) view.show_open_dialog = true;
+      if (ImGui::BeginMenu("Recent", !status.recent_files.empty())) {
+        for (const std::string& f : status.recent_files)
+          if (ImGui::MenuItem(f.c_str())) requests.open_path = f;
+        ImGui::EndMenu();
+      }
+      ImGui::Separator();
+      if (ImGui::MenuItem("Save screenshot (PNG)")) requests.save_screenshot = "fieldlens-screenshot.png";
+      if (ImGui::MenuItem("Record live game", nullptr, status.recording, status.live)) requests.toggle_record = true;
+      ImGui::Separator();
+      if (ImGui::MenuItem("Quit")) requests.quit = true;
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+      for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) {
+        const auto overlay = static_cast<view::Overlay>(i);
+        const bool implemented = view::overlay_implemented(overlay);
+        std::string label(view::kOverlayNames[i]);
+        if (!implemented) label += " (not yet)";
+        bool on = view.overlays[overlay];
+        if (ImGui::MenuItem(label.c_str(), nullptr, &on, implemented)) view.overlays.set(overlay, on);
+      }
+      ImGui::Separator();
+      ImGui::MenuItem("Stamina bars", nullptr, &view.show_stamina);
+      ImGui::MenuItem("Inspector", nullptr, &view.show_inspector);
+      ImGui::MenuItem("Player types", "Ctrl+H", &view.show_player_types);
+      ImGui::Separator();
+      if (ImGui::MenuItem("Fit pitch", "I")) view.camera = view::fit(view.camera);
+      if (ImGui::MenuItem("Swap sides", "S", view.camera.swapped)) view.camera = view::swap_sides(view.camera);
+      float d_unit = static_cast<float>(view.d_unit);
+      ImGui::SetNextItemWidth(120);
+      if (ImGui::SliderFloat("d unit (m)", &d_unit, 0.1f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
+        view.d_unit = d_unit;
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Server")) {
+      if (ImGui::MenuItem("Connect to 127.0.0.1:6000", nullptr, false, !status.live)) requests.connect = true;
+      if (ImGui::MenuItem("Disconnect", nullptr, false, status.live)) requests.disconnect = true;
+      ImGui::Separator();
+      if (ImGui::MenuItem("Kick off", "Ctrl+K", false, status.live)) requests.kick_off = true;
+      if (ImGui::MenuItem("Drop ball", nullptr, false, status.live)) requests.drop_ball = true;
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Help")) {
+      ImGui::MenuItem("Shortcuts", "F1", &view.show_help);
+      ImGui::EndMenu();
+    }
+    if (status.server_offer && !status.live) {
+      ImGui::Separator();
+      if (ImGui::SmallButton("A server answers on 127.0.0.1:6000: connect")) requests.connect = true;
+    }
+    height = ImGui::GetWindowSize().y;
+    ImGui::EndMainMenuBar();
+  }
+  open_dialog(view, requests, open_path_buffer);
+  return height;
+}
+
+}  // namespace fieldlens::ui

@@ -1,0 +1,32 @@
+#pragma once
+// Moving through the shows: play, step, scrub, jump to goals. Pure functions of the view
+// state and the source's size/marks, so they are tested without pixels.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/view/show_source.h"
+#include "app/view/view_state.h"
+
+namespace fieldlens::view {
+
+inline constexpr double kShowsPerSecond = 10.0;  // rcssserver: 100 ms per cycle
+
+// Advances `view.current` by dt seconds of playback; stops at the end. Returns true when
+// the index changed.
+bool advance_playback(ViewState& view, double dt_seconds, std::size_t size);
+// Step by `delta` shows (clamped); stops playing, leaves live follow when not at the end.
+void step(ViewState& view, long delta, std::size_t size);
+void seek(ViewState& view, std::size_t index, std::size_t size);
+// The show under x on a scrubber bar [bar_x, bar_x + bar_width) with `size` shows.
+std::size_t scrub_index(double x, double bar_x, double bar_width, std::size_t size);
+double scrub_x(std::size_t index, double bar_x, double bar_width, std::size_t size);
+// The next/previous goal mark strictly after/before `current`, if any.
+std::optional<std::size_t> next_goal(const std::vector<TimelineMark>& marks, std::size_t current);
+std::optional<std::size_t> previous_goal(const std::vector<TimelineMark>& marks, std::size_t current);
+void change_speed(ViewState& view, int delta_steps);
+// Game clock of a cycle as rcssmonitor shows it: "mm:ss" at 10 cycles a second.
+std::string game_clock(int cycle);
+
+}  // namespace fieldlens::view

@@ -1,0 +1,50 @@
+#pragma once
+// Everything the user changes about HOW the game is shown; never the game itself.
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string_view>
+
+#include "app/view/field_transform.h"
+#include "model/player.h"
+
+namespace fieldlens::view {
+
+// The overlays' names as the CLI and the View menu spell them, in drawing order.
+enum class Overlay : int { Heatmap, Arcs, Gradient, Decisions, Zones, Trust, Count };
+inline constexpr std::array<std::string_view, static_cast<int>(Overlay::Count)> kOverlayNames = {
+    "heatmap", "arcs", "gradient", "decisions", "zones", "trust"};
+std::optional<Overlay> overlay_from_name(std::string_view name);
+bool overlay_implemented(Overlay overlay);
+
+struct OverlaySet {
+  std::array<bool, static_cast<int>(Overlay::Count)> on{};
+  bool operator[](Overlay o) const { return on[static_cast<int>(o)]; }
+  void set(Overlay o, bool value) { on[static_cast<int>(o)] = value; }
+  bool operator==(const OverlaySet&) const = default;
+};
+
+inline constexpr std::array<double, 7> kSpeeds = {0.25, 0.5, 1, 2, 4, 8, 16};
+
+struct ViewState {
+  FieldCamera camera;
+  std::size_t current = 0;         // show index in the source
+  bool playing = false;
+  int speed_step = 2;              // index into kSpeeds: 1x
+  double play_accumulator = 0;     // fractional shows not yet advanced
+  bool follow_live = true;         // live: stay on the newest show until the user scrubs back
+  std::optional<model::PlayerRef> selected;
+  bool auto_select = false;        // A: keep selecting the player nearest the ball
+  OverlaySet overlays;
+  bool show_ui = true;             // menus, panels, timeline
+  bool show_stamina = false;
+  bool show_inspector = true;
+  bool show_player_types = false;
+  bool show_help = false;
+  bool show_open_dialog = false;
+  double d_unit = 1.0;             // model-spec "d_unit" (metres per unit of d)
+
+  double speed() const { return kSpeeds[static_cast<std::size_t>(speed_step)]; }
+};
+
+}  // namespace fieldlens::view

@@ -1,0 +1,145 @@
+// Drives the real frame headless (EGL) with injected ImGui 1.86 input: click a player,
+// press keys, drag the scrubber; checks the resulting view state.
+#include <gtest/gtest.h>
+
+#include "imgui.h"
+
+#include "app/headless/headless_renderer.h"
+#include "app/view/keys.h"
+#include "app/view/playback.h"
+#include "scene.h"
+
+namespace fieldlens {
+namespace {
+
+class HeadlessUi : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::vector<model::WorldState> worlds;
+    for (int i = 0; i < 60; ++i) {
+      model::WorldState w = testing::attack_scene(100 + i);
+      w.ball.position.x() += 0.2 * i;
+      worlds.push_back(w);
+    }
+    source_ = std::make_unique<view::WorldListSource>(worlds, model::FieldGeometry{}, testing::three_types());
+    source_->set_marks({{view::TimelineMark::Kind::Goal, 30, 130, "goal 0-1"}});
+    std::string error;
+    renderer_ = headless::HeadlessRenderer::create(1280, 800, error);
+    if (!renderer_) GTEST_SKIP() << "no headless EGL here: " << error;
+    idle(2);
+  }
+  void idle(int frames = 1) {
+    for (int i = 0; i < frames; ++i) renderer_->frame(view_, *source_, status_);
+  }
+  void move_mouse(double x, double y) {
+    renderer_->io().MousePos = ImVec2(static_cast<float>(x), static_cast<float>(y));
+    idle();
+  }
+  void click(double x, double y) {
+    move_mouse(x, y);
+    renderer_->io().MouseDown[0] = true;
+    idle();
+    renderer_->io().MouseDown[0] = false;
+    idle();
+  }
+  void press(int key, bool ctrl = false) {
+    ImGuiIO& io = renderer_->io();
+    io.KeyCtrl = ctrl;
+    io.KeysDown[key] = true;
+    idle();
+    io.KeysDown[key] = false;
+    idle();
+    io.KeyCtrl = false;
+  }
+  view::FieldTransform transform() const {
+    return view::FieldTransform(renderer_->renderer().field_viewport(), source_->geometry(), view_.camera);
+  }
+
+  std::unique_ptr<view::WorldListSource> source_;
+  std::unique_ptr<headless::HeadlessRenderer> renderer_;
+  view::ViewState view_;
+  render::FrameStatus status_;
+};
+
+TEST_F(HeadlessUi, ClickingAPlayerSelectsItAndClickingGrassUnselects) {
+  const model::Vec2 l9 = transform().to_screen(source_->world(0).player(model::Side::Left, 9).position);
+  click(l9.x() + 2, l9.y() + 1);
+  ASSERT_TRUE(view_.selected);
+  EXPECT_EQ(*view_.selected, (model::PlayerRef{model::Side::Left, 9}));
+  // r5 is clear of the inspector panel (which takes the clicks over it).
+  const model::Vec2 r5 = transform().to_screen(source_->world(0).player(model::Side::Right, 5).position);
+  click(r5.x(), r5.y());
+  EXPECT_EQ(*view_.selected, (model::PlayerRef{model::Side::Right, 5}));
+  const model::Vec2 grass = transform().to_screen({0, 30});
+  click(grass.x(), grass.y());
+  EXPECT_FALSE(view_.selected);
+}
+
+TEST_F(HeadlessUi, SpaceTogglesPlayAndTheFrameAdvancesWhilePlaying) {
+  move_mouse(600, 400);
+  press(view::keys::kSpace);
+  EXPECT_TRUE(view_.playing);
+  view::advance_playback(view_, 0.5, source_->size());
+  EXPECT_EQ(view_.current, 5u);
+  press(view::keys::kSpace);
+  EXPECT_FALSE(view_.playing);
+}
+
+TEST_F(HeadlessUi, KeysStepJumpAndSelect) {
+  press(view::keys::kRight);
+  press(view::keys::kRight);
+  EXPECT_EQ(view_.current, 2u);
+  press(view::keys::kLeft);
+  EXPECT_EQ(view_.current, 1u);
+  press(view::keys::kEnd);
+  EXPECT_EQ(view_.current, 59u);
+  press(view::keys::kHome);
+  EXPECT_EQ(view_.current, 0u);
+  press(view::keys::letter('G'));
+  EXPECT_EQ(view_.current, 30u);
+  press(view::keys::kEnd);
+  press(view::keys::letter('G'), /*ctrl=*/true);
+  EXPECT_EQ(view_.current, 30u);
+  press(view::keys::kDigit0 + 7);
+  EXPECT_EQ(*view_.selected, (model::PlayerRef{model::Side::Left, 7}));
+  press(view::keys::kMinus, /*ctrl=*/true);
+  EXPECT_EQ(*view_.selected, (model::PlayerRef{model::Side::Right, 11}));
+  press(view::keys::letter('U'));
+  EXPECT_FALSE(view_.selected);
+  press(view::keys::kUp, /*ctrl=*/true);
+  EXPECT_DOUBLE_EQ(view_.speed(), 2.0);
+}
+
+TEST_F(HeadlessUi, DraggingTheScrubberSeeks) {
+  const auto [x, y, w, h] = renderer_->renderer().scrubber_rect();
+  ASSERT_GT(w, 100.0f);
+  const float cy = y + h / 2;
+  move_mouse(x + 0.1 * w, cy);
+  renderer_->io().MouseDown[0] = true;
+  idle();
+  EXPECT_EQ(view_.current, view::scrub_index(x + 0.1 * w, x, w, source_->size()));
+  renderer_->io().MousePos = ImVec2(x + 0.75f * w, cy);
+  idle();
+  renderer_->io().MouseDown[0] = false;
+  idle();
+  EXPECT_EQ(view_.current, view::scrub_index(x + 0.75 * w, x, w, source_->size()));
+  EXPECT_GT(view_.current, 40u);
+  EXPECT_FALSE(view_.playing);
+}
+
+TEST_F(HeadlessUi, WheelZoomsAboutTheCursorAndIFits) {
+  const model::Vec2 cursor{900, 300};
+  const model::Vec2 before = transform().to_field(cursor);
+  renderer_->io().MousePos = ImVec2(900, 300);
+  renderer_->io().MouseWheel = 2;
+  idle();
+  EXPECT_GT(view_.camera.zoom, 1.2);
+  const model::Vec2 after = transform().to_field(cursor);
+  EXPECT_NEAR(after.x(), before.x(), 1e-6);
+  EXPECT_NEAR(after.y(), before.y(), 1e-6);
+  press(view::keys::letter('I'));
+  EXPECT_DOUBLE_EQ(view_.camera.zoom, 1.0);
+}
+
+}  // namespace
+}  // namespace fieldlens

@@ -1,0 +1,136 @@
+// The heatmap's fragment shader against the model's CPU functions, texel by texel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/headless/egl_context.h"
+#include "app/render/heatmap_renderer.h"
+#include "app/view/game_loading.h"
+#include "model/evaluation.h"
+#include "model/interference.h"
+#include "model/visual_angle.h"
+#include "scene.h"
+
+namespace fieldlens::render {
+namespace {
+
+struct Comparison {
+  double max_abs_diff = 0;
+  long compared = 0;
+  long ambiguous = 0;  // texels within 1e-4 m of an xi boundary (float vs double decides)
+};
+
+int cpu_xi(const model::Vec2& p, const model::GoalPosts& posts, const std::vector<model::Vec2>& opponents,
+           const model::ModelParams& params) {
+  return model::interference(p, posts, opponents, params).xi();
+}
+
+Comparison compare_with_cpu(const HeatmapInputs& in, const std::vector<float>& gpu, int w, int h) {
+  model::ModelParams params;
+  params.d_unit = in.d_unit;
+  params.press_radius = in.press_radius;
+  params.xi_triangle_rule = in.count_triangle;
+  params.xi_press_rule = in.count_press;
+  const model::GoalPosts posts{in.post1, in.post2};
+  Comparison out;
+  const double cx = in.pitch_length / w, cy = in.pitch_width / h;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const model::Vec2 p{-in.pitch_length / 2 + (i + 0.5) * cx, -in.pitch_width / 2 + (j + 0.5) * cy};
+      const int xi = cpu_xi(p, posts, in.opponents, params);
+      bool ambiguous = false;
+      for (const model::Vec2& e : {model::Vec2(1e-4, 1e-4), model::Vec2(-1e-4, 1e-4), model::Vec2(1e-4, -1e-4),
+                                  model::Vec2(-1e-4, -1e-4)})
+        ambiguous = ambiguous || cpu_xi(p + e, posts, in.opponents, params) != xi;
+      if (ambiguous) {
+        ++out.ambiguous;
+        continue;
+      }
+      const double s = model::shooting_success(model::goal_line_distance(p.x(), in.goal_x, in.d_unit),
+                                               model::visual_angle(p, posts), in.f, in.f_max, xi);
+      out.max_abs_diff = std::max(out.max_abs_diff, std::abs(s - gpu[static_cast<std::size_t>(j) * w + i]));
+      ++out.compared;
+    }
+  return out;
+}
+
+class HeatmapGpu : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    egl_ = headless::EglContext::create(error);
+    if (!egl_) GTEST_SKIP() << "no headless EGL here: " << error;
+  }
+  std::unique_ptr<headless::EglContext> egl_;
+};
+
+TEST_F(HeatmapGpu, MatchesTheCpuModelOnAHandBuiltAttack) {
+  const model::WorldState world = testing::attack_scene();
+  auto in = heatmap_inputs(world, model::FieldGeometry{}, testing::three_types(), std::nullopt, 1.0);
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->shooter, (model::PlayerRef{model::Side::Left, 9}));
+  EXPECT_EQ(in->opponents.size(), 11u);
+  EXPECT_DOUBLE_EQ(in->goal_x, 52.5);
+  HeatmapRenderer heatmap;
+  ASSERT_TRUE(heatmap.update(*in));
+  ASSERT_EQ(heatmap.width(), 1050);
+  ASSERT_EQ(heatmap.height(), 680);
+  const Comparison c = compare_with_cpu(*in, heatmap.read_values(), heatmap.width(), heatmap.height());
+  EXPECT_LE(c.max_abs_diff, 1e-4);
+  EXPECT_LT(c.ambiguous, c.compared / 1000);
+  // d_unit 10 spreads S out; still the same numbers.
+  in->d_unit = 10.0;
+  ASSERT_TRUE(heatmap.update(*in));
+  EXPECT_LE(compare_with_cpu(*in, heatmap.read_values(), 1050, 680).max_abs_diff, 1e-4);
+}
+
+TEST_F(HeatmapGpu, MatchesTheCpuModelOnTheSampleGameRightAttacking) {
+  const monitor::LoadResult sample = view::load_sample();
+  ASSERT_FALSE(sample.timeline->empty()) << (sample.error ? sample.error->message : "");
+  const auto index = sample.timeline->index_of(1137);
+  ASSERT_TRUE(index);
+  const model::WorldState world = sample.timeline->world(*index);
+  const auto params = sample.timeline->params();
+  // The right side attacks the goal at x = -52.5 (the goal_r at 1138).
+  const auto in = heatmap_inputs(world, params.geometry, params.player_types,
+                                 model::PlayerRef{model::Side::Right, 9}, 1.0);
+  ASSERT_TRUE(in);
+  EXPECT_DOUBLE_EQ(in->goal_x, -params.geometry.pitch_length / 2);
+  EXPECT_LT(in->f, in->f_max + 1e-12);
+  HeatmapRenderer heatmap;
+  heatmap.update(*in);
+  const Comparison c = compare_with_cpu(*in, heatmap.read_values(), heatmap.width(), heatmap.height());
+  EXPECT_GT(c.compared, 700000);
+  EXPECT_LE(c.max_abs_diff, 1e-4);
+}
+
+TEST_F(HeatmapGpu, RendersOnlyWhenItsInputsChange) {
+  const model::WorldState world = testing::attack_scene();
+  auto in = heatmap_inputs(world, model::FieldGeometry{}, testing::three_types(), std::nullopt, 1.0);
+  ASSERT_TRUE(in);
+  HeatmapRenderer heatmap;
+  EXPECT_TRUE(heatmap.update(*in));
+  EXPECT_FALSE(heatmap.update(*in));
+  EXPECT_EQ(heatmap.render_count(), 1);
+  in->opponents[3].x() += 1.0;
+  EXPECT_TRUE(heatmap.update(*in));
+  EXPECT_EQ(heatmap.render_count(), 2);
+}
+
+TEST(HeatmapInputs, ShooterIsTheSelectionElseNearestTheBall) {
+  const model::WorldState world = testing::attack_scene();
+  EXPECT_EQ(heatmap_shooter(world, std::nullopt), (model::PlayerRef{model::Side::Left, 9}));
+  EXPECT_EQ(heatmap_shooter(world, model::PlayerRef{model::Side::Right, 4}), (model::PlayerRef{model::Side::Right, 4}));
+  model::WorldState off = world;
+  off.player(model::Side::Right, 4).state = 0;  // not on the pitch: fall back
+  EXPECT_EQ(heatmap_shooter(off, model::PlayerRef{model::Side::Right, 4}), (model::PlayerRef{model::Side::Left, 9}));
+  const auto in = heatmap_inputs(world, model::FieldGeometry{}, testing::three_types(),
+                                 model::PlayerRef{model::Side::Right, 4}, 1.0);
+  ASSERT_TRUE(in);
+  EXPECT_DOUBLE_EQ(in->goal_x, -52.5);
+  EXPECT_DOUBLE_EQ(in->f, 0.025);  // r4 is type 1
+  EXPECT_DOUBLE_EQ(in->f_max, 0.027);
+}
+
+}  // namespace
+}  // namespace fieldlens::render

@@ -1,0 +1,98 @@
+// Golden-image tests of the whole frame, headless. Regenerate the goldens (then LOOK at
+// them and at the diff in review) with:
+//   FIELDLENS_UPDATE_GOLDENS=1 ctest --test-dir build -R Screenshot
+// On a mismatch the actual picture and a diff (differing pixels red) are written into the
+// build folder and named in the failure message.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/headless/headless_renderer.h"
+#include "app/view/game_loading.h"
+#include "app/view/timeline_source.h"
+
+namespace fieldlens {
+namespace {
+
+constexpr int kWidth = 640, kHeight = 400;
+constexpr int kChannelTolerance = 8;    // llvmpipe is deterministic; this absorbs Mesa updates
+constexpr double kMaxDifferingShare = 0.003;
+
+struct Shot {
+  const char* name;
+  int cycle;
+  bool ui;
+  bool heatmap;
+  std::optional<model::PlayerRef> selected;
+};
+
+void check_golden(const std::string& name, const headless::Image& actual) {
+  const std::filesystem::path golden = std::filesystem::path(FIELDLENS_GOLDEN_DIR) / (name + ".png");
+  std::string error;
+  if (const char* update = std::getenv("FIELDLENS_UPDATE_GOLDENS"); update && std::string(update) == "1") {
+    ASSERT_TRUE(headless::write_png(golden.string(), actual, error)) << error;
+    std::printf("updated %s\n", golden.c_str());
+    return;
+  }
+  headless::Image expected;
+  ASSERT_TRUE(headless::read_png(golden.string(), expected, error))
+      << error << " (regenerate with FIELDLENS_UPDATE_GOLDENS=1)";
+  const headless::ImageDiff diff = headless::compare_images(expected, actual, kChannelTolerance);
+  const long allowed = static_cast<long>(kMaxDifferingShare * kWidth * kHeight);
+  if (diff.differing > allowed) {
+    const std::filesystem::path dir = FIELDLENS_TEST_OUTPUT_DIR;
+    const std::string actual_path = (dir / (name + ".actual.png")).string();
+    const std::string diff_path = (dir / (name + ".diff.png")).string();
+    headless::write_png(actual_path, actual, error);
+    if (!diff.visual.empty()) headless::write_png(diff_path, diff.visual, error);
+    FAIL() << name << ": " << diff.differing << " pixels differ by more than " << kChannelTolerance
+           << " (allowed " << allowed << ", max channel diff " << diff.max_channel_diff << ")\n  golden: "
+           << golden.string() << "\n  actual: " << actual_path << "\n  diff:   " << diff_path;
+  }
+}
+
+void render_shots(const std::shared_ptr<monitor::Timeline>& timeline, const std::vector<Shot>& shots) {
+  std::string error;
+  auto renderer = headless::HeadlessRenderer::create(kWidth, kHeight, error);
+  if (!renderer) GTEST_SKIP() << "no headless EGL here: " << error;
+  const view::TimelineSource source(timeline);
+  render::FrameStatus status;
+  status.source_label = "golden";
+  for (const Shot& shot : shots) {
+    SCOPED_TRACE(shot.name);
+    const auto index = timeline->index_of(shot.cycle);
+    ASSERT_TRUE(index) << "cycle " << shot.cycle;
+    view::ViewState view;
+    view.current = *index;
+    view.show_ui = shot.ui;
+    view.selected = shot.selected;
+    view.show_stamina = shot.ui;
+    view.overlays.set(view::Overlay::Heatmap, shot.heatmap);
+    check_golden(shot.name, renderer->render(view, source, status, 3));
+  }
+}
+
+TEST(Screenshot, SampleGame) {
+  const monitor::LoadResult sample = view::load_sample();
+  ASSERT_FALSE(sample.timeline->empty()) << (sample.error ? sample.error->message : "");
+  render_shots(sample.timeline, {
+                                    {"sample_1130_field", 1130, false, false, std::nullopt},
+                                    {"sample_1137_ui", 1137, true, false, model::PlayerRef{model::Side::Right, 9}},
+                                    {"sample_1137_heatmap", 1137, false, true, model::PlayerRef{model::Side::Right, 9}},
+                                });
+}
+
+TEST(Screenshot, FixtureGame4) {
+  const std::filesystem::path log = std::filesystem::path(FIELDLENS_FIXTURES_DIR) / "game4_short_v6.rcg.gz";
+  if (!std::filesystem::exists(log)) GTEST_SKIP() << "fixture absent: " << log;
+  const monitor::LoadResult loaded = monitor::load_rcg_file(log.string());
+  ASSERT_FALSE(loaded.timeline->empty()) << (loaded.error ? loaded.error->message : "");
+  render_shots(loaded.timeline, {
+                                    {"game4_0050_field", 50, false, false, std::nullopt},
+                                    {"game4_0150_ui", 150, true, false, model::PlayerRef{model::Side::Left, 10}},
+                                });
+}
+
+}  // namespace
+}  // namespace fieldlens
