@@ -1,18 +1,188 @@
-// Placeholder until the command is written: it says so and fails.
+// `fieldlens eval`: the paper's functions at one point, as JSON or a short table.
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "app/cli/commands.h"
+#include "model/evaluation.h"
+#include "model/interference.h"
+#include "model/visual_angle.h"
 
 namespace fieldlens::cli {
+namespace {
+
+struct EvalOptions {
+  double x = 0, y = 0;
+  std::string side = "l";
+  double f = 1, f_max = 1;
+  std::optional<int> xi;
+  std::optional<std::string> opponents;
+  double d_unit = 1;
+  double press_radius = 2;
+  bool json = false;
+};
+
+std::string trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return std::string(s);
+}
+
+std::optional<double> parse_number(std::string_view text) {
+  const std::string t = trim(text);
+  double value = 0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(value))
+    return std::nullopt;
+  return value;
+}
+
+// "x,y;x,y;...": empty items (a trailing ';') are skipped.
+std::optional<std::vector<model::Vec2>> parse_opponents(const std::string& text,
+                                                        std::string& error) {
+  std::vector<model::Vec2> out;
+  std::size_t start = 0;
+  int item = 0;
+  while (start <= text.size()) {
+    const std::size_t stop = std::min(text.find(';', start), text.size());
+    const std::string part = trim(std::string_view(text).substr(start, stop - start));
+    start = stop + 1;
+    ++item;
+    if (part.empty()) continue;
+    const std::size_t comma = part.find(',');
+    const auto x = comma == std::string::npos ? std::nullopt : parse_number(part.substr(0, comma));
+    const auto y = comma == std::string::npos ? std::nullopt : parse_number(part.substr(comma + 1));
+    if (!x || !y) {
+      error = "--opponents: item " + std::to_string(item) + " '" + part +
+              "' is not x,y with finite numbers";
+      return std::nullopt;
+    }
+    out.emplace_back(*x, *y);
+  }
+  return out;
+}
+
+int bad_usage(const std::string& message) {
+  std::fprintf(stderr, "fieldlens eval: %s\n", message.c_str());
+  return kExitBadUsage;
+}
+
+int run_eval(const EvalOptions& o) {
+  if (!std::isfinite(o.x) || !std::isfinite(o.y)) return bad_usage("--x and --y must be finite");
+  const auto side = o.side.size() == 1 ? model::side_from_char(o.side[0]) : std::nullopt;
+  if (!side) return bad_usage("--side must be l or r, not '" + o.side + "'");
+  if (!std::isfinite(o.f) || !std::isfinite(o.f_max) || o.f < 0 || o.f_max <= 0)
+    return bad_usage("--f must be >= 0 and --fmax > 0 (finite)");
+  if (o.f > o.f_max) return bad_usage("--f must not exceed --fmax");
+  if (!std::isfinite(o.d_unit) || o.d_unit <= 0) return bad_usage("--d-unit must be > 0");
+  if (!std::isfinite(o.press_radius) || o.press_radius < 0)
+    return bad_usage("--press-radius must be >= 0");
+  if (o.xi && *o.xi < 0) return bad_usage("--xi must be >= 0");
+
+  model::ModelParams params;
+  params.d_unit = o.d_unit;
+  params.press_radius = o.press_radius;
+  const model::FieldGeometry field;
+  const model::Vec2 point(o.x, o.y);
+
+  std::optional<model::Interference> interference;
+  int xi = o.xi.value_or(0);
+  if (o.opponents) {
+    std::string error;
+    const auto opponents = parse_opponents(*o.opponents, error);
+    if (!opponents) return bad_usage(error);
+    const double goal_x = model::attacked_goal_x(field, *side);
+    interference = model::interference(point, model::goal_posts(field, goal_x), *opponents, params);
+    xi = interference->xi();
+  }
+
+  const double goal_x = model::attacked_goal_x(field, *side);
+  const double d = model::goal_line_distance(o.x, goal_x, o.d_unit);
+  const double alpha = model::visual_angle(point, model::goal_posts(field, goal_x));
+  const double s = model::shooting_success(d, alpha, o.f, o.f_max, xi);
+
+  const double own_x = model::own_goal_x(field, *side);
+  const double own_d = model::goal_line_distance(o.x, own_x, o.d_unit);
+  const double own_alpha = model::visual_angle(point, model::goal_posts(field, own_x));
+  const double defensive = model::defensive(own_d, own_alpha);
+  const model::Vec2 grad = model::field_gradient(point, field, own_x, o.d_unit);
+  const Eigen::Vector2d pair = model::paper_gradient(own_d, own_alpha);
+
+  if (o.json) {
+    nlohmann::json out = {
+        {"x", o.x},
+        {"y", o.y},
+        {"side", std::string(1, model::side_char(*side))},
+        {"goal_x", goal_x},
+        {"d", d},
+        {"alpha", alpha},
+        {"xi", xi},
+        {"f", o.f},
+        {"fmax", o.f_max},
+        {"shooting_success", s},
+        {"own_goal_x", own_x},
+        {"defensive_d", own_d},
+        {"defensive_alpha", own_alpha},
+        {"defensive", defensive},
+        {"field_gradient", {grad.x(), grad.y()}},
+        {"paper_gradient", {pair.x(), pair.y()}},
+        {"d_unit", o.d_unit},
+        {"press_radius", o.press_radius},
+    };
+    if (interference) {
+      out["xi_in_triangle"] = interference->in_triangle;
+      out["xi_pressing"] = interference->pressing;
+    }
+    std::cout << out.dump() << "\n";
+    return kExitOk;
+  }
+
+  std::printf("point            (%g, %g), side %c attacks the goal at x = %g\n", o.x, o.y,
+              model::side_char(*side), goal_x);
+  std::printf("d                %.6g (d_unit %g m)\n", d, o.d_unit);
+  std::printf("alpha            %.6g rad (%.4g deg)\n", alpha, alpha * 180 / M_PI);
+  if (interference)
+    std::printf("xi               %d (%d in the shot triangle, %d within %g m)\n", xi,
+                interference->in_triangle, interference->pressing, o.press_radius);
+  else
+    std::printf("xi               %d\n", xi);
+  std::printf("f / f_max        %g / %g\n", o.f, o.f_max);
+  std::printf("Shooting_Success %.6g\n", s);
+  std::printf("own goal         x = %g: d %.6g, alpha %.6g\n", own_x, own_d, own_alpha);
+  std::printf("Defensive        %.6g\n", defensive);
+  std::printf("grad D (field)   (%.6g, %.6g) per metre\n", grad.x(), grad.y());
+  std::printf("grad D (paper)   dD/dd %.6g, dD/dalpha %.6g\n", pair.x(), pair.y());
+  return kExitOk;
+}
+
+}  // namespace
 
 void add_eval_command(CLI::App& root, CommandRunner& run) {
-  root.add_subcommand("eval", "(not built yet)")->callback([&run] {
-    run = [] {
-      std::fprintf(stderr, "fieldlens eval: not built yet\n");
-      return kExitFailure;
-    };
-  });
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* cmd = root.add_subcommand(
+      "eval", "Evaluate Shooting_Success, Defensive and its gradients at one point");
+  cmd->add_option("--x", options->x, "Point x (m, field frame)")->required();
+  cmd->add_option("--y", options->y, "Point y (m, field frame, y down)")->required();
+  cmd->add_option("--side", options->side, "Attacking side: l attacks x = +52.5, r x = -52.5")
+      ->default_str("l");
+  cmd->add_option("--f", options->f, "Kicking ability f (default 1)");
+  cmd->add_option("--fmax", options->f_max, "Best kicking ability of the game f_max (default 1)");
+  CLI::Option* xi = cmd->add_option("--xi", options->xi, "Interference xi, given directly (>= 0)");
+  CLI::Option* opp = cmd->add_option("--opponents", options->opponents,
+                                     "Opponents \"x,y;x,y;...\": xi by the triangle and press rules");
+  xi->excludes(opp);
+  opp->excludes(xi);
+  cmd->add_option("--d-unit", options->d_unit, "Metres per unit of d (default 1)");
+  cmd->add_option("--press-radius", options->press_radius,
+                  "Press radius of the xi rule in m (default 2)");
+  cmd->add_flag("--json", options->json, "Print one JSON object");
+  cmd->callback([&run, options] { run = [options] { return run_eval(*options); }; });
 }
 
 }  // namespace fieldlens::cli
