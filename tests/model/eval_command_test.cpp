@@ -1,4 +1,5 @@
-// `fieldlens eval` as a process: bad arguments exit 2, --json has the documented keys.
+// `fieldlens eval` and `fieldlens bench` as processes: bad arguments exit 2, --json has the
+// documented keys.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -15,8 +16,8 @@ struct EvalRun {
   std::string out;
 };
 
-EvalRun run_eval(const std::string& args) {
-  const std::string command = std::string(FIELDLENS_BINARY) + " eval " + args + " 2>/dev/null";
+EvalRun run_fieldlens(const std::string& args) {
+  const std::string command = std::string(FIELDLENS_BINARY) + " " + args + " 2>/dev/null";
   EvalRun r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -26,6 +27,8 @@ EvalRun run_eval(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+EvalRun run_eval(const std::string& args) { return run_fieldlens("eval " + args); }
 
 TEST(EvalCommand, BadArgumentsExitWithCode2) {
   for (const char* args : {
@@ -89,6 +92,16 @@ TEST(EvalCommand, TableWithoutJson) {
   ASSERT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("Shooting_Success"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("grad D (field)"), std::string::npos) << r.out;
+}
+
+TEST(BenchCommand, UnknownNameExits2AndJsonHasEachName) {
+  EXPECT_EQ(run_fieldlens("bench no_such_benchmark").exit_code, 2);
+  const EvalRun r = run_fieldlens("bench decide_all --json");
+  ASSERT_EQ(r.exit_code, 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("decide_all"));
+  EXPECT_GT(j["decide_all"].get<double>(), 0);
+  EXPECT_EQ(j.size(), 1u);
 }
 
 }  // namespace

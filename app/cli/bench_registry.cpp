@@ -1,0 +1,36 @@
+#include "app/cli/bench_registry.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "app/cli/bench_model.h"
+
+namespace fieldlens::cli {
+
+const std::vector<BenchCase>& bench_cases() {
+  static const std::vector<BenchCase> cases = {
+      {"grid_s", "S + xi over 1050x680 cells, 11 opponents (vectorised ShootingGrid)",
+       bench_model::grid_s},
+      {"grid_scalar", "the same grid, scalar double loop (the oracle)", bench_model::grid_scalar},
+      {"grid_d", "Defensive over 1050x680 cells (vectorised ShootingGrid)", bench_model::grid_d},
+      {"decide_all", "decide_all: possession and 22 decisions", bench_model::decide_all},
+      // Other areas: one line each here, e.g. {"log_load", "...", bench_monitor::log_load},
+  };
+  return cases;
+}
+
+double median_ms(int repetitions, const std::function<void()>& body) {
+  using clock = std::chrono::steady_clock;
+  body();  // warm-up: page faults, caches
+  std::vector<double> ms;
+  ms.reserve(repetitions);
+  for (int i = 0; i < std::max(repetitions, 1); ++i) {
+    const auto start = clock::now();
+    body();
+    ms.push_back(std::chrono::duration<double, std::milli>(clock::now() - start).count());
+  }
+  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+  return ms[ms.size() / 2];
+}
+
+}  // namespace fieldlens::cli
