@@ -10,7 +10,8 @@ namespace model {
 
 double shooting_success(double d, double alpha, double f, double f_max, int xi) {
   const double a = alpha / (std::numbers::pi * (1 + d) * (1 + d));
-  const double b = f * alpha / (f_max * (1 + d) * std::numbers::pi);
+  const double ratio = f_max > 0 ? f / f_max : 1.0;  // a broken player_type: no kick term
+  const double b = ratio * alpha / ((1 + d) * std::numbers::pi);
   return (a + b * (1 - a)) / (1 + xi);
 }
 

@@ -10,6 +10,7 @@ namespace model {
 
 // Model 1, formula (1): [A + B (1 - A)] / (1 + xi), A = alpha / (pi (1+d)^2),
 // B = f alpha / (f_max (1+d) pi). In [0, 1] for d >= 0, alpha in [0, pi], 0 <= f <= f_max.
+// f_max <= 0 (a broken player_type) counts as f = f_max.
 double shooting_success(double d, double alpha, double f, double f_max, int xi);
 
 // Model 2, formula (3): alpha / (pi (1+d)^2), d and alpha to the side's own goal.

@@ -21,15 +21,23 @@ GridSpec pitch_grid(const FieldGeometry& field, int columns, int rows) {
   return spec;
 }
 
-ShootingGrid::ShootingGrid(const GridSpec& spec)
-    : spec_(spec),
-      cell_y_(spec.rows),
-      cell_y2_(spec.rows),
-      shooting_(Eigen::ArrayXXf::Zero(spec.rows, spec.columns)),
-      xi_(Eigen::ArrayXXi::Zero(spec.rows, spec.columns)),
-      defensive_(Eigen::ArrayXXf::Zero(spec.rows, spec.columns)) {
-  for (int r = 0; r < spec.rows; ++r) {
-    cell_y_[r] = spec.cell_y(r);
+namespace {
+GridSpec at_least_one_cell(GridSpec spec) {
+  spec.columns = std::max(spec.columns, 1);
+  spec.rows = std::max(spec.rows, 1);
+  return spec;
+}
+}  // namespace
+
+ShootingGrid::ShootingGrid(const GridSpec& requested)
+    : spec_(at_least_one_cell(requested)),
+      cell_y_(spec_.rows),
+      cell_y2_(spec_.rows),
+      shooting_(Eigen::ArrayXXf::Zero(spec_.rows, spec_.columns)),
+      xi_(Eigen::ArrayXXi::Zero(spec_.rows, spec_.columns)),
+      defensive_(Eigen::ArrayXXf::Zero(spec_.rows, spec_.columns)) {
+  for (int r = 0; r < spec_.rows; ++r) {
+    cell_y_[r] = spec_.cell_y(r);
     cell_y2_[r] = static_cast<float>(cell_y_[r] * cell_y_[r]);
   }
 }
@@ -146,7 +154,7 @@ void ShootingGrid::evaluate_shooting(const FieldGeometry& field, const ShooterCo
   count_xi(field, context);
   const double goal_x = attacked_goal_x(field, context.attacking);
   const double h = field.goal_width / 2;
-  const double f_ratio = context.kick.f / context.kick.f_max;
+  const double f_ratio = context.kick.f_max > 0 ? context.kick.f / context.kick.f_max : 1.0;
   const int rows = spec_.rows;
   const float* __restrict y2 = cell_y2_.data();
   for (int c = 0; c < spec_.columns; ++c) {

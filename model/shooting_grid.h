@@ -37,6 +37,7 @@ struct ShooterContext {
 
 class ShootingGrid {
  public:
+  // Allocates every buffer once (at least 1 x 1 cells).
   explicit ShootingGrid(const GridSpec& spec);
 
   const GridSpec& spec() const { return spec_; }

@@ -105,6 +105,24 @@ TEST(ShootingGrid, MatchesTheOracleForManyScenesAndRules) {
   }
 }
 
+TEST(ShootingGrid, MatchesTheOracleBeyondTheGoalLinesAndOnOddGrids) {
+  std::mt19937 rng(77);
+  GridSpec spec;
+  spec.columns = 301;
+  spec.rows = 97;
+  spec.x_min = -60;
+  spec.x_max = 58;
+  spec.y_min = -40;
+  spec.y_max = 30;
+  for (int scene = 0; scene < 10; ++scene) {
+    ShooterContext ctx = random_context(rng, scene % 2 ? Side::Left : Side::Right, 11);
+    ctx.opponents.emplace_back(56, 3);    // behind the left-attacked goal
+    ctx.opponents.emplace_back(-52.5, 7.01);  // on a post
+    SCOPED_TRACE(scene);
+    expect_grid_matches_oracle(spec, ctx);
+  }
+}
+
 TEST(ShootingGrid, DefensiveMatchesTheOracle) {
   const GridSpec spec = pitch_grid(kField, 1050, 680);
   ShootingGrid grid(spec);
