@@ -6,6 +6,8 @@
 
 #include "model/evaluation.h"
 #include "model/interference.h"
+#include "model/kick_ability.h"
+#include "model/shot_evaluation.h"
 #include "model/visual_angle.h"
 
 namespace model {
@@ -19,6 +21,19 @@ GridSpec pitch_grid(const FieldGeometry& field, int columns, int rows) {
   spec.y_min = -field.pitch_width / 2;
   spec.y_max = field.pitch_width / 2;
   return spec;
+}
+
+ShooterContext shooter_context(const WorldState& world, Side attacking,
+                               std::optional<int> shooter_unum, const PlayerTypes& types,
+                               const ModelParams& params) {
+  ShooterContext ctx;
+  ctx.attacking = attacking;
+  ctx.params = params;
+  const bool known = shooter_unum && *shooter_unum >= 1 && *shooter_unum <= kMaxPlayersPerSide;
+  ctx.kick = kick_ability(known ? world.player(attacking, *shooter_unum).type_id : -1, types,
+                          params);
+  ctx.opponents = on_pitch_positions(world, opponent(attacking));
+  return ctx;
 }
 
 namespace {

@@ -4,12 +4,15 @@
 // Arrays are rows x columns = (y, x), column-major: one column of cells (one x) is
 // contiguous, because d depends on x only.
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "model/field_geometry.h"
 #include "model/model_params.h"
 #include "model/side.h"
 #include "model/vec2.h"
+#include "model/world_state.h"
+#include "model/player_type.h"
 
 namespace model {
 
@@ -34,6 +37,12 @@ struct ShooterContext {
   std::vector<Vec2> opponents;
   ModelParams params;  // d_unit, the xi rules and press_radius
 };
+
+// The context of `shooter` in `world`: its side, its f / f_max (kick_ability) and the other
+// side's on-pitch players. Without a shooter (std::nullopt unum), f = f_max.
+ShooterContext shooter_context(const WorldState& world, Side attacking,
+                               std::optional<int> shooter_unum, const PlayerTypes& types,
+                               const ModelParams& params);
 
 class ShootingGrid {
  public:

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "model/formation.h"
@@ -76,6 +77,31 @@ TEST(Formation, ErrorsNameTheFileAndTheField) {
   expect_error(
       edited(",\n    {\"unum\": 11, \"role\": \"forward\", \"zone\": [3, 3], \"home\": [15, 8]}", ""),
       "players: expected 11 players, found 10");
+}
+
+TEST(Formation, MangledTextNeverCrashesAndNamesTheFile) {
+  const std::string good = read_asset("4-4-2.json");
+  std::mt19937 rng(123);
+  int rejected = 0;
+  for (int i = 0; i < 3000; ++i) {
+    std::string text = good;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = rng() % text.size();
+      switch (rng() % 3) {
+        case 0: text[at] = static_cast<char>(rng() % 256); break;
+        case 1: text.erase(at, 1 + rng() % 8); break;
+        default: text.resize(at); break;
+      }
+      if (text.empty()) text.push_back('x');
+    }
+    const Result<Formation> f = parse_formation(text, "fuzz.json");
+    if (!f.ok()) {
+      ++rejected;
+      ASSERT_EQ(f.error().rfind("fuzz.json: ", 0), 0u) << f.error();
+    }
+  }
+  EXPECT_GT(rejected, 2000);
 }
 
 }  // namespace

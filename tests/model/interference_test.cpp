@@ -144,6 +144,24 @@ TEST(ShootingGrid, ReEvaluatesInPlaceWithoutReallocating) {
   EXPECT_TRUE((grid.shooting() != first).any());
 }
 
+TEST(ShootingGrid, ShooterContextFromTheWorld) {
+  WorldState world;
+  world.player(Side::Left, 9).state = player_state::kStand;
+  world.player(Side::Left, 9).type_id = 1;
+  world.player(Side::Right, 3).state = player_state::kStand;
+  world.player(Side::Right, 3).position = Vec2(40, 2);
+  PlayerTypes types(2);
+  types[0].id = 0;
+  types[1].id = 1;
+  types[1].kick_power_rate = 0.02;
+  const ShooterContext ctx = shooter_context(world, Side::Left, 9, types, ModelParams{});
+  EXPECT_EQ(ctx.kick.f, 0.02);
+  EXPECT_EQ(ctx.kick.f_max, 0.027);
+  ASSERT_EQ(ctx.opponents.size(), 1u);
+  EXPECT_EQ(ctx.opponents[0], Vec2(40, 2));
+  EXPECT_EQ(shooter_context(world, Side::Left, std::nullopt, types, {}).kick.f, 0.027);
+}
+
 TEST(Atan2Upper, AgreesWithStdAtan2) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<float> y(0, 2000), x(-2000, 2000);
