@@ -9,6 +9,7 @@ add_library(fieldlens_monitor STATIC
   timeline.cpp
   rcg_reader.cpp
   rcg_writer.cpp
+  log_summary.cpp
 )
 # --- monitor live: append the live client's sources below with target_sources ---
 

@@ -133,6 +133,7 @@ std::optional<DecodeError> read_player(Cursor& c, model::Player& p) {
     if (!c.number(n[count], err, "player number")) return err;
     ++count;
   }
+  if (c.peek().kind != TokenKind::Open) return c.fail(c.peek(), "'(v' after the player numbers");
   if (count != 6 && count != 8)
     return error_at(c.peek().offset, "a player needs 8 or 10 numbers before (v");
   p.position = model::Vec2(n[0], n[1]);

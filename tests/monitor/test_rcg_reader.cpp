@@ -5,6 +5,7 @@
 #include <map>
 #include <random>
 
+#include "monitor/log_summary.h"
 #include "monitor/rcg_reader.h"
 #include "test_rcg_util.h"
 
@@ -75,6 +76,28 @@ TEST(RcgReader, Game1LoadsWithTheReadmeSummaryInsideTheMemoryBudget) {
   // The budget: game1 in at most 12 MB, every show compact.
   EXPECT_LE(t.memory_bytes(), 12u * 1024 * 1024);
   EXPECT_EQ(t.uncompact_show_count(), 0u);
+}
+
+TEST(RcgReader, Game1SummaryIsWhatInfoReports) {
+  FIELDLENS_REQUIRE_FIXTURE("game1_v6.rcg.gz");
+  const LoadResult r = load_rcg_file(fixture_path("game1_v6.rcg.gz"));
+  ASSERT_FALSE(r.error.has_value());
+  const LogSummary s = summarize(*r.timeline);
+  EXPECT_EQ(s.left_team, "HeliosNorth");
+  EXPECT_EQ(s.right_team, "HeliosSouth");
+  EXPECT_EQ(s.left_score, 4);
+  EXPECT_EQ(s.right_score, 5);
+  EXPECT_FALSE(s.left_penalties);
+  EXPECT_EQ(s.shows, 8927u);
+  EXPECT_EQ(s.first_cycle, 1);
+  EXPECT_EQ(s.last_cycle, 8000);
+  EXPECT_EQ(s.left_goals, 4);
+  EXPECT_EQ(s.right_goals, 5);
+  int lines = 0;
+  for (const auto& [name, count] : s.play_modes) lines += count;
+  EXPECT_EQ(lines, 139);  // the README's playmode line count
+  EXPECT_EQ(s.play_modes.at("time_over"), 1);
+  EXPECT_EQ(s.play_modes.count("before_kick_off"), 0u);  // logs skip it
 }
 
 TEST(RcgReader, PlainAndGzipGiveTheSameTimeline) {
