@@ -27,3 +27,11 @@ add_executable(test_monitor_live
 target_link_libraries(test_monitor_live PRIVATE fieldlens_loopback_server GTest::gtest_main
                       ZLIB::ZLIB fieldlens_warnings)
 gtest_discover_tests(test_monitor_live DISCOVERY_MODE PRE_TEST)
+
+# `fieldlens record` run as a process (needs the whole executable, so kept apart).
+add_executable(test_client_record test_client_record.cpp)
+target_link_libraries(test_client_record PRIVATE fieldlens_loopback_server GTest::gtest_main
+                      fieldlens_warnings)
+target_compile_definitions(test_client_record PRIVATE FIELDLENS_EXE="$<TARGET_FILE:fieldlens>")
+add_dependencies(test_client_record fieldlens)
+gtest_discover_tests(test_client_record DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,171 @@
+// Every monitor capture in the fixtures played through the loopback peer into a live
+// client: its timeline equals the one decoded straight from the capture's records, and
+// where a game log of the same match exists, the two agree on every position.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <memory>
+
+#include "monitor/capture_file.h"
+#include "monitor/message_decoder.h"
+#include "monitor/monitor_client.h"
+#include "monitor/rcg_reader.h"
+#include "monitor/timeline.h"
+#include "tests/monitor/loopback_server.h"
+#include "tests/monitor/test_client_support.h"
+
+namespace monitor {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::fixture_path;
+using testing::LoopbackServer;
+using testing::wait_until;
+
+// The reference: apply_datagram over the file's records (zlib ones inflated first).
+std::shared_ptr<Timeline> decode_straight(const std::vector<CaptureRecord>& records) {
+  auto timeline = std::make_shared<Timeline>();
+  for (const auto& r : records) {
+    if (looks_like_zlib(r.bytes)) {
+      if (const auto text = inflate_datagram(r.bytes)) apply_datagram(*text, *timeline);
+    } else {
+      apply_datagram(r.bytes, *timeline);
+    }
+  }
+  return timeline;
+}
+
+struct LiveRun {
+  std::shared_ptr<Timeline> timeline = std::make_shared<Timeline>();
+  ClientStatus status;
+  std::vector<ServerReply> replies;
+};
+
+// Plays `records` as fast as the socket takes them into a client with a timeline sink.
+LiveRun play_live(const std::vector<CaptureRecord>& records) {
+  LiveRun run;
+  LoopbackServer server(records);
+  EXPECT_TRUE(server.start());
+  auto options = testing::options_for(server.init_endpoint());
+  options.silence_threshold = 10s;  // decoding may lag the socket; silence is tested elsewhere
+  MonitorClient client(options, timeline_sink(run.timeline));
+  EXPECT_TRUE(client.start());
+  EXPECT_TRUE(server.wait_for_sent(records.size(), 60s));
+  EXPECT_TRUE(wait_until([&] { return client.status().datagrams >= records.size(); }, 60s))
+      << "client got " << client.status().datagrams << " of " << records.size();
+  client.stop();
+  run.status = client.status();
+  run.replies = client.take_replies();
+  return run;
+}
+
+void expect_same_timeline(const Timeline& live, const Timeline& file) {
+  ASSERT_EQ(live.size(), file.size());
+  for (std::size_t i = 0; i < file.size(); ++i) {
+    ASSERT_EQ(live.key(i), file.key(i)) << "show " << i;
+    ASSERT_EQ(live.world(i), file.world(i)) << "show " << i << " cycle " << file.key(i).cycle;
+  }
+  EXPECT_EQ(live.params(), file.params());
+  EXPECT_EQ(live.messages(), file.messages());
+  EXPECT_EQ(live.play_mode_changes(), file.play_mode_changes());
+  EXPECT_EQ(live.score_changes(), file.score_changes());
+  EXPECT_EQ(live.player_type_changes(), file.player_type_changes());
+}
+
+std::optional<std::vector<CaptureRecord>> load_records(const std::string& name) {
+  const auto path = fixture_path(name);
+  if (!path) return std::nullopt;
+  CaptureLoad load = load_capture(*path);
+  EXPECT_FALSE(load.error) << *load.error;
+  return std::move(load.records);
+}
+
+class TextCapturePlayback : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(TextCapturePlayback, LiveTimelineEqualsTheCaptureDecodedStraight) {
+  const std::string name = std::string(GetParam()) + ".bin.gz";
+  const auto records = load_records(name);
+  if (!records) GTEST_SKIP() << "fixture " << name << " not found under FIELDLENS_FIXTURES_DIR";
+  const auto reference = decode_straight(*records);
+  ASSERT_GT(reference->size(), 0u);
+
+  const LiveRun run = play_live(*records);
+  EXPECT_EQ(run.status.datagrams, records->size());
+  EXPECT_EQ(run.status.sink_errors, 0u) << run.status.last_error;
+  EXPECT_EQ(run.status.ignored, 0u);
+  expect_same_timeline(*run.timeline, *reference);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, TextCapturePlayback,
+                         ::testing::Values("game1_monitor_v5", "game2_monitor_v4",
+                                           "game3_commands_monitor_v3",
+                                           "game4_nocoach_commands_monitor_v5",
+                                           "nogame_mixed_monitor_v3", "nogame_mixed_monitor_v4",
+                                           "nogame_mixed_monitor_v5", "nogame_commands_monitor_v5",
+                                           "nogame_compression0_monitor_v5"));
+
+// The decoders read text only: binary v1/v2 and JSON datagrams are counted as rejected,
+// with a message, and nothing lands in the timeline; the client keeps running.
+class UnsupportedCapturePlayback : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(UnsupportedCapturePlayback, ReportedAsUnsupportedCleanly) {
+  const std::string name = std::string(GetParam()) + ".bin.gz";
+  const auto records = load_records(name);
+  if (!records) GTEST_SKIP() << "fixture " << name << " not found under FIELDLENS_FIXTURES_DIR";
+  const LiveRun run = play_live(*records);
+  EXPECT_EQ(run.status.datagrams, records->size());
+  EXPECT_EQ(run.status.sink_errors, records->size());
+  EXPECT_FALSE(run.status.last_error.empty());
+  EXPECT_EQ(run.timeline->size(), 0u);
+  EXPECT_EQ(run.status.connects, 1u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, UnsupportedCapturePlayback,
+                         ::testing::Values("game1_monitor_v1_first300",
+                                           "game1_monitor_v2_first300", "nogame_monitor_json"));
+
+// The same match seen by a live monitor and written by the server to its log: at every
+// (cycle, sub_step) both have, the ball and all 22 players stand at the same place.
+void expect_positions_agree(const Timeline& live, const Timeline& log, std::size_t min_common) {
+  std::size_t common = 0;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const ShowKey key = log.key(i);
+    const auto j = live.index_of(key.cycle, key.sub_step);
+    if (!j) continue;
+    ++common;
+    const model::WorldState a = live.world(*j), b = log.world(i);
+    ASSERT_EQ(a.ball.position, b.ball.position) << "cycle " << key.cycle << "." << key.sub_step;
+    for (std::size_t p = 0; p < a.players.size(); ++p)
+      ASSERT_EQ(a.players[p].position, b.players[p].position)
+          << "cycle " << key.cycle << "." << key.sub_step << " slot " << p;
+  }
+  EXPECT_GE(common, min_common);
+}
+
+struct PairedGame {
+  const char* capture;
+  const char* log;
+  std::size_t min_common;  // every show of the log (the log skips before_kick_off)
+};
+
+class PairedCaptureAndLog : public ::testing::TestWithParam<PairedGame> {};
+
+TEST_P(PairedCaptureAndLog, AgreeOnEveryPositionAtEveryCommonCycle) {
+  const PairedGame game = GetParam();
+  const auto records = load_records(std::string(game.capture) + ".bin.gz");
+  const auto log_path = fixture_path(game.log);
+  if (!records || !log_path) GTEST_SKIP() << "fixtures " << game.capture << " / " << game.log
+                                          << " not found under FIELDLENS_FIXTURES_DIR";
+  const LoadResult log = load_rcg_file(*log_path);
+  ASSERT_FALSE(log.error) << log.error->message;
+  const LiveRun run = play_live(*records);
+  expect_positions_agree(*run.timeline, *log.timeline, game.min_common);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fixtures, PairedCaptureAndLog,
+    ::testing::Values(PairedGame{"game1_monitor_v5", "game1_v6.rcg.gz", 8927},
+                      PairedGame{"game4_nocoach_commands_monitor_v5", "game4_short_v6.rcg.gz", 199}));
+
+}  // namespace
+}  // namespace monitor
