@@ -65,9 +65,18 @@ target_compile_definitions(fieldlens_render PUBLIC GL_GLEXT_PROTOTYPES)
 target_link_libraries(fieldlens_render PUBLIC fieldlens_view fieldlens_embedded PkgConfig::IMGUI
                       OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS} PRIVATE fieldlens_warnings)
 
+# ---- the GLFW window ----
+add_library(fieldlens_gui STATIC
+  gui/settings.cpp
+  gui/game_session.cpp
+  gui/window.cpp
+)
+target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json
+                      PRIVATE fieldlens_warnings)
+
 # ---- the executable ----
 file(GLOB FIELDLENS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(fieldlens ${FIELDLENS_CLI_SOURCES})
 target_include_directories(fieldlens PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fieldlens PRIVATE fieldlens_render fieldlens_monitor fieldlens_model CLI11::CLI11
+target_link_libraries(fieldlens PRIVATE fieldlens_gui fieldlens_render fieldlens_monitor fieldlens_model CLI11::CLI11
                       nlohmann_json::nlohmann_json fieldlens_warnings)

@@ -1,0 +1,141 @@
+#include "app/gui/game_session.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "app/view/game_loading.h"
+#include "monitor/rcg_reader.h"
+
+namespace fieldlens::gui {
+
+GameSession::GameSession()
+    : timeline_(std::make_shared<monitor::Timeline>()),
+      source_(std::make_unique<view::TimelineSource>(timeline_)),
+      pending_error_(std::make_shared<std::optional<std::string>>()) {}
+
+GameSession::~GameSession() {
+  disconnect();
+  join_loader();
+}
+
+void GameSession::join_loader() {
+  if (loader_.joinable()) loader_.join();
+}
+
+void GameSession::replace(std::shared_ptr<monitor::Timeline> timeline, std::string label) {
+  timeline_ = std::move(timeline);
+  source_ = std::make_unique<view::TimelineSource>(timeline_);
+  label_ = std::move(label);
+}
+
+void GameSession::open_sample() {
+  disconnect();
+  join_loader();
+  monitor::LoadResult r = view::load_sample();
+  if (r.error) *pending_error_ = "sample: " + r.error->message;
+  replace(r.timeline, view::sample_name());
+}
+
+bool GameSession::open_log(const std::string& path, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "cannot open " + path;
+    return false;
+  }
+  auto bytes = std::make_shared<std::string>();
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  *bytes = buffer.str();
+  if (bytes->empty()) {
+    error = path + " is empty";
+    return false;
+  }
+  disconnect();
+  join_loader();
+  auto timeline = std::make_shared<monitor::Timeline>();
+  replace(timeline, path);
+  loading_ = true;
+  auto pending = pending_error_;
+  loader_ = std::thread([this, bytes, timeline, pending, path] {
+    const monitor::LoadResult r = monitor::load_rcg_bytes_into(*bytes, timeline);
+    if (r.error) *pending = path + ": " + r.error->message;
+    loading_ = false;
+  });
+  return true;
+}
+
+bool GameSession::connect(const std::string& host_port, std::string& error) {
+  const monitor::EndpointParse endpoint = monitor::parse_endpoint(host_port, 6000);
+  if (!endpoint.endpoint) {
+    error = endpoint.error;
+    return false;
+  }
+  disconnect();
+  join_loader();
+  auto timeline = std::make_shared<monitor::Timeline>();
+  monitor::MonitorClientOptions options;
+  options.server = *endpoint.endpoint;
+  auto client = std::make_unique<monitor::MonitorClient>(options, monitor::timeline_sink(timeline));
+  if (!client->start()) {
+    error = "cannot connect: " + client->status().last_error;
+    return false;
+  }
+  server_label_ = monitor::to_string(*endpoint.endpoint);
+  replace(timeline, "live " + server_label_);
+  client_ = std::move(client);
+  return true;
+}
+
+void GameSession::disconnect() {
+  if (client_) client_->stop();
+  client_.reset();
+}
+
+bool GameSession::send(const std::string& command) { return client_ && client_->send(command); }
+
+std::optional<std::string> GameSession::take_error() {
+  if (loading_) return std::nullopt;
+  std::optional<std::string> e;
+  e.swap(*pending_error_);
+  return e;
+}
+
+std::string GameSession::status_line() const {
+  if (client_) {
+    const monitor::ClientStatus s = client_->status();
+    if (s.state == monitor::ConnectionState::Connected) {
+      char buf[128];
+      const double ms = s.reply_rtt_ms ? *s.reply_rtt_ms : s.handshake_rtt_ms.value_or(0);
+      std::snprintf(buf, sizeof buf, "connected to %s, %.0f ms", server_label_.c_str(), ms);
+      return buf;
+    }
+    if (s.state == monitor::ConnectionState::Disconnected)
+      return "disconnected from " + server_label_ + (s.last_error.empty() ? "" : ": " + s.last_error);
+    return "waiting for server " + server_label_ + " ...";
+  }
+  if (loading_) return "loading ... " + std::to_string(timeline_->size()) + " shows";
+  return "";
+}
+
+ServerProbe::ServerProbe(std::uint16_t port) : start_(std::chrono::steady_clock::now()) {
+  socket_ = monitor::UdpSocket::bind(monitor::UdpEndpoint{monitor::kLoopbackIp, 0});
+  if (!socket_ || !socket_->send_to(monitor::UdpEndpoint{monitor::kLoopbackIp, port},
+                                    std::string_view("(fieldlens_probe)\0", 18))) {
+    done_ = true;
+  }
+}
+
+bool ServerProbe::poll(int give_up_ms) {
+  if (done_) return answered_;
+  char buffer[512];
+  if (socket_->receive(buffer, sizeof buffer, std::chrono::milliseconds(0))) {
+    answered_ = true;
+    done_ = true;
+  } else if (std::chrono::steady_clock::now() - start_ > std::chrono::milliseconds(give_up_ms)) {
+    done_ = true;
+  }
+  return answered_;
+}
+
+}  // namespace fieldlens::gui

@@ -1,0 +1,71 @@
+#pragma once
+// Where the window's shows come from: the sample, a log loading in the background (the
+// timeline fills while the first shows are already on screen), or a live server through
+// monitor::MonitorClient. The views read it through a TimelineSource; they never know which.
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "app/view/timeline_source.h"
+#include "monitor/monitor_client.h"
+#include "monitor/timeline.h"
+
+namespace fieldlens::gui {
+
+class GameSession {
+ public:
+  GameSession();
+  ~GameSession();
+
+  void open_sample();
+  // Starts loading `path` on a thread; false (and error) when the file cannot be read.
+  bool open_log(const std::string& path, std::string& error);
+  // HOST[:PORT]; false (and error) when the address is bad or the socket cannot open.
+  bool connect(const std::string& host_port, std::string& error);
+  void disconnect();
+
+  const view::ShowSource& source() const { return *source_; }
+  const monitor::Timeline& timeline() const { return *timeline_; }
+  std::string label() const { return label_; }
+  bool live() const { return client_ != nullptr; }
+  bool loading() const { return loading_.load(); }
+  // "connected to 127.0.0.1:6000, 2 ms" / "waiting for server ..." / "loading 1234 shows".
+  std::string status_line() const;
+  // A load error to show once (taken).
+  std::optional<std::string> take_error();
+  bool send(const std::string& command);
+
+ private:
+  void replace(std::shared_ptr<monitor::Timeline> timeline, std::string label);
+  void join_loader();
+
+  std::shared_ptr<monitor::Timeline> timeline_;
+  std::unique_ptr<view::TimelineSource> source_;
+  std::string label_;
+  std::thread loader_;
+  std::atomic<bool> loading_{false};
+  std::shared_ptr<std::optional<std::string>> pending_error_;
+  std::unique_ptr<monitor::MonitorClient> client_;
+  std::string server_label_;
+};
+
+// Non-blocking check for a server on the init port: sends one probe datagram; poll() says
+// whether anything answered. rcssserver answers any datagram from an unknown client with
+// an error; nothing answering within the wait means no offer.
+class ServerProbe {
+ public:
+  explicit ServerProbe(std::uint16_t port = 6000);
+  // True once a reply came; gives up (false for good) after `give_up_ms`.
+  bool poll(int give_up_ms = 1500);
+  bool done() const { return done_; }
+
+ private:
+  std::optional<monitor::UdpSocket> socket_;
+  std::chrono::steady_clock::time_point start_;
+  bool answered_ = false;
+  bool done_ = false;
+};
+
+}  // namespace fieldlens::gui

@@ -1,0 +1,95 @@
+#include "app/gui/settings.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace fieldlens::gui {
+
+std::filesystem::path settings_path() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  std::filesystem::path base;
+  if (xdg && *xdg) {
+    base = xdg;
+  } else {
+    const char* home = std::getenv("HOME");
+    base = std::filesystem::path(home && *home ? home : ".") / ".config";
+  }
+  return base / "fieldlens" / "settings.json";
+}
+
+std::string settings_to_json(const Settings& s) {
+  nlohmann::json j;
+  j["window"] = {{"width", s.window_width}, {"height", s.window_height}};
+  j["show_stamina"] = s.show_stamina;
+  j["show_inspector"] = s.show_inspector;
+  j["d_unit"] = s.d_unit;
+  nlohmann::json overlays = nlohmann::json::object();
+  for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i)
+    overlays[std::string(view::kOverlayNames[i])] = s.overlays.on[i];
+  j["overlays"] = overlays;
+  j["recent_files"] = s.recent_files;
+  return j.dump(2);
+}
+
+Settings settings_from_json(const std::string& text, std::string* warning) {
+  Settings s;
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object()) {
+    if (warning) *warning = "settings are not a JSON object; using the defaults";
+    return s;
+  }
+  try {
+    if (auto w = j.find("window"); w != j.end() && w->is_object()) {
+      s.window_width = std::clamp(w->value("width", s.window_width), 320, 8192);
+      s.window_height = std::clamp(w->value("height", s.window_height), 240, 8192);
+    }
+    s.show_stamina = j.value("show_stamina", s.show_stamina);
+    s.show_inspector = j.value("show_inspector", s.show_inspector);
+    s.d_unit = std::clamp(j.value("d_unit", s.d_unit), 0.01, 100.0);
+    if (auto o = j.find("overlays"); o != j.end() && o->is_object())
+      for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i)
+        s.overlays.on[i] = o->value(std::string(view::kOverlayNames[i]), false);
+    if (auto r = j.find("recent_files"); r != j.end() && r->is_array())
+      for (const auto& f : *r)
+        if (f.is_string() && s.recent_files.size() < kMaxRecent) s.recent_files.push_back(f.get<std::string>());
+  } catch (const nlohmann::json::exception& e) {
+    if (warning) *warning = std::string("settings: ") + e.what() + "; using the defaults for the rest";
+  }
+  return s;
+}
+
+Settings load_settings(const std::filesystem::path& path, std::string* warning) {
+  std::ifstream in(path);
+  if (!in) return Settings{};
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string w;
+  Settings s = settings_from_json(text.str(), &w);
+  if (!w.empty() && warning) *warning = path.string() + ": " + w;
+  return s;
+}
+
+bool save_settings(const std::filesystem::path& path, const Settings& settings, std::string* error) {
+  std::error_code ec;
+  std::filesystem::create_directories(path.parent_path(), ec);
+  std::ofstream out(path);
+  if (!out) {
+    if (error) *error = "cannot write " + path.string();
+    return false;
+  }
+  out << settings_to_json(settings) << '\n';
+  return static_cast<bool>(out);
+}
+
+void add_recent(Settings& settings, const std::string& path) {
+  auto& r = settings.recent_files;
+  r.erase(std::remove(r.begin(), r.end(), path), r.end());
+  r.insert(r.begin(), path);
+  if (r.size() > kMaxRecent) r.resize(kMaxRecent);
+}
+
+}  // namespace fieldlens::gui

@@ -1,0 +1,33 @@
+#pragma once
+// What the window remembers between runs, as JSON in $XDG_CONFIG_HOME/fieldlens/settings.json
+// (default ~/.config/fieldlens/). A missing or broken file gives the defaults.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/view/view_state.h"
+
+namespace fieldlens::gui {
+
+struct Settings {
+  int window_width = 1280;
+  int window_height = 800;
+  bool show_stamina = false;
+  bool show_inspector = true;
+  view::OverlaySet overlays;
+  double d_unit = 1.0;
+  std::vector<std::string> recent_files;  // newest first, at most kMaxRecent
+  bool operator==(const Settings&) const = default;
+};
+
+inline constexpr std::size_t kMaxRecent = 10;
+
+std::filesystem::path settings_path();
+Settings load_settings(const std::filesystem::path& path, std::string* warning = nullptr);
+bool save_settings(const std::filesystem::path& path, const Settings& settings, std::string* error = nullptr);
+void add_recent(Settings& settings, const std::string& path);
+
+std::string settings_to_json(const Settings& settings);
+Settings settings_from_json(const std::string& text, std::string* warning = nullptr);
+
+}  // namespace fieldlens::gui

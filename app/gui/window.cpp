@@ -1,0 +1,225 @@
+#include "app/gui/window.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "imgui.h"
+#include "backends/imgui_impl_glfw.h"
+#include "backends/imgui_impl_opengl3.h"
+
+#include "app/gui/game_session.h"
+#include "app/gui/settings.h"
+#include "app/headless/image.h"
+#include "app/render/frame_renderer.h"
+#include "app/render/gl.h"
+#include "app/view/playback.h"
+#include "monitor/monitor_commands.h"
+
+namespace fieldlens::gui {
+namespace {
+
+bool g_dirty = true;  // set by any GLFW event; the loop redraws and clears it
+
+void mark_dirty(GLFWwindow*) { g_dirty = true; }
+
+headless::Image read_back_buffer(int w, int h) {
+  headless::Image image;
+  image.width = w;
+  image.height = h;
+  image.rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+  glReadBuffer(GL_BACK);  // before the swap: GL_FRONT reads white on Xvfb (toolchain.md)
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  std::vector<std::uint8_t> tmp(row);
+  for (int y = 0; y < h / 2; ++y) {
+    auto* a = image.rgba.data() + static_cast<std::size_t>(y) * row;
+    auto* b = image.rgba.data() + static_cast<std::size_t>(h - 1 - y) * row;
+    std::copy(a, a + row, tmp.data());
+    std::copy(b, b + row, a);
+    std::copy(tmp.data(), tmp.data() + row, b);
+  }
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+  return image;
+}
+
+}  // namespace
+
+int run_window(const WindowOptions& options) {
+  glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "fieldlens: GLFW 0x%x: %s\n", code, text); });
+  if (!glfwInit()) return 1;
+  std::string warning;
+  const auto settings_file = settings_path();
+  Settings settings = load_settings(settings_file, &warning);
+  if (!warning.empty()) std::fprintf(stderr, "fieldlens: %s\n", warning.c_str());
+
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
+  GLFWwindow* window = glfwCreateWindow(settings.window_width, settings.window_height, "fieldlens", nullptr, nullptr);
+  if (!window) {
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  // Ours first: the ImGui backend chains to them.
+  glfwSetWindowRefreshCallback(window, mark_dirty);
+  glfwSetWindowSizeCallback(window, [](GLFWwindow* w, int, int) { mark_dirty(w); });
+  glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) { mark_dirty(w); });
+  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int, int, int) { mark_dirty(w); });
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double) { mark_dirty(w); });
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int, int, int, int) { mark_dirty(w); });
+  glfwSetCharCallback(window, [](GLFWwindow* w, unsigned) { mark_dirty(w); });
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // our own settings file holds what matters
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  int exit_code = 0;
+  {
+    GameSession session;
+    std::string error;
+    if (!options.connect_host.empty()) {
+      if (!session.connect(options.connect_host, error)) {
+        std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
+        session.open_sample();
+      }
+    } else if (!options.log_path.empty()) {
+      if (session.open_log(options.log_path, error)) {
+        add_recent(settings, options.log_path);
+      } else {
+        std::fprintf(stderr, "fieldlens: %s; showing the sample\n", error.c_str());
+        session.open_sample();
+      }
+    } else {
+      session.open_sample();
+    }
+    std::optional<ServerProbe> probe;
+    if (options.probe_server && options.connect_host.empty()) probe.emplace();
+
+    render::FrameRenderer renderer;
+    view::ViewState view;
+    view.show_stamina = settings.show_stamina;
+    view.show_inspector = settings.show_inspector;
+    view.overlays = settings.overlays;
+    view.d_unit = settings.d_unit;
+    render::FrameStatus status;
+    std::size_t seen_revision = static_cast<std::size_t>(-1);
+    int settle_frames = 3;  // ImGui needs a frame or two after a change to settle
+    int frames = 0;
+    auto last = std::chrono::steady_clock::now();
+    while (!glfwWindowShouldClose(window)) {
+      // Wait: forever-ish when idle (0 % CPU), until the next show while playing, short
+      // while live or loading (new shows arrive without events).
+      double timeout = 0.5;
+      if (view.playing) timeout = 1.0 / (view::kShowsPerSecond * view.speed());
+      if (session.live() || session.loading() || (probe && !probe->done())) timeout = std::min(timeout, 0.05);
+      if (settle_frames > 0 || options.exit_after_frames > 0) timeout = 0;
+      glfwWaitEventsTimeout(timeout);
+
+      const auto now = std::chrono::steady_clock::now();
+      const double dt = std::chrono::duration<double>(now - last).count();
+      last = now;
+      bool redraw = g_dirty || settle_frames > 0 || options.exit_after_frames > 0;
+      if (view::advance_playback(view, dt, session.source().size())) redraw = true;
+      if (session.source().revision() != seen_revision) {
+        seen_revision = session.source().revision();
+        redraw = true;
+      }
+      if (probe && !probe->done()) {
+        if (probe->poll()) redraw = true;
+        status.server_offer = probe->poll();
+      }
+      const std::string live_status = session.status_line();
+      if (live_status != status.live_status) redraw = true;
+      if (auto e = session.take_error()) {
+        std::fprintf(stderr, "fieldlens: %s\n", e->c_str());
+        redraw = true;
+      }
+      if (!redraw) continue;
+      g_dirty = false;
+      if (settle_frames > 0) --settle_frames;
+
+      status.live = session.live();
+      status.live_status = live_status;
+      status.source_label = session.label();
+      status.recent_files = settings.recent_files;
+
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      const render::UiRequests requests = renderer.draw(view, session.source(), status);
+      ImGui::Render();
+      int fb_w = 0, fb_h = 0;
+      glfwGetFramebufferSize(window, &fb_w, &fb_h);
+      glViewport(0, 0, fb_w, fb_h);
+      glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      ++frames;
+      const bool last_frame = options.exit_after_frames > 0 && frames >= options.exit_after_frames;
+      std::optional<std::string> shot = requests.save_screenshot;
+      if (last_frame && !options.screenshot_at_exit.empty()) shot = options.screenshot_at_exit;
+      if (shot) {
+        if (headless::write_png(*shot, read_back_buffer(fb_w, fb_h), error))
+          std::fprintf(stderr, "fieldlens: saved %s\n", shot->c_str());
+        else
+          std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
+      }
+      glfwSwapBuffers(window);
+      if (renderer.view_changed() || requests.any()) settle_frames = std::max(settle_frames, 2);
+
+      if (requests.open_path) {
+        if (session.open_log(*requests.open_path, error)) {
+          add_recent(settings, *requests.open_path);
+          view.current = 0;
+          view.playing = false;
+        } else {
+          std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
+        }
+      }
+      if (requests.connect && !session.connect(options.connect_host.empty() ? "127.0.0.1:6000" : options.connect_host, error))
+        std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
+      if (requests.connect) view.follow_live = true;
+      if (requests.disconnect) session.disconnect();
+      if (requests.kick_off) session.send(monitor::format_dispstart());
+      if (requests.drop_ball && session.source().size() > 0) {
+        const model::Vec2 b = renderer.world().ball.position;
+        if (auto cmd = monitor::format_drop_ball(b.x(), b.y())) session.send(*cmd);
+      }
+      if (requests.toggle_record)
+        // TODO(monitor live): hook the live recorder here once it offers an API; until then
+        // `fieldlens record` records a live game from the command line.
+        std::fprintf(stderr, "fieldlens: recording from the window is not wired yet; use `fieldlens record`\n");
+      if (requests.quit || last_frame) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    }
+    int w = 0, h = 0;
+    glfwGetWindowSize(window, &w, &h);
+    if (w > 0 && h > 0) {
+      settings.window_width = w;
+      settings.window_height = h;
+    }
+    settings.show_stamina = view.show_stamina;
+    settings.show_inspector = view.show_inspector;
+    settings.overlays = view.overlays;
+    settings.d_unit = view.d_unit;
+    if (!save_settings(settings_file, settings, &error)) std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return exit_code;
+}
+
+}  // namespace fieldlens::gui
