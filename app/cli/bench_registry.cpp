@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "app/cli/bench_app.h"
 #include "app/cli/bench_model.h"
 
 namespace fieldlens::cli {
@@ -14,6 +15,9 @@ const std::vector<BenchCase>& bench_cases() {
       {"grid_scalar", "the same grid, scalar double loop (the oracle)", bench_model::grid_scalar},
       {"grid_d", "Defensive over 1050x680 cells (vectorised ShootingGrid)", bench_model::grid_d},
       {"decide_all", "decide_all: possession and 22 decisions", bench_model::decide_all},
+      {"frame", "headless frame 1280x800, full UI, sample game, no overlays (median of 200)",
+       bench_app::frame},
+      {"frame_heatmap", "the same frame with the GPU heatmap recomputed every frame", bench_app::frame_heatmap},
       // Other areas: one line each here, e.g. {"log_load", "...", bench_monitor::log_load},
   };
   return cases;

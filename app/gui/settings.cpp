@@ -35,6 +35,24 @@ std::string settings_to_json(const Settings& s) {
   return j.dump(2);
 }
 
+namespace {
+
+// One field, or the fallback (and a warning) when it has the wrong type: a bad field never
+// costs the others.
+template <typename T>
+T field(const nlohmann::json& object, const char* key, T fallback, std::string& warnings) {
+  const auto it = object.find(key);
+  if (it == object.end()) return fallback;
+  try {
+    return it->get<T>();
+  } catch (const nlohmann::json::exception&) {
+    warnings += std::string(warnings.empty() ? "" : "; ") + "'" + key + "' has the wrong type";
+    return fallback;
+  }
+}
+
+}  // namespace
+
 Settings settings_from_json(const std::string& text, std::string* warning) {
   Settings s;
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
@@ -42,23 +60,21 @@ Settings settings_from_json(const std::string& text, std::string* warning) {
     if (warning) *warning = "settings are not a JSON object; using the defaults";
     return s;
   }
-  try {
-    if (auto w = j.find("window"); w != j.end() && w->is_object()) {
-      s.window_width = std::clamp(w->value("width", s.window_width), 320, 8192);
-      s.window_height = std::clamp(w->value("height", s.window_height), 240, 8192);
-    }
-    s.show_stamina = j.value("show_stamina", s.show_stamina);
-    s.show_inspector = j.value("show_inspector", s.show_inspector);
-    s.d_unit = std::clamp(j.value("d_unit", s.d_unit), 0.01, 100.0);
-    if (auto o = j.find("overlays"); o != j.end() && o->is_object())
-      for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i)
-        s.overlays.on[i] = o->value(std::string(view::kOverlayNames[i]), false);
-    if (auto r = j.find("recent_files"); r != j.end() && r->is_array())
-      for (const auto& f : *r)
-        if (f.is_string() && s.recent_files.size() < kMaxRecent) s.recent_files.push_back(f.get<std::string>());
-  } catch (const nlohmann::json::exception& e) {
-    if (warning) *warning = std::string("settings: ") + e.what() + "; using the defaults for the rest";
+  std::string w;
+  if (auto win = j.find("window"); win != j.end() && win->is_object()) {
+    s.window_width = std::clamp(field(*win, "width", s.window_width, w), 320, 8192);
+    s.window_height = std::clamp(field(*win, "height", s.window_height, w), 240, 8192);
   }
+  s.show_stamina = field(j, "show_stamina", s.show_stamina, w);
+  s.show_inspector = field(j, "show_inspector", s.show_inspector, w);
+  s.d_unit = std::clamp(field(j, "d_unit", s.d_unit, w), 0.01, 100.0);
+  if (auto o = j.find("overlays"); o != j.end() && o->is_object())
+    for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i)
+      s.overlays.on[i] = field(*o, std::string(view::kOverlayNames[i]).c_str(), false, w);
+  if (auto r = j.find("recent_files"); r != j.end() && r->is_array())
+    for (const auto& f : *r)
+      if (f.is_string() && s.recent_files.size() < kMaxRecent) s.recent_files.push_back(f.get<std::string>());
+  if (!w.empty() && warning) *warning = "settings: " + w + "; using the defaults for those";
   return s;
 }
 

@@ -116,6 +116,11 @@ Image HeadlessRenderer::render(view::ViewState& view, const view::ShowSource& so
   return read_pixels();
 }
 
+void HeadlessRenderer::finish() const {
+  egl_->make_current();
+  glFinish();
+}
+
 Image HeadlessRenderer::read_pixels() const {
   egl_->make_current();
   Image image;

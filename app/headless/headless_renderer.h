@@ -28,6 +28,8 @@ class HeadlessRenderer {
   Image render(view::ViewState& view, const view::ShowSource& source, const render::FrameStatus& status,
                int frames = 3);
   Image read_pixels() const;
+  // Waits until the GPU (llvmpipe) has drawn everything: for timing a frame.
+  void finish() const;
 
   ImGuiIO& io();
   render::FrameRenderer& renderer() { return *renderer_; }

@@ -1,25 +1,23 @@
 #include "app/render/heatmap_inputs.h"
 
-#include "app/view/picking.h"
+#include "model/possession.h"
 #include "model/kick_ability.h"
 #include "model/model_params.h"
 
 namespace fieldlens::render {
 
 std::optional<model::PlayerRef> heatmap_shooter(const model::WorldState& world,
+                                                const model::FieldGeometry& field,
+                                                const model::PlayerTypes& types,
                                                 std::optional<model::PlayerRef> selected) {
   if (selected && selected->unum >= 1 && selected->unum <= model::kMaxPlayersPerSide &&
       world.player(selected->side, selected->unum).on_pitch())
     return selected;
-  // TODO(model possession): use the model's possession side once model/ has it; until
-  // then the side of the player nearest the ball (model-spec's play_on rule).
-  const auto nearest = view::nearest_to_ball(world);
-  if (!nearest) return std::nullopt;
-  std::optional<model::Side> side = nearest->side;
-  if (const auto restarting = model::play_mode_side(world.play_mode);
-      restarting && model::is_dead_ball(world.play_mode))
-    side = restarting;  // approximation for dead balls: the mode's side restarts
-  return view::nearest_to_ball(world, side);
+  const model::Possession possession = model::possession(world);
+  if (!possession.side) return std::nullopt;
+  const auto holder = model::ball_holder(world, *possession.side, field, types);
+  if (!holder) return std::nullopt;
+  return holder->player;
 }
 
 std::optional<HeatmapInputs> heatmap_inputs(const model::WorldState& world,
@@ -27,7 +25,7 @@ std::optional<HeatmapInputs> heatmap_inputs(const model::WorldState& world,
                                             const model::PlayerTypes& types,
                                             std::optional<model::PlayerRef> selected,
                                             double d_unit) {
-  const auto shooter = heatmap_shooter(world, selected);
+  const auto shooter = heatmap_shooter(world, field, types, selected);
   if (!shooter) return std::nullopt;
   const model::Player& p = world.player(shooter->side, shooter->unum);
   model::ModelParams params;

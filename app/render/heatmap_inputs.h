@@ -31,9 +31,11 @@ struct HeatmapInputs {
   bool operator==(const HeatmapInputs&) const = default;
 };
 
-// The shooter: `selected` when it is on the pitch, else the player nearest the ball of the
-// side in possession (none when nobody is on the pitch).
+// The shooter: `selected` when it is on the pitch, else the model's ball holder (the
+// possessing side's player nearest the ball); none when nobody is on the pitch.
 std::optional<model::PlayerRef> heatmap_shooter(const model::WorldState& world,
+                                                const model::FieldGeometry& field,
+                                                const model::PlayerTypes& types,
                                                 std::optional<model::PlayerRef> selected);
 
 std::optional<HeatmapInputs> heatmap_inputs(const model::WorldState& world,

@@ -1,5 +1,7 @@
 // The selected player: position, velocity, body/neck, stamina, type and its parameters.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "imgui.h"
 
@@ -12,7 +14,7 @@ void inspector_panel(view::ViewState& view, const model::WorldState& world, cons
   const model::Player& p = world.player(view.selected->side, view.selected->unum);
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10, 30), ImGuiCond_Always, ImVec2(1, 0));
-  ImGui::SetNextWindowSize(ImVec2(250, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(std::min(300.0f, io.DisplaySize.x * 0.4f), 0), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.85f);
   bool open = true;
   char title[64];
@@ -31,8 +33,12 @@ void inspector_panel(view::ViewState& view, const model::WorldState& world, cons
       const double ball = (world.ball.position - p.position).norm();
       ImGui::Text("ball at %.2f m", ball);
       ImGui::Separator();
-      ImGui::Text("type %d", p.type_id);
-      if (p.type_id >= 0 && static_cast<std::size_t>(p.type_id) < types.size()) {
+      const bool known = p.type_id >= 0 && static_cast<std::size_t>(p.type_id) < types.size();
+      char header[48];
+      std::snprintf(header, sizeof header, "type %d###type", p.type_id);
+      // Open by default only where there is room for it.
+      ImGui::SetNextItemOpen(io.DisplaySize.y >= 700, ImGuiCond_Appearing);
+      if (ImGui::CollapsingHeader(header) && known) {
         const model::PlayerType& t = types[static_cast<std::size_t>(p.type_id)];
         if (ImGui::BeginTable("type", 2, ImGuiTableFlags_SizingStretchProp)) {
           const auto row = [](const char* name, double value) {
@@ -56,7 +62,7 @@ void inspector_panel(view::ViewState& view, const model::WorldState& world, cons
           row("kick_power_rate", t.kick_power_rate);
           ImGui::EndTable();
         }
-      } else {
+      } else if (!known) {
         ImGui::TextDisabled("(type parameters not received)");
       }
     }

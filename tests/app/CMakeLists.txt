@@ -11,3 +11,7 @@ target_compile_definitions(app_render_tests PRIVATE
   FIELDLENS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
   FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(app_render_tests DISCOVERY_MODE PRE_TEST)
+
+add_executable(app_gui_tests settings_test.cpp)
+target_link_libraries(app_gui_tests PRIVATE fieldlens_gui GTest::gtest_main fieldlens_warnings)
+gtest_discover_tests(app_gui_tests DISCOVERY_MODE PRE_TEST)

@@ -119,11 +119,19 @@ TEST_F(HeatmapGpu, RendersOnlyWhenItsInputsChange) {
 
 TEST(HeatmapInputs, ShooterIsTheSelectionElseNearestTheBall) {
   const model::WorldState world = testing::attack_scene();
-  EXPECT_EQ(heatmap_shooter(world, std::nullopt), (model::PlayerRef{model::Side::Left, 9}));
-  EXPECT_EQ(heatmap_shooter(world, model::PlayerRef{model::Side::Right, 4}), (model::PlayerRef{model::Side::Right, 4}));
+  const model::FieldGeometry field;
+  const model::PlayerTypes types = testing::three_types();
+  EXPECT_EQ(heatmap_shooter(world, field, types, std::nullopt), (model::PlayerRef{model::Side::Left, 9}));
+  EXPECT_EQ(heatmap_shooter(world, field, types, model::PlayerRef{model::Side::Right, 4}),
+            (model::PlayerRef{model::Side::Right, 4}));
   model::WorldState off = world;
-  off.player(model::Side::Right, 4).state = 0;  // not on the pitch: fall back
-  EXPECT_EQ(heatmap_shooter(off, model::PlayerRef{model::Side::Right, 4}), (model::PlayerRef{model::Side::Left, 9}));
+  off.player(model::Side::Right, 4).state = 0;  // not on the pitch: fall back to the holder
+  EXPECT_EQ(heatmap_shooter(off, field, types, model::PlayerRef{model::Side::Right, 4}),
+            (model::PlayerRef{model::Side::Left, 9}));
+  // A dead ball hands it to the side that restarts: corner_kick_r -> right's nearest.
+  model::WorldState corner = world;
+  corner.play_mode = model::PlayMode::CornerKick_Right;
+  EXPECT_EQ(heatmap_shooter(corner, field, types, std::nullopt)->side, model::Side::Right);
   const auto in = heatmap_inputs(world, model::FieldGeometry{}, testing::three_types(),
                                  model::PlayerRef{model::Side::Right, 4}, 1.0);
   ASSERT_TRUE(in);

@@ -4,3 +4,10 @@
 add_executable(model_grid_benchmark model_grid_benchmark.cpp)
 target_link_libraries(model_grid_benchmark PRIVATE fieldlens_model benchmark::benchmark
                       fieldlens_warnings)
+
+add_executable(monitor_live_benchmark monitor_live_benchmark.cpp)
+target_link_libraries(monitor_live_benchmark PRIVATE fieldlens_loopback_server benchmark::benchmark
+                      fieldlens_warnings)
+
+add_executable(app_frame_benchmark app_frame_benchmark.cpp)
+target_link_libraries(app_frame_benchmark PRIVATE fieldlens_render benchmark::benchmark fieldlens_warnings)

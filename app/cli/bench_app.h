@@ -1,0 +1,8 @@
+#pragma once
+// `fieldlens bench` cases of the app: headless frames of the sample at 1280x800.
+namespace fieldlens::cli::bench_app {
+
+double frame();          // full UI, no overlays, stepping one show a frame; median of 200
+double frame_heatmap();  // the same with the heatmap overlay (recomputed every frame)
+
+}  // namespace fieldlens::cli::bench_app

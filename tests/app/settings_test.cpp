@@ -1,0 +1,57 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <unistd.h>
+
+#include "app/gui/settings.h"
+
+namespace fieldlens::gui {
+namespace {
+
+TEST(Settings, RoundTripsThroughJson) {
+  Settings s;
+  s.window_width = 1600;
+  s.window_height = 900;
+  s.show_stamina = true;
+  s.overlays.set(view::Overlay::Heatmap, true);
+  s.d_unit = 5;
+  add_recent(s, "/logs/a.rcg.gz");
+  add_recent(s, "/logs/b.rcg");
+  add_recent(s, "/logs/a.rcg.gz");  // moves to the front, no duplicate
+  ASSERT_EQ(s.recent_files, (std::vector<std::string>{"/logs/a.rcg.gz", "/logs/b.rcg"}));
+  std::string warning;
+  EXPECT_EQ(settings_from_json(settings_to_json(s), &warning), s);
+  EXPECT_TRUE(warning.empty());
+}
+
+TEST(Settings, BrokenOrOddFilesGiveDefaultsAndAWarning) {
+  std::string warning;
+  EXPECT_EQ(settings_from_json("{ not json", &warning), Settings{});
+  EXPECT_FALSE(warning.empty());
+  warning.clear();
+  const Settings odd = settings_from_json(R"({"window": {"width": 5, "height": "tall"}, "recent_files": [1, "x"]})", &warning);
+  EXPECT_EQ(odd.recent_files, std::vector<std::string>{"x"});
+  EXPECT_FALSE(warning.empty());  // "tall" is not a number
+}
+
+TEST(Settings, RecentListIsCapped) {
+  Settings s;
+  for (int i = 0; i < 25; ++i) add_recent(s, "f" + std::to_string(i));
+  EXPECT_EQ(s.recent_files.size(), kMaxRecent);
+  EXPECT_EQ(s.recent_files.front(), "f24");
+}
+
+TEST(Settings, LivesUnderXdgConfigHomeAndSavesThere) {
+  const auto dir = std::filesystem::temp_directory_path() / ("fieldlens-settings-" + std::to_string(::getpid()));
+  ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
+  EXPECT_EQ(settings_path(), dir / "fieldlens" / "settings.json");
+  Settings s;
+  s.window_width = 1024;
+  ASSERT_TRUE(save_settings(settings_path(), s));
+  EXPECT_EQ(load_settings(settings_path()).window_width, 1024);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fieldlens::gui

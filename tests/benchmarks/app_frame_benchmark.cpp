@@ -1,0 +1,41 @@
+// Headless frame time of the viewer (EGL surfaceless, llvmpipe): the sample game at
+// 1280x800 with the full UI, stepping one show per frame, glFinish inside the timing.
+#include <benchmark/benchmark.h>
+
+#include "app/headless/headless_renderer.h"
+#include "app/view/game_loading.h"
+#include "app/view/timeline_source.h"
+
+namespace {
+
+void frame(benchmark::State& state, bool ui, bool heatmap) {
+  std::string error;
+  auto renderer = fieldlens::headless::HeadlessRenderer::create(1280, 800, error);
+  if (!renderer) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  const auto sample = fieldlens::view::load_sample();
+  const fieldlens::view::TimelineSource source(sample.timeline);
+  fieldlens::view::ViewState view;
+  view.show_ui = ui;
+  view.overlays.set(fieldlens::view::Overlay::Heatmap, heatmap);
+  fieldlens::render::FrameStatus status;
+  for (int i = 0; i < 5; ++i) renderer->frame(view, source, status);
+  for (auto _ : state) {
+    view.current = (view.current + 1) % source.size();
+    renderer->frame(view, source, status);
+    renderer->finish();
+  }
+}
+
+void BM_FrameFullUi(benchmark::State& s) { frame(s, true, false); }
+void BM_FrameFieldOnly(benchmark::State& s) { frame(s, false, false); }
+void BM_FrameFullUiHeatmap(benchmark::State& s) { frame(s, true, true); }
+BENCHMARK(BM_FrameFullUi)->Unit(benchmark::kMillisecond)->Iterations(200)->Repetitions(3)->ReportAggregatesOnly();
+BENCHMARK(BM_FrameFieldOnly)->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(BM_FrameFullUiHeatmap)->Unit(benchmark::kMillisecond)->Iterations(100);
+
+}  // namespace
+
+BENCHMARK_MAIN();
