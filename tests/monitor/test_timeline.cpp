@@ -151,7 +151,7 @@ TEST(Timeline, ReadersNeverSeeATornShowWhileTheWriterAppends) {
         const std::size_t n = live.size();
         if (n == 0) continue;
         const std::size_t i = (n - 1) - (reads.load() % n);
-        if (!(live.world(i) == worlds[i])) ++mismatches;
+        if (!(live.world(i) == worlds[i % worlds.size()])) ++mismatches;
         live.messages();
         live.play_mode_changes();
         ++reads;
