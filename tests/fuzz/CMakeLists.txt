@@ -1,0 +1,27 @@
+# Fuzz targets (monitor logs helper). With clang: real libFuzzer over instrumented
+# decoder sources, -runs bounded. With other compilers: the same LLVMFuzzerTestOneInput
+# behind fuzz_driver_main.cpp (seed corpus + bounded deterministic mutations).
+set(FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+add_executable(fuzz_sexpr_show fuzz_sexpr_show.cpp)
+target_link_libraries(fuzz_sexpr_show PRIVATE fieldlens_warnings)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # Compile the decoders into the target so libFuzzer sees their coverage.
+  set(M ${PROJECT_SOURCE_DIR}/monitor)
+  target_sources(fuzz_sexpr_show PRIVATE ${M}/sexpr.cpp ${M}/show_decoder.cpp
+                 ${M}/message_decoder.cpp ${M}/compact_show.cpp ${M}/timeline.cpp)
+  target_include_directories(fuzz_sexpr_show PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fuzz_sexpr_show PRIVATE fieldlens_model Threads::Threads)
+  target_compile_options(fuzz_sexpr_show PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_sexpr_show PRIVATE -fsanitize=fuzzer,address,undefined)
+  # libFuzzer writes new inputs into its first directory: keep that one in the build tree.
+  set(FUZZ_WORK ${CMAKE_CURRENT_BINARY_DIR}/fuzz_sexpr_show_corpus)
+  file(MAKE_DIRECTORY ${FUZZ_WORK})
+  add_test(NAME fuzz_sexpr_show
+           COMMAND fuzz_sexpr_show -runs=20000 -max_len=4096 -seed=1 ${FUZZ_WORK} ${FUZZ_CORPUS})
+else()
+  target_sources(fuzz_sexpr_show PRIVATE fuzz_driver_main.cpp)
+  target_link_libraries(fuzz_sexpr_show PRIVATE fieldlens_monitor ZLIB::ZLIB)
+  add_test(NAME fuzz_sexpr_show
+           COMMAND fuzz_sexpr_show --runs 20000 ${FUZZ_CORPUS}
+                   ${FIELDLENS_FIXTURES_DIR}/game4_short_v6.rcg.gz)
+endif()

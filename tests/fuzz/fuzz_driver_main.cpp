@@ -1,0 +1,114 @@
+// A stand-in for libFuzzer's main when the compiler has none (g++): runs every seed,
+// then `--runs N` deterministic random mutations of them (flip, insert, erase, splice,
+// cut), so CTest exercises the target on every build. Seeds: files and directories
+// given on the command line; `*.rcg.gz` logs are cut into short lines at run time.
+#include <zlib.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
+namespace {
+
+std::string read_all(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A few lines of each kind from a real log, each cut to at most 600 bytes.
+void seeds_from_log(const std::string& path, std::vector<std::string>& seeds) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (f == nullptr) return;
+  std::string text;
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = gzread(f, buf, sizeof(buf))) > 0 && text.size() < (2u << 20)) text.append(buf, n);
+  gzclose(f);
+  int shows = 0, others = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    std::size_t nl = text.find('\n', at);
+    if (nl == std::string::npos) nl = text.size();
+    const std::string line = text.substr(at, nl - at);
+    at = nl + 1;
+    const bool show = line.rfind("(show", 0) == 0;
+    if ((show && shows < 8 && (shows++, true)) || (!show && others < 12 && (others++, true))) {
+      seeds.push_back(line.substr(0, 600));
+      if (show) seeds.push_back(line);  // one whole show too
+    }
+  }
+}
+
+void run(const std::string& input) {
+  LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(input.data()), input.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> seeds;
+  long runs = 20000;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--runs" && i + 1 < argc) {
+      runs = std::atol(argv[++i]);
+      continue;
+    }
+    const std::filesystem::path p(arg);
+    if (std::filesystem::is_directory(p)) {
+      for (const auto& e : std::filesystem::directory_iterator(p))
+        if (e.is_regular_file()) seeds.push_back(read_all(e.path()));
+    } else if (arg.size() > 7 && arg.substr(arg.size() - 7) == ".rcg.gz") {
+      if (std::filesystem::exists(p)) seeds_from_log(arg, seeds);
+    } else if (std::filesystem::exists(p)) {
+      seeds.push_back(read_all(p));
+    }
+  }
+  if (seeds.empty()) {
+    std::fprintf(stderr, "fuzz driver: no seeds\n");
+    return 1;
+  }
+  for (const std::string& s : seeds) run(s);
+  std::mt19937_64 rng(20261214);
+  const char alphabet[] = "()\" \n\0-.0123456789exlrbvfspmct";
+  for (long k = 0; k < runs; ++k) {
+    std::string s = seeds[rng() % seeds.size()];
+    const int edits = 1 + static_cast<int>(rng() % 8);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = s.empty() ? 0 : rng() % s.size();
+      switch (rng() % 6) {
+        case 0:
+          if (!s.empty()) s[at] = static_cast<char>(s[at] ^ (1 << (rng() % 8)));
+          break;
+        case 1: s.insert(s.begin() + static_cast<long>(at), alphabet[rng() % (sizeof(alphabet) - 1)]); break;
+        case 2:
+          if (!s.empty()) s.erase(at, 1 + rng() % 8);
+          break;
+        case 3: {  // splice a piece of another seed
+          const std::string& o = seeds[rng() % seeds.size()];
+          if (!o.empty()) {
+            const std::size_t from = rng() % o.size();
+            s.insert(at, o.substr(from, 1 + rng() % 64));
+          }
+          break;
+        }
+        case 4: s.resize(at); break;
+        default:
+          if (!s.empty()) s[at] = static_cast<char>(rng());
+          break;
+      }
+    }
+    run(s);
+  }
+  std::printf("fuzz driver: %zu seeds, %ld mutations, no crash\n", seeds.size(), runs);
+  return 0;
+}
