@@ -17,3 +17,11 @@ target_link_libraries(eval_command_tests PRIVATE GTest::gtest_main nlohmann_json
 target_compile_definitions(eval_command_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>")
 add_dependencies(eval_command_tests fieldlens)
 gtest_discover_tests(eval_command_tests DISCOVERY_MODE PRE_TEST)
+
+# The model on a real game log (read through monitor/); skips when the fixture is absent.
+add_executable(model_real_game_tests real_game_test.cpp)
+target_link_libraries(model_real_game_tests PRIVATE fieldlens_model fieldlens_monitor
+                      GTest::gtest_main fieldlens_warnings)
+target_compile_definitions(model_real_game_tests PRIVATE
+  FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
+gtest_discover_tests(model_real_game_tests DISCOVERY_MODE PRE_TEST)
