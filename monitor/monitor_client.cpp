@@ -12,6 +12,7 @@
 #include <charconv>
 #include <cmath>
 #include <deque>
+#include <exception>
 #include <mutex>
 
 namespace monitor {
@@ -264,7 +265,13 @@ void MonitorClient::run() {
       new_replies.push_back(std::move(*reply));
     }
     if (sink_) {
-      if (auto error = sink_(text)) {
+      std::optional<std::string> error;
+      try {
+        error = sink_(text);
+      } catch (const std::exception& e) {  // a throwing sink must not end the thread
+        error = std::string("sink threw: ") + e.what();
+      }
+      if (error) {
         ++st.sink_errors;
         st.last_error = "datagram " + std::to_string(st.datagrams) + ": " + *error;
       }
@@ -290,8 +297,7 @@ void MonitorClient::run() {
           awaiting_reply = false;  // the server still knows us: keep the dedicated port
         }
         new_replies.push_back(std::move(*reply));
-        if (sink_) sink_(raw);
-        return;
+        return;  // nothing for the timeline in an init error
       }
       accept(raw, at);  // a version-1 monitor is served from the init port itself
       return;

@@ -46,9 +46,7 @@ LiveRun play_live(const std::vector<CaptureRecord>& records) {
   LiveRun run;
   LoopbackServer server(records);
   EXPECT_TRUE(server.start());
-  auto options = testing::options_for(server.init_endpoint());
-  options.silence_threshold = 10s;  // decoding may lag the socket; silence is tested elsewhere
-  MonitorClient client(options, timeline_sink(run.timeline));
+  MonitorClient client(testing::options_for(server.init_endpoint()), timeline_sink(run.timeline));
   EXPECT_TRUE(client.start());
   EXPECT_TRUE(server.wait_for_sent(records.size(), 60s));
   EXPECT_TRUE(wait_until([&] { return client.status().datagrams >= records.size(); }, 60s))

@@ -46,7 +46,9 @@ struct CollectingSink {
 inline MonitorClientOptions options_for(const UdpEndpoint& init) {
   MonitorClientOptions o;
   o.server = init;
-  o.silence_threshold = std::chrono::milliseconds(200);
+  // Long: only the silence test shortens it (to 200 ms), so that a loaded machine's
+  // pauses do not turn into reconnects in the other tests.
+  o.silence_threshold = std::chrono::seconds(10);
   o.retry_initial = std::chrono::milliseconds(50);
   o.retry_max = std::chrono::milliseconds(400);
   return o;

@@ -117,9 +117,11 @@ TEST(ClientTransport, SilenceThenRestartReconnectsAndKeepsTheData) {
   server.pause_at(150);
   ASSERT_TRUE(server.start());
   CollectingSink sink;
-  MonitorClient client(testing::options_for(server.init_endpoint()), sink.sink());
+  auto options = testing::options_for(server.init_endpoint());
+  options.silence_threshold = 200ms;
+  MonitorClient client(options, sink.sink());
   ASSERT_TRUE(client.start());
-  ASSERT_TRUE(wait_until([&] { return client.status().datagrams == 150; }));
+  ASSERT_TRUE(wait_until([&] { return sink.size() == 150; }));
   const std::uint16_t first_port = client.status().dedicated->port;
 
   // Silence past the 200 ms threshold: Waiting, and a dispinit goes to the init port.
@@ -155,12 +157,9 @@ TEST(ClientTransport, SilenceThenRestartReconnectsAndKeepsTheData) {
   for (std::size_t i = 0; i < 150; ++i) expected.push_back(all[i].bytes);
   for (std::size_t i = 0; i < 20; ++i) expected.push_back(all[i].bytes);
   for (std::size_t i = 150; i < all.size(); ++i) expected.push_back(all[i].bytes);
-  ASSERT_TRUE(wait_until([&] { return sink.size() >= expected.size() + replies.size(); }));
-  std::vector<std::string> got;
-  for (auto& d : sink.snapshot()) {
-    const auto reply = parse_server_reply(d);
-    if (!reply || !reply->bare()) got.push_back(d);
-  }
+  // (The init port's bare errors are surfaced as replies, not handed to the sink.)
+  ASSERT_TRUE(wait_until([&] { return sink.size() >= expected.size(); }));
+  const std::vector<std::string> got = sink.snapshot();
   EXPECT_EQ(got.size(), expected.size());
   EXPECT_EQ(first_difference(got, expected), std::nullopt);
   EXPECT_EQ(server.dedicated_port(), client.status().dedicated->port);
@@ -175,7 +174,8 @@ TEST(ClientTransport, BurstOfFiveThousandShowsLosesNothing) {
   LoopbackServer server(burst);  // speed 0: back to back
   ASSERT_TRUE(server.start());
   CollectingSink sink;
-  MonitorClient client(testing::options_for(server.init_endpoint()), sink.sink());
+  auto options = testing::options_for(server.init_endpoint());
+  MonitorClient client(options, sink.sink());
   ASSERT_TRUE(client.start());
   ASSERT_TRUE(server.wait_for_sent(5000, 20s));
   // Generous: the datagrams are already in the socket buffer or the client's queue.
