@@ -1,5 +1,6 @@
 #include "model/iso_angle_arc.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -14,6 +15,8 @@ double towards_goal(const FieldGeometry& field, double goal_x) {
 }  // namespace
 
 IsoAngleArc iso_angle_arc(const FieldGeometry& field, double goal_x, double alpha) {
+  // 0 and pi are the degenerate circles (a line, the goal mouth): stay just inside.
+  alpha = std::clamp(std::isfinite(alpha) ? alpha : 1.0, 1e-6, std::numbers::pi - 1e-6);
   const double half_width = field.goal_width / 2;
   const double dir = towards_goal(field, goal_x);
   IsoAngleArc arc;

@@ -15,7 +15,8 @@ struct IsoAngleArc {
 };
 
 // The circle for alpha in (0, pi): centre on the goal's axis, (w/2)/tan(alpha) in front of
-// the goal line (behind it for alpha > pi/2), radius (w/2)/sin(alpha).
+// the goal line (behind it for alpha > pi/2), radius (w/2)/sin(alpha). Other alphas are
+// clamped into (0, pi).
 IsoAngleArc iso_angle_arc(const FieldGeometry& field, double goal_x, double alpha);
 
 // The arc's part on the pitch side of the goal line and inside the pitch, as polylines

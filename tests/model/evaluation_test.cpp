@@ -162,5 +162,15 @@ TEST(IsoAngleArc, PointsOnTheArcSeeThePostsUnderItsAngle) {
   }
 }
 
+TEST(IsoAngleArc, DegenerateAnglesStayFinite) {
+  const FieldGeometry field;
+  for (const double alpha : {0.0, -1.0, kPi, 4.0, std::nan("")}) {
+    const IsoAngleArc arc = iso_angle_arc(field, 52.5, alpha);
+    EXPECT_TRUE(std::isfinite(arc.radius) && std::isfinite(arc.center.x())) << alpha;
+    for (const auto& line : iso_angle_arc_polylines(arc, field, 52.5))
+      for (const Vec2& p : line) EXPECT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()));
+  }
+}
+
 }  // namespace
 }  // namespace model
