@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "app/cli/bench_app.h"
+#include "app/cli/bench_monitor.h"
 #include "app/cli/bench_model.h"
 
 namespace fieldlens::cli {
@@ -18,6 +19,8 @@ const std::vector<BenchCase>& bench_cases() {
       {"frame", "headless frame 1280x800, full UI, sample game, no overlays (median of 200)",
        bench_app::frame},
       {"frame_heatmap", "the same frame with the GPU heatmap recomputed every frame", bench_app::frame_heatmap},
+      {"log_load", "parse a game log into a Timeline (embedded sample; $FIELDLENS_BENCH_LOG=PATH)",
+       bench_monitor::log_load},
       // Other areas: one line each here, e.g. {"log_load", "...", bench_monitor::log_load},
   };
   return cases;

@@ -5,6 +5,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+
+#include <unistd.h>
 
 #include "imgui.h"
 #include "backends/imgui_impl_glfw.h"
@@ -20,6 +25,26 @@
 
 namespace fieldlens::gui {
 namespace {
+
+// Milliseconds since this process was started (exec included), from /proc/self/stat's
+// starttime and CLOCK_BOOTTIME: the launch-time benchmark.
+double ms_since_process_start() {
+  std::FILE* f = std::fopen("/proc/self/stat", "r");
+  if (!f) return -1;
+  char buf[1024] = {};
+  const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  const char* p = std::strrchr(buf, ')');  // the command name may hold spaces
+  if (!p || n == 0) return -1;
+  unsigned long long start_ticks = 0;
+  int field = 2;
+  for (const char* q = p + 1; *q && field < 22; ++q)
+    if (*q == ' ' && ++field == 22) start_ticks = std::strtoull(q + 1, nullptr, 10);
+  timespec now{};
+  clock_gettime(CLOCK_BOOTTIME, &now);
+  const double hz = static_cast<double>(sysconf(_SC_CLK_TCK));
+  return (static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9 - static_cast<double>(start_ticks) / hz) * 1000.0;
+}
 
 bool g_dirty = true;  // set by any GLFW event; the loop redraws and clears it
 
@@ -56,6 +81,27 @@ int run_window(const WindowOptions& options) {
   Settings settings = load_settings(settings_file, &warning);
   if (!warning.empty()) std::fprintf(stderr, "fieldlens: %s\n", warning.c_str());
 
+  // The game first: a log loads on its own thread while the window and GL come up.
+  GameSession session;
+  std::string error;
+  if (!options.connect_host.empty()) {
+    if (!session.connect(options.connect_host, error)) {
+      std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
+      session.open_sample();
+    }
+  } else if (!options.log_path.empty()) {
+    if (session.open_log(options.log_path, error)) {
+      add_recent(settings, options.log_path);
+    } else {
+      std::fprintf(stderr, "fieldlens: %s; showing the sample\n", error.c_str());
+      session.open_sample();
+    }
+  } else {
+    session.open_sample();
+  }
+  std::optional<ServerProbe> probe;
+  if (options.probe_server && options.connect_host.empty()) probe.emplace();
+
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -67,6 +113,7 @@ int run_window(const WindowOptions& options) {
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
+  if (options.trace_startup) std::fprintf(stderr, "startup: window and GL context at %.0f ms\n", ms_since_process_start());
   // Ours first: the ImGui backend chains to them.
   glfwSetWindowRefreshCallback(window, mark_dirty);
   glfwSetWindowSizeCallback(window, [](GLFWwindow* w, int, int) { mark_dirty(w); });
@@ -86,25 +133,6 @@ int run_window(const WindowOptions& options) {
 
   int exit_code = 0;
   {
-    GameSession session;
-    std::string error;
-    if (!options.connect_host.empty()) {
-      if (!session.connect(options.connect_host, error)) {
-        std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
-        session.open_sample();
-      }
-    } else if (!options.log_path.empty()) {
-      if (session.open_log(options.log_path, error)) {
-        add_recent(settings, options.log_path);
-      } else {
-        std::fprintf(stderr, "fieldlens: %s; showing the sample\n", error.c_str());
-        session.open_sample();
-      }
-    } else {
-      session.open_sample();
-    }
-    std::optional<ServerProbe> probe;
-    if (options.probe_server && options.connect_host.empty()) probe.emplace();
 
     render::FrameRenderer renderer;
     view::ViewState view;
@@ -112,6 +140,8 @@ int run_window(const WindowOptions& options) {
     view.show_inspector = settings.show_inspector;
     view.overlays = settings.overlays;
     view.d_unit = settings.d_unit;
+    view.playing = options.autoplay;
+    bool traced_first = false, traced_loaded = false;
     render::FrameStatus status;
     std::size_t seen_revision = static_cast<std::size_t>(-1);
     int settle_frames = 3;  // ImGui needs a frame or two after a change to settle
@@ -176,6 +206,17 @@ int run_window(const WindowOptions& options) {
           std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
       }
       glfwSwapBuffers(window);
+      if (options.trace_startup && !traced_first && session.source().size() > 0) {
+        glFinish();
+        traced_first = true;
+        std::fprintf(stderr, "startup: first frame with %zu shows on screen at %.0f ms after exec\n",
+                     session.source().size(), ms_since_process_start());
+      }
+      if (options.trace_startup && traced_first && !traced_loaded && !session.loading()) {
+        traced_loaded = true;
+        std::fprintf(stderr, "startup: whole log (%zu shows) loaded and on screen at %.0f ms after exec\n",
+                     session.source().size(), ms_since_process_start());
+      }
       if (renderer.view_changed() || requests.any()) settle_frames = std::max(settle_frames, 2);
 
       if (requests.open_path) {

@@ -11,6 +11,8 @@ struct WindowOptions {
   bool probe_server = true;  // offer to connect when a server answers on 127.0.0.1:6000
   int exit_after_frames = 0; // > 0: quit after that many frames (benchmarks, smoke tests)
   std::string screenshot_at_exit;  // with exit_after_frames: PNG of the last frame
+  bool autoplay = false;           // start playing (CPU measurements)
+  bool trace_startup = false;      // print when the first frame and the full log are on screen
 };
 
 // 0 on a normal close; 1 when no window could be made (message printed).
