@@ -2,6 +2,7 @@
 // Formations (section 6.1, figures 8 and 9): a zone grid over the pitch and each player's
 // main zone and home position, written for the LEFT side attacking +x. The right side uses
 // the same data turned by 180 degrees (x -> -x, y -> -y), as its agents see the field.
+#include <algorithm>
 #include <array>
 #include <string>
 #include <string_view>
@@ -32,7 +33,8 @@ struct Formation {
   int rows = 1;
   std::array<FormationRole, 11> roles;  // [unum - 1]
 
-  const FormationRole& role(int unum) const { return roles[unum - 1]; }
+  // Out-of-range unums read the nearest slot rather than past the array.
+  const FormationRole& role(int unum) const { return roles[std::clamp(unum, 1, 11) - 1]; }
 };
 
 // Parses a formation JSON text:
