@@ -15,3 +15,11 @@ gtest_discover_tests(app_render_tests DISCOVERY_MODE PRE_TEST)
 add_executable(app_gui_tests settings_test.cpp)
 target_link_libraries(app_gui_tests PRIVATE fieldlens_gui GTest::gtest_main fieldlens_warnings)
 gtest_discover_tests(app_gui_tests DISCOVERY_MODE PRE_TEST)
+
+# The CLI as a user runs it (spawns the fieldlens binary).
+add_executable(app_cli_tests render_command_test.cpp)
+target_link_libraries(app_cli_tests PRIVATE fieldlens_render GTest::gtest_main fieldlens_warnings)
+add_dependencies(app_cli_tests fieldlens)
+target_compile_definitions(app_cli_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
+                           FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(app_cli_tests DISCOVERY_MODE PRE_TEST)

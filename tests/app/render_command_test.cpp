@@ -1,0 +1,89 @@
+// `fieldlens render` as a user runs it: exit codes, messages, files written.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include <sys/wait.h>
+
+#include "app/headless/image.h"
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;  // stdout + stderr
+};
+
+CliRun run(const std::string& args) {
+  const std::string command = std::string(FIELDLENS_BINARY) + " " + args + " 2>&1";
+  CliRun r;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) return r;
+  std::array<char, 512> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe.get())) r.output += buf.data();
+  const int status = pclose(pipe.release());
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::filesystem::path out_dir() {
+  auto dir = std::filesystem::path(FIELDLENS_TEST_OUTPUT_DIR) / "render_command";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(RenderCommand, UnknownOverlayIsBadUsageListingTheValidOnes) {
+  const CliRun r = run("render --sample --cycle 1100 --overlays heatmap,bogus --out " + (out_dir() / "x.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown overlay 'bogus'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("heatmap,arcs,gradient,decisions,zones,trust"), std::string::npos) << r.output;
+}
+
+TEST(RenderCommand, BadArgumentsExitTwoWithAMessage) {
+  const std::string png = (out_dir() / "y.png").string();
+  for (const std::string& args : std::vector<std::string>{"render --sample --cycle 1100 --size 12xfoo --out " + png,
+                                  "render --sample --cycle 1100 --select z3 --out " + png,
+                                  "render --sample --cycle 1100",
+                                  "render --cycle 1100 --out " + png,
+                                  "render --sample --cycle 99999 --out " + png,
+                                  "render --sample --cycles 9:3 --out-dir " + out_dir().string()}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("fieldlens render: "), std::string::npos) << args << "\n" << r.output;
+  }
+}
+
+TEST(RenderCommand, UnimplementedOverlayWarnsAndStillWritesThePng) {
+  const auto png = out_dir() / "arcs.png";
+  std::filesystem::remove(png);
+  const CliRun r = run("render --sample --cycle 1100 --size 320x200 --overlays arcs --no-ui --out " + png.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: overlay 'arcs' is not implemented yet"), std::string::npos) << r.output;
+  fieldlens::headless::Image image;
+  std::string error;
+  ASSERT_TRUE(fieldlens::headless::read_png(png.string(), image, error)) << error;
+  EXPECT_EQ(image.width, 320);
+  EXPECT_EQ(image.height, 200);
+}
+
+TEST(RenderCommand, SeriesWritesOneFramePerStep) {
+  const auto dir = out_dir() / "series";
+  std::filesystem::remove_all(dir);
+  const CliRun r = run("render --sample --cycles 1100:1120:10 --size 200x130 --out-dir " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"frame_01100.png", "frame_01110.png", "frame_01120.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
+  EXPECT_NE(r.output.find("3/3"), std::string::npos) << r.output;  // the progress bar
+}
+
+TEST(RenderCommand, AMissingLogIsAFailureNamingIt) {
+  const CliRun r = run("render /nonexistent/game.rcg --cycle 1 --out " + (out_dir() / "z.png").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("/nonexistent/game.rcg"), std::string::npos) << r.output;
+}
+
+}  // namespace
