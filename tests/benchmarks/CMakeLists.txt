@@ -11,3 +11,9 @@ target_link_libraries(monitor_live_benchmark PRIVATE fieldlens_loopback_server b
 
 add_executable(app_frame_benchmark app_frame_benchmark.cpp)
 target_link_libraries(app_frame_benchmark PRIVATE fieldlens_render benchmark::benchmark fieldlens_warnings)
+
+add_executable(monitor_load_benchmark monitor_load_benchmark.cpp)
+target_link_libraries(monitor_load_benchmark PRIVATE fieldlens_monitor benchmark::benchmark ZLIB::ZLIB
+                      fieldlens_warnings)
+target_compile_definitions(monitor_load_benchmark PRIVATE
+                           FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
