@@ -112,12 +112,13 @@ int record(const RecordOptions& o) {
 
   auto progress = [&](bool final_line) {
     const monitor::ClientStatus st = client.status();
-    const char* end = final_line ? "\n" : (tty ? "" : "\n");
-    std::fprintf(stderr, "%scycle %d  shows %zu  datagrams %llu  bytes %llu  [%s]%s",
-                 tty ? "\r\033[K" : "", last_cycle.load(), writer.shows_written(),
-                 static_cast<unsigned long long>(st.datagrams),
+    const int cycle = last_cycle.load();
+    std::fprintf(stderr, "%scycle %s  shows %zu  datagrams %llu  bytes %llu%s%s",
+                 tty ? "\r\033[K" : "", cycle < 0 ? "-" : std::to_string(cycle).c_str(),
+                 writer.shows_written(), static_cast<unsigned long long>(st.datagrams),
                  static_cast<unsigned long long>(st.bytes),
-                 std::string(monitor::connection_state_name(st.state)).c_str(), end);
+                 final_line ? "" : (st.compression ? "  [zlib]" : ""),
+                 final_line || !tty ? "\n" : "");
     std::fflush(stderr);
   };
 
@@ -142,7 +143,8 @@ int record(const RecordOptions& o) {
       not_connected_since = now;
       said_waiting = false;
     } else {
-      if (!said_waiting) {
+      // A server that is there answers within milliseconds: say nothing for that.
+      if (!said_waiting && now - not_connected_since > std::chrono::milliseconds(300)) {
         std::fprintf(stderr, "%swaiting for server at %s ...\n", tty ? "\r\033[K" : "",
                      where.c_str());
         said_waiting = true;

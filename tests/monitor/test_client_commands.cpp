@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "monitor/monitor_commands.h"
+#include "monitor/udp_socket.h"
 
 namespace monitor {
 namespace {
@@ -111,6 +112,41 @@ TEST(ServerReplies, OtherTrafficIsNotAReply) {
   EXPECT_FALSE(parse_server_reply("(msg 1 1 \")"));
   EXPECT_FALSE(parse_server_reply("(msg x 1 \"(ok)\")"));
   EXPECT_FALSE(parse_server_reply("(okay)"));
+}
+
+}  // namespace
+}  // namespace monitor
+
+namespace monitor {
+namespace {
+
+TEST(Endpoint, HostAndOptionalPort) {
+  const auto full = parse_endpoint("127.0.0.1:6001", 6000);
+  ASSERT_TRUE(full.endpoint) << full.error;
+  EXPECT_EQ(full.endpoint->ip, kLoopbackIp);
+  EXPECT_EQ(full.endpoint->port, 6001);
+  EXPECT_EQ(to_string(*full.endpoint), "127.0.0.1:6001");
+
+  const auto bare = parse_endpoint("10.1.2.3", 6000);
+  ASSERT_TRUE(bare.endpoint);
+  EXPECT_EQ(bare.endpoint->ip, 0x0a010203u);
+  EXPECT_EQ(bare.endpoint->port, 6000);
+
+  const auto named = parse_endpoint("localhost:6000", 6000);
+  ASSERT_TRUE(named.endpoint) << named.error;
+  EXPECT_EQ(named.endpoint->ip >> 24, 127u);
+}
+
+TEST(Endpoint, BadInputNamesWhatIsWrong) {
+  for (const char* bad : {"127.0.0.1:", "127.0.0.1:0", "127.0.0.1:65536", "127.0.0.1:60x",
+                          "127.0.0.1:-1", ":6000", ""}) {
+    const auto parsed = parse_endpoint(bad, 6000);
+    EXPECT_FALSE(parsed.endpoint) << bad;
+    EXPECT_FALSE(parsed.error.empty()) << bad;
+  }
+  EXPECT_NE(parse_endpoint("127.0.0.1:99999", 6000).error.find("99999"), std::string::npos);
+  EXPECT_NE(parse_endpoint("no-such-host.invalid", 6000).error.find("no-such-host.invalid"),
+            std::string::npos);
 }
 
 }  // namespace
