@@ -209,8 +209,15 @@ void ShootingGrid::evaluate_defensive(const FieldGeometry& field, Side defending
 
 ReferenceGrid shooting_grid_reference(const GridSpec& spec, const FieldGeometry& field,
                                       const ShooterContext& context) {
-  ReferenceGrid out{Eigen::ArrayXXd(spec.rows, spec.columns),
-                    Eigen::ArrayXXi(spec.rows, spec.columns)};
+  ReferenceGrid out;
+  shooting_grid_reference(spec, field, context, out);
+  return out;
+}
+
+void shooting_grid_reference(const GridSpec& spec, const FieldGeometry& field,
+                             const ShooterContext& context, ReferenceGrid& out) {
+  out.shooting.resize(spec.rows, spec.columns);
+  out.xi.resize(spec.rows, spec.columns);
   const double goal_x = attacked_goal_x(field, context.attacking);
   const GoalPosts posts = goal_posts(field, goal_x);
   for (int c = 0; c < spec.columns; ++c) {
@@ -223,7 +230,6 @@ ReferenceGrid shooting_grid_reference(const GridSpec& spec, const FieldGeometry&
                            visual_angle(p, posts), context.kick.f, context.kick.f_max, xi);
     }
   }
-  return out;
 }
 
 Eigen::ArrayXXd defensive_grid_reference(const GridSpec& spec, const FieldGeometry& field,

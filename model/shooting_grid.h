@@ -79,6 +79,9 @@ struct ReferenceGrid {
 };
 ReferenceGrid shooting_grid_reference(const GridSpec& spec, const FieldGeometry& field,
                                       const ShooterContext& context);
+// The same into `out` (resized only when its shape differs), for a fair benchmark.
+void shooting_grid_reference(const GridSpec& spec, const FieldGeometry& field,
+                             const ShooterContext& context, ReferenceGrid& out);
 Eigen::ArrayXXd defensive_grid_reference(const GridSpec& spec, const FieldGeometry& field,
                                          Side defending, double d_unit);
 

@@ -49,8 +49,8 @@ double grid_scalar() {
   const FieldGeometry field;
   const GridSpec spec = pitch_grid(field, 1050, 680);
   const ShooterContext ctx = eleven_opponents();
-  volatile double sink = 0;
-  return median_ms(5, [&] { sink = sink + shooting_grid_reference(spec, field, ctx).shooting(0, 0); });
+  ReferenceGrid out;
+  return median_ms(5, [&] { shooting_grid_reference(spec, field, ctx, out); });
 }
 
 double grid_d() {

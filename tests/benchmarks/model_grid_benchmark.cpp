@@ -23,7 +23,11 @@ void BM_GridScalarDouble(benchmark::State& state) {
   const FieldGeometry field;
   const GridSpec spec = pitch_grid(field, 1050, 680);
   const ShooterContext ctx = eleven_opponents();
-  for (auto _ : state) benchmark::DoNotOptimize(shooting_grid_reference(spec, field, ctx));
+  ReferenceGrid out;  // preallocated by the first call, like the grid's buffers
+  for (auto _ : state) {
+    shooting_grid_reference(spec, field, ctx, out);
+    benchmark::DoNotOptimize(out.shooting.data());
+  }
 }
 BENCHMARK(BM_GridScalarDouble)->Unit(benchmark::kMillisecond);
 
