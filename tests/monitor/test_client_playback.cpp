@@ -167,3 +167,48 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace monitor
+
+namespace monitor {
+namespace {
+
+// Untrusted datagrams: random bytes, cut shows, fake zlib headers and oversized junk
+// interleaved with a real game. The client survives, counts them, and its timeline still
+// equals the straight decode of the same sequence (the valid records, in order).
+TEST(HostileDatagrams, ClientSurvivesAndKeepsWhatWasValid) {
+  const auto records = load_records("game4_nocoach_commands_monitor_v5.bin.gz");
+  if (!records) GTEST_SKIP() << "fixture game4_nocoach_commands_monitor_v5 not found";
+  std::vector<CaptureRecord> mixed;
+  std::uint32_t seed = 12345;
+  auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+  std::size_t junk = 0;
+  for (std::size_t i = 0; i < records->size(); ++i) {
+    mixed.push_back((*records)[i]);
+    if (i < 20 || i % 7 != 0) continue;
+    CaptureRecord bad;
+    switch (i % 4) {
+      case 0:  // random bytes
+        for (std::uint32_t n = next() % 600 + 1; n > 0; --n) bad.bytes.push_back(static_cast<char>(next() >> 24));
+        break;
+      case 1:  // a real show cut short
+        bad.bytes = (*records)[i].bytes.substr(0, (*records)[i].bytes.size() / 2);
+        break;
+      case 2:  // a zlib header followed by garbage
+        bad.bytes = std::string("\x78\x5e", 2) + std::string(100, '\x55');
+        break;
+      default:  // unbalanced parentheses and a NUL in the middle
+        bad.bytes = std::string("(show 12 ((b) 1 2\0 3 4)))))", 27);
+    }
+    mixed.push_back(std::move(bad));
+    ++junk;
+  }
+  const auto reference = decode_straight(mixed);
+  const LiveRun run = play_live(mixed);
+  EXPECT_EQ(run.status.datagrams, mixed.size());
+  EXPECT_GE(run.status.sink_errors, junk / 2);  // random bytes may happen to be ignorable
+  EXPECT_FALSE(run.status.last_error.empty());
+  expect_same_timeline(*run.timeline, *reference);
+  EXPECT_GE(run.timeline->size(), 299u);  // every real show
+}
+
+}  // namespace
+}  // namespace monitor
