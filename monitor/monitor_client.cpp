@@ -211,14 +211,15 @@ void MonitorClient::run() {
   std::optional<Clock::time_point> command_sent_at;
   std::vector<ServerReply> new_replies;
 
-  auto send_text = [&](const UdpEndpoint& to, const std::string& wire) {
+  // Commands to the dedicated port are compressed once the server compresses; the init
+  // port only ever reads plain text.
+  auto send_text = [&](const UdpEndpoint& to, const std::string& wire, bool may_compress) {
     std::string error;
-    const std::string bytes = compress_out ? deflate_datagram(wire) : wire;
+    const std::string bytes = compress_out && may_compress ? deflate_datagram(wire) : wire;
     if (!socket.send_to(to, bytes, &error)) st.last_error = error;
   };
   auto send_dispinit = [&] {
-    compress_out = false;  // a fresh (or restarted) server talks plain text
-    send_text(server, with_nul(format_dispinit(options_.version)));
+    send_text(server, with_nul(format_dispinit(options_.version)), false);
     dispinit_sent = Clock::now();
     awaiting_reply = true;
     next_retry = dispinit_sent + retry;
@@ -310,7 +311,8 @@ void MonitorClient::run() {
       st.dedicated = from;
       ++st.connects;
       st.handshake_rtt_ms = ms_between(dispinit_sent, at);
-      st.compression = false;
+      st.compression = false;  // a fresh (or restarted) server talks plain text
+      compress_out = false;
       accept(raw, at);
       return;
     }
@@ -345,7 +347,7 @@ void MonitorClient::run() {
       if (st.dedicated) outbox.swap(sh.outbox);
     }
     for (const std::string& command : outbox) {  // what was queued goes out before dispbye
-      send_text(*st.dedicated, command);
+      send_text(*st.dedicated, command, true);
       ++st.commands_sent;
       command_sent_at = Clock::now();
     }
@@ -397,7 +399,7 @@ void MonitorClient::run() {
     new_replies.clear();
   }
 
-  if (st.dedicated && !refused) send_text(*st.dedicated, with_nul(format_dispbye()));
+  if (st.dedicated && !refused) send_text(*st.dedicated, with_nul(format_dispbye()), true);
   st.state = ConnectionState::Disconnected;
   std::lock_guard lock(sh.mutex);
   sh.status = st;

@@ -231,6 +231,37 @@ TEST(ClientTransport, CompressedDatagramsAreInflatedAndCommandsCompressedBack) {
   EXPECT_TRUE(sent[2].compressed);
 }
 
+// A pause while compression is on: the re-sent dispinit goes to the init port as plain
+// text, and once the same server carries on, commands are still compressed.
+TEST(ClientTransport, CompressionSurvivesAPauseOfTheSameServer) {
+  REQUIRE_CAPTURE(records, "nogame_commands_monitor_v5.bin.gz");
+  const std::size_t total = records->size();
+  LoopbackServer server(std::move(*records));
+  server.pause_at(total - 3);  // inside the compressed tail
+  ASSERT_TRUE(server.start());
+  CollectingSink sink;
+  auto options = testing::options_for(server.init_endpoint());
+  options.silence_threshold = 200ms;
+  MonitorClient client(options, sink.sink());
+  ASSERT_TRUE(client.start());
+  ASSERT_TRUE(wait_until([&] { return sink.size() == total - 3; }));
+  ASSERT_TRUE(server.wait_for_received(
+      [](auto& got) {
+        return std::count_if(got.begin(), got.end(), [](auto& c) {
+                 return c.on_init_port && c.text == kDispinit && !c.compressed;
+               }) >= 2;
+      },
+      5s));
+  server.resume();
+  ASSERT_TRUE(wait_until([&] { return sink.size() == total; }));
+  ASSERT_TRUE(client.send(format_dispstart()));
+  ASSERT_TRUE(server.wait_for_received(
+      [](auto& got) { return !got.empty() && !got.back().on_init_port; }, 5s));
+  const auto last = server.received().back();
+  EXPECT_EQ(last.text, std::string("(dispstart)\0", 12));
+  EXPECT_TRUE(last.compressed);
+}
+
 TEST(ClientTransport, ZlibHelpersRoundTrip) {
   const std::string text("(dispstart)\0", 12);
   const std::string packed = deflate_datagram(text, 3);
