@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <map>
 #include <memory>
 
 #include "monitor/capture_file.h"
@@ -70,12 +71,15 @@ void expect_same_timeline(const Timeline& live, const Timeline& file) {
   EXPECT_EQ(live.player_type_changes(), file.player_type_changes());
 }
 
+// Loaded once per process: game1 is played by two tests and takes a while to gunzip.
 std::optional<std::vector<CaptureRecord>> load_records(const std::string& name) {
+  static std::map<std::string, std::vector<CaptureRecord>> cache;
+  if (const auto it = cache.find(name); it != cache.end()) return it->second;
   const auto path = fixture_path(name);
   if (!path) return std::nullopt;
   CaptureLoad load = load_capture(*path);
   EXPECT_FALSE(load.error) << *load.error;
-  return std::move(load.records);
+  return cache[name] = std::move(load.records);
 }
 
 class TextCapturePlayback : public ::testing::TestWithParam<const char*> {};
