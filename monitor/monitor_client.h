@@ -51,8 +51,9 @@ struct ClientStatus {
   std::uint64_t commands_sent = 0;      // besides dispinit/dispbye
   // Latency: handshake_rtt_ms is the time from a dispinit to the first datagram of the
   // reply; reply_rtt_ms the time from the last command to an ok/error/warning reply that
-  // came within 1 s of it. interval_ms / jitter_ms: smoothed time between datagram bursts
-  // (one show per cycle) and the smoothed absolute deviation from it.
+  // came within 1 s of it. interval_ms / jitter_ms: time between consecutive shows (one
+  // per cycle, 100 ms on a live server) smoothed 0.9/0.1, and the smoothed absolute
+  // deviation of each interval from it.
   std::optional<double> handshake_rtt_ms;
   std::optional<double> reply_rtt_ms;
   double interval_ms = 0;
