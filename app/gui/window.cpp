@@ -192,7 +192,7 @@ int run_window(const WindowOptions& options) {
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
       glViewport(0, 0, fb_w, fb_h);
-      glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
+      glClearColor(render::kFieldBackground[0], render::kFieldBackground[1], render::kFieldBackground[2], 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       ++frames;

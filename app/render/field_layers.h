@@ -42,6 +42,9 @@ class FieldLayer {
 std::vector<std::unique_ptr<FieldLayer>> default_layers();
 
 ImVec2 to_im(const model::Vec2& v);
+// The grass colour, which hosts clear the framebuffer with (the pitch layer draws only the
+// margin around it).
+inline constexpr float kFieldBackground[3] = {44 / 255.0f, 132 / 255.0f, 52 / 255.0f};
 // The viridis-like colour the heatmap uses, t in [0, 1] (same polynomial as colormap.frag).
 ImU32 viridis(double t);
 // Team colours (rcssmonitor's convention: left yellow, right red).

@@ -1,5 +1,6 @@
 // The pitch to scale from FieldGeometry: grass, lines, centre circle, penalty and goal
 // areas, goals, penalty spots and corner arcs.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -8,7 +9,6 @@
 namespace fieldlens::render {
 namespace {
 
-constexpr ImU32 kGrass = IM_COL32(44, 132, 52, 255);
 constexpr ImU32 kMargin = IM_COL32(36, 112, 44, 255);
 constexpr ImU32 kLine = IM_COL32(240, 240, 240, 255);
 constexpr ImU32 kGoal = IM_COL32(30, 30, 30, 255);
@@ -39,14 +39,24 @@ struct Pen {
 class PitchLayer final : public FieldLayer {
  public:
   std::string_view name() const override { return "pitch"; }
+  // The grass is the host's clear colour (kFieldBackground): only the margin around the
+  // pitch is drawn, as four strips, because llvmpipe pays per blended pixel and two
+  // full-viewport quads cost more than the rest of the frame.
   void draw(const LayerContext& c) const override {
     const auto& f = c.field;
-    const double hl = f.pitch_length / 2, hw = f.pitch_width / 2, m = f.pitch_margin;
+    const double hl = f.pitch_length / 2, hw = f.pitch_width / 2;
     const auto& vp = c.transform.viewport();
-    c.draw.AddRectFilled(to_im(vp.origin), to_im(vp.origin + vp.size), kMargin);
     const model::Vec2 a = c.transform.to_screen({-hl, -hw}), b = c.transform.to_screen({hl, hw});
-    c.draw.AddRectFilled(to_im(a.cwiseMin(b)), to_im(a.cwiseMax(b)), kGrass);
-    (void)m;
+    const model::Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+    const model::Vec2 v0 = vp.origin, v1 = vp.origin + vp.size;
+    const auto strip = [&](double x0, double y0, double x1, double y1) {
+      if (x1 > x0 && y1 > y0) c.draw.AddRectFilled(ImVec2(static_cast<float>(x0), static_cast<float>(y0)),
+                                                   ImVec2(static_cast<float>(x1), static_cast<float>(y1)), kMargin);
+    };
+    strip(v0.x(), v0.y(), v1.x(), std::min(lo.y(), v1.y()));               // above
+    strip(v0.x(), std::max(hi.y(), v0.y()), v1.x(), v1.y());               // below
+    strip(v0.x(), std::max(lo.y(), v0.y()), std::min(lo.x(), v1.x()), std::min(hi.y(), v1.y()));  // left
+    strip(std::max(hi.x(), v0.x()), std::max(lo.y(), v0.y()), v1.x(), std::min(hi.y(), v1.y()));  // right
   }
 };
 

@@ -1,12 +1,22 @@
 // Headless frame time of the viewer (EGL surfaceless, llvmpipe): the sample game at
 // 1280x800 with the full UI, stepping one show per frame, glFinish inside the timing.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include "app/headless/headless_renderer.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
 
 namespace {
+
+// CPU seconds of the whole process (llvmpipe rasterises on its own threads, which Google
+// Benchmark's CPU column, the main thread's, does not see).
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
+}
 
 void frame(benchmark::State& state, bool ui, bool heatmap) {
   std::string error;
@@ -22,11 +32,14 @@ void frame(benchmark::State& state, bool ui, bool heatmap) {
   view.overlays.set(fieldlens::view::Overlay::Heatmap, heatmap);
   fieldlens::render::FrameStatus status;
   for (int i = 0; i < 5; ++i) renderer->frame(view, source, status);
+  const double cpu0 = process_cpu_seconds();
   for (auto _ : state) {
     view.current = (view.current + 1) % source.size();
     renderer->frame(view, source, status);
     renderer->finish();
   }
+  state.counters["process_cpu_ms"] =
+      benchmark::Counter((process_cpu_seconds() - cpu0) * 1000.0 / static_cast<double>(state.iterations()));
 }
 
 void BM_FrameFullUi(benchmark::State& s) { frame(s, true, false); }
