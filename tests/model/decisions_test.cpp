@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "model/decision_text.h"
+#include "model/kick_ability.h"
 #include "model/world_decisions.h"
 
 namespace model {
@@ -235,6 +236,35 @@ TEST(Defense, GoesHomeOtherwise) {
   EXPECT_TRUE(d.target.isApprox(Vec2(25, 24)));
   // ... while right 10 (zone [3,1]) is 8-connected to the holder's [3,0].
   EXPECT_EQ(defend(Vec2(-20, 25), 10, -15, 8).action, DefensiveAction::Trace);
+}
+
+TEST(ViewCone, FaceIsBodyPlusNeckAndWrapsAround) {
+  Scene s;
+  Player& viewer = s.put(Side::Left, 9, 0, 0, 170);
+  s.put(Side::Right, 4, -10, -1.8);  // direction about -169.8 deg: 20 deg from the face
+  EXPECT_TRUE(sees_an_opponent(viewer, s.world));
+  viewer.view_width_deg = 30;  // half-width 15 deg
+  EXPECT_FALSE(sees_an_opponent(viewer, s.world));
+  viewer.neck_deg = 15;  // face 185 = -175 deg: 5 deg away
+  EXPECT_TRUE(sees_an_opponent(viewer, s.world));
+  s.world.player(Side::Right, 4).state = 0;  // off the pitch: not seen
+  EXPECT_FALSE(sees_an_opponent(viewer, s.world));
+}
+
+TEST(KickAbility, FromPlayerTypesUnknownTypeGetsFMax) {
+  PlayerTypes types(3);
+  const double rates[] = {0.025, 0.026, 0.027};
+  for (int i = 0; i < 3; ++i) {
+    types[i].id = i;
+    types[i].kick_power_rate = rates[i];
+  }
+  const ModelParams params;
+  EXPECT_EQ(kick_ability(1, types, params), (KickAbility{0.026, 0.027}));
+  EXPECT_EQ(kick_ability(17, types, params), (KickAbility{0.027, 0.027}));
+  EXPECT_EQ(kick_ability(0, {}, params).f_max, 0.027);  // no types: the default type
+  ModelParams overridden;
+  overridden.kick_override = KickAbility{0.3, 0.9};
+  EXPECT_EQ(kick_ability(1, types, overridden), (KickAbility{0.3, 0.9}));
 }
 
 TEST(DecideAll, OneDecisionPerOnPitchPlayer) {
