@@ -51,6 +51,7 @@ std::unique_ptr<FieldLayer> make_scoreboard_layer() { return std::make_unique<Sc
 std::unique_ptr<FieldLayer> make_pitch_layer();
 std::unique_ptr<FieldLayer> make_pitch_lines_layer();
 std::unique_ptr<FieldLayer> make_heatmap_layer();
+std::unique_ptr<FieldLayer> make_arcs_layer();
 std::unique_ptr<FieldLayer> make_players_layer();
 std::unique_ptr<FieldLayer> make_ball_layer();
 
@@ -59,6 +60,7 @@ std::vector<std::unique_ptr<FieldLayer>> default_layers() {
   layers.push_back(make_pitch_layer());
   layers.push_back(make_heatmap_layer());
   layers.push_back(make_pitch_lines_layer());
+  layers.push_back(make_arcs_layer());
   layers.push_back(make_players_layer());
   layers.push_back(make_ball_layer());
   layers.push_back(make_scoreboard_layer());
