@@ -25,6 +25,7 @@ struct Shot {
   bool ui;
   bool heatmap;
   std::optional<model::PlayerRef> selected;
+  bool arcs = false;
 };
 
 void check_golden(const std::string& name, const headless::Image& actual) {
@@ -69,6 +70,7 @@ void render_shots(const std::shared_ptr<monitor::Timeline>& timeline, const std:
     view.selected = shot.selected;
     view.show_stamina = shot.ui;
     view.overlays.set(view::Overlay::Heatmap, shot.heatmap);
+    view.overlays.set(view::Overlay::Arcs, shot.arcs);
     check_golden(shot.name, renderer->render(view, source, status, 3));
   }
 }
@@ -80,6 +82,7 @@ TEST(Screenshot, SampleGame) {
                                     {"sample_1130_field", 1130, false, false, std::nullopt},
                                     {"sample_1137_ui", 1137, true, false, model::PlayerRef{model::Side::Right, 9}},
                                     {"sample_1137_heatmap", 1137, false, true, model::PlayerRef{model::Side::Right, 9}},
+                                    {"sample_1100_arcs", 1100, false, false, std::nullopt, true},
                                 });
 }
 
