@@ -91,15 +91,22 @@ int record(const RecordOptions& o) {
   monitor::MonitorClient client(client_options, sink);
   const std::string where = monitor::to_string(*endpoint.endpoint);
 
-  struct sigaction action {}, previous{};
+  // Ctrl+C (and a plain kill) end the recording, not the process: the file still gets
+  // its last shows and the gzip trailer.
+  struct sigaction action {}, previous_int{}, previous_term{};
   action.sa_handler = on_sigint;
   sigemptyset(&action.sa_mask);
   g_interrupted = 0;
-  sigaction(SIGINT, &action, &previous);
+  sigaction(SIGINT, &action, &previous_int);
+  sigaction(SIGTERM, &action, &previous_term);
+  auto restore_signals = [&] {
+    sigaction(SIGINT, &previous_int, nullptr);
+    sigaction(SIGTERM, &previous_term, nullptr);
+  };
 
   if (!client.start()) {
     std::fprintf(stderr, "fieldlens record: %s\n", client.status().last_error.c_str());
-    sigaction(SIGINT, &previous, nullptr);
+    restore_signals();
     writer.close();
     return kExitFailure;
   }
@@ -163,7 +170,7 @@ int record(const RecordOptions& o) {
   }
 
   client.stop();  // (dispbye)
-  sigaction(SIGINT, &previous, nullptr);
+  restore_signals();
   const bool synced = timeline->empty() || writer.sync(*timeline);
   const bool closed = writer.close();
   if (writer.shows_written() > 0 || stop != Stop::Timeout) progress(true);
