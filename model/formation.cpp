@@ -51,7 +51,9 @@ std::string cell_text(int column, int row) {
 // The cell a point of the default pitch falls in (left side's frame).
 ZoneCell default_cell(const Vec2& p, int columns, int rows) {
   const auto index = [](double t, int n) {
-    return std::clamp(static_cast<int>(std::floor(t * n)), 0, n - 1);
+    if (!(t > 0)) return 0;  // also NaN from a broken show
+    if (t >= 1) return n - 1;
+    return std::min(static_cast<int>(t * n), n - 1);
   };
   return {index((p.x() + kDefaultHalfLength) / (2 * kDefaultHalfLength), columns),
           index((p.y() + kDefaultHalfWidth) / (2 * kDefaultHalfWidth), rows)};

@@ -1,5 +1,6 @@
 #include "model/possession.h"
 
+#include <cmath>
 #include <limits>
 
 namespace model {
@@ -40,22 +41,31 @@ std::optional<Side> restart_side(PlayMode mode, PossessionRule* rule) {
   }
 }
 
+namespace {
+// Non-finite positions (a broken show) count as infinitely far.
+double ball_distance_squared(const Player& p, const WorldState& world) {
+  const double d2 = (p.position - world.ball.position).squaredNorm();
+  return std::isfinite(d2) ? d2 : std::numeric_limits<double>::infinity();
+}
+}  // namespace
+
 Possession possession(const WorldState& world, std::optional<Side> last_kicker) {
   PossessionRule rule = PossessionRule::None;
   if (const auto side = restart_side(world.play_mode, &rule)) return {side, rule};
 
-  std::array<double, 2> nearest = {std::numeric_limits<double>::infinity(),
-                                   std::numeric_limits<double>::infinity()};
+  constexpr double kFar = std::numeric_limits<double>::infinity();
+  std::array<double, 2> nearest = {kFar, kFar};
+  bool anyone = false;
   for (const Player& p : world.players) {
     if (!p.on_pitch()) continue;
+    anyone = true;
+    const double d2 = ball_distance_squared(p, world);
     double& best = nearest[side_index(p.side)];
-    best = std::min(best, (p.position - world.ball.position).squaredNorm());
+    if (d2 < best) best = d2;
   }
+  if (!anyone) return {std::nullopt, PossessionRule::None};
   const double left = nearest[side_index(Side::Left)];
   const double right = nearest[side_index(Side::Right)];
-  if (left == std::numeric_limits<double>::infinity() &&
-      right == std::numeric_limits<double>::infinity())
-    return {std::nullopt, PossessionRule::None};
   if (left < right) return {Side::Left, PossessionRule::NearestPlayer};
   if (right < left) return {Side::Right, PossessionRule::NearestPlayer};
   return {last_kicker.value_or(Side::Left), PossessionRule::NearestPlayer};
@@ -73,8 +83,8 @@ std::optional<BallHolder> ball_holder(const WorldState& world, Side side,
   std::optional<BallHolder> holder;
   for (const Player& p : world.side_players(side)) {
     if (!p.on_pitch()) continue;
-    const double distance = (p.position - world.ball.position).norm();
-    if (holder && distance >= holder->ball_distance) continue;
+    const double distance = std::sqrt(ball_distance_squared(p, world));
+    if (holder && !(distance < holder->ball_distance)) continue;
     const PlayerType& type = player_type_of(p.type_id, types);
     BallHolder h;
     h.player = p.ref();

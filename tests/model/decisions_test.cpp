@@ -1,6 +1,7 @@
 // Possession, the ball holder and each decision branch on hand-built scenes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -293,6 +294,20 @@ TEST(DecideAll, OneDecisionPerOnPitchPlayer) {
   }
   EXPECT_EQ(all.find({Side::Right, 5}), nullptr);
   EXPECT_NE(explain(*support).find("support: S"), std::string::npos);
+}
+
+TEST(DecideAll, NonFiniteCoordinatesFromABrokenShowDoNotCrash) {
+  Scene s;
+  const double nan = std::nan("");
+  s.put(Side::Left, 6, nan, 0);
+  s.put(Side::Left, 7, 10, 0);
+  s.put(Side::Right, 2, INFINITY, -INFINITY);
+  s.put(Side::Right, 3, 20, 5);
+  s.ball(nan, nan);
+  const Formation f = formation_442();
+  const WorldDecisions all = decide_all(s.world, kField, {}, {f, f}, ModelParams{});
+  EXPECT_EQ(all.players.size(), 4u);
+  for (const PlayerDecision& d : all.players) EXPECT_FALSE(explain(d).empty());
 }
 
 TEST(DecideAll, KickOverrideReplacesF) {
