@@ -50,6 +50,7 @@ add_library(fieldlens_render STATIC
   render/heatmap_renderer.cpp
   render/heatmap_layer.cpp
   render/arcs_layer.cpp
+  render/model_layers.cpp
   render/pitch_layer.cpp
   render/player_layers.cpp
   render/scoreboard_layer.cpp

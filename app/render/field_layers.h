@@ -38,7 +38,8 @@ class FieldLayer {
   virtual void draw(const LayerContext& context) const = 0;
 };
 
-// pitch, heatmap, pitch-lines, arcs, players, ball, scoreboard: in drawing order.
+// pitch, heatmap, pitch-lines, zones, arcs, gradient, trust, players, ball, decisions,
+// scoreboard: in drawing order.
 std::vector<std::unique_ptr<FieldLayer>> default_layers();
 
 ImVec2 to_im(const model::Vec2& v);

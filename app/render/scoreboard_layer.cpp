@@ -52,6 +52,10 @@ std::unique_ptr<FieldLayer> make_pitch_layer();
 std::unique_ptr<FieldLayer> make_pitch_lines_layer();
 std::unique_ptr<FieldLayer> make_heatmap_layer();
 std::unique_ptr<FieldLayer> make_arcs_layer();
+std::unique_ptr<FieldLayer> make_gradient_layer();
+std::unique_ptr<FieldLayer> make_decisions_layer();
+std::unique_ptr<FieldLayer> make_zones_layer();
+std::unique_ptr<FieldLayer> make_trust_layer();
 std::unique_ptr<FieldLayer> make_players_layer();
 std::unique_ptr<FieldLayer> make_ball_layer();
 
@@ -60,9 +64,13 @@ std::vector<std::unique_ptr<FieldLayer>> default_layers() {
   layers.push_back(make_pitch_layer());
   layers.push_back(make_heatmap_layer());
   layers.push_back(make_pitch_lines_layer());
+  layers.push_back(make_zones_layer());
   layers.push_back(make_arcs_layer());
+  layers.push_back(make_gradient_layer());
+  layers.push_back(make_trust_layer());
   layers.push_back(make_players_layer());
   layers.push_back(make_ball_layer());
+  layers.push_back(make_decisions_layer());
   layers.push_back(make_scoreboard_layer());
   return layers;
 }

@@ -8,6 +8,6 @@ std::optional<Overlay> overlay_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-bool overlay_implemented(Overlay overlay) { return overlay == Overlay::Heatmap || overlay == Overlay::Arcs; }
+bool overlay_implemented(Overlay overlay) { return overlay != Overlay::Count; }
 
 }  // namespace fieldlens::view

@@ -57,12 +57,13 @@ TEST(RenderCommand, BadArgumentsExitTwoWithAMessage) {
   }
 }
 
-TEST(RenderCommand, UnimplementedOverlayWarnsAndStillWritesThePng) {
-  const auto png = out_dir() / "zones.png";
+TEST(RenderCommand, EveryOverlayRendersAtTheAskedSize) {
+  const auto png = out_dir() / "all_overlays.png";
   std::filesystem::remove(png);
-  const CliRun r = run("render --sample --cycle 1100 --size 320x200 --overlays zones --no-ui --out " + png.string());
+  const CliRun r = run("render --sample --cycle 1100 --size 320x200 --select l6 --no-ui "
+                       "--overlays heatmap,arcs,gradient,decisions,zones,trust --out " + png.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("warning: overlay 'zones' is not implemented yet"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
   fieldlens::headless::Image image;
   std::string error;
   ASSERT_TRUE(fieldlens::headless::read_png(png.string(), image, error)) << error;

@@ -26,6 +26,7 @@ struct Shot {
   bool heatmap;
   std::optional<model::PlayerRef> selected;
   bool arcs = false;
+  bool model_overlays = false;  // gradient, decisions, zones, trust
 };
 
 void check_golden(const std::string& name, const headless::Image& actual) {
@@ -71,6 +72,8 @@ void render_shots(const std::shared_ptr<monitor::Timeline>& timeline, const std:
     view.show_stamina = shot.ui;
     view.overlays.set(view::Overlay::Heatmap, shot.heatmap);
     view.overlays.set(view::Overlay::Arcs, shot.arcs);
+    for (const auto o : {view::Overlay::Gradient, view::Overlay::Decisions, view::Overlay::Zones, view::Overlay::Trust})
+      view.overlays.set(o, shot.model_overlays);
     check_golden(shot.name, renderer->render(view, source, status, 3));
   }
 }
@@ -83,6 +86,7 @@ TEST(Screenshot, SampleGame) {
                                     {"sample_1137_ui", 1137, true, false, model::PlayerRef{model::Side::Right, 9}},
                                     {"sample_1137_heatmap", 1137, false, true, model::PlayerRef{model::Side::Right, 9}},
                                     {"sample_1100_arcs", 1100, false, false, std::nullopt, true},
+                                    {"sample_1100_model", 1100, false, false, model::PlayerRef{model::Side::Left, 6}, false, true},
                                 });
 }
 
