@@ -6,8 +6,9 @@
 namespace fieldlens::ui {
 
 void player_types_panel(view::ViewState& view, const model::PlayerTypes& types) {
-  ImGui::SetNextWindowSize(ImVec2(760, 420), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowPos(ImVec2(40, 60), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(760, 300), ImGuiCond_FirstUseEver);
+  // Low on the left: the help window opens top centre and the inspector top right.
+  ImGui::SetNextWindowPos(ImVec2(20, ImGui::GetIO().DisplaySize.y - 370), ImGuiCond_FirstUseEver);
   if (ImGui::Begin("Player types", &view.show_player_types)) {
     if (types.empty()) ImGui::TextDisabled("No player_type received.");
     const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |

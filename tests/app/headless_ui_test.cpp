@@ -2,6 +2,8 @@
 // press keys, drag the scrubber; checks the resulting view state.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "imgui.h"
 
 #include "app/headless/headless_renderer.h"
@@ -108,6 +110,19 @@ TEST_F(HeadlessUi, KeysStepJumpAndSelect) {
   EXPECT_FALSE(view_.selected);
   press(view::keys::kUp, /*ctrl=*/true);
   EXPECT_DOUBLE_EQ(view_.speed(), 2.0);
+  press(view::keys::kF1);
+  EXPECT_TRUE(view_.show_help);
+  press(view::keys::letter('H'), /*ctrl=*/true);
+  EXPECT_TRUE(view_.show_player_types);
+  press(view::keys::letter('S'));
+  EXPECT_TRUE(view_.camera.swapped);
+  press(view::keys::letter('A'));
+  EXPECT_TRUE(view_.auto_select);
+  EXPECT_EQ(*view_.selected, (model::PlayerRef{model::Side::Left, 9}));  // nearest the ball
+  if (std::getenv("FIELDLENS_UI_TEST_PNG")) {
+    std::string error;
+    headless::write_png(std::getenv("FIELDLENS_UI_TEST_PNG"), renderer_->read_pixels(), error);
+  }
 }
 
 TEST_F(HeadlessUi, DraggingTheScrubberSeeks) {
