@@ -16,6 +16,7 @@ add_library(fieldlens_model STATIC
   defense.cpp
   world_decisions.cpp
   decision_text.cpp
+  what_if.cpp
   shooting_grid.cpp
 )
 target_include_directories(fieldlens_model PUBLIC ${PROJECT_SOURCE_DIR})

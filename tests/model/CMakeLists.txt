@@ -25,3 +25,9 @@ target_link_libraries(model_real_game_tests PRIVATE fieldlens_model fieldlens_mo
 target_compile_definitions(model_real_game_tests PRIVATE
   FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
 gtest_discover_tests(model_real_game_tests DISCOVERY_MODE PRE_TEST)
+
+# The what-if layer, its undo history and the kick-off sandbox.
+add_executable(model_what_if_tests what_if_test.cpp)
+target_link_libraries(model_what_if_tests PRIVATE fieldlens_model GTest::gtest_main fieldlens_warnings)
+target_compile_definitions(model_what_if_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(model_what_if_tests DISCOVERY_MODE PRE_TEST)
