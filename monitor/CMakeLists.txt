@@ -10,6 +10,7 @@ add_library(fieldlens_monitor STATIC
   rcg_reader.cpp
   rcg_writer.cpp
   log_summary.cpp
+  fast_show.cpp
 )
 # --- monitor live: append the live client's sources below with target_sources ---
 

@@ -26,7 +26,7 @@ std::size_t PlayerAttrsHash::operator()(const PlayerAttrs& a) const {
 bool encode_fixed(double value, double scale, std::int32_t& m) {
   const double scaled = value * scale;
   if (!(scaled > -kMax24 - 0.5 && scaled < kMax24 + 0.5)) return false;  // also NaN
-  m = static_cast<std::int32_t>(std::lround(scaled));
+  m = static_cast<std::int32_t>(scaled + (scaled >= 0 ? 0.5 : -0.5));
   if (m == 0 && std::signbit(value)) m = kNegativeZero;
   return m == kNegativeZero ? value == 0 : m / scale == value;
 }
@@ -36,7 +36,7 @@ bool encode_decimal24(double value, std::int32_t& packed) {
   for (int k = 0; k <= 7; ++k) {
     const double scaled = value * kPow10[k];
     if (!(std::fabs(scaled) <= kMax21)) return false;
-    const auto m = static_cast<std::int32_t>(std::lround(scaled));
+    const auto m = static_cast<std::int32_t>(scaled + (scaled >= 0 ? 0.5 : -0.5));
     if (m / kPow10[k] == value) {
       packed = static_cast<std::int32_t>(static_cast<std::uint32_t>(m) << 3) | k;
       return true;

@@ -1,5 +1,6 @@
 #include "monitor/message_decoder.h"
 
+#include "monitor/fast_show.h"
 #include "monitor/sexpr.h"
 #include "monitor/show_decoder.h"
 
@@ -33,10 +34,13 @@ DecodeOutcome apply_datagram(std::string_view raw, Timeline& timeline) {
     return {DecodeOutcome::Error, "not an S-expression message (at byte 0)"};
   }
   if (head == "show") {
-    model::WorldState world;
-    ShowDecodeInfo info;
-    if (auto e = decode_show(text, world, timeline.current_play_mode(), timeline.current_teams(), &info))
-      return failed(*e, "show");
+    thread_local model::WorldState world;  // reused: no per-show construction
+    bool had_pm = false, had_tm = false;
+    const model::PlayMode mode = timeline.current_play_mode();
+    const std::array<model::Team, 2> teams = timeline.current_teams();
+    if (!fast_decode_show(text, world, mode, teams, had_pm, had_tm)) {
+      if (auto e = decode_show(text, world, mode, teams)) return failed(*e, "show");
+    }
     timeline.append_show(world);
     return {DecodeOutcome::Show, {}};
   }

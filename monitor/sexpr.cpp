@@ -1,15 +1,23 @@
 #include "monitor/sexpr.h"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 
 namespace monitor::sexpr {
 namespace {
 
-constexpr bool is_space(char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0' || c == '\f' || c == '\v';
+// Character classes by table: the tokenizer's inner loops test one byte per load.
+enum : std::uint8_t { kSpace = 1, kDelimiter = 2 };
+constexpr std::array<std::uint8_t, 256> make_classes() {
+  std::array<std::uint8_t, 256> t{};
+  for (unsigned char c : {' ', '\t', '\n', '\r', '\0', '\f', '\v'}) t[c] = kSpace | kDelimiter;
+  for (unsigned char c : {'(', ')', '"'}) t[c] = kDelimiter;
+  return t;
 }
-constexpr bool is_delimiter(char c) { return is_space(c) || c == '(' || c == ')' || c == '"'; }
+constexpr std::array<std::uint8_t, 256> kClass = make_classes();
+inline bool is_space(char c) { return kClass[static_cast<unsigned char>(c)] & kSpace; }
+inline bool is_delimiter(char c) { return kClass[static_cast<unsigned char>(c)] & kDelimiter; }
 
 constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                              1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,

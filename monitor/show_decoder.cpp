@@ -198,7 +198,8 @@ std::optional<DecodeError> decode_show(std::string_view text, model::WorldState&
                                        model::PlayMode play_mode,
                                        const std::array<model::Team, 2>& teams,
                                        ShowDecodeInfo* info) {
-  out = model::WorldState{};
+  static const model::WorldState kEmpty{};
+  out = kEmpty;
   out.play_mode = play_mode;
   out.teams = teams;
   if (info) *info = {};

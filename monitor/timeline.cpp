@@ -17,13 +17,14 @@ struct ShowStore {
   AppendOnlyArray<std::array<model::Team, 2>, 6, 1024> teams;  // uint16 index
   // Writer-side lookups.
   std::unordered_map<PlayerAttrs, std::uint16_t, PlayerAttrsHash> attrs_index;
+  std::array<std::optional<std::pair<PlayerAttrs, std::uint16_t>>, kSlots> last_attrs;  // per slot
   std::size_t team_strings_bytes = 0;
   std::atomic<bool> keys_sorted{true};
   // Shows that did not fit, whole.
   mutable std::mutex whole_mutex;
   std::map<std::size_t, model::WorldState> whole;
 
-  bool attrs_of(const model::Player& p, std::uint16_t& index) {
+  bool attrs_of(int slot, const model::Player& p, std::uint16_t& index) {
     PlayerAttrs a;
     a.type_id = p.type_id;
     a.view_high = p.view_high;
@@ -37,15 +38,22 @@ struct ShowStore {
       a.point_x = p.point_to->x();
       a.point_y = p.point_to->y();
     }
+    auto& last = last_attrs[slot];
+    if (last && last->first == a) {  // the usual case: nothing changed since the last show
+      index = last->second;
+      return true;
+    }
     const auto it = attrs_index.find(a);
     if (it != attrs_index.end()) {
       index = it->second;
+      last.emplace(a, index);
       return true;
     }
     if (attrs.size() >= 65535) return false;
     index = static_cast<std::uint16_t>(attrs.size());
     if (!attrs.push_back(a)) return false;
     attrs_index.emplace(a, index);
+    last.emplace(a, index);
     return true;
   }
 
@@ -121,7 +129,7 @@ struct ShowStore {
       if (!encode_decimal24(p.stamina_capacity, m)) return false;
       put24(q.capacity, m);
       std::uint16_t a = 0;
-      if (!attrs_of(p, a)) return false;
+      if (!attrs_of(s, p, a)) return false;
       q.attrs[0] = static_cast<std::uint8_t>(a);
       q.attrs[1] = static_cast<std::uint8_t>(a >> 8);
       q.attention = 0;
