@@ -130,6 +130,7 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   if (view.overlays[view::Overlay::Heatmap] && size > 0) {
     heatmap_inputs_ = heatmap_inputs(world_, field, types, view.selected, view.d_unit);
     if (heatmap_inputs_) {
+      heatmap_inputs_->cell = view.playing ? kHeatmapCellPlaying : kHeatmapCell;
       if (!heatmap_) heatmap_ = std::make_unique<HeatmapRenderer>();
       heatmap_->update(*heatmap_inputs_);
     }

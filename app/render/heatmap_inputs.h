@@ -27,6 +27,7 @@ struct HeatmapInputs {
   bool count_triangle = true;
   bool count_press = true;
   std::vector<model::Vec2> opponents;  // on the pitch, goalie included (at most 11)
+  double cell = 0.1;                   // metres per texel (kHeatmapCell; coarser while playing)
 
   bool operator==(const HeatmapInputs&) const = default;
 };
@@ -44,7 +45,10 @@ std::optional<HeatmapInputs> heatmap_inputs(const model::WorldState& world,
                                             std::optional<model::PlayerRef> selected,
                                             double d_unit);
 
-// Metres per heatmap texel: 0.1 m, so the default pitch is 1050 x 680 texels.
+// Metres per heatmap texel: 0.1 m, so the default pitch is 1050 x 680 texels. While the
+// game plays the inputs change every show, so the frame uses a 0.2 m grid (4x fewer
+// fragments for llvmpipe) and goes back to 0.1 m when paused.
 inline constexpr double kHeatmapCell = 0.1;
+inline constexpr double kHeatmapCellPlaying = 0.2;
 
 }  // namespace fieldlens::render

@@ -95,8 +95,9 @@ void HeatmapRenderer::resize(int width, int height) {
 bool HeatmapRenderer::update(const HeatmapInputs& in) {
   if (have_last_ && in == last_) return false;
   GlStateGuard guard;
-  const int w = std::max(1, static_cast<int>(std::lround(in.pitch_length / kHeatmapCell)));
-  const int h = std::max(1, static_cast<int>(std::lround(in.pitch_width / kHeatmapCell)));
+  const double cell = in.cell > 0 ? in.cell : kHeatmapCell;
+  const int w = std::clamp(static_cast<int>(std::lround(in.pitch_length / cell)), 1, 4096);
+  const int h = std::clamp(static_cast<int>(std::lround(in.pitch_width / cell)), 1, 4096);
   resize(w, h);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);

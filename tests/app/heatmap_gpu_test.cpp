@@ -104,6 +104,17 @@ TEST_F(HeatmapGpu, MatchesTheCpuModelOnTheSampleGameRightAttacking) {
   EXPECT_LE(c.max_abs_diff, 1e-4);
 }
 
+TEST_F(HeatmapGpu, TheCoarsePlayingGridHasTheSameValuesAtItsCentres) {
+  auto in = heatmap_inputs(testing::attack_scene(), model::FieldGeometry{}, testing::three_types(), std::nullopt, 1.0);
+  ASSERT_TRUE(in);
+  in->cell = kHeatmapCellPlaying;
+  HeatmapRenderer heatmap;
+  heatmap.update(*in);
+  ASSERT_EQ(heatmap.width(), 525);
+  ASSERT_EQ(heatmap.height(), 340);
+  EXPECT_LE(compare_with_cpu(*in, heatmap.read_values(), 525, 340).max_abs_diff, 1e-4);
+}
+
 TEST_F(HeatmapGpu, RendersOnlyWhenItsInputsChange) {
   const model::WorldState world = testing::attack_scene();
   auto in = heatmap_inputs(world, model::FieldGeometry{}, testing::three_types(), std::nullopt, 1.0);

@@ -18,7 +18,7 @@ double process_cpu_seconds() {
          static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
 }
 
-void frame(benchmark::State& state, bool ui, bool heatmap) {
+void frame(benchmark::State& state, bool ui, bool heatmap, bool playing = false) {
   std::string error;
   auto renderer = fieldlens::headless::HeadlessRenderer::create(1280, 800, error);
   if (!renderer) {
@@ -30,6 +30,7 @@ void frame(benchmark::State& state, bool ui, bool heatmap) {
   fieldlens::view::ViewState view;
   view.show_ui = ui;
   view.overlays.set(fieldlens::view::Overlay::Heatmap, heatmap);
+  view.playing = playing;  // the heatmap drops to its 0.2 m grid while playing
   fieldlens::render::FrameStatus status;
   for (int i = 0; i < 5; ++i) renderer->frame(view, source, status);
   const double cpu0 = process_cpu_seconds();
@@ -47,7 +48,9 @@ void BM_FrameFieldOnly(benchmark::State& s) { frame(s, false, false); }
 void BM_FrameFullUiHeatmap(benchmark::State& s) { frame(s, true, true); }
 BENCHMARK(BM_FrameFullUi)->Unit(benchmark::kMillisecond)->Iterations(200)->Repetitions(3)->ReportAggregatesOnly();
 BENCHMARK(BM_FrameFieldOnly)->Unit(benchmark::kMillisecond)->Iterations(200);
+void BM_FrameFullUiHeatmapPlaying(benchmark::State& s) { frame(s, true, true, true); }
 BENCHMARK(BM_FrameFullUiHeatmap)->Unit(benchmark::kMillisecond)->Iterations(100);
+BENCHMARK(BM_FrameFullUiHeatmapPlaying)->Unit(benchmark::kMillisecond)->Iterations(100);
 
 }  // namespace
 

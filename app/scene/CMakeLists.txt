@@ -1,0 +1,11 @@
+# fieldlens_scene: what-if scene files (JSON) and the embedded formations by name.
+# Added from the top-level CMakeLists after app/ (it needs fieldlens_embedded) and linked
+# into the fieldlens executable here; GUI / render code links it where it loads scenes.
+add_library(fieldlens_scene STATIC
+  scene_file.cpp
+  embedded_formations.cpp
+)
+target_include_directories(fieldlens_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fieldlens_scene PUBLIC fieldlens_model fieldlens_embedded nlohmann_json::nlohmann_json
+                      PRIVATE fieldlens_warnings)
+target_link_libraries(fieldlens PRIVATE fieldlens_scene)
