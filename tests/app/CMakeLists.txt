@@ -1,5 +1,5 @@
 # Tests of app/: view logic without pixels, and headless (EGL surfaceless) frames.
-add_executable(app_view_tests field_transform_test.cpp playback_test.cpp)
+add_executable(app_view_tests field_transform_test.cpp playback_test.cpp timeline_marks_test.cpp)
 target_link_libraries(app_view_tests PRIVATE fieldlens_view GTest::gtest_main fieldlens_warnings)
 gtest_discover_tests(app_view_tests DISCOVERY_MODE PRE_TEST)
 
