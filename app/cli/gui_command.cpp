@@ -33,9 +33,11 @@ int headless_first_frame(const GuiOptions& options) {
       options.log_path.empty() ? view::load_sample() : monitor::load_rcg_file(options.log_path);
   const std::string label = options.log_path.empty() ? view::sample_name() : options.log_path;
   const std::filesystem::path out = headless_frame_path();
-  std::printf("fieldlens: no display (DISPLAY/WAYLAND_DISPLAY unset); wrote the first frame of %s to %s\n",
-              label.c_str(), out.c_str());
   if (loaded.error) std::fprintf(stderr, "fieldlens: %s: %s\n", label.c_str(), loaded.error->message.c_str());
+  if (loaded.timeline->empty()) {
+    std::fprintf(stderr, "fieldlens: no display, and %s has no shows to draw\n", label.c_str());
+    return kExitFailure;
+  }
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(1280, 800, error);
   if (!renderer) {
@@ -48,9 +50,11 @@ int headless_first_frame(const GuiOptions& options) {
   status.source_label = label;
   const headless::Image image = renderer->render(view, source, status, 3);
   if (!headless::write_png(out.string(), image, error)) {
-    std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
+    std::fprintf(stderr, "fieldlens: no display, and %s\n", error.c_str());
     return kExitFailure;
   }
+  std::printf("fieldlens: no display (DISPLAY/WAYLAND_DISPLAY unset); wrote the first frame of %s to %s\n",
+              label.c_str(), out.c_str());
   return kExitOk;
 }
 

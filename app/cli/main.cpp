@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add_info_command(root, run);
   add_record_command(root, run);
   add_render_command(root, run);
+  add_decide_command(root, run);
 
   try {
     root.parse(argc, argv);

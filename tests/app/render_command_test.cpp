@@ -1,6 +1,7 @@
 // `fieldlens render` as a user runs it: exit codes, messages, files written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -18,8 +19,8 @@ struct CliRun {
   std::string output;  // stdout + stderr
 };
 
-CliRun run(const std::string& args) {
-  const std::string command = std::string(FIELDLENS_BINARY) + " " + args + " 2>&1";
+CliRun run_env(const std::string& env_prefix, const std::string& args) {
+  const std::string command = env_prefix + " " + std::string(FIELDLENS_BINARY) + " " + args + " 2>&1";
   CliRun r;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) return r;
@@ -29,6 +30,8 @@ CliRun run(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+CliRun run(const std::string& args) { return run_env("", args); }
 
 std::filesystem::path out_dir() {
   auto dir = std::filesystem::path(FIELDLENS_TEST_OUTPUT_DIR) / "render_command";
@@ -85,6 +88,30 @@ TEST(RenderCommand, AMissingLogIsAFailureNamingIt) {
   const CliRun r = run("render /nonexistent/game.rcg --cycle 1 --out " + (out_dir() / "z.png").string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("/nonexistent/game.rcg"), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(NoDisplay, TheDefaultSaysSoInOneLineAndWritesTheSamplesFirstFrame) {
+  const auto dir = out_dir() / "runtime";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const CliRun r = run_env("env -u DISPLAY -u WAYLAND_DISPLAY XDG_RUNTIME_DIR=" + dir.string(), "");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find((dir / "fieldlens-frame.png").string()), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "fieldlens-frame.png"));
+}
+
+TEST(NoDisplay, ALogWithoutShowsFails) {
+  const auto bad = out_dir() / "not_a_log.rcg";
+  { std::FILE* f = std::fopen(bad.c_str(), "w"); std::fputs("garbage\n", f); std::fclose(f); }
+  const CliRun r = run_env("env -u DISPLAY -u WAYLAND_DISPLAY", bad.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("not_a_log.rcg"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -1,0 +1,225 @@
+// `fieldlens decide`: the model's decisions for one world (a log's show or a scene file),
+// as JSON or a readable table.
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/cli/commands.h"
+#include "app/cli/decision_json.h"
+#include "app/scene/embedded_formations.h"
+#include "app/scene/scene_file.h"
+#include "model/decision_text.h"
+#include "model/world_decisions.h"
+#include "monitor/rcg_reader.h"
+
+namespace fieldlens::cli {
+namespace {
+
+struct DecideOptions {
+  std::string log_path;
+  std::string scene_path;
+  std::string cycle;  // "N" or "N.K"
+  bool json = false;
+  std::optional<double> shoot_threshold, d_unit, press_radius, trust_threshold;
+  std::optional<std::string> formation_l, formation_r;
+};
+
+int bad_usage(const std::string& message) {
+  std::fprintf(stderr, "fieldlens decide: %s\n", message.c_str());
+  return kExitBadUsage;
+}
+int failure(const std::string& message) {
+  std::fprintf(stderr, "fieldlens decide: %s\n", message.c_str());
+  return kExitFailure;
+}
+
+std::optional<int> parse_count(std::string_view text) {
+  int value = -1;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value < 0)
+    return std::nullopt;
+  return value;
+}
+
+struct CycleArg {
+  int cycle = 0;
+  std::optional<int> sub_step;
+};
+std::optional<CycleArg> parse_cycle(const std::string& text) {
+  const auto dot = text.find('.');
+  const auto cycle = parse_count(std::string_view(text).substr(0, dot));
+  if (!cycle) return std::nullopt;
+  if (dot == std::string::npos) return CycleArg{*cycle, std::nullopt};
+  const auto sub = parse_count(std::string_view(text).substr(dot + 1));
+  if (!sub) return std::nullopt;
+  return CycleArg{*cycle, *sub};
+}
+
+// What decide runs on, from either input.
+struct Input {
+  model::WorldState world;
+  model::FieldGeometry field;
+  model::PlayerTypes types;
+  model::ModelParams params;
+  std::string formation_l = "4-4-2", formation_r = "4-4-2";
+  nlohmann::json source;
+};
+
+std::string side_text(model::Side s) { return std::string(1, model::side_char(s)); }
+
+void print_table(const model::WorldState& world, const model::WorldDecisions& d,
+                 const nlohmann::json& out) {
+  std::printf("cycle %d (%s): possession %s, ball (%.2f, %.2f)", world.cycle,
+              std::string(model::play_mode_name(world.play_mode)).c_str(),
+              d.possession.side ? side_text(*d.possession.side).c_str() : "none",
+              world.ball.position.x(), world.ball.position.y());
+  if (d.holder)
+    std::printf(", ball holder %s %d (%s)\n", side_text(d.holder->player.side).c_str(),
+                d.holder->player.unum, d.holder->can_kick ? "can kick" : "cannot kick");
+  else
+    std::printf(", no ball holder\n");
+  std::printf("%-4s %4s %7s %7s %6s %6s %2s %7s %9s  %-9s %-15s %4s  %s\n", "side", "unum", "x", "y",
+              "d", "alpha", "xi", "S", "D", "decision", "target", "pass", "reason");
+  for (const auto& p : out["players"]) {
+    std::string target = "-";
+    if (p["target"].is_array()) {
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "(%.1f, %.1f)", p["target"][0].get<double>(),
+                    p["target"][1].get<double>());
+      target = buf;
+    }
+    const std::string pass = p["pass_to"].is_null() ? "-" : std::to_string(p["pass_to"].get<int>());
+    std::printf("%-4s %4d %7.2f %7.2f %6.2f %6.3f %2d %7.4f %9.3g  %-9s %-15s %4s  %s\n",
+                p["side"].get<std::string>().c_str(), p["unum"].get<int>(), p["x"].get<double>(),
+                p["y"].get<double>(), p["d"].get<double>(), p["alpha"].get<double>(),
+                p["xi"].get<int>(), p["shooting_success"].get<double>(),
+                p["defensive"].get<double>(), p["decision"].get<std::string>().c_str(),
+                target.c_str(), pass.c_str(), p["reason"].get<std::string>().c_str());
+  }
+}
+
+int run_decide(const DecideOptions& o) {
+  const bool from_log = !o.log_path.empty(), from_scene = !o.scene_path.empty();
+  if (from_log == from_scene) return bad_usage("give either a LOG or --scene FILE (one of them)");
+  if (from_scene && !o.cycle.empty())
+    return bad_usage("--cycle applies to a log; a scene file holds one world");
+  if (from_log && o.cycle.empty()) return bad_usage("--cycle N (or N.K) is required with a log");
+  if (o.shoot_threshold && (!std::isfinite(*o.shoot_threshold) || *o.shoot_threshold < 0))
+    return bad_usage("--shoot-threshold must be a finite number >= 0");
+  if (o.d_unit && (!std::isfinite(*o.d_unit) || *o.d_unit <= 0))
+    return bad_usage("--d-unit must be a finite number > 0");
+  if (o.press_radius && (!std::isfinite(*o.press_radius) || *o.press_radius < 0))
+    return bad_usage("--press-radius must be a finite number >= 0");
+  if (o.trust_threshold && (!std::isfinite(*o.trust_threshold) || *o.trust_threshold < 0))
+    return bad_usage("--trust-threshold must be a finite number >= 0");
+  for (const auto* f : {&o.formation_l, &o.formation_r})
+    if (*f && !scene::embedded_formation(**f))
+      return bad_usage(std::string(f == &o.formation_l ? "--formation-l" : "--formation-r") + ": " +
+                       scene::embedded_formation(**f).error());
+  std::optional<CycleArg> cycle;
+  if (from_log) {
+    cycle = parse_cycle(o.cycle);
+    if (!cycle) return bad_usage("--cycle: expected N or N.K (non-negative integers), not '" + o.cycle + "'");
+  }
+
+  Input in;
+  if (from_scene) {
+    auto loaded = scene::load_scene_file(o.scene_path);
+    if (!loaded) return failure(loaded.error());
+    const scene::Scene& s = *loaded;
+    in.world = s.edited_world();
+    in.field = s.field;
+    in.types = s.player_types;
+    in.params = s.params;
+    in.formation_l = s.formation_l;
+    in.formation_r = s.formation_r;
+    in.source = {{"scene", o.scene_path}, {"edits", s.what_if.edited_objects().size()}};
+  } else {
+    const monitor::LoadResult r = monitor::load_rcg_file(o.log_path);
+    const monitor::Timeline& t = *r.timeline;
+    int count = 0;
+    while (t.index_of(cycle->cycle, count)) ++count;
+    const int sub = cycle->sub_step.value_or(0);
+    const auto index = t.index_of(cycle->cycle, sub);
+    if (!index) {
+      if (r.error) return failure(o.log_path + ": " + r.error->message +
+                                  " (no show at cycle " + o.cycle + " before the fault)");
+      if (t.empty()) return failure(o.log_path + ": no shows in the log");
+      if (count > 0)
+        return bad_usage("cycle " + std::to_string(cycle->cycle) + " has sub-steps 0.." +
+                         std::to_string(count - 1) + " only, not " + std::to_string(sub));
+      return bad_usage("cycle " + std::to_string(cycle->cycle) + " is not in " + o.log_path +
+                       " (shows from cycle " + std::to_string(t.key(0).cycle) + " to " +
+                       std::to_string(t.key(t.size() - 1).cycle) + ")");
+    }
+    if (r.error)
+      std::fprintf(stderr, "fieldlens decide: warning: %s: %s (the show asked for loaded before it)\n",
+                   o.log_path.c_str(), r.error->message.c_str());
+    if (count > 1 && !cycle->sub_step)
+      std::fprintf(stderr,
+                   "fieldlens decide: cycle %d has %d shows (a stoppage); using sub-step 0, "
+                   "pick one with --cycle %d.K\n",
+                   cycle->cycle, count, cycle->cycle);
+    in.world = t.world(*index);
+    const monitor::GameParams gp = t.params();
+    in.field = gp.geometry;
+    in.types = gp.player_types;
+    in.source = {{"log", o.log_path}, {"cycle", cycle->cycle}, {"sub_step", sub},
+                 {"sub_steps", count}};
+  }
+  if (o.shoot_threshold) in.params.shoot_threshold = *o.shoot_threshold;
+  if (o.d_unit) in.params.d_unit = *o.d_unit;
+  if (o.press_radius) in.params.press_radius = *o.press_radius;
+  if (o.trust_threshold) in.params.trust_threshold = *o.trust_threshold;
+  if (o.formation_l) in.formation_l = *o.formation_l;
+  if (o.formation_r) in.formation_r = *o.formation_r;
+
+  const auto fl = scene::embedded_formation(in.formation_l);
+  const auto fr = scene::embedded_formation(in.formation_r);
+  if (!fl) return failure("formation l: " + fl.error());
+  if (!fr) return failure("formation r: " + fr.error());
+  const model::WorldDecisions decisions =
+      model::decide_all(in.world, in.field, in.types, {*fl, *fr}, in.params);
+  nlohmann::json out = decisions_to_json(in.world, decisions, in.field, in.types, in.params);
+  out["source"] = in.source;
+  if (in.source.contains("sub_step")) out["sub_step"] = in.source["sub_step"];
+  out["params"] = {{"shoot_threshold", in.params.shoot_threshold},
+                   {"d_unit", in.params.d_unit},
+                   {"press_radius", in.params.press_radius},
+                   {"trust_threshold", in.params.trust_threshold}};
+  out["formations"] = {{"l", in.formation_l}, {"r", in.formation_r}};
+
+  if (o.json)
+    std::cout << out.dump() << "\n";
+  else
+    print_table(in.world, decisions, out);
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_decide_command(CLI::App& root, CommandRunner& run) {
+  auto o = std::make_shared<DecideOptions>();
+  CLI::App* cmd = root.add_subcommand(
+      "decide", "The model's decision for every player of one world (a log's cycle or a scene)");
+  cmd->add_option("log", o->log_path, "Game log (.rcg / .rcg.gz)");
+  cmd->add_option("--scene", o->scene_path, "What-if scene file (JSON) instead of a log");
+  cmd->add_option("--cycle", o->cycle,
+                  "Cycle of the log: N (the first show of it) or N.K (sub-step K of a stoppage)");
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->add_option("--shoot-threshold", o->shoot_threshold, "Shoot when S >= this (default 0.6)");
+  cmd->add_option("--d-unit", o->d_unit, "Metres per unit of d (default 1)");
+  cmd->add_option("--press-radius", o->press_radius, "Press radius of the xi rule in m (default 2)");
+  cmd->add_option("--trust-threshold", o->trust_threshold,
+                  "Trust a teammate when Believe >= this (default 1/2500)");
+  cmd->add_option("--formation-l", o->formation_l, "Formation of the left side: 4-4-2 or 4-3-3");
+  cmd->add_option("--formation-r", o->formation_r, "Formation of the right side: 4-4-2 or 4-3-3");
+  cmd->callback([&run, o] { run = [o] { return run_decide(*o); }; });
+}
+
+}  // namespace fieldlens::cli
