@@ -60,54 +60,46 @@ struct Scanner {
     v = static_cast<int>(neg ? -x : x);
     return true;
   }
-  // The same arithmetic as sexpr::parse_double's fast path; otherwise that function.
+  // The same arithmetic as sexpr::parse_double's fast path (exact for <= 15 digits and
+  // |exp10| <= 22); anything longer goes to that function.
   bool number(double& v) {
-    ws();
-    const char* s = p;
-    bool neg = false;
-    if (p < end && *p == '-') {
-      neg = true;
-      ++p;
-    }
+    const char* q = p;
+    const char* const e = end;
+    while (q < e && *q == ' ') ++q;
+    const char* const s = q;
+    const bool neg = q < e && *q == '-';
+    q += neg;
     std::uint64_t m = 0;
-    int digits = 0, exp10 = 0;
-    const char* d0 = p;
-    while (p < end && static_cast<unsigned>(*p - '0') < 10) {
-      m = m * 10 + static_cast<unsigned>(*p - '0');
-      digits += m != 0;
-      ++p;
+    const char* const d0 = q;
+    while (q < e && static_cast<unsigned>(*q - '0') < 10) m = m * 10 + static_cast<unsigned>(*q++ - '0');
+    int ndigits = static_cast<int>(q - d0);
+    int exp10 = 0;
+    if (q < e && *q == '.') {
+      const char* const f0 = ++q;
+      while (q < e && static_cast<unsigned>(*q - '0') < 10) m = m * 10 + static_cast<unsigned>(*q++ - '0');
+      exp10 = -static_cast<int>(q - f0);
+      ndigits -= exp10;
     }
-    bool any = p != d0;
-    if (p < end && *p == '.') {
-      ++p;
-      const char* f0 = p;
-      while (p < end && static_cast<unsigned>(*p - '0') < 10) {
-        m = m * 10 + static_cast<unsigned>(*p - '0');
-        digits += m != 0;
-        ++p;
-      }
-      exp10 -= static_cast<int>(p - f0);
-      any = any || p != f0;
-    }
-    if (!any) return false;
-    if (p < end && (*p == 'e' || *p == 'E')) {
-      ++p;
+    if (ndigits == 0) return false;
+    if (q < e && (*q == 'e' || *q == 'E')) {
+      ++q;
       bool eneg = false;
-      if (p < end && (*p == '-' || *p == '+')) eneg = *p++ == '-';
-      const char* e0 = p;
-      int e = 0;
-      while (p < end && static_cast<unsigned>(*p - '0') < 10 && p - e0 < 4) e = e * 10 + (*p++ - '0');
-      if (p == e0) return false;
-      exp10 += eneg ? -e : e;
+      if (q < e && (*q == '-' || *q == '+')) eneg = *q++ == '-';
+      const char* const e0 = q;
+      int x = 0;
+      while (q < e && static_cast<unsigned>(*q - '0') < 10 && q - e0 < 4) x = x * 10 + (*q++ - '0');
+      if (q == e0) return false;
+      exp10 += eneg ? -x : x;
     }
-    if (p < end && *p != ' ' && *p != ')' && *p != '(') return false;
-    if (digits <= 15 && digits < 18 && exp10 >= -22 && exp10 <= 22 && (p - s) < 19) {
+    if (q < e && *q != ' ' && *q != ')' && *q != '(') return false;
+    p = q;
+    if (ndigits <= 15 && exp10 >= -22 && exp10 <= 22) {
       double x = static_cast<double>(m);
       x = exp10 < 0 ? x / kPow10[-exp10] : x * kPow10[exp10];
       v = neg ? -x : x;
       return true;
     }
-    const auto slow = sexpr::parse_double(std::string_view(s, static_cast<std::size_t>(p - s)));
+    const auto slow = sexpr::parse_double(std::string_view(s, static_cast<std::size_t>(q - s)));
     if (!slow) return false;
     v = *slow;
     return true;
