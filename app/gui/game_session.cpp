@@ -87,7 +87,39 @@ bool GameSession::connect(const std::string& host_port, std::string& error) {
   return true;
 }
 
+bool GameSession::start_recording(const std::string& path, std::string& error) {
+  stop_recording();
+  auto writer = std::make_unique<monitor::RcgWriter>();
+  const bool gzip = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+  if (!writer->open(path, gzip)) {
+    error = "cannot record to " + path + ": " + writer->error();
+    return false;
+  }
+  writer_ = std::move(writer);
+  recording_path_ = path;
+  sync_recording();
+  return true;
+}
+
+void GameSession::sync_recording() {
+  if (writer_ && !writer_->sync(*timeline_)) {
+    std::fprintf(stderr, "fieldlens: recording %s: %s; stopped\n", recording_path_.c_str(), writer_->error().c_str());
+    writer_.reset();
+  }
+}
+
+void GameSession::stop_recording() {
+  if (!writer_) return;
+  writer_->sync(*timeline_);
+  if (writer_->close())
+    std::fprintf(stderr, "fieldlens: recorded %zu shows to %s\n", writer_->shows_written(), recording_path_.c_str());
+  else
+    std::fprintf(stderr, "fieldlens: recording %s: %s\n", recording_path_.c_str(), writer_->error().c_str());
+  writer_.reset();
+}
+
 void GameSession::disconnect() {
+  stop_recording();
   if (client_) client_->stop();
   client_.reset();
 }

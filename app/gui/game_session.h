@@ -10,6 +10,7 @@
 
 #include "app/view/timeline_source.h"
 #include "monitor/monitor_client.h"
+#include "monitor/rcg_writer.h"
 #include "monitor/timeline.h"
 
 namespace fieldlens::gui {
@@ -37,6 +38,14 @@ class GameSession {
   std::optional<std::string> take_error();
   bool send(const std::string& command);
 
+  // Recording the live game to a v6 log (monitor::RcgWriter): start, keep it in sync each
+  // frame, stop. start_recording fails (error) when the file cannot be created.
+  bool start_recording(const std::string& path, std::string& error);
+  void sync_recording();
+  void stop_recording();
+  bool recording() const { return writer_ != nullptr; }
+  std::string recording_path() const { return recording_path_; }
+
  private:
   void replace(std::shared_ptr<monitor::Timeline> timeline, std::string label);
   void join_loader();
@@ -48,6 +57,8 @@ class GameSession {
   std::atomic<bool> loading_{false};
   std::shared_ptr<std::optional<std::string>> pending_error_;
   std::unique_ptr<monitor::MonitorClient> client_;
+  std::unique_ptr<monitor::RcgWriter> writer_;
+  std::string recording_path_;
   std::string server_label_;
 };
 

@@ -179,6 +179,8 @@ int run_window(const WindowOptions& options) {
       g_dirty = false;
       if (settle_frames > 0) --settle_frames;
 
+      session.sync_recording();
+      status.recording = session.recording();
       status.live = session.live();
       status.live_status = live_status;
       status.source_label = session.label();
@@ -237,10 +239,17 @@ int run_window(const WindowOptions& options) {
         const model::Vec2 b = renderer.world().ball.position;
         if (auto cmd = monitor::format_drop_ball(b.x(), b.y())) session.send(*cmd);
       }
-      if (requests.toggle_record)
-        // TODO(monitor live): hook the live recorder here once it offers an API; until then
-        // `fieldlens record` records a live game from the command line.
-        std::fprintf(stderr, "fieldlens: recording from the window is not wired yet; use `fieldlens record`\n");
+      if (requests.toggle_record) {
+        if (session.recording()) {
+          session.stop_recording();
+        } else {
+          char name[64];
+          const std::time_t t = std::time(nullptr);
+          std::strftime(name, sizeof name, "fieldlens-%Y%m%d-%H%M%S.rcg.gz", std::localtime(&t));
+          if (session.start_recording(name, error)) std::fprintf(stderr, "fieldlens: recording to %s\n", name);
+          else std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
+        }
+      }
       if (requests.quit || last_frame) glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
     int w = 0, h = 0;
