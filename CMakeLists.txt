@@ -37,6 +37,7 @@ set(FIELDLENS_FIXTURES_DIR "${CMAKE_SOURCE_DIR}/../shared/fixtures" CACHE PATH "
 add_subdirectory(model)
 add_subdirectory(monitor)
 add_subdirectory(app)
+add_subdirectory(app/scene)  # what-if scene files: needs fieldlens_embedded from app/
 
 if(FIELDLENS_BUILD_TESTS)
   enable_testing()
