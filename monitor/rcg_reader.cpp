@@ -4,7 +4,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "monitor/message_decoder.h"
@@ -177,6 +179,40 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Pieces of the stored input in order (gzip detected on the first one), fed on as they come.
+class StreamLoader {
+ public:
+  explicit StreamLoader(LoadResult& result) : result_(result), feeder_(*result.timeline, result) {}
+
+  // False once loading stopped (fault); `last` marks the final piece.
+  bool push(std::string_view piece, bool last) {
+    if (first_) {
+      first_ = false;
+      result_.gzip = is_gzip(piece);
+      if (result_.gzip) {
+        gz_ = std::make_unique<GzipSource>();
+        if (!gz_->ok()) {
+          feeder_.fail(0, "zlib could not start");
+          return false;
+        }
+      }
+    }
+    bool ok = gz_ ? gz_->push(piece, last, feeder_, packed_done_) : feeder_.feed(piece);
+    if (ok && last) ok = feeder_.finish();
+    result_.text_bytes = feeder_.offset();
+    return ok;
+  }
+
+ private:
+  LoadResult& result_;
+  LineFeeder feeder_;
+  std::unique_ptr<GzipSource> gz_;
+  std::uint64_t packed_done_ = 0;
+  bool first_ = true;
+};
+
+constexpr std::size_t kReadStep = 4 << 20;
+
 }  // namespace
 
 LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline> timeline,
@@ -184,31 +220,16 @@ LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline>
   const auto t0 = std::chrono::steady_clock::now();
   LoadResult result;
   result.timeline = timeline ? std::move(timeline) : std::make_shared<Timeline>();
-  LineFeeder feeder(*result.timeline, result);
+  StreamLoader loader(result);
   const std::uint64_t total = bytes.size();
-  constexpr std::size_t kStep = 4 << 20;
-  if (is_gzip(bytes)) {
-    result.gzip = true;
-    GzipSource gz;
-    std::uint64_t done = 0;
-    bool ok = gz.ok();
-    if (!ok) feeder.fail(0, "zlib could not start");
-    while (ok) {
-      const std::string_view piece = bytes.substr(done, kStep);
-      const bool last = done + piece.size() >= total;
-      ok = gz.push(piece, last, feeder, done);
-      if (progress) progress(done, total);
-      if (last) break;
-    }
-    if (ok) feeder.finish();
-  } else {
-    for (std::size_t at = 0; at < bytes.size(); at += kStep) {
-      if (!feeder.feed(bytes.substr(at, kStep))) break;
-      if (progress) progress(std::min<std::uint64_t>(at + kStep, total), total);
-    }
-    feeder.finish();
-  }
-  result.text_bytes = feeder.offset();
+  std::size_t at = 0;
+  do {
+    const std::string_view piece = bytes.substr(at, kReadStep);
+    at += piece.size();
+    const bool ok = loader.push(piece, at >= bytes.size());
+    if (progress) progress(at, total);
+    if (!ok) break;
+  } while (at < bytes.size());
   result.seconds = seconds_since(t0);
   return result;
 }
@@ -217,29 +238,40 @@ LoadResult load_rcg_bytes(std::string_view bytes, const Progress& progress) {
   return load_rcg_bytes_into(bytes, nullptr, progress);
 }
 
+// Read and parsed piece by piece: memory stays at a few MB beyond the timeline.
 LoadResult load_rcg_file(const std::string& path, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
+  LoadResult result;
+  result.timeline = std::make_shared<Timeline>();
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) {
-    LoadResult r;
-    r.timeline = std::make_shared<Timeline>();
-    r.error = LoadError{0, 0, "cannot open '" + path + "': " + std::strerror(errno)};
-    return r;
+    result.error = LoadError{0, 0, "cannot open '" + path + "': " + std::strerror(errno)};
+    return result;
   }
-  std::fseek(f, 0, SEEK_END);
-  const long size = std::ftell(f);
+  std::uint64_t total = 0;
+  if (std::fseek(f, 0, SEEK_END) == 0) {
+    const long size = std::ftell(f);
+    total = size > 0 ? static_cast<std::uint64_t>(size) : 0;
+  }
   std::fseek(f, 0, SEEK_SET);
-  std::string bytes;
-  if (size > 0) {
-    bytes.resize(static_cast<std::size_t>(size));
-    bytes.resize(std::fread(bytes.data(), 1, bytes.size(), f));
+  StreamLoader loader(result);
+  std::string piece(kReadStep, '\0');
+  std::uint64_t done = 0;
+  while (true) {
+    const std::size_t n = std::fread(piece.data(), 1, piece.size(), f);
+    if (std::ferror(f)) {
+      if (!result.error) result.error = LoadError{done, 0, "read error in '" + path + "'"};
+      break;
+    }
+    done += n;
+    const bool last = n < piece.size() || std::feof(f) != 0;
+    const bool ok = loader.push(std::string_view(piece.data(), n), last);
+    if (progress) progress(done, std::max(total, done));
+    if (!ok || last) break;
   }
-  const bool read_error = std::ferror(f) != 0;
   std::fclose(f);
-  LoadResult r = load_rcg_bytes(bytes, progress);
-  if (read_error && !r.error) r.error = LoadError{bytes.size(), 0, "read error in '" + path + "'"};
-  r.seconds = seconds_since(t0);
-  return r;
+  result.seconds = seconds_since(t0);
+  return result;
 }
 
 }  // namespace monitor
