@@ -65,6 +65,13 @@ class LineFeeder {
     if (failed()) return;
     result_.error = LoadError{offset, line_no_, std::move(message)};
   }
+  // A fault of the packed stream: it hits the line being assembled.
+  void fail_stream(const std::string& what) {
+    if (failed()) return;
+    result_.error = LoadError{offset_, line_no_ + 1,
+                              "line " + std::to_string(line_no_ + 1) + " (byte " + std::to_string(offset_) +
+                                  "): " + what};
+  }
   bool failed() const { return result_.error.has_value(); }
   std::uint64_t offset() const { return offset_; }
 
@@ -133,8 +140,8 @@ class GzipSource {
         // Another gzip member follows (or trailing junk).
         if (!is_gzip(std::string_view(reinterpret_cast<const char*>(zs_.next_in), zs_.avail_in))) {
           if (zs_.avail_in == 1 && last) break;  // a lone byte is not a member
-          feeder.fail(feeder.offset(), "junk after the gzip stream at packed byte " +
-                                            std::to_string(packed_done + (in.size() - zs_.avail_in)));
+          feeder.fail_stream("junk after the gzip stream at packed byte " +
+                             std::to_string(packed_done + (in.size() - zs_.avail_in)));
           return false;
         }
         inflateReset(&zs_);
@@ -151,16 +158,14 @@ class GzipSource {
       }
       if (rc == Z_BUF_ERROR || (rc == Z_OK && produced == 0 && zs_.avail_in == 0)) {
         if (last) {
-          feeder.fail(feeder.offset(), "the gzip stream is truncated (after " +
-                                           std::to_string(feeder.offset()) + " unpacked bytes)");
+          feeder.fail_stream("the gzip stream is truncated");
           return false;
         }
         break;  // needs more input
       }
       if (rc != Z_OK) {
-        feeder.fail(feeder.offset(),
-                    std::string("the gzip stream is corrupt (") + (zs_.msg ? zs_.msg : "zlib error") +
-                        ") after " + std::to_string(feeder.offset()) + " unpacked bytes");
+        feeder.fail_stream(std::string("the gzip stream is corrupt (") + (zs_.msg ? zs_.msg : "zlib error") +
+                           ")");
         return false;
       }
     }

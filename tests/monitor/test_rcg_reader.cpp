@@ -174,6 +174,9 @@ TEST(RcgReader, TruncatedGzipKeepsItsValidPrefix) {
                           packed.size() - 100, packed.size() - 1}) {
     const LoadResult r = load_rcg_bytes(std::string_view(packed).substr(0, cut));
     ASSERT_TRUE(r.error) << "cut at " << cut;
+    // The fault is placed at the line being unpacked when the stream ran out.
+    EXPECT_GE(r.error->line, 1u);
+    EXPECT_NE(r.error->message.find("truncated"), std::string::npos) << r.error->message;
     ASSERT_LE(r.timeline->size(), full.timeline->size());
     EXPECT_GE(r.timeline->size(), previous);
     previous = r.timeline->size();
