@@ -194,8 +194,7 @@ int run_window(const WindowOptions& options) {
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
       glViewport(0, 0, fb_w, fb_h);
-      glClearColor(render::kFieldBackground[0], render::kFieldBackground[1], render::kFieldBackground[2], 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
+      render::clear_field_background(renderer.background(), fb_h, io.DisplayFramebufferScale.x);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       ++frames;
       const bool last_frame = options.exit_after_frames > 0 && frames >= options.exit_after_frames;

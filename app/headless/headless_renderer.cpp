@@ -104,8 +104,7 @@ render::UiRequests HeadlessRenderer::frame(view::ViewState& view, const view::Sh
   ImGui::Render();
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, width_, height_);
-  glClearColor(render::kFieldBackground[0], render::kFieldBackground[1], render::kFieldBackground[2], 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  render::clear_field_background(renderer_->background(), height_);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   return requests;
 }

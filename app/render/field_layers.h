@@ -38,14 +38,24 @@ class FieldLayer {
   virtual void draw(const LayerContext& context) const = 0;
 };
 
-// pitch, heatmap, pitch-lines, zones, arcs, gradient, trust, players, ball, decisions,
+// heatmap, pitch-lines, zones, arcs, gradient, trust, players, ball, decisions,
 // scoreboard: in drawing order.
 std::vector<std::unique_ptr<FieldLayer>> default_layers();
 
 ImVec2 to_im(const model::Vec2& v);
-// The grass colour, which hosts clear the framebuffer with (the pitch layer draws only the
-// margin around it).
-inline constexpr float kFieldBackground[3] = {44 / 255.0f, 132 / 255.0f, 52 / 255.0f};
+// The pitch's grass and margin are not drawn as quads: llvmpipe pays per blended pixel, and
+// two quads covering the view cost as much as the rest of the frame. The host clears the
+// framebuffer with the margin colour and, scissored, the pitch rectangle with the grass
+// colour (clear_field_background), before drawing ImGui's lists.
+inline constexpr float kFieldMargin[3] = {36 / 255.0f, 112 / 255.0f, 44 / 255.0f};
+inline constexpr float kFieldGrass[3] = {44 / 255.0f, 132 / 255.0f, 52 / 255.0f};
+struct FieldBackground {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the pitch on screen (pixels, top-left origin), clipped
+};
+// Needs the current GL context; `framebuffer_height` and `scale` (framebuffer pixels per
+// ImGui pixel) map the rectangle to GL's bottom-left origin.
+FieldBackground field_background(const view::FieldTransform& transform, const model::FieldGeometry& field);
+void clear_field_background(const FieldBackground& background, int framebuffer_height, float scale = 1.0f);
 // The viridis-like colour the heatmap uses, t in [0, 1] (same polynomial as colormap.frag).
 ImU32 viridis(double t);
 // Team colours (rcssmonitor's convention: left yellow, right red).

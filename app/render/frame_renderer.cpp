@@ -137,6 +137,7 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   }
 
   const view::FieldTransform transform(field_viewport_, field, view.camera);
+  background_ = field_background(transform, field);
   ImDrawList& draw = *ImGui::GetBackgroundDrawList();
   draw.PushClipRect(to_im(field_viewport_.origin), to_im(field_viewport_.origin + field_viewport_.size), true);
   const LayerContext context{world_, field, types, transform, view, draw, status.live_status,

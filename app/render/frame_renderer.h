@@ -60,6 +60,8 @@ class FrameRenderer {
   bool view_changed() const { return view_changed_; }
   // Where the timeline's scrubber was drawn last (zero size without UI): x, y, width, height.
   const std::array<float, 4>& scrubber_rect() const { return scrubber_rect_; }
+  // What the host clears before drawing this frame's ImGui lists (see field_layers.h).
+  const FieldBackground& background() const { return background_; }
 
  private:
   void handle_shortcuts(view::ViewState& view, const view::ShowSource& source, UiRequests& requests);
@@ -75,6 +77,7 @@ class FrameRenderer {
   std::size_t cached_revision_ = 0;
   bool view_changed_ = false;
   std::array<float, 4> scrubber_rect_{};
+  FieldBackground background_;
   bool dragging_field_ = false;
   std::string open_path_buffer_;
 };

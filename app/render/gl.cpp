@@ -1,9 +1,11 @@
 #include "app/render/gl.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
 #include "app/embed/embedded_files.h"
+#include "app/render/field_layers.h"
 
 namespace fieldlens::render {
 namespace {
@@ -60,6 +62,20 @@ GLuint link_program(std::string_view vertex_source, std::string_view fragment_so
 std::string_view shader_source(std::string_view name) {
   if (auto text = embedded::find(embedded::shaders(), name)) return *text;
   throw std::runtime_error("embedded shader not found: shaders/" + std::string(name));
+}
+
+void clear_field_background(const FieldBackground& bg, int framebuffer_height, float scale) {
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(kFieldMargin[0], kFieldMargin[1], kFieldMargin[2], 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const int x0 = static_cast<int>(std::lround(bg.x0 * scale)), x1 = static_cast<int>(std::lround(bg.x1 * scale));
+  const int y0 = static_cast<int>(std::lround(bg.y0 * scale)), y1 = static_cast<int>(std::lround(bg.y1 * scale));
+  if (x1 <= x0 || y1 <= y0) return;
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x0, framebuffer_height - y1, x1 - x0, y1 - y0);
+  glClearColor(kFieldGrass[0], kFieldGrass[1], kFieldGrass[2], 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace fieldlens::render

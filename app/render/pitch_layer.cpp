@@ -1,5 +1,5 @@
-// The pitch to scale from FieldGeometry: grass, lines, centre circle, penalty and goal
-// areas, goals, penalty spots and corner arcs.
+// The pitch to scale from FieldGeometry: lines, centre circle, penalty and goal areas,
+// goals, penalty spots and corner arcs; the grass is cleared by the host (field_layers.h).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -9,7 +9,6 @@
 namespace fieldlens::render {
 namespace {
 
-constexpr ImU32 kMargin = IM_COL32(36, 112, 44, 255);
 constexpr ImU32 kLine = IM_COL32(240, 240, 240, 255);
 constexpr ImU32 kGoal = IM_COL32(30, 30, 30, 255);
 
@@ -33,30 +32,6 @@ struct Pen {
       line(prev, next);
       prev = next;
     }
-  }
-};
-
-class PitchLayer final : public FieldLayer {
- public:
-  std::string_view name() const override { return "pitch"; }
-  // The grass is the host's clear colour (kFieldBackground): only the margin around the
-  // pitch is drawn, as four strips, because llvmpipe pays per blended pixel and two
-  // full-viewport quads cost more than the rest of the frame.
-  void draw(const LayerContext& c) const override {
-    const auto& f = c.field;
-    const double hl = f.pitch_length / 2, hw = f.pitch_width / 2;
-    const auto& vp = c.transform.viewport();
-    const model::Vec2 a = c.transform.to_screen({-hl, -hw}), b = c.transform.to_screen({hl, hw});
-    const model::Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
-    const model::Vec2 v0 = vp.origin, v1 = vp.origin + vp.size;
-    const auto strip = [&](double x0, double y0, double x1, double y1) {
-      if (x1 > x0 && y1 > y0) c.draw.AddRectFilled(ImVec2(static_cast<float>(x0), static_cast<float>(y0)),
-                                                   ImVec2(static_cast<float>(x1), static_cast<float>(y1)), kMargin);
-    };
-    strip(v0.x(), v0.y(), v1.x(), std::min(lo.y(), v1.y()));               // above
-    strip(v0.x(), std::max(hi.y(), v0.y()), v1.x(), v1.y());               // below
-    strip(v0.x(), std::max(lo.y(), v0.y()), std::min(lo.x(), v1.x()), std::min(hi.y(), v1.y()));  // left
-    strip(std::max(hi.x(), v0.x()), std::max(lo.y(), v0.y()), v1.x(), std::min(hi.y(), v1.y()));  // right
   }
 };
 
@@ -108,7 +83,15 @@ class PitchLinesLayer final : public FieldLayer {
 
 }  // namespace
 
-std::unique_ptr<FieldLayer> make_pitch_layer() { return std::make_unique<PitchLayer>(); }
+FieldBackground field_background(const view::FieldTransform& t, const model::FieldGeometry& f) {
+  const model::Vec2 a = t.to_screen({-f.pitch_length / 2, -f.pitch_width / 2});
+  const model::Vec2 b = t.to_screen({f.pitch_length / 2, f.pitch_width / 2});
+  const auto& vp = t.viewport();
+  const model::Vec2 lo = a.cwiseMin(b).cwiseMax(vp.origin), hi = a.cwiseMax(b).cwiseMin(vp.origin + vp.size);
+  return FieldBackground{static_cast<float>(lo.x()), static_cast<float>(lo.y()), static_cast<float>(hi.x()),
+                         static_cast<float>(hi.y())};
+}
+
 std::unique_ptr<FieldLayer> make_pitch_lines_layer() { return std::make_unique<PitchLinesLayer>(); }
 
 }  // namespace fieldlens::render

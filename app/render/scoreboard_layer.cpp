@@ -48,7 +48,6 @@ class ScoreboardLayer final : public FieldLayer {
 
 std::unique_ptr<FieldLayer> make_scoreboard_layer() { return std::make_unique<ScoreboardLayer>(); }
 
-std::unique_ptr<FieldLayer> make_pitch_layer();
 std::unique_ptr<FieldLayer> make_pitch_lines_layer();
 std::unique_ptr<FieldLayer> make_heatmap_layer();
 std::unique_ptr<FieldLayer> make_arcs_layer();
@@ -61,7 +60,6 @@ std::unique_ptr<FieldLayer> make_ball_layer();
 
 std::vector<std::unique_ptr<FieldLayer>> default_layers() {
   std::vector<std::unique_ptr<FieldLayer>> layers;
-  layers.push_back(make_pitch_layer());
   layers.push_back(make_heatmap_layer());
   layers.push_back(make_pitch_lines_layer());
   layers.push_back(make_zones_layer());
