@@ -149,6 +149,7 @@ struct PairedGame {
   const char* log;
   std::size_t min_common;  // every show of the log (the log skips before_kick_off)
 };
+void PrintTo(const PairedGame& game, std::ostream* os) { *os << game.capture << " + " << game.log; }
 
 class PairedCaptureAndLog : public ::testing::TestWithParam<PairedGame> {};
 
@@ -167,7 +168,10 @@ TEST_P(PairedCaptureAndLog, AgreeOnEveryPositionAtEveryCommonCycle) {
 INSTANTIATE_TEST_SUITE_P(
     Fixtures, PairedCaptureAndLog,
     ::testing::Values(PairedGame{"game1_monitor_v5", "game1_v6.rcg.gz", 8927},
-                      PairedGame{"game4_nocoach_commands_monitor_v5", "game4_short_v6.rcg.gz", 199}));
+                      PairedGame{"game4_nocoach_commands_monitor_v5", "game4_short_v6.rcg.gz", 199}),
+    [](const ::testing::TestParamInfo<PairedGame>& info) {
+      return std::string(info.param.capture).substr(0, 5);  // "game1", "game4"
+    });
 
 }  // namespace
 }  // namespace monitor
