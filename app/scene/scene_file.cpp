@@ -160,12 +160,14 @@ double as_number(const json& j, const std::string& path) {
 }
 long long as_integer(const json& j, const std::string& path, long long lo, long long hi) {
   if (!j.is_number_integer()) fail(path, "expected an integer");
-  if (j.is_number_unsigned() && j.get<unsigned long long>() > static_cast<unsigned long long>(hi))
-    fail(path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+  const std::string range = "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
+  if (j.is_number_unsigned()) {
+    const unsigned long long u = j.get<unsigned long long>();
+    if (u > static_cast<unsigned long long>(hi)) fail(path, range + ", got " + std::to_string(u));
+    return static_cast<long long>(u);
+  }
   const long long v = j.get<long long>();
-  if (v < lo || v > hi)
-    fail(path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
-                   ", got " + std::to_string(v));
+  if (v < lo || v > hi) fail(path, range + ", got " + std::to_string(v));
   return v;
 }
 std::string as_string(const json& j, const std::string& path) {
@@ -516,7 +518,7 @@ model::Result<Scene> scene_from_text(std::string_view text, std::string_view sou
   json j;
   try {
     j = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
     return model::Error{name + ": not JSON: " + e.what()};
   }
   try {

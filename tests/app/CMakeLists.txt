@@ -24,3 +24,29 @@ add_dependencies(app_cli_tests fieldlens)
 target_compile_definitions(app_cli_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
                            FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(app_cli_tests DISCOVERY_MODE PRE_TEST)
+
+# What-if scene files (fieldlens_scene): round trips, errors by JSON path, corrupt text.
+add_executable(app_scene_tests test_scene.cpp)
+target_link_libraries(app_scene_tests PRIVATE fieldlens_scene fieldlens_monitor GTest::gtest_main
+                      fieldlens_warnings)
+target_compile_definitions(app_scene_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}" FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(app_scene_tests DISCOVERY_MODE PRE_TEST)
+
+# `fieldlens decide` as a process (scenes' expectations, exit codes, a real log) and its JSON
+# in-process over the whole game1 fixture.
+add_executable(app_decide_tests test_decide.cpp)
+target_link_libraries(app_decide_tests PRIVATE fieldlens_monitor nlohmann_json::nlohmann_json
+                      GTest::gtest_main fieldlens_warnings)
+add_dependencies(app_decide_tests fieldlens)
+target_compile_definitions(app_decide_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
+  FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
+  FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(app_decide_tests DISCOVERY_MODE PRE_TEST)
+
+add_executable(app_decide_fixture_tests test_decide_fixture.cpp ${PROJECT_SOURCE_DIR}/app/cli/decision_json.cpp)
+target_include_directories(app_decide_fixture_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(app_decide_fixture_tests PRIVATE fieldlens_scene fieldlens_monitor
+                      GTest::gtest_main fieldlens_warnings)
+target_compile_definitions(app_decide_fixture_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
+gtest_discover_tests(app_decide_fixture_tests DISCOVERY_MODE PRE_TEST)
