@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 
@@ -241,6 +242,8 @@ bool RcgWriter::open(const std::string& path, bool gzip) {
   }
   sink_ = std::move(sink);
   header_written_ = false;
+  params_written_ = GameParams{};
+  written_types_ = 0;
   shows_written_ = play_modes_written_ = scores_written_ = messages_written_ = 0;
   error_.clear();
   return true;
@@ -251,6 +254,8 @@ bool RcgWriter::open_stream(std::ostream& out) {
   sink_ = std::make_unique<Sink>();
   sink_->stream = &out;
   header_written_ = false;
+  params_written_ = GameParams{};
+  written_types_ = 0;
   shows_written_ = play_modes_written_ = scores_written_ = messages_written_ = 0;
   error_.clear();
   return true;
@@ -272,6 +277,44 @@ bool RcgWriter::put(std::string_view bytes) {
   return ok;
 }
 
+void RcgWriter::put_new_params(std::string& out, const GameParams& params) {
+  GameParams& done = params_written_;
+  if (params.has_server && (!done.has_server || done.server != params.server ||
+                            done.server_strings != params.server_strings)) {
+    put_params(out, "server_param", params.server, params.server_strings);
+    done.has_server = true;
+    done.server = params.server;
+    done.server_strings = params.server_strings;
+  }
+  if (params.has_player && (!done.has_player || done.player != params.player ||
+                            done.player_strings != params.player_strings)) {
+    put_params(out, "player_param", params.player, params.player_strings);
+    done.has_player = true;
+    done.player = params.player;
+    done.player_strings = params.player_strings;
+  }
+  const std::size_t n = params.player_types.size();
+  if (done.player_types.size() < n) {
+    done.player_types.resize(n);
+    done.player_type_params.resize(n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const model::ParamSet& all = i < params.player_type_params.size() ? params.player_type_params[i] : model::ParamSet{};
+    const bool fresh = i >= written_types_ || done.player_types[i] != params.player_types[i] ||
+                       done.player_type_params[i] != all;
+    if (!fresh) continue;
+    model::PlayerType gap = model::default_player_type();
+    gap.id = static_cast<int>(i);
+    // A slot the timeline filled below a higher id (never sent): the reader fills it
+    // the same way, and writing it would give it a field list it never had.
+    const bool filler = i + 1 < n && all.values.empty() && params.player_types[i] == gap;
+    if (!filler) put_player_type(out, params.player_types[i], all);
+    done.player_types[i] = params.player_types[i];
+    done.player_type_params[i] = all;
+  }
+  written_types_ = std::max(written_types_, n);
+}
+
 bool RcgWriter::sync(const Timeline& timeline) {
   if (!sink_) {
     error_ = "not open";
@@ -280,15 +323,10 @@ bool RcgWriter::sync(const Timeline& timeline) {
   std::string& out = buffer_;
   out.clear();
   if (!header_written_) {
-    const GameParams params = timeline.params();
     out += "ULG6\n";
-    if (params.has_server) put_params(out, "server_param", params.server, params.server_strings);
-    if (params.has_player) put_params(out, "player_param", params.player, params.player_strings);
-    for (std::size_t i = 0; i < params.player_types.size(); ++i)
-      put_player_type(out, params.player_types[i],
-                      i < params.player_type_params.size() ? params.player_type_params[i] : model::ParamSet{});
     header_written_ = true;
   }
+  put_new_params(out, timeline.params());
   const std::size_t shows = timeline.size();
   const std::vector<PlayModeChange> modes = timeline.play_mode_changes();
   const std::vector<ScoreChange> scores = timeline.score_changes();

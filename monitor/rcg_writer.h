@@ -24,8 +24,10 @@ class RcgWriter {
   bool open(const std::string& path, bool gzip);
   // Plain text into a caller's stream (kept open by the caller).
   bool open_stream(std::ostream& out);
-  // Writes everything of `timeline` not yet written: the header and params first (once
-  // they are known), then play-mode / team / msg lines and shows in arrival order.
+  // Writes everything of `timeline` not yet written: the header, then params as they
+  // become known (a server_param / player_param / player_type that arrives or changes
+  // after shows were written goes out then: readers apply it wherever it stands), then
+  // play-mode / team / msg lines and shows in arrival order.
   bool sync(const Timeline& timeline);
   // Flushes and closes; writes any pending tail. False on an I/O error.
   bool close();
@@ -36,11 +38,14 @@ class RcgWriter {
  private:
   struct Sink;
   bool put(std::string_view bytes);
+  void put_new_params(std::string& out, const GameParams& params);
 
   std::unique_ptr<Sink> sink_;
   std::string error_;
   std::string buffer_;
   bool header_written_ = false;
+  GameParams params_written_;  // what the file holds so far (player types: as written)
+  std::size_t written_types_ = 0;
   std::size_t shows_written_ = 0;
   std::size_t play_modes_written_ = 0;
   std::size_t scores_written_ = 0;

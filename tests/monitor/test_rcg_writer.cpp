@@ -99,6 +99,70 @@ TEST(RcgWriter, IncrementalSyncWhileShowsArriveEqualsOneShotWrite) {
   EXPECT_EQ(back.timeline->play_mode_changes(), live.play_mode_changes());
 }
 
+// A recorder may sync before the server has sent every player_type (or its params):
+// the late ones must still reach the file, after the shows already written.
+TEST(RcgWriter, SyncBeforeAllPlayerTypesArrivedStillWritesTheLateOnes) {
+  FIELDLENS_REQUIRE_FIXTURE("game4_nocoach_commands_monitor_v5.bin.gz");
+  const auto datagrams = test::capture_datagrams("game4_nocoach_commands_monitor_v5.bin.gz");
+  Timeline live;
+  std::ostringstream out;
+  RcgWriter writer;
+  ASSERT_TRUE(writer.open_stream(out));
+  ASSERT_TRUE(writer.sync(live));  // nothing known yet: only the header
+  std::size_t synced_short = 0;
+  for (const std::string& d : datagrams) {
+    apply_datagram(d, live);
+    if (live.params().player_types.size() < 18) ++synced_short;
+    ASSERT_TRUE(writer.sync(live));
+  }
+  ASSERT_TRUE(writer.close());
+  ASSERT_GT(synced_short, 0u);
+  ASSERT_EQ(live.params().player_types.size(), 18u);
+  const LoadResult back = load_rcg_bytes(out.str());
+  ASSERT_FALSE(back.error.has_value()) << back.error->message;
+  EXPECT_EQ(back.timeline->params(), live.params());
+  ASSERT_EQ(back.timeline->size(), live.size());
+  for (std::size_t i = 0; i < live.size(); ++i) ASSERT_EQ(back.timeline->world(i), live.world(i)) << i;
+}
+
+// Late params written after shows: a hand-built timeline where the server_param, the
+// player_param and a player_type come only after the first show was synced.
+TEST(RcgWriter, ParamsArrivingAfterTheFirstShowAreWrittenWhenTheyAppear) {
+  Timeline live;
+  model::WorldState w;
+  w.cycle = 1;
+  live.append_show(w);
+  std::ostringstream out;
+  RcgWriter writer;
+  ASSERT_TRUE(writer.open_stream(out));
+  ASSERT_TRUE(writer.sync(live));
+  ASSERT_EQ(apply_datagram("(server_param (goal_width 14.02)(log_dir \"/tmp\"))", live).kind,
+            DecodeOutcome::Params);
+  ASSERT_EQ(apply_datagram("(player_param (player_types 18))", live).kind, DecodeOutcome::Params);
+  ASSERT_EQ(apply_datagram("(player_type (id 2)(player_speed_max 1.2)(player_decay 0.4))", live).kind,
+            DecodeOutcome::PlayerType);
+  w.cycle = 2;
+  live.append_show(w);
+  ASSERT_TRUE(writer.sync(live));
+  // and one that fills a gap the first left
+  ASSERT_EQ(apply_datagram("(player_type (id 0)(player_speed_max 1.05))", live).kind,
+            DecodeOutcome::PlayerType);
+  ASSERT_TRUE(writer.sync(live));
+  ASSERT_TRUE(writer.sync(live));  // nothing new: nothing written twice
+  ASSERT_TRUE(writer.close());
+  const std::string text = out.str();
+  EXPECT_EQ(text.substr(0, 5), "ULG6\n");
+  std::size_t server_lines = 0;
+  for (std::size_t at = text.find("(server_param"); at != std::string::npos;
+       at = text.find("(server_param", at + 1))
+    ++server_lines;
+  EXPECT_EQ(server_lines, 1u);
+  const LoadResult back = load_rcg_bytes(text);
+  ASSERT_FALSE(back.error.has_value()) << back.error->message;
+  EXPECT_EQ(back.timeline->params(), live.params());
+  EXPECT_EQ(back.timeline->size(), 2u);
+}
+
 TEST(RcgWriter, UnwritablePathIsAnError) {
   RcgWriter w;
   EXPECT_FALSE(w.open("/nonexistent/dir/out.rcg", false));
