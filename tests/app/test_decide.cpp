@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "monitor/rcg_reader.h"
 
@@ -17,14 +19,14 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Run {
+struct ProcessRun {
   int exit_code = -1;
   std::string out;
 };
 
-Run run_fieldlens(const std::string& args) {
+ProcessRun run_fieldlens(const std::string& args) {
   const std::string command = std::string(FIELDLENS_BINARY) + " " + args + " 2>/dev/null";
-  Run r;
+  ProcessRun r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
   char buf[4096];
@@ -35,7 +37,7 @@ Run run_fieldlens(const std::string& args) {
 }
 
 json decide_json(const std::string& args) {
-  const Run r = run_fieldlens("decide " + args + " --json");
+  const ProcessRun r = run_fieldlens("decide " + args + " --json");
   EXPECT_EQ(r.exit_code, 0) << args;
   return json::parse(r.out, nullptr, false);
 }
@@ -140,7 +142,7 @@ TEST(DecideCommand, ModelParamsFromTheCommandLineWin) {
 }
 
 TEST(DecideCommand, TextTableHasOneLinePerPlayer) {
-  const Run r = run_fieldlens("decide --scene " + (scenes_dir() / "hold.json").string());
+  const ProcessRun r = run_fieldlens("decide --scene " + (scenes_dir() / "hold.json").string());
   ASSERT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("ball holder l 10"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("hold"), std::string::npos);
@@ -149,7 +151,7 @@ TEST(DecideCommand, TextTableHasOneLinePerPlayer) {
 
 TEST(DecideCommand, BadArgumentsExit2AndBadFilesExit1) {
   const std::string scene = (scenes_dir() / "hold.json").string();
-  for (const std::string args : {
+  for (const std::string& args : std::vector<std::string>{
            std::string("decide"),                                // no input
            "decide --scene " + scene + " --cycle 3",             // cycle with a scene
            "decide some.rcg",                                    // no --cycle
@@ -173,11 +175,11 @@ TEST(DecideCommand, BadArgumentsExit2AndBadFilesExit1) {
   EXPECT_EQ(run_fieldlens("decide --scene " + broken.string()).exit_code, 1);
 }
 
-const fs::path kGame4 = fs::path(FIELDLENS_FIXTURES_DIR) / "game4_short_v6.rcg.gz";
+const fs::path kGame1 = fs::path(FIELDLENS_FIXTURES_DIR) / "game1_v6.rcg.gz";
 
 TEST(DecideCommand, RealLogCycleAndItsStoppageSubSteps) {
-  if (!fs::exists(kGame4)) GTEST_SKIP() << "fixture missing: " << kGame4;
-  const monitor::LoadResult r = monitor::load_rcg_file(kGame4.string());
+  if (!fs::exists(kGame1)) GTEST_SKIP() << "fixture missing: " << kGame1;
+  const monitor::LoadResult r = monitor::load_rcg_file(kGame1.string());
   const monitor::Timeline& t = *r.timeline;
   ASSERT_GT(t.size(), 10u);
   // A cycle with several shows (a stoppage), if the log has one.
@@ -186,7 +188,7 @@ TEST(DecideCommand, RealLogCycleAndItsStoppageSubSteps) {
     if (t.key(i).sub_step == 1) stoppage = t.key(i).cycle;
 
   const int cycle = t.key(t.size() / 2).cycle;
-  const json out = decide_json(kGame4.string() + " --cycle " + std::to_string(cycle));
+  const json out = decide_json(kGame1.string() + " --cycle " + std::to_string(cycle));
   EXPECT_EQ(out["cycle"], cycle);
   int on_pitch = 0;
   const model::WorldState w = t.world(*t.index_of(cycle, 0));
@@ -195,11 +197,11 @@ TEST(DecideCommand, RealLogCycleAndItsStoppageSubSteps) {
   EXPECT_EQ(out["sub_step"], 0);
 
   const int last = t.key(t.size() - 1).cycle;
-  EXPECT_EQ(run_fieldlens("decide " + kGame4.string() + " --cycle " + std::to_string(last + 1000))
+  EXPECT_EQ(run_fieldlens("decide " + kGame1.string() + " --cycle " + std::to_string(last + 1000))
                 .exit_code,
             2);
-  if (!stoppage) GTEST_SKIP() << "no stoppage in " << kGame4;
-  const std::string at = kGame4.string() + " --cycle " + std::to_string(*stoppage);
+  if (!stoppage) GTEST_SKIP() << "no stoppage in " << kGame1;
+  const std::string at = kGame1.string() + " --cycle " + std::to_string(*stoppage);
   json first = decide_json(at);
   EXPECT_EQ(first["sub_step"], 0);
   EXPECT_GE(first["source"]["sub_steps"].get<int>(), 2);
