@@ -38,6 +38,8 @@ add_library(fieldlens_view STATIC
   view/picking.cpp
   view/timeline_source.cpp
   view/game_loading.cpp
+  view/what_if_editor.cpp
+  view/what_if_analysis.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded PRIVATE fieldlens_warnings)
@@ -53,6 +55,7 @@ add_library(fieldlens_render STATIC
   render/model_layers.cpp
   render/pitch_layer.cpp
   render/player_layers.cpp
+  render/ghost_layer.cpp
   render/scoreboard_layer.cpp
   ui/main_menu.cpp
   ui/timeline_panel.cpp

@@ -2,6 +2,7 @@
 // The field as an ordered list of named layers (soccerwindow2's painters): each draws one
 // thing from (world, geometry, view config) into an ImDrawList, with no state of its own.
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "app/view/field_transform.h"
 #include "app/view/view_state.h"
 #include "model/field_geometry.h"
+#include "model/formation.h"
 #include "model/player_type.h"
 #include "model/world_state.h"
 
@@ -29,6 +31,7 @@ struct LayerContext {
   std::string_view live_status;             // "connected to ..." / "" for a log
   const HeatmapRenderer* heatmap = nullptr;  // set when the heatmap overlay is on and ready
   const HeatmapInputs* heatmap_inputs = nullptr;
+  const model::WorldState* recorded = nullptr;  // the show before what-if edits (ghosts)
 };
 
 class FieldLayer {
@@ -38,11 +41,14 @@ class FieldLayer {
   virtual void draw(const LayerContext& context) const = 0;
 };
 
-// heatmap, pitch-lines, zones, arcs, gradient, trust, players, ball, decisions,
+// heatmap, pitch-lines, zones, arcs, gradient, trust, ghosts (what-if), players, ball, decisions,
 // scoreboard: in drawing order.
 std::vector<std::unique_ptr<FieldLayer>> default_layers();
 
 ImVec2 to_im(const model::Vec2& v);
+// The formation both sides get in the decisions overlay and the inspector: the first
+// embedded one (assets/formations/); none when no embedded file parses (no decisions then).
+const std::optional<model::Formation>& default_formation();
 // The pitch's grass and margin are not drawn as quads: llvmpipe pays per blended pixel, and
 // two quads covering the view cost as much as the rest of the frame. The host clears the
 // framebuffer with the margin colour and, scissored, the pitch rectangle with the grass

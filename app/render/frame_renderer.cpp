@@ -25,17 +25,43 @@ FrameRenderer::~FrameRenderer() = default;
 
 const model::WorldState& FrameRenderer::fetch_world(const view::ShowSource& source, std::size_t index) {
   if (source.size() == 0) {
-    world_ = model::WorldState{};
+    if (cached_index_) recorded_changed_ = true;
+    recorded_ = model::WorldState{};
     cached_index_.reset();
-    return world_;
+    return recorded_;
   }
   index = std::min(index, source.size() - 1);
   if (!cached_index_ || *cached_index_ != index || cached_revision_ != source.revision()) {
-    world_ = source.world(index);
+    recorded_ = source.world(index);
     cached_index_ = index;
     cached_revision_ = source.revision();
+    recorded_changed_ = true;
   }
-  return world_;
+  return recorded_;
+}
+
+// The one place the shown world is made: the recorded show with the what-if layer over it.
+void FrameRenderer::apply_what_if(const view::ViewState& view) {
+  if (!recorded_changed_ && applied_revision_ == view.what_if.revision()) return;
+  const model::WhatIfLayer& layer = view.what_if.layer();
+  world_ = layer.empty() ? recorded_ : layer.apply(recorded_);
+  applied_revision_ = view.what_if.revision();
+  recorded_changed_ = false;
+}
+
+void FrameRenderer::handle_what_if_keys(view::ViewState& view) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard) return;
+  namespace k = view::keys;
+  if (pressed(k::kEscape)) {
+    if (io.KeyShift) {
+      if (view.selected) view.what_if.reset(model::ObjectRef::of(*view.selected));
+    } else {
+      view.what_if.reset_all();
+    }
+  }
+  if (io.KeyCtrl && pressed(k::letter('Z'))) view.what_if.undo();
+  if (io.KeyCtrl && pressed(k::letter('Y'))) view.what_if.redo();
 }
 
 void FrameRenderer::handle_shortcuts(view::ViewState& view, const view::ShowSource& source,
@@ -91,18 +117,38 @@ void FrameRenderer::handle_field_mouse(view::ViewState& view, const model::Field
   const ImGuiIO& io = ImGui::GetIO();
   const model::Vec2 mouse = to_vec(io.MousePos);
   const bool over_field = field_viewport_.contains(mouse) && !io.WantCaptureMouse;
-  if (over_field && io.MouseWheel != 0.0f)
+  const view::FieldTransform t(field_viewport_, field, view.camera);
+  view::WhatIfEditor& edit = view.what_if;
+  // The wheel turns a dragged player's body (15 degrees a notch) instead of zooming.
+  if (edit.dragging() && io.MouseWheel != 0.0f) edit.rotate(15.0 * io.MouseWheel);
+  else if (over_field && io.MouseWheel != 0.0f)
     view.camera = view::zoom_about(view.camera, field_viewport_, field, mouse, std::pow(1.15, io.MouseWheel));
   if (over_field && (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ImGui::IsMouseClicked(ImGuiMouseButton_Middle)))
     dragging_field_ = true;
   if (!io.MouseDown[ImGuiMouseButton_Right] && !io.MouseDown[ImGuiMouseButton_Middle]) dragging_field_ = false;
   if (dragging_field_ && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
     view.camera = view::pan(view.camera, field_viewport_, field, to_vec(io.MouseDelta));
+  // Left button: a click selects the player under it (grass: unselects); a drag moves the
+  // grabbed player or ball in the what-if layer and keeps the selection, so a defender can be
+  // moved while the selected shooter's heatmap and decision follow. Release ends the gesture.
   if (over_field && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    const view::FieldTransform t(field_viewport_, field, view.camera);
     const double reach = std::max(12.0, t.to_screen_length(1.5));
-    view.selected = view::pick_player(world_, t, mouse, reach);
+    const double ball_reach = std::max(7.0, t.to_screen_length(0.6));
+    const auto object = view::pick_object(world_, t, mouse, ball_reach, reach);
     view.auto_select = false;
+    press_moved_ = false;
+    if (object) edit.begin_drag(*object, t.to_field(mouse), world_);
+    else view.selected.reset();
+  }
+  if (edit.dragging()) {
+    if (!io.MouseDown[ImGuiMouseButton_Left]) {
+      const model::ObjectRef object = *edit.dragging();
+      edit.end_drag();
+      if (!press_moved_ && !object.is_ball) view.selected = object.player;
+    } else if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) {
+      edit.drag_to(t.to_field(mouse));
+      press_moved_ = true;
+    }
   }
 }
 
@@ -122,8 +168,11 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   field_viewport_ = view::Viewport{{0.0, top}, {io.DisplaySize.x, std::max(1.0f, io.DisplaySize.y - top - bottom)}};
 
   handle_shortcuts(view, source, requests);
+  handle_what_if_keys(view);
   fetch_world(source, view.current);
+  apply_what_if(view);
   handle_field_mouse(view, field);
+  apply_what_if(view);  // this frame's drag reaches the heatmap, overlays and panels now
   if (view.auto_select) view.selected = view::nearest_to_ball(world_);
 
   heatmap_inputs_.reset();
@@ -142,7 +191,7 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   draw.PushClipRect(to_im(field_viewport_.origin), to_im(field_viewport_.origin + field_viewport_.size), true);
   const LayerContext context{world_, field, types, transform, view, draw, status.live_status,
                              heatmap_inputs_ ? heatmap_.get() : nullptr,
-                             heatmap_inputs_ ? &*heatmap_inputs_ : nullptr};
+                             heatmap_inputs_ ? &*heatmap_inputs_ : nullptr, &recorded_};
   for (const auto& layer : layers_) layer->draw(context);
   draw.PopClipRect();
 
@@ -151,7 +200,7 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
     const auto marks = source.marks();
     const ui::ScrubberRect r = ui::timeline_panel(view, source, marks, status);
     scrubber_rect_ = {r.x, r.y, r.width, r.height};
-    if (view.show_inspector && view.selected) ui::inspector_panel(view, world_, types);
+    if (view.show_inspector && view.selected) ui::inspector_panel(view, world_, field, types);
     if (view.show_player_types) ui::player_types_panel(view, types);
     if (view.show_help) ui::help_panel(view);
   }
@@ -161,7 +210,8 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
                   view.show_ui != before.show_ui || view.playing != before.playing ||
                   view.show_stamina != before.show_stamina || view.speed_step != before.speed_step ||
                   view.show_help != before.show_help || view.show_player_types != before.show_player_types ||
-                  view.show_inspector != before.show_inspector;
+                  view.show_inspector != before.show_inspector ||
+                  view.what_if.revision() != before.what_if.revision();
   return requests;
 }
 

@@ -4,6 +4,7 @@
 // ImGui draw lists. Call draw() between ImGui::NewFrame() and ImGui::Render().
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -53,9 +54,13 @@ class FrameRenderer {
 
   // The field's viewport of the last frame (below the menu, above the timeline).
   const view::Viewport& field_viewport() const { return field_viewport_; }
-  // The world drawn last (empty world when the source was empty).
+  // The world drawn last, what-if edits applied (empty world when the source was empty).
   const model::WorldState& world() const { return world_; }
+  // The show at the current index as the source has it (no edits).
+  const model::WorldState& recorded_world() const { return recorded_; }
   const HeatmapRenderer* heatmap() const { return heatmap_.get(); }
+  // The heatmap's inputs of the last frame (none when the overlay is off or nobody shoots).
+  const std::optional<HeatmapInputs>& last_heatmap_inputs() const { return heatmap_inputs_; }
   // True when the last draw changed what the next frame shows (index, camera, overlays ...).
   bool view_changed() const { return view_changed_; }
   // Where the timeline's scrubber was drawn last (zero size without UI): x, y, width, height.
@@ -67,18 +72,24 @@ class FrameRenderer {
   void handle_shortcuts(view::ViewState& view, const view::ShowSource& source, UiRequests& requests);
   void handle_field_mouse(view::ViewState& view, const model::FieldGeometry& field);
   const model::WorldState& fetch_world(const view::ShowSource& source, std::size_t index);
+  void apply_what_if(const view::ViewState& view);
+  void handle_what_if_keys(view::ViewState& view);
 
   std::vector<std::unique_ptr<FieldLayer>> layers_;
   std::unique_ptr<HeatmapRenderer> heatmap_;
   std::optional<HeatmapInputs> heatmap_inputs_;
   view::Viewport field_viewport_;
-  model::WorldState world_;
+  model::WorldState recorded_;  // the source's show, cached by index and revision
+  model::WorldState world_;     // recorded_ with the view's what-if layer applied
   std::optional<std::size_t> cached_index_;
+  std::uint64_t applied_revision_ = 0;
+  bool recorded_changed_ = true;
   std::size_t cached_revision_ = 0;
   bool view_changed_ = false;
   std::array<float, 4> scrubber_rect_{};
   FieldBackground background_;
   bool dragging_field_ = false;
+  bool press_moved_ = false;  // the left button moved since it went down
   std::string open_path_buffer_;
 };
 

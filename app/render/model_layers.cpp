@@ -13,19 +13,7 @@
 #include "model/world_decisions.h"
 
 namespace fieldlens::render {
-namespace {
 
-void arrow(ImDrawList& d, ImVec2 a, ImVec2 b, ImU32 colour, float width = 1.5f) {
-  d.AddLine(a, b, colour, width);
-  const float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
-  if (len < 1e-3f) return;
-  const float ux = dx / len, uy = dy / len, head = std::min(7.0f, len * 0.5f);
-  d.AddTriangleFilled(b, ImVec2(b.x - head * (ux - 0.5f * uy), b.y - head * (uy + 0.5f * ux)),
-                      ImVec2(b.x - head * (ux + 0.5f * uy), b.y - head * (uy - 0.5f * ux)), colour);
-}
-
-// The formation for both sides: the first embedded one (assets/formations/), else a
-// default built from the players' kick-off homes is not attempted: no zones then.
 const std::optional<model::Formation>& default_formation() {
   static const std::optional<model::Formation> formation = [] () -> std::optional<model::Formation> {
     for (const auto& f : embedded::formations()) {
@@ -35,6 +23,17 @@ const std::optional<model::Formation>& default_formation() {
     return std::nullopt;
   }();
   return formation;
+}
+
+namespace {
+
+void arrow(ImDrawList& d, ImVec2 a, ImVec2 b, ImU32 colour, float width = 1.5f) {
+  d.AddLine(a, b, colour, width);
+  const float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
+  if (len < 1e-3f) return;
+  const float ux = dx / len, uy = dy / len, head = std::min(7.0f, len * 0.5f);
+  d.AddTriangleFilled(b, ImVec2(b.x - head * (ux - 0.5f * uy), b.y - head * (uy + 0.5f * ux)),
+                      ImVec2(b.x - head * (ux + 0.5f * uy), b.y - head * (uy - 0.5f * ux)), colour);
 }
 
 model::Side defending_side(const LayerContext& c) {

@@ -1,15 +1,48 @@
-// The selected player: position, velocity, body/neck, stamina, type and its parameters.
+// The selected player: position, velocity, body/neck, stamina, the model's numbers and
+// decision for it (of the edited world), type and its parameters.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "imgui.h"
 
+#include "app/render/field_layers.h"
 #include "app/ui/panels.h"
+#include "app/view/what_if_analysis.h"
+#include "model/decision_text.h"
 
 namespace fieldlens::ui {
 
-void inspector_panel(view::ViewState& view, const model::WorldState& world, const model::PlayerTypes& types) {
+namespace {
+
+void model_section(const view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
+                   const model::PlayerTypes& types, model::PlayerRef player) {
+  const auto a = view::analyse_player(world, field, types, player, view.d_unit, render::default_formation());
+  if (!a) return;
+  const model::ShotEvaluation& s = a->shot;
+  ImGui::Text("S %.4f  d %.2f  alpha %.1f deg", s.s, s.d, s.alpha * 180.0 / 3.14159265358979);
+  ImGui::Text("f %.3f / f_max %.3f  xi %d (%d+%d)", s.kick.f, s.kick.f_max, s.interference.xi(),
+              s.interference.in_triangle, s.interference.pressing);
+  ImGui::Text("D %.5f  (own goal d %.2f)", a->defensive, a->own_d);
+  ImGui::Text("(4) dD/dd %.3g  dD/da %.3g", a->paper_gradient.x(), a->paper_gradient.y());
+  ImGui::Text("grad D %.3g %.3g /m", a->field_gradient.x(), a->field_gradient.y());
+  if (a->believe && a->holder)
+    ImGui::Text("Believe to %c%d %.3g%s", model::side_char(a->holder->side), a->holder->unum, *a->believe,
+                a->trusted ? " (trusted)" : "");
+  else if (a->holder)
+    ImGui::TextUnformatted("ball holder");
+  if (a->decision) {
+    ImGui::TextUnformatted(std::string(model::role_name(a->decision->role)).c_str());
+    ImGui::SameLine();
+    ImGui::TextWrapped("%s", a->reason.c_str());
+  }
+}
+
+}  // namespace
+
+void inspector_panel(view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
+                     const model::PlayerTypes& types) {
   if (!view.selected || view.selected->unum < 1 || view.selected->unum > model::kMaxPlayersPerSide) return;
   const model::Player& p = world.player(view.selected->side, view.selected->unum);
   const ImGuiIO& io = ImGui::GetIO();
@@ -32,6 +65,10 @@ void inspector_panel(view::ViewState& view, const model::WorldState& world, cons
       if (p.stamina_capacity >= 0) ImGui::Text("capacity %.0f", p.stamina_capacity);
       const double ball = (world.ball.position - p.position).norm();
       ImGui::Text("ball at %.2f m", ball);
+      if (view.what_if.layer().is_edited(model::ObjectRef::of(p.ref())))
+        ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "what-if edit (Shift+Esc resets)");
+      ImGui::Separator();
+      model_section(view, world, field, types, p.ref());
       ImGui::Separator();
       const bool known = p.type_id >= 0 && static_cast<std::size_t>(p.type_id) < types.size();
       char header[48];

@@ -72,6 +72,20 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
       ImGui::SetNextItemWidth(120);
       if (ImGui::SliderFloat("d unit (m)", &d_unit, 0.1f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
         view.d_unit = d_unit;
+      ImGui::Separator();
+      if (ImGui::BeginMenu("What-if")) {
+        view::WhatIfEditor& edit = view.what_if;
+        if (ImGui::MenuItem("Undo edit", "Ctrl+Z", false, edit.history().can_undo())) edit.undo();
+        if (ImGui::MenuItem("Redo edit", "Ctrl+Y", false, edit.history().can_redo())) edit.redo();
+        const bool selected_edited =
+            view.selected && edit.layer().is_edited(model::ObjectRef::of(*view.selected));
+        if (ImGui::MenuItem("Reset selected player", "Shift+Esc", false, selected_edited))
+          edit.reset(model::ObjectRef::of(*view.selected));
+        if (ImGui::MenuItem("Reset ball", nullptr, false, edit.layer().is_edited(model::ObjectRef::ball())))
+          edit.reset(model::ObjectRef::ball());
+        if (ImGui::MenuItem("Reset all edits", "Esc", false, !edit.empty())) edit.reset_all();
+        ImGui::EndMenu();
+      }
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Server")) {

@@ -22,8 +22,9 @@ struct ScrubberRect {
 };
 ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& source,
                      const std::vector<view::TimelineMark>& marks, const render::FrameStatus& status);
+// The selected player of `world` (the edited world), with the model's numbers for it.
 void inspector_panel(view::ViewState& view, const model::WorldState& world,
-                     const model::PlayerTypes& types);
+                     const model::FieldGeometry& field, const model::PlayerTypes& types);
 void player_types_panel(view::ViewState& view, const model::PlayerTypes& types);
 void help_panel(view::ViewState& view);
 // Shortcut list (shown by the help window, and in README).

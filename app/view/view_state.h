@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "app/view/field_transform.h"
+#include "app/view/what_if_editor.h"
 #include "model/player.h"
 
 namespace fieldlens::view {
@@ -43,6 +44,7 @@ struct ViewState {
   bool show_help = false;
   bool show_open_dialog = false;
   double d_unit = 1.0;             // model-spec "d_unit" (metres per unit of d)
+  WhatIfEditor what_if;            // edits shown over the current show, never in the timeline
 
   double speed() const { return kSpeeds[static_cast<std::size_t>(speed_step)]; }
 };

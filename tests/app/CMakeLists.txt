@@ -50,3 +50,8 @@ target_link_libraries(app_decide_fixture_tests PRIVATE fieldlens_scene fieldlens
                       GTest::gtest_main fieldlens_warnings)
 target_compile_definitions(app_decide_fixture_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
 gtest_discover_tests(app_decide_fixture_tests DISCOVERY_MODE PRE_TEST)
+
+# What-if in the GUI: drags / wheel / Esc / undo over the timeline, headless; inspector numbers.
+add_executable(app_what_if_tests test_what_if.cpp)
+target_link_libraries(app_what_if_tests PRIVATE fieldlens_render GTest::gtest_main fieldlens_warnings)
+gtest_discover_tests(app_what_if_tests DISCOVERY_MODE PRE_TEST)
