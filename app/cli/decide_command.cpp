@@ -13,6 +13,7 @@
 #include "app/cli/decision_json.h"
 #include "app/scene/embedded_formations.h"
 #include "app/scene/scene_file.h"
+#include "app/scene/scene_from_log.h"
 #include "model/decision_text.h"
 #include "model/world_decisions.h"
 #include "monitor/rcg_reader.h"
@@ -24,6 +25,7 @@ struct DecideOptions {
   std::string log_path;
   std::string scene_path;
   std::string cycle;  // "N" or "N.K"
+  std::string save_scene;
   bool json = false;
   std::optional<double> shoot_threshold, d_unit, press_radius, trust_threshold;
   std::optional<std::string> formation_l, formation_r;
@@ -68,6 +70,7 @@ struct Input {
   model::ModelParams params;
   std::string formation_l = "4-4-2", formation_r = "4-4-2";
   nlohmann::json source;
+  std::optional<scene::Scene> pending_scene;  // --save-scene: written once params are final
 };
 
 std::string side_text(model::Side s) { return std::string(1, model::side_char(s)); }
@@ -108,6 +111,8 @@ int run_decide(const DecideOptions& o) {
   if (from_log == from_scene) return bad_usage("give either a LOG or --scene FILE (one of them)");
   if (from_scene && !o.cycle.empty())
     return bad_usage("--cycle applies to a log; a scene file holds one world");
+  if (from_scene && !o.save_scene.empty())
+    return bad_usage("--save-scene applies to a log (a scene is saved already)");
   if (from_log && o.cycle.empty()) return bad_usage("--cycle N (or N.K) is required with a log");
   if (o.shoot_threshold && (!std::isfinite(*o.shoot_threshold) || *o.shoot_threshold < 0))
     return bad_usage("--shoot-threshold must be a finite number >= 0");
@@ -171,6 +176,12 @@ int run_decide(const DecideOptions& o) {
     in.types = gp.player_types;
     in.source = {{"log", o.log_path}, {"cycle", cycle->cycle}, {"sub_step", sub},
                  {"sub_steps", count}};
+    if (!o.save_scene.empty()) {
+      scene::Scene s = scene::scene_from_show(t, *index, o.log_path);
+      if (o.formation_l) s.formation_l = *o.formation_l;
+      if (o.formation_r) s.formation_r = *o.formation_r;
+      in.pending_scene = std::move(s);
+    }
   }
   if (o.shoot_threshold) in.params.shoot_threshold = *o.shoot_threshold;
   if (o.d_unit) in.params.d_unit = *o.d_unit;
@@ -178,6 +189,12 @@ int run_decide(const DecideOptions& o) {
   if (o.trust_threshold) in.params.trust_threshold = *o.trust_threshold;
   if (o.formation_l) in.formation_l = *o.formation_l;
   if (o.formation_r) in.formation_r = *o.formation_r;
+
+  if (in.pending_scene) {
+    in.pending_scene->params = in.params;
+    const std::string error = scene::save_scene_file(*in.pending_scene, o.save_scene);
+    if (!error.empty()) return failure(error);
+  }
 
   const auto fl = scene::embedded_formation(in.formation_l);
   const auto fr = scene::embedded_formation(in.formation_r);
@@ -212,6 +229,8 @@ void add_decide_command(CLI::App& root, CommandRunner& run) {
   cmd->add_option("--cycle", o->cycle,
                   "Cycle of the log: N (the first show of it) or N.K (sub-step K of a stoppage)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->add_option("--save-scene", o->save_scene,
+                  "Also write the log's world as a what-if scene file (JSON) to edit and share");
   cmd->add_option("--shoot-threshold", o->shoot_threshold, "Shoot when S >= this (default 0.6)");
   cmd->add_option("--d-unit", o->d_unit, "Metres per unit of d (default 1)");
   cmd->add_option("--press-radius", o->press_radius, "Press radius of the xi rule in m (default 2)");

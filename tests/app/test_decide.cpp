@@ -212,3 +212,24 @@ TEST(DecideCommand, RealLogCycleAndItsStoppageSubSteps) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DecideCommand, SavedSceneOfALogShowDecidesLikeTheLog) {
+  if (!fs::exists(kGame1)) GTEST_SKIP() << "fixture missing: " << kGame1;
+  const fs::path scene = fs::path(FIELDLENS_TEST_OUTPUT_DIR) / "game1_2000.json";
+  fs::remove(scene);
+  const std::string log_args = kGame1.string() + " --cycle 2000 --formation-r 4-3-3 --d-unit 2";
+  const json from_log = decide_json(log_args + " --save-scene " + scene.string());
+  ASSERT_TRUE(fs::exists(scene));
+  const json from_scene = decide_json("--scene " + scene.string());
+  EXPECT_EQ(from_scene["players"], from_log["players"]);
+  EXPECT_EQ(from_scene["possession"], from_log["possession"]);
+  EXPECT_EQ(from_scene["ball_holder"], from_log["ball_holder"]);
+  EXPECT_EQ(from_scene["formations"]["r"], "4-3-3");
+  EXPECT_EQ(from_scene["params"]["d_unit"], 2.0);
+  EXPECT_EQ(run_fieldlens("decide --scene " + scene.string() + " --save-scene x.json").exit_code, 2);
+  EXPECT_EQ(run_fieldlens("decide " + log_args + " --save-scene /nonexistent/dir/x.json").exit_code, 1);
+}
+
+}  // namespace
