@@ -17,3 +17,7 @@ target_link_libraries(monitor_load_benchmark PRIVATE fieldlens_monitor benchmark
                       fieldlens_warnings)
 target_compile_definitions(monitor_load_benchmark PRIVATE
                            FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
+
+add_executable(decide_benchmark decide_benchmark.cpp ${PROJECT_SOURCE_DIR}/app/cli/decision_json.cpp)
+target_include_directories(decide_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(decide_benchmark PRIVATE fieldlens_scene benchmark::benchmark fieldlens_warnings)
