@@ -60,6 +60,24 @@ struct Scanner {
     v = static_cast<int>(neg ? -x : x);
     return true;
   }
+  // A counter of (c ...): nearly always a plain non-negative integer, read as one; any
+  // other form goes through number() and is truncated as before.
+  bool counter(int& v) {
+    const char* q = p;
+    while (q < end && *q == ' ') ++q;
+    const char* const s = q;
+    unsigned x = 0;
+    while (q < end && static_cast<unsigned>(*q - '0') < 10 && q - s < 9) x = x * 10 + static_cast<unsigned>(*q++ - '0');
+    if (q != s && (q == end || *q == ' ' || *q == ')' || *q == '(')) {
+      p = q;
+      v = static_cast<int>(x);
+      return true;
+    }
+    double d = 0;
+    if (!number(d)) return false;
+    v = static_cast<int>(d);
+    return true;
+  }
   // The same arithmetic as sexpr::parse_double's fast path (exact for <= 15 digits and
   // |exp10| <= 22); anything longer goes to that function.
   bool number(double& v) {
@@ -172,9 +190,8 @@ bool read_player(Scanner& sc, model::Player& pl) {
   if (!sc.tag('c')) return false;
   int k = 0;
   while (!sc.peek(')')) {
-    double v = 0;
-    if (k == static_cast<int>(model::Counter::Count) || !sc.number(v)) return false;
-    pl.counters[k++] = static_cast<int>(v);
+    if (k == static_cast<int>(model::Counter::Count) || !sc.counter(pl.counters[k])) return false;
+    ++k;
   }
   if (k < 11) return false;
   return sc.lit(')') && sc.lit(')');
