@@ -1,5 +1,6 @@
 #include "monitor/fast_show.h"
 
+#include <array>
 #include <cstdint>
 
 #include "monitor/sexpr.h"
@@ -11,13 +12,20 @@ constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                              1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                              1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
+// ' ', '\t', '\n', '\r', '\0': what separates atoms.
+constexpr auto kBlank = [] {
+  std::array<bool, 256> t{};
+  for (unsigned char c : {' ', '\t', '\n', '\r', '\0'}) t[c] = true;
+  return t;
+}();
+
 struct Scanner {
   const char* p;
   const char* end;
 
   bool at_end() const { return p >= end; }
   void ws() {
-    while (p < end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\0')) ++p;
+    while (p < end && kBlank[static_cast<unsigned char>(*p)]) ++p;
   }
   bool lit(char c) {
     ws();
