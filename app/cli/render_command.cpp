@@ -7,10 +7,12 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/cli/commands.h"
 #include "app/headless/headless_renderer.h"
+#include "app/scene/scene_file.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
 
@@ -20,6 +22,7 @@ namespace {
 struct RenderOptions {
   std::string log_path;
   bool sample = false;
+  std::string scene_path;
   std::optional<int> cycle;
   std::string cycles;  // A:B:STEP
   std::string size = "1280x800";
@@ -84,9 +87,44 @@ void progress_bar(std::size_t done, std::size_t total, int cycle) {
   std::fflush(stderr);
 }
 
+int run_scene_render(const RenderOptions& o, view::ViewState view, int width, int height) {
+  if (!o.log_path.empty() || o.sample) return bad_usage("--scene draws the scene's world: give no LOG or --sample");
+  if (o.cycle || !o.cycles.empty()) return bad_usage("--scene has one world: give no --cycle / --cycles");
+  if (o.out.empty()) return bad_usage("--scene needs --out FILE.png");
+  auto loaded = scene::load_scene_file(o.scene_path);
+  if (!loaded) {
+    std::fprintf(stderr, "fieldlens render: %s\n", loaded.error().c_str());
+    return kExitFailure;
+  }
+  const scene::Scene& sc = loaded.value();
+  // The timeline is the scene's base world; its edits go into the what-if layer, as in the GUI.
+  view.what_if.load(sc.what_if);
+  view.d_unit = sc.params.d_unit;
+  if (o.select.empty() && sc.selection && !sc.selection->is_ball) view.selected = sc.selection->player;
+  const view::WorldListSource source({sc.world}, sc.field, sc.player_types);
+  std::string error;
+  auto renderer = headless::HeadlessRenderer::create(width, height, error);
+  if (!renderer) {
+    std::fprintf(stderr, "fieldlens render: no headless OpenGL: %s\n", error.c_str());
+    return kExitFailure;
+  }
+  render::FrameStatus status;
+  status.source_label = o.scene_path;
+  const headless::Image image = renderer->render(view, source, status, 3);
+  if (!headless::write_png(o.out, image, error)) {
+    std::fprintf(stderr, "fieldlens render: %s\n", error.c_str());
+    return kExitFailure;
+  }
+  std::printf("%s\n", o.out.c_str());
+  return kExitOk;
+}
+
 int run_render(const RenderOptions& o) {
-  if (o.sample == !o.log_path.empty()) return bad_usage("give a LOG or --sample (exactly one)");
-  if (o.cycle.has_value() == !o.cycles.empty()) return bad_usage("give --cycle N or --cycles A:B:STEP (exactly one)");
+  const bool scene = !o.scene_path.empty();
+  if (!scene && o.sample == !o.log_path.empty())
+    return bad_usage("give a LOG, --sample or --scene FILE.json (exactly one)");
+  if (!scene && o.cycle.has_value() == !o.cycles.empty())
+    return bad_usage("give --cycle N or --cycles A:B:STEP (exactly one)");
   if (o.cycle && o.out.empty()) return bad_usage("--cycle needs --out FILE.png");
   if (!o.cycles.empty() && o.out_dir.empty()) return bad_usage("--cycles needs --out-dir DIR");
   int width = 0, height = 0;
@@ -115,6 +153,7 @@ int run_render(const RenderOptions& o) {
     view.selected = parse_player(o.select);
     if (!view.selected) return bad_usage("--select must be l1..l11 or r1..r11, got '" + o.select + "'");
   }
+  if (scene) return run_scene_render(o, std::move(view), width, height);
 
   const monitor::LoadResult loaded = o.sample ? view::load_sample() : monitor::load_rcg_file(o.log_path);
   const std::string label = o.sample ? view::sample_name() : o.log_path;
@@ -185,6 +224,8 @@ void add_render_command(CLI::App& root, CommandRunner& run) {
   CLI::App* cmd = root.add_subcommand("render", "Render the viewer's frame of a cycle to PNG, headless (no display needed)");
   cmd->add_option("log", options->log_path, "Game log (.rcg or .rcg.gz)");
   cmd->add_flag("--sample", options->sample, "Use the bundled sample game instead of a log");
+  cmd->add_option("--scene", options->scene_path,
+                  "A what-if scene (JSON): draws its world with its edits applied (needs --out)");
   cmd->add_option("--cycle", options->cycle, "The cycle to draw (its first show)");
   cmd->add_option("--cycles", options->cycles, "A series A:B[:STEP] (needs --out-dir)");
   cmd->add_option("--size", options->size, "Frame size WxH")->capture_default_str();
