@@ -75,6 +75,9 @@ struct Input {
 
 std::string side_text(model::Side s) { return std::string(1, model::side_char(s)); }
 
+// JSON writes a non-finite number (a broken show) as null: print it as nan, never throw.
+double num(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+
 void print_table(const model::WorldState& world, const model::WorldDecisions& d,
                  const nlohmann::json& out) {
   std::printf("cycle %d (%s): possession %s, ball (%.2f, %.2f)", world.cycle,
@@ -92,16 +95,14 @@ void print_table(const model::WorldState& world, const model::WorldDecisions& d,
     std::string target = "-";
     if (p["target"].is_array()) {
       char buf[48];
-      std::snprintf(buf, sizeof buf, "(%.1f, %.1f)", p["target"][0].get<double>(),
-                    p["target"][1].get<double>());
+      std::snprintf(buf, sizeof buf, "(%.1f, %.1f)", num(p["target"][0]), num(p["target"][1]));
       target = buf;
     }
     const std::string pass = p["pass_to"].is_null() ? "-" : std::to_string(p["pass_to"].get<int>());
     std::printf("%-4s %4d %7.2f %7.2f %6.2f %6.3f %2d %7.4f %9.3g  %-9s %-15s %4s  %s\n",
-                p["side"].get<std::string>().c_str(), p["unum"].get<int>(), p["x"].get<double>(),
-                p["y"].get<double>(), p["d"].get<double>(), p["alpha"].get<double>(),
-                p["xi"].get<int>(), p["shooting_success"].get<double>(),
-                p["defensive"].get<double>(), p["decision"].get<std::string>().c_str(),
+                p["side"].get<std::string>().c_str(), p["unum"].get<int>(), num(p["x"]),
+                num(p["y"]), num(p["d"]), num(p["alpha"]), p["xi"].get<int>(),
+                num(p["shooting_success"]), num(p["defensive"]), p["decision"].get<std::string>().c_str(),
                 target.c_str(), pass.c_str(), p["reason"].get<std::string>().c_str());
   }
 }
