@@ -109,5 +109,25 @@ TEST(DecoderFast, PointingPlayersAndPenaltyScores) {
   EXPECT_EQ(quick.play_mode, model::PlayMode::PlayOn);
 }
 
+// Counters are read as plain integers; any other spelling still goes through the number
+// scan and is truncated like the general decoder does.
+TEST(DecoderFast, CountersInOtherSpellingsMatchTheGeneralDecoder) {
+  const std::string text =
+      "(show 4 ((b) 0 0 0 0) ((l 1) 0 0x1 0 0 0 0 0 0 (v h 90) (s 8000 1 1) "
+      "(c 2.0 1e1 -3 7.9 0 0 0 0 0 0 123456789 1234567890)))";
+  model::WorldState general, quick;
+  ASSERT_FALSE(decode_show(text, general, model::PlayMode::PlayOn, {}));
+  bool pm = false, tm = false;
+  ASSERT_TRUE(fast_decode_show(text, quick, model::PlayMode::PlayOn, {}, pm, tm));
+  expect_identical(general, quick, "counters");
+  const model::Player& p = quick.player(model::Side::Left, 1);
+  EXPECT_EQ(p.counters[0], 2);
+  EXPECT_EQ(p.counters[1], 10);
+  EXPECT_EQ(p.counters[2], -3);
+  EXPECT_EQ(p.counters[3], 7);
+  EXPECT_EQ(p.counters[10], 123456789);
+  EXPECT_EQ(p.counters[11], 1234567890);
+}
+
 }  // namespace
 }  // namespace monitor
