@@ -30,12 +30,13 @@ void model_section(const view::ViewState& view, const model::WorldState& world, 
   if (a->believe && a->holder)
     ImGui::Text("Believe to %c%d %.3g%s", model::side_char(a->holder->side), a->holder->unum, *a->believe,
                 a->trusted ? " (trusted)" : "");
+  else if (a->holder && a->holder->side != player.side)
+    ImGui::Text("holder %c%d (opponent)", model::side_char(a->holder->side), a->holder->unum);
   else if (a->holder)
     ImGui::TextUnformatted("ball holder");
   if (a->decision) {
-    ImGui::TextUnformatted(std::string(model::role_name(a->decision->role)).c_str());
-    ImGui::SameLine();
-    ImGui::TextWrapped("%s", a->reason.c_str());
+    const std::string role(model::role_name(a->decision->role));
+    ImGui::TextWrapped("%s: %s", role.c_str(), a->reason.c_str());
   }
 }
 

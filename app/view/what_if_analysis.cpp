@@ -29,7 +29,8 @@ std::optional<PlayerAnalysis> analyse_player(const model::WorldState& world, con
   const model::WorldDecisions all = model::decide_all(world, field, types, {*formation, *formation}, params);
   if (all.holder) {
     a.holder = all.holder->player;
-    if (!(all.holder->player == player)) {
+    // Believe weighs a teammate's message (Model 3): only the holder's own side hears it.
+    if (all.holder->player.side == player.side && !(all.holder->player == player)) {
       const model::Player& h = world.player(all.holder->player.side, all.holder->player.unum);
       a.believe = model::believe((h.position - p.position).norm());
       a.trusted = model::trusted(*a.believe, params.trust_threshold);

@@ -25,7 +25,7 @@ struct PlayerAnalysis {
   Eigen::Vector2d paper_gradient{0, 0};  // (dD/dd, dD/dalpha), formula (4)
   model::Vec2 field_gradient = model::Vec2::Zero();  // grad D per metre
   std::optional<model::PlayerRef> holder;             // the model's ball holder
-  std::optional<double> believe;                      // to the holder (none: is the holder / none)
+  std::optional<double> believe;                      // to a teammate holder (else none)
   bool trusted = false;
   std::optional<model::PlayerDecision> decision;  // none without a formation
   std::string reason;                             // explain(decision)

@@ -76,10 +76,15 @@ void WhatIfEditor::load(model::WhatIfLayer layer) {
 std::optional<model::ObjectRef> pick_object(const model::WorldState& world, const FieldTransform& transform,
                                             const model::Vec2& screen_point, double ball_pixels,
                                             double player_pixels) {
-  const model::Vec2 ball = transform.to_screen(world.ball.position);
-  if ((ball - screen_point).norm() <= ball_pixels) return model::ObjectRef::ball();
-  if (const auto player = pick_player(world, transform, screen_point, player_pixels))
-    return model::ObjectRef::of(*player);
+  const auto player = pick_player(world, transform, screen_point, player_pixels);
+  const double ball = (transform.to_screen(world.ball.position) - screen_point).norm();
+  if (ball <= ball_pixels) {
+    // The ball at a player's feet: whichever centre is nearer the pointer.
+    if (!player) return model::ObjectRef::ball();
+    const model::Vec2 at = transform.to_screen(world.player(player->side, player->unum).position);
+    if (ball < (at - screen_point).norm()) return model::ObjectRef::ball();
+  }
+  if (player) return model::ObjectRef::of(*player);
   return std::nullopt;
 }
 

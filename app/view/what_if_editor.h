@@ -47,8 +47,8 @@ class WhatIfEditor {
   std::uint64_t revision_ = 0;
 };
 
-// The object under `screen_point` in `world`: the ball when it is within `ball_pixels`,
-// else the nearest on-pitch player within `player_pixels` (pick_player).
+// The object under `screen_point` in `world`: the nearest on-pitch player within
+// `player_pixels` (pick_player), or the ball when it is within `ball_pixels` and nearer.
 std::optional<model::ObjectRef> pick_object(const model::WorldState& world, const FieldTransform& transform,
                                             const model::Vec2& screen_point, double ball_pixels,
                                             double player_pixels);

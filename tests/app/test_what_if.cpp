@@ -25,7 +25,7 @@ using model::Side;
 
 constexpr PlayerRef kL9{Side::Left, 9};
 constexpr PlayerRef kR5{Side::Right, 5};
-// L9 is grabbed this far from its centre: the ball lies 0.63 m from it, within the ball's pick.
+// L9 is grabbed this far from its centre, away from the ball 0.63 m beside it.
 const model::Vec2 kGrabL9{-0.4, -0.3};
 
 class WhatIfUi : public ::testing::Test {
@@ -207,9 +207,12 @@ TEST(WhatIfAnalysis, TheInspectorNumbersAreTheModelFunctions) {
   EXPECT_EQ(a->paper_gradient, model::paper_gradient(a->own_d, a->own_alpha));
   ASSERT_TRUE(a->holder);
   EXPECT_EQ(*a->holder, kL9);
-  ASSERT_TRUE(a->believe);
-  const double dist = (world.player(kL9.side, kL9.unum).position - world.player(kR5.side, kR5.unum).position).norm();
-  EXPECT_DOUBLE_EQ(*a->believe, model::believe(dist));
+  EXPECT_FALSE(a->believe);  // the holder is an opponent: no message to weigh
+  const auto l5 = view::analyse_player(world, field, types, {Side::Left, 5}, 1.0, render::default_formation());
+  ASSERT_TRUE(l5 && l5->believe);
+  const double dist = (world.player(kL9.side, kL9.unum).position - world.player(Side::Left, 5).position).norm();
+  EXPECT_DOUBLE_EQ(*l5->believe, model::believe(dist));
+  EXPECT_EQ(l5->trusted, model::trusted(*l5->believe, model::ModelParams{}.trust_threshold));
   EXPECT_FALSE(a->reason.empty());
   EXPECT_FALSE(view::analyse_player(world, field, types, {Side::Left, 12}, 1.0, std::nullopt));
 }
