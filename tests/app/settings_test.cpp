@@ -37,7 +37,7 @@ TEST(Settings, BrokenOrOddFilesGiveDefaultsAndAWarning) {
 
 TEST(Settings, RecentListIsCapped) {
   Settings s;
-  for (int i = 0; i < 25; ++i) add_recent(s, "f" + std::to_string(i));
+  for (int i = 0; i < 25; ++i) add_recent(s, std::string("f").append(std::to_string(i)));
   EXPECT_EQ(s.recent_files.size(), kMaxRecent);
   EXPECT_EQ(s.recent_files.front(), "f24");
 }
