@@ -11,24 +11,15 @@
 #include <sys/wait.h>
 
 #include "app/headless/image.h"
+#include "tests/support/cli_run.h"
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout + stderr
-};
+using fieldlens::test::CliRun;
+using fieldlens::test::Stderr;
 
 CliRun run_env(const std::string& env_prefix, const std::string& args) {
-  const std::string command = env_prefix + " " + std::string(FIELDLENS_BINARY) + " " + args + " 2>&1";
-  CliRun r;
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) return r;
-  std::array<char, 512> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe.get())) r.output += buf.data();
-  const int status = pclose(pipe.release());
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return fieldlens::test::run_fieldlens(args, Stderr::Merge, env_prefix);
 }
 
 CliRun run(const std::string& args) { return run_env("", args); }

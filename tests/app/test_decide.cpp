@@ -13,33 +13,21 @@
 #include <vector>
 
 #include "monitor/rcg_reader.h"
+#include "tests/support/cli_run.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct ProcessRun {
-  int exit_code = -1;
-  std::string out;
-};
+using ProcessRun = fieldlens::test::CliRun;
 
-ProcessRun run_fieldlens(const std::string& args) {
-  const std::string command = std::string(FIELDLENS_BINARY) + " " + args + " 2>/dev/null";
-  ProcessRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (const std::size_t n = fread(buf, 1, sizeof buf, pipe)) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+ProcessRun run_fieldlens(const std::string& args) { return fieldlens::test::run_fieldlens(args); }
 
 json decide_json(const std::string& args) {
   const ProcessRun r = run_fieldlens("decide " + args + " --json");
   EXPECT_EQ(r.exit_code, 0) << args;
-  return json::parse(r.out, nullptr, false);
+  return json::parse(r.output, nullptr, false);
 }
 
 const json* find_player(const json& out, const json& want) {
@@ -144,9 +132,9 @@ TEST(DecideCommand, ModelParamsFromTheCommandLineWin) {
 TEST(DecideCommand, TextTableHasOneLinePerPlayer) {
   const ProcessRun r = run_fieldlens("decide --scene " + (scenes_dir() / "hold.json").string());
   ASSERT_EQ(r.exit_code, 0);
-  EXPECT_NE(r.out.find("ball holder l 10"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("hold"), std::string::npos);
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2 + 9);  // 2 header lines, 9 players
+  EXPECT_NE(r.output.find("ball holder l 10"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("hold"), std::string::npos);
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 2 + 9);  // 2 header lines, 9 players
 }
 
 TEST(DecideCommand, BadArgumentsExit2AndBadFilesExit1) {

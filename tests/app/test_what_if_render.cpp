@@ -12,24 +12,14 @@
 
 #include "app/headless/image.h"
 #include "app/scene/scene_file.h"
+#include "tests/support/cli_run.h"
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout + stderr
-};
+using fieldlens::test::CliRun;
 
 CliRun run(const std::string& args) {
-  const std::string command = std::string(FIELDLENS_BINARY) + " " + args + " 2>&1";
-  CliRun r;
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) return r;
-  std::array<char, 512> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe.get())) r.output += buf.data();
-  const int status = pclose(pipe.release());
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return fieldlens::test::run_fieldlens(args, fieldlens::test::Stderr::Merge);
 }
 
 std::filesystem::path out_dir() {

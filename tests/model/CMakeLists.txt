@@ -14,6 +14,7 @@ gtest_discover_tests(model_tests DISCOVERY_MODE PRE_TEST)
 add_executable(eval_command_tests eval_command_test.cpp)
 target_link_libraries(eval_command_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
                       fieldlens_warnings)
+target_include_directories(eval_command_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(eval_command_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>")
 add_dependencies(eval_command_tests fieldlens)
 gtest_discover_tests(eval_command_tests DISCOVERY_MODE PRE_TEST)

@@ -9,26 +9,15 @@
 #include <numbers>
 #include <string>
 
+#include "tests/support/cli_run.h"
+
 namespace {
 
-struct EvalRun {
-  int exit_code = -1;
-  std::string out;
-};
+using fieldlens::test::CliRun;
 
-EvalRun run_fieldlens(const std::string& args) {
-  const std::string command = std::string(FIELDLENS_BINARY) + " " + args + " 2>/dev/null";
-  EvalRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (const std::size_t n = fread(buf, 1, sizeof buf, pipe)) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun run_fieldlens(const std::string& args) { return fieldlens::test::run_fieldlens(args); }
 
-EvalRun run_eval(const std::string& args) { return run_fieldlens("eval " + args); }
+CliRun run_eval(const std::string& args) { return run_fieldlens("eval " + args); }
 
 TEST(EvalCommand, BadArgumentsExitWithCode2) {
   for (const char* args : {
@@ -53,9 +42,9 @@ TEST(EvalCommand, BadArgumentsExitWithCode2) {
 
 TEST(EvalCommand, JsonHasTheDocumentedKeysAndValues) {
   // alpha = pi/2 at 7.01 m (half the goal width) in front of the goal centre.
-  const EvalRun r = run_eval("--x 45.49 --y 0 --json");
-  ASSERT_EQ(r.exit_code, 0) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const CliRun r = run_eval("--x 45.49 --y 0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
   for (const char* key : {"d", "alpha", "xi", "shooting_success", "defensive", "field_gradient",
                           "paper_gradient"})
     EXPECT_TRUE(j.contains(key)) << key;
@@ -72,33 +61,33 @@ TEST(EvalCommand, JsonHasTheDocumentedKeysAndValues) {
 }
 
 TEST(EvalCommand, OpponentsGiveXiAndRightSideAttacksMinusX) {
-  EvalRun r = run_eval("--x 40 --y 0 --opponents '50,0; 39,1; 0,0' --json");
+  CliRun r = run_eval("--x 40 --y 0 --opponents '50,0; 39,1; 0,0' --json");
   ASSERT_EQ(r.exit_code, 0);
-  nlohmann::json j = nlohmann::json::parse(r.out);
+  nlohmann::json j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["xi"].get<int>(), 2);
   EXPECT_EQ(j["xi_in_triangle"].get<int>(), 1);
   EXPECT_EQ(j["xi_pressing"].get<int>(), 1);
 
   r = run_eval("--x -40 --y 0 --side r --xi 3 --d-unit 2 --json");
   ASSERT_EQ(r.exit_code, 0);
-  j = nlohmann::json::parse(r.out);
+  j = nlohmann::json::parse(r.output);
   EXPECT_NEAR(j["d"].get<double>(), 6.25, 1e-12);
   EXPECT_EQ(j["xi"].get<int>(), 3);
   EXPECT_GT(j["field_gradient"][0].get<double>(), 0);  // right's own goal at +52.5
 }
 
 TEST(EvalCommand, TableWithoutJson) {
-  const EvalRun r = run_eval("--x 40 --y 5");
+  const CliRun r = run_eval("--x 40 --y 5");
   ASSERT_EQ(r.exit_code, 0);
-  EXPECT_NE(r.out.find("Shooting_Success"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("grad D (field)"), std::string::npos) << r.out;
+  EXPECT_NE(r.output.find("Shooting_Success"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("grad D (field)"), std::string::npos) << r.output;
 }
 
 TEST(BenchCommand, UnknownNameExits2AndJsonHasEachName) {
   EXPECT_EQ(run_fieldlens("bench no_such_benchmark").exit_code, 2);
-  const EvalRun r = run_fieldlens("bench decide_all --json");
+  const CliRun r = run_fieldlens("bench decide_all --json");
   ASSERT_EQ(r.exit_code, 0);
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = nlohmann::json::parse(r.output);
   ASSERT_TRUE(j.contains("decide_all"));
   EXPECT_GT(j["decide_all"].get<double>(), 0);
   EXPECT_EQ(j.size(), 1u);
