@@ -41,6 +41,15 @@ void put_hex_state(std::string& out, std::uint32_t state) {
 
 void put_team_name(std::string& out, const std::string& name) { out += name.empty() ? "null" : name; }
 
+// One `(name value)` pair of a parameter line.
+void put_named_number(std::string& out, std::string_view name, double value) {
+  out += '(';
+  out += name;
+  out += ' ';
+  put_number(out, value);
+  out += ')';
+}
+
 void put_params(std::string& out, std::string_view head, const model::ParamSet& numbers,
                 const StringParams& strings) {
   out += '(';
@@ -50,20 +59,17 @@ void put_params(std::string& out, std::string_view head, const model::ParamSet& 
   // Merged in name order, as the server prints them.
   while (n != numbers.values.end() || s != strings.end()) {
     const bool take_number = s == strings.end() || (n != numbers.values.end() && n->first < s->first);
-    out += '(';
     if (take_number) {
-      out += n->first;
-      out += ' ';
-      put_number(out, n->second);
+      put_named_number(out, n->first, n->second);
       ++n;
     } else {
+      out += '(';
       out += s->first;
       out += " \"";
       out += s->second;
-      out += '"';
+      out += "\")";
       ++s;
     }
-    out += ')';
   }
   out += ")\n";
 }
@@ -73,14 +79,8 @@ void put_player_type(std::string& out, const model::PlayerType& type, const mode
     out += "(player_type (id ";
     put_int(out, type.id);
     out += ')';
-    for (const auto& [name, value] : all.values) {
-      if (name == "id") continue;
-      out += '(';
-      out += name;
-      out += ' ';
-      put_number(out, value);
-      out += ')';
-    }
+    for (const auto& [name, value] : all.values)
+      if (name != "id") put_named_number(out, name, value);
     out += ")\n";
     return;
   }
@@ -96,13 +96,7 @@ void put_player_type(std::string& out, const model::PlayerType& type, const mode
   out += "(player_type (id ";
   put_int(out, type.id);
   out += ')';
-  for (const auto& [name, value] : fields) {
-    out += '(';
-    out += name;
-    out += ' ';
-    put_number(out, value);
-    out += ')';
-  }
+  for (const auto& [name, value] : fields) put_named_number(out, name, value);
   out += ")\n";
 }
 
