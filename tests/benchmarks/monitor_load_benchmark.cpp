@@ -10,32 +10,19 @@
 #include <string>
 
 #include "monitor/rcg_reader.h"
+#include "tests/support/fixture_files.h"
 
 namespace {
 
 const std::string kGame1 = std::string(FIELDLENS_FIXTURES_DIR) + "/game1_v6.rcg.gz";
 
 const std::string& packed_game1() {
-  static const std::string bytes = [] {
-    std::ifstream in(kGame1, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }();
+  static const std::string bytes = fieldlens::test::read_file(kGame1);
   return bytes;
 }
 
 const std::string& plain_game1() {
-  static const std::string text = [] {
-    std::string out;
-    gzFile f = gzopen(kGame1.c_str(), "rb");
-    if (f == nullptr) return out;
-    char buf[1 << 16];
-    int n = 0;
-    while ((n = gzread(f, buf, sizeof(buf))) > 0) out.append(buf, static_cast<std::size_t>(n));
-    gzclose(f);
-    return out;
-  }();
+  static const std::string text = fieldlens::test::gunzip_file(kGame1);
   return text;
 }
 

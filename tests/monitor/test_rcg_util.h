@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/fixture_files.h"
+
 namespace monitor::test {
 
 inline std::string fixture_path(const std::string& name) {
@@ -29,24 +31,8 @@ inline bool have_fixture(const std::string& name) {
                    << " is absent (set FIELDLENS_FIXTURES_DIR)";                          \
   } while (0)
 
-inline std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Whole gzip file unpacked.
-inline std::string gunzip_file(const std::string& path) {
-  std::string out;
-  gzFile f = gzopen(path.c_str(), "rb");
-  if (f == nullptr) return out;
-  char buf[1 << 16];
-  int n = 0;
-  while ((n = gzread(f, buf, sizeof(buf))) > 0) out.append(buf, static_cast<std::size_t>(n));
-  gzclose(f);
-  return out;
-}
+using fieldlens::test::gunzip_file;
+using fieldlens::test::read_file;
 
 // One zlib datagram of a compressed monitor stream (sync flush, no stream end).
 inline std::optional<std::string> inflate_datagram(const std::string& in) {
