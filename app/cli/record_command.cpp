@@ -135,8 +135,8 @@ int record(const RecordOptions& o) {
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    // The server sends every param and player_type before the first show; the writer puts
-    // the header out once, so wait for a show before the first sync.
+    // Nothing goes to the file before the first show, so a run that never reaches a game
+    // (no server, wrong port) leaves no header-only log behind.
     if (!timeline->empty() && !writer.sync(*timeline)) break;
 
     if (const int end = ended.load(); end >= 0) {
