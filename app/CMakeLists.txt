@@ -40,6 +40,8 @@ add_library(fieldlens_view STATIC
   view/game_loading.cpp
   view/what_if_editor.cpp
   view/what_if_analysis.cpp
+  view/decision_series.cpp
+  view/decision_strip.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded PRIVATE fieldlens_warnings)

@@ -29,6 +29,8 @@ class GameSession {
 
   const view::ShowSource& source() const { return *source_; }
   const monitor::Timeline& timeline() const { return *timeline_; }
+  // The same timeline, for work that must keep it alive off the UI thread (decision series).
+  std::shared_ptr<const monitor::Timeline> shared_timeline() const { return timeline_; }
   std::string label() const { return label_; }
   bool live() const { return client_ != nullptr; }
   bool loading() const { return loading_.load(); }

@@ -19,7 +19,9 @@
 #include "app/gui/settings.h"
 #include "app/headless/image.h"
 #include "app/render/frame_renderer.h"
+#include "app/render/field_layers.h"
 #include "app/render/gl.h"
+#include "app/view/decision_series.h"
 #include "app/view/playback.h"
 #include "monitor/monitor_commands.h"
 
@@ -144,6 +146,10 @@ int run_window(const WindowOptions& options) {
     bool traced_first = false, traced_loaded = false;
     render::FrameStatus status;
     std::size_t seen_revision = static_cast<std::size_t>(-1);
+    // The decision strip's series: one per timeline and d_unit, grown by its own thread.
+    std::unique_ptr<view::DecisionSeries> decisions;
+    std::shared_ptr<const monitor::Timeline> decisions_timeline;
+    std::size_t decisions_seen = 0;
     int settle_frames = 3;  // ImGui needs a frame or two after a change to settle
     int frames = 0;
     auto last = std::chrono::steady_clock::now();
@@ -152,7 +158,9 @@ int run_window(const WindowOptions& options) {
       // while live or loading (new shows arrive without events).
       double timeout = 0.5;
       if (view.playing) timeout = 1.0 / (view::kShowsPerSecond * view.speed());
-      if (session.live() || session.loading() || (probe && !probe->done())) timeout = std::min(timeout, 0.05);
+      const bool strip_filling = decisions && decisions->size() < session.source().size();
+      if (session.live() || session.loading() || strip_filling || (probe && !probe->done()))
+        timeout = std::min(timeout, 0.05);
       if (settle_frames > 0 || options.exit_after_frames > 0) timeout = 0;
       glfwWaitEventsTimeout(timeout);
 
@@ -163,6 +171,20 @@ int run_window(const WindowOptions& options) {
       if (view::advance_playback(view, dt, session.source().size())) redraw = true;
       if (session.source().revision() != seen_revision) {
         seen_revision = session.source().revision();
+        redraw = true;
+      }
+      if (render::default_formation() &&
+          (!decisions || decisions_timeline != session.shared_timeline() || decisions->config().params.d_unit != view.d_unit)) {
+        decisions.reset();  // its thread stops before the next one starts
+        decisions_timeline = session.shared_timeline();
+        view::SeriesConfig config{{*render::default_formation(), *render::default_formation()}, {}};
+        config.params.d_unit = view.d_unit;
+        decisions = std::make_unique<view::DecisionSeries>(std::make_shared<view::TimelineSource>(decisions_timeline),
+                                                           std::move(config));
+        decisions_seen = 0;
+      }
+      if (decisions && decisions->size() != decisions_seen) {  // the strip fills in
+        decisions_seen = decisions->size();
         redraw = true;
       }
       if (probe && !probe->done()) {
@@ -185,6 +207,7 @@ int run_window(const WindowOptions& options) {
       status.live_status = live_status;
       status.source_label = session.label();
       status.recent_files = settings.recent_files;
+      status.decisions = decisions.get();
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();

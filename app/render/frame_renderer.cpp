@@ -164,7 +164,8 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
 
   float top = 0, bottom = 0;
   if (view.show_ui) top = ui::main_menu(view, status, requests, open_path_buffer_);
-  if (view.show_ui) bottom = ui::kTimelineHeight;
+  const bool strip = view.show_ui && view.show_decision_strip && status.decisions;
+  if (view.show_ui) bottom = ui::kTimelineHeight + (strip ? ui::kDecisionStripHeight : 0.0f);
   field_viewport_ = view::Viewport{{0.0, top}, {io.DisplaySize.x, std::max(1.0f, io.DisplaySize.y - top - bottom)}};
 
   handle_shortcuts(view, source, requests);
@@ -196,10 +197,12 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   draw.PopClipRect();
 
   scrubber_rect_ = {};
+  decision_strip_rect_ = {};
   if (view.show_ui) {
     const auto marks = source.marks();
     const ui::ScrubberRect r = ui::timeline_panel(view, source, marks, status);
     scrubber_rect_ = {r.x, r.y, r.width, r.height};
+    decision_strip_rect_ = {r.strip.x, r.strip.y, r.strip.width, r.strip.height};
     if (view.show_inspector && view.selected) ui::inspector_panel(view, world_, field, types);
     if (view.show_player_types) ui::player_types_panel(view, types);
     if (view.show_help) ui::help_panel(view);
@@ -211,6 +214,7 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
                   view.show_stamina != before.show_stamina || view.speed_step != before.speed_step ||
                   view.show_help != before.show_help || view.show_player_types != before.show_player_types ||
                   view.show_inspector != before.show_inspector ||
+                  view.show_decision_strip != before.show_decision_strip ||
                   view.what_if.revision() != before.what_if.revision();
   return requests;
 }

@@ -15,6 +15,10 @@
 #include "app/view/show_source.h"
 #include "app/view/view_state.h"
 
+namespace fieldlens::view {
+class DecisionSeries;
+}
+
 namespace fieldlens::render {
 
 class HeatmapRenderer;
@@ -27,6 +31,9 @@ struct FrameStatus {
   bool server_offer = false;       // a server answered the probe: offer to connect
   bool recording = false;
   std::vector<std::string> recent_files;
+  // The ball holder's decision per show of the source, for the strip under the scrubber
+  // (none: no strip). Computed by the host off the UI thread; read here only.
+  const view::DecisionSeries* decisions = nullptr;
 };
 
 // What the user asked the host to do this frame (menus, shortcuts).
@@ -65,6 +72,8 @@ class FrameRenderer {
   bool view_changed() const { return view_changed_; }
   // Where the timeline's scrubber was drawn last (zero size without UI): x, y, width, height.
   const std::array<float, 4>& scrubber_rect() const { return scrubber_rect_; }
+  // Where the decision strip was drawn last (zero size when none): x, y, width, height.
+  const std::array<float, 4>& decision_strip_rect() const { return decision_strip_rect_; }
   // What the host clears before drawing this frame's ImGui lists (see field_layers.h).
   const FieldBackground& background() const { return background_; }
 
@@ -87,6 +96,7 @@ class FrameRenderer {
   std::size_t cached_revision_ = 0;
   bool view_changed_ = false;
   std::array<float, 4> scrubber_rect_{};
+  std::array<float, 4> decision_strip_rect_{};
   FieldBackground background_;
   bool dragging_field_ = false;
   bool press_moved_ = false;  // the left button moved since it went down

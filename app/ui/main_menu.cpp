@@ -64,6 +64,7 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
       ImGui::Separator();
       ImGui::MenuItem("Stamina bars", nullptr, &view.show_stamina);
       ImGui::MenuItem("Inspector", nullptr, &view.show_inspector);
+      ImGui::MenuItem("Decision strip", nullptr, &view.show_decision_strip);
       ImGui::MenuItem("Player types", "Ctrl+H", &view.show_player_types);
       ImGui::Separator();
       if (ImGui::MenuItem("Fit pitch", "I")) view.camera = view::fit(view.camera);

@@ -15,10 +15,17 @@ namespace fieldlens::ui {
 float main_menu(view::ViewState& view, const render::FrameStatus& status, render::UiRequests& requests,
                 std::string& open_path_buffer);
 // The timeline strip at the bottom: play/pause, speed, scrubber with goal and play-mode
-// marks. Returns its height.
+// marks and, when the host computes status.decisions, the decision strip under it
+// (possession, the holder's decision, its S over the game with shots and goals marked;
+// hover says cycle + decision + S, a click seeks there). Returns where both were drawn.
 inline constexpr float kTimelineHeight = 58.0f;
+inline constexpr float kDecisionStripHeight = 46.0f;  // added to kTimelineHeight when shown
+struct StripRect {
+  float x = 0, y = 0, width = 0, height = 0;
+};
 struct ScrubberRect {
   float x = 0, y = 0, width = 0, height = 0;
+  StripRect strip;  // zero size when the strip is not shown
 };
 ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& source,
                      const std::vector<view::TimelineMark>& marks, const render::FrameStatus& status);

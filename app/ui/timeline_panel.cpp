@@ -1,5 +1,7 @@
-// The bottom strip: transport buttons, speed, and the scrubber with goals and play-mode
-// changes marked.
+// The bottom strip: transport buttons, speed, the scrubber with goals and play-mode
+// changes marked, and the decision strip under it (possession, the holder's decision and
+// its S over the game).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -7,17 +9,98 @@
 
 #include "app/render/field_layers.h"
 #include "app/ui/panels.h"
+#include "app/view/decision_strip.h"
 #include "app/view/playback.h"
 
 namespace fieldlens::ui {
+namespace {
+
+ImU32 side_colour(model::Side side) {  // the teams' colours on the pitch
+  return side == model::Side::Left ? IM_COL32(255, 215, 0, 255) : IM_COL32(225, 45, 45, 255);
+}
+
+ImU32 action_colour(model::OffensiveAction action) {
+  switch (action) {
+    case model::OffensiveAction::Shoot: return IM_COL32(255, 80, 80, 255);
+    case model::OffensiveAction::Pass: return IM_COL32(90, 170, 255, 255);
+    case model::OffensiveAction::Dribble: return IM_COL32(90, 220, 120, 255);
+    case model::OffensiveAction::Hold: return IM_COL32(150, 150, 160, 255);
+  }
+  return IM_COL32(150, 150, 160, 255);
+}
+
+// Rows from the top: possession, decision, then the plot of S in [0, 1] with the shoot
+// threshold dotted, shots as ticks and goals as lines across it.
+StripRect decision_strip(view::ViewState& view, const view::ShowSource& source, const view::DecisionSeries& series,
+                         const std::vector<view::TimelineMark>& marks, float width) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const std::size_t size = source.size();
+  const ImVec2 o = ImGui::GetCursorScreenPos();
+  const float height = kDecisionStripHeight - ImGui::GetStyle().ItemSpacing.y;
+  ImGui::InvisibleButton("##decision_strip", ImVec2(width, height));
+  const StripRect rect{o.x, o.y, width, height};
+  ImDrawList& draw = *ImGui::GetWindowDrawList();
+  const float band = 5.0f, plot_top = o.y + 2 * band + 3.0f, plot_bottom = o.y + height;
+  draw.AddRectFilled(ImVec2(o.x, o.y), ImVec2(o.x + width, o.y + height), IM_COL32(36, 36, 42, 255), 2.0f);
+  const int columns = std::max(1, static_cast<int>(width));
+  const std::vector<view::StripColumn> cols = view::strip_columns(series, size, columns);
+  const auto s_y = [&](double s) {
+    return plot_bottom - static_cast<float>(std::clamp(s, 0.0, 1.0)) * (plot_bottom - plot_top - 1.0f);
+  };
+  const float threshold_y = s_y(series.config().params.shoot_threshold);
+  for (float x = o.x; x < o.x + width; x += 6.0f)
+    draw.AddLine(ImVec2(x, threshold_y), ImVec2(x + 2.0f, threshold_y), IM_COL32(255, 80, 80, 110));
+  ImVec2 previous;
+  bool has_previous = false;
+  for (int c = 0; c < columns; ++c) {
+    const view::StripColumn& col = cols[static_cast<std::size_t>(c)];
+    const float x = o.x + static_cast<float>(c);
+    if (col.possession) draw.AddRectFilled(ImVec2(x, o.y), ImVec2(x + 1.0f, o.y + band), side_colour(*col.possession));
+    if (col.action)
+      draw.AddRectFilled(ImVec2(x, o.y + band + 1.0f), ImVec2(x + 1.0f, o.y + 2 * band + 1.0f), action_colour(*col.action));
+    if (std::isnan(col.max_s)) {
+      has_previous = false;
+      continue;
+    }
+    const ImVec2 point(x + 0.5f, s_y(col.max_s));
+    if (has_previous) draw.AddLine(previous, point, IM_COL32(230, 230, 240, 220), 1.0f);
+    else draw.AddRectFilled(ImVec2(point.x - 0.5f, point.y - 0.5f), ImVec2(point.x + 0.5f, point.y + 0.5f), IM_COL32(230, 230, 240, 220));
+    previous = point;
+    has_previous = true;
+    if (col.shot) draw.AddTriangleFilled(ImVec2(x - 3.0f, plot_top - 1.0f), ImVec2(x + 3.0f, plot_top - 1.0f),
+                                         ImVec2(x + 0.5f, plot_top + 5.0f), IM_COL32(255, 80, 80, 255));
+  }
+  for (const view::TimelineMark& m : marks) {
+    if (m.kind != view::TimelineMark::Kind::Goal) continue;
+    const float x = static_cast<float>(view::scrub_x(m.show_index, o.x, width, size));
+    draw.AddLine(ImVec2(x, plot_top), ImVec2(x, plot_bottom), IM_COL32(255, 90, 60, 255), 2.0f);
+  }
+  if (size) {
+    const float x = static_cast<float>(view::scrub_x(view.current, o.x, width, size));
+    draw.AddLine(ImVec2(x, o.y), ImVec2(x, plot_bottom), IM_COL32(230, 230, 240, 160), 1.0f);
+  }
+  if (ImGui::IsItemHovered() && size) {
+    const std::size_t i = view::scrub_index(io.MousePos.x, o.x, width, size);
+    ImGui::SetTooltip("%s", view::strip_hover_text(series, source, i).c_str());
+  }
+  if (ImGui::IsItemActive() && size) {
+    view.playing = false;
+    view::seek(view, view::scrub_index(io.MousePos.x, o.x, width, size), size);
+  }
+  return rect;
+}
+
+}  // namespace
 
 ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& source,
                      const std::vector<view::TimelineMark>& marks, const render::FrameStatus& status) {
   const ImGuiIO& io = ImGui::GetIO();
   const std::size_t size = source.size();
   ScrubberRect rect;
-  ImGui::SetNextWindowPos(ImVec2(0, io.DisplaySize.y - kTimelineHeight));
-  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, kTimelineHeight));
+  const bool strip = view.show_decision_strip && status.decisions;
+  const float panel_height = kTimelineHeight + (strip ? kDecisionStripHeight : 0.0f);
+  ImGui::SetNextWindowPos(ImVec2(0, io.DisplaySize.y - panel_height));
+  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, panel_height));
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                  ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (ImGui::Begin("##timeline", nullptr, flags)) {
@@ -50,7 +133,7 @@ ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& sourc
     const float width = ImGui::GetContentRegionAvail().x;
     const float height = 16.0f;
     ImGui::InvisibleButton("##scrubber", ImVec2(width, height));
-    rect = ScrubberRect{origin.x, origin.y, width, height};
+    rect = ScrubberRect{origin.x, origin.y, width, height, {}};
     ImDrawList& draw = *ImGui::GetWindowDrawList();
     draw.AddRectFilled(origin, ImVec2(origin.x + width, origin.y + height), IM_COL32(50, 50, 56, 255), 3.0f);
     for (const view::TimelineMark& m : marks) {
@@ -76,6 +159,7 @@ ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& sourc
         if (std::abs(view::scrub_x(m.show_index, origin.x, width, size) - io.MousePos.x) < 3) label = &m.label;
       ImGui::SetTooltip("cycle %d%s%s", source.cycle(i), label ? "  " : "", label ? label->c_str() : "");
     }
+    if (strip) rect.strip = decision_strip(view, source, *status.decisions, marks, width);
   }
   ImGui::End();
   return rect;

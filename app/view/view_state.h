@@ -40,6 +40,7 @@ struct ViewState {
   bool show_ui = true;             // menus, panels, timeline
   bool show_stamina = false;
   bool show_inspector = true;
+  bool show_decision_strip = true;  // under the scrubber, when the host computes the series
   bool show_player_types = false;
   bool show_help = false;
   bool show_open_dialog = false;

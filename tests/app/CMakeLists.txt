@@ -3,6 +3,13 @@ add_executable(app_view_tests field_transform_test.cpp playback_test.cpp timelin
 target_link_libraries(app_view_tests PRIVATE fieldlens_view GTest::gtest_main fieldlens_warnings)
 gtest_discover_tests(app_view_tests DISCOVERY_MODE PRE_TEST)
 
+# The decision strip's series (off the UI thread) against decide_all, and its columns.
+add_executable(app_decision_series_tests decision_series_test.cpp)
+target_link_libraries(app_decision_series_tests PRIVATE fieldlens_view fieldlens_scene GTest::gtest_main
+                      fieldlens_warnings)
+target_compile_definitions(app_decision_series_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
+gtest_discover_tests(app_decision_series_tests DISCOVERY_MODE PRE_TEST)
+
 add_executable(app_render_tests headless_ui_test.cpp heatmap_gpu_test.cpp screenshot_test.cpp
                timeline_source_test.cpp)
 target_link_libraries(app_render_tests PRIVATE fieldlens_render GTest::gtest_main fieldlens_warnings)

@@ -7,6 +7,9 @@
 #include "imgui.h"
 
 #include "app/headless/headless_renderer.h"
+#include "app/render/field_layers.h"
+#include "app/ui/panels.h"
+#include "app/view/decision_series.h"
 #include "app/view/keys.h"
 #include "app/view/playback.h"
 #include "scene.h"
@@ -140,6 +143,31 @@ TEST_F(HeadlessUi, DraggingTheScrubberSeeks) {
   EXPECT_EQ(view_.current, view::scrub_index(x + 0.75 * w, x, w, source_->size()));
   EXPECT_GT(view_.current, 40u);
   EXPECT_FALSE(view_.playing);
+}
+
+TEST_F(HeadlessUi, TheDecisionStripSitsUnderTheScrubberAndAClickSeeks) {
+  EXPECT_EQ(renderer_->renderer().decision_strip_rect()[2], 0.0f);  // no series from the host: no strip
+  const double field_height = renderer_->renderer().field_viewport().size.y();
+  ASSERT_TRUE(render::default_formation());
+  const model::Formation& f = *render::default_formation();
+  view::DecisionSeries series(std::make_shared<view::WorldListSource>(*source_), view::SeriesConfig{{f, f}, {}});
+  ASSERT_TRUE(series.wait_for(source_->size(), 20000));
+  status_.decisions = &series;
+  idle(2);
+  const auto [x, y, w, h] = renderer_->renderer().decision_strip_rect();
+  ASSERT_GT(w, 100.0f);
+  ASSERT_GT(h, 20.0f);
+  const auto scrubber = renderer_->renderer().scrubber_rect();
+  EXPECT_GE(y, scrubber[1] + scrubber[3]);  // under the scrubber
+  EXPECT_NEAR(renderer_->renderer().field_viewport().size.y(), field_height - ui::kDecisionStripHeight, 0.5);
+  click(x + 0.4 * w, y + h / 2);
+  EXPECT_EQ(view_.current, view::scrub_index(x + 0.4 * w, x, w, source_->size()));
+  EXPECT_GT(view_.current, 10u);
+  view_.show_decision_strip = false;  // View > Decision strip off
+  idle();
+  EXPECT_EQ(renderer_->renderer().decision_strip_rect()[2], 0.0f);
+  EXPECT_NEAR(renderer_->renderer().field_viewport().size.y(), field_height, 0.5);
+  status_.decisions = nullptr;
 }
 
 TEST_F(HeadlessUi, WheelZoomsAboutTheCursorAndIFits) {
