@@ -12,7 +12,9 @@
 
 #include "app/cli/commands.h"
 #include "app/headless/headless_renderer.h"
+#include "app/render/field_layers.h"
 #include "app/scene/scene_file.h"
+#include "app/view/decision_series.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
 
@@ -192,13 +194,23 @@ int run_render(const RenderOptions& o) {
     std::fprintf(stderr, "fieldlens render: no headless OpenGL: %s\n", error.c_str());
     return kExitFailure;
   }
-  const view::TimelineSource source(loaded.timeline);
+  const auto source = std::make_shared<view::TimelineSource>(loaded.timeline);
   render::FrameStatus status;
   status.source_label = label;
+  // The window's decision strip, with the whole log decided first (~80 ms a game).
+  std::unique_ptr<view::DecisionSeries> decisions;
+  if (view.show_ui && render::default_formation()) {
+    const model::Formation& f = *render::default_formation();
+    view::SeriesConfig config{{f, f}, {}};
+    config.params.d_unit = view.d_unit;
+    decisions = std::make_unique<view::DecisionSeries>(source, std::move(config));
+    decisions->wait_for(source->size(), 600000);
+    status.decisions = decisions.get();
+  }
   std::size_t done = 0;
   for (const auto& [cycle, index] : frames) {
     view.current = index;
-    const headless::Image image = renderer->render(view, source, status, 3);
+    const headless::Image image = renderer->render(view, *source, status, 3);
     std::string path = o.out;
     if (!o.cycle) {
       char name[32];

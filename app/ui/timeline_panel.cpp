@@ -29,7 +29,7 @@ ImU32 action_colour(model::OffensiveAction action) {
   return IM_COL32(150, 150, 160, 255);
 }
 
-// Rows from the top: possession, decision, then the plot of S in [0, 1] with the shoot
+// Rows from the top: possession, decision, then the plot of S (log scale) with the shoot
 // threshold dotted, shots as ticks and goals as lines across it.
 StripRect decision_strip(view::ViewState& view, const view::ShowSource& source, const view::DecisionSeries& series,
                          const std::vector<view::TimelineMark>& marks, float width) {
@@ -44,9 +44,13 @@ StripRect decision_strip(view::ViewState& view, const view::ShowSource& source, 
   draw.AddRectFilled(ImVec2(o.x, o.y), ImVec2(o.x + width, o.y + height), IM_COL32(36, 36, 42, 255), 2.0f);
   const int columns = std::max(1, static_cast<int>(width));
   const std::vector<view::StripColumn> cols = view::strip_columns(series, size, columns);
+  // S spans decades (0.0004 midfield, 0.6 to shoot): a log scale from 1e-5 to 1, faint decades.
   const auto s_y = [&](double s) {
-    return plot_bottom - static_cast<float>(std::clamp(s, 0.0, 1.0)) * (plot_bottom - plot_top - 1.0f);
+    const double t = (std::log10(std::max(s, 1e-5)) + 5.0) / 5.0;
+    return plot_bottom - static_cast<float>(std::clamp(t, 0.0, 1.0)) * (plot_bottom - plot_top - 1.0f);
   };
+  for (const double decade : {1e-4, 1e-3, 1e-2, 1e-1})
+    draw.AddLine(ImVec2(o.x, s_y(decade)), ImVec2(o.x + width, s_y(decade)), IM_COL32(255, 255, 255, 18));
   const float threshold_y = s_y(series.config().params.shoot_threshold);
   for (float x = o.x; x < o.x + width; x += 6.0f)
     draw.AddLine(ImVec2(x, threshold_y), ImVec2(x + 2.0f, threshold_y), IM_COL32(255, 80, 80, 110));
