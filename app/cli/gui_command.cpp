@@ -1,6 +1,7 @@
 // `fieldlens` with no subcommand: the window; with no display, one headless frame instead.
 // Measurement hooks (environment): FIELDLENS_EXIT_AFTER_FRAMES=N, FIELDLENS_SCREENSHOT_AT_EXIT=PNG,
-// FIELDLENS_AUTOPLAY=1, FIELDLENS_TRACE_STARTUP=1 (see BENCHMARKS.md "App: frames").
+// FIELDLENS_AUTOPLAY=1, FIELDLENS_TRACE_STARTUP=1,
+// FIELDLENS_EXIT_WHEN_LOADED=1 (see BENCHMARKS.md "App: frames").
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -73,6 +74,7 @@ int run_gui(const GuiOptions& options) {
   if (const char* shot = std::getenv("FIELDLENS_SCREENSHOT_AT_EXIT")) window.screenshot_at_exit = shot;
   window.autoplay = std::getenv("FIELDLENS_AUTOPLAY") != nullptr;
   window.trace_startup = std::getenv("FIELDLENS_TRACE_STARTUP") != nullptr;
+  window.exit_when_loaded = std::getenv("FIELDLENS_EXIT_WHEN_LOADED") != nullptr;
   const int rc = gui::run_window(window);
   if (rc != 0) std::fprintf(stderr, "fieldlens: could not open a window; try `fieldlens render --sample --cycle 1100 --out f.png`\n");
   return rc == 0 ? kExitOk : kExitFailure;

@@ -1,8 +1,6 @@
 #include "app/gui/game_session.h"
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "app/view/game_loading.h"
 #include "monitor/rcg_reader.h"
@@ -38,28 +36,21 @@ void GameSession::open_sample() {
 }
 
 bool GameSession::open_log(const std::string& path, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open " + path;
-    return false;
-  }
-  auto bytes = std::make_shared<std::string>();
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  *bytes = buffer.str();
-  if (bytes->empty()) {
-    error = path + " is empty";
-    return false;
-  }
+  // Only the open is checked here; reading and parsing happen on the loader thread, so the
+  // window comes up meanwhile (launch time, BENCHMARKS.md "App: frames").
+  std::optional<view::LogFile> file = view::LogFile::open(path, error);
+  if (!file) return false;
   disconnect();
   join_loader();
   auto timeline = std::make_shared<monitor::Timeline>();
   replace(timeline, path);
   loading_ = true;
   auto pending = pending_error_;
-  loader_ = std::thread([this, bytes, timeline, pending, path] {
-    const monitor::LoadResult r = monitor::load_rcg_bytes_into(*bytes, timeline);
-    if (r.error) *pending = path + ": " + r.error->message;
+  loader_ = std::thread([file = std::move(*file), timeline, pending, path, this]() mutable {
+    std::string error;
+    if (!file.load(error)) *pending = error;
+    else if (const monitor::LoadResult r = monitor::load_rcg_bytes_into(file.bytes(), timeline); r.error)
+      *pending = path + ": " + r.error->message;
     loading_ = false;
   });
   return true;

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <ctime>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "imgui.h"
@@ -48,6 +49,15 @@ double ms_since_process_start() {
   return (static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9 - static_cast<double>(start_ticks) / hz) * 1000.0;
 }
 
+// One line of the launch trace: wall ms since exec and this thread's CPU ms so far.
+void trace(bool on, const char* what) {
+  if (!on) return;
+  timespec cpu{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
+  std::fprintf(stderr, "startup: %s at %.0f ms (main thread CPU %.0f ms)\n", what, ms_since_process_start(),
+               static_cast<double>(cpu.tv_sec) * 1000.0 + cpu.tv_nsec * 1e-6);
+}
+
 bool g_dirty = true;  // set by any GLFW event; the loop redraws and clears it
 
 void mark_dirty(GLFWwindow*) { g_dirty = true; }
@@ -77,13 +87,14 @@ headless::Image read_back_buffer(int w, int h) {
 
 int run_window(const WindowOptions& options) {
   glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "fieldlens: GLFW 0x%x: %s\n", code, text); });
-  if (!glfwInit()) return 1;
+  trace(options.trace_startup, "run_window");
   std::string warning;
   const auto settings_file = settings_path();
   Settings settings = load_settings(settings_file, &warning);
   if (!warning.empty()) std::fprintf(stderr, "fieldlens: %s\n", warning.c_str());
 
-  // The game first: a log loads on its own thread while the window and GL come up.
+  // The game first: a log starts loading on its own thread before GLFW, X and GL come up
+  // (together ~250 ms of this thread's CPU: libGL/LLVM loading, the GLX context, shaders).
   GameSession session;
   std::string error;
   if (!options.connect_host.empty()) {
@@ -101,6 +112,9 @@ int run_window(const WindowOptions& options) {
   } else {
     session.open_sample();
   }
+  trace(options.trace_startup, "log loader started");
+  if (!glfwInit()) return 1;
+  trace(options.trace_startup, "glfwInit");
   std::optional<ServerProbe> probe;
   if (options.probe_server && options.connect_host.empty()) probe.emplace();
 
@@ -109,6 +123,7 @@ int run_window(const WindowOptions& options) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
   GLFWwindow* window = glfwCreateWindow(settings.window_width, settings.window_height, "fieldlens", nullptr, nullptr);
+  trace(options.trace_startup, "glfwCreateWindow");
   if (!window) {
     glfwTerminate();
     return 1;
@@ -132,6 +147,7 @@ int run_window(const WindowOptions& options) {
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  trace(options.trace_startup, "ImGui init");
 
   int exit_code = 0;
   {
@@ -201,6 +217,7 @@ int run_window(const WindowOptions& options) {
       g_dirty = false;
       if (settle_frames > 0) --settle_frames;
 
+      const bool drawing_whole_log = !session.loading() && session.source().size() > 0;
       session.sync_recording();
       status.recording = session.recording();
       status.live = session.live();
@@ -214,6 +231,7 @@ int run_window(const WindowOptions& options) {
       ImGui::NewFrame();
       const render::UiRequests requests = renderer.draw(view, session.source(), status);
       ImGui::Render();
+      if (frames == 0) trace(options.trace_startup, "first frame built");
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
       glViewport(0, 0, fb_w, fb_h);
@@ -229,18 +247,25 @@ int run_window(const WindowOptions& options) {
         else
           std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
       }
+      if (frames == 1) trace(options.trace_startup, "first frame rendered");
       glfwSwapBuffers(window);
+      if (frames == 1) trace(options.trace_startup, "first frame swapped");
       if (options.trace_startup && !traced_first && session.source().size() > 0) {
         glFinish();
         traced_first = true;
         std::fprintf(stderr, "startup: first frame with %zu shows on screen at %.0f ms after exec\n",
                      session.source().size(), ms_since_process_start());
       }
-      if (options.trace_startup && traced_first && !traced_loaded && !session.loading()) {
+      if (options.trace_startup && drawing_whole_log && !traced_loaded) {
+        glFinish();
         traced_loaded = true;
-        std::fprintf(stderr, "startup: whole log (%zu shows) loaded and on screen at %.0f ms after exec\n",
-                     session.source().size(), ms_since_process_start());
+        rusage self{};
+        getrusage(RUSAGE_SELF, &self);
+        const double cpu_ms = (self.ru_utime.tv_sec + self.ru_stime.tv_sec) * 1e3 + (self.ru_utime.tv_usec + self.ru_stime.tv_usec) * 1e-3;
+        std::fprintf(stderr, "startup: whole log (%zu shows) loaded and on screen at %.0f ms after exec (process CPU %.0f ms)\n",
+                     session.source().size(), ms_since_process_start(), cpu_ms);
       }
+      if (options.exit_when_loaded && drawing_whole_log) glfwSetWindowShouldClose(window, GLFW_TRUE);
       if (renderer.view_changed() || requests.any()) settle_frames = std::max(settle_frames, 2);
 
       if (requests.open_path) {

@@ -13,6 +13,7 @@ struct WindowOptions {
   std::string screenshot_at_exit;  // with exit_after_frames: PNG of the last frame
   bool autoplay = false;           // start playing (CPU measurements)
   bool trace_startup = false;      // print when the first frame and the full log are on screen
+  bool exit_when_loaded = false;   // quit after the first frame that shows the whole log (launch benchmark)
 };
 
 // 0 on a normal close; 1 when no window could be made (message printed).

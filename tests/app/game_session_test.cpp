@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 #include "app/gui/game_session.h"
@@ -41,6 +42,25 @@ TEST(GameSession, ABadRecordingPathOrLogIsAnErrorNotACrash) {
   EXPECT_FALSE(session.open_log("/nonexistent-dir/game.rcg", error));
   EXPECT_NE(error.find("/nonexistent-dir/game.rcg"), std::string::npos) << error;
   EXPECT_GT(session.source().size(), 0u);  // still the sample
+}
+
+TEST(GameSession, AnEmptyFileOrADirectoryIsRefusedBeforeAnyThreadStarts) {
+  GameSession session;
+  session.open_sample();
+  const auto empty = temp("empty.rcg");
+  { std::ofstream touch(empty); }
+  std::string error;
+  EXPECT_FALSE(session.open_log(empty.string(), error));
+  EXPECT_NE(error.find("is empty"), std::string::npos) << error;
+  error.clear();
+  const auto dir = temp("dir.rcg");
+  std::filesystem::create_directory(dir);
+  EXPECT_FALSE(session.open_log(dir.string(), error));
+  EXPECT_NE(error.find(dir.string()), std::string::npos) << error;
+  EXPECT_FALSE(session.loading());
+  EXPECT_GT(session.source().size(), 0u);  // still the sample
+  std::filesystem::remove(empty);
+  std::filesystem::remove(dir);
 }
 
 TEST(GameSession, ALogLoadsInTheBackground) {
