@@ -64,9 +64,11 @@ class GameSession {
   std::string server_label_;
 };
 
-// Non-blocking check for a server on the init port: sends one probe datagram; poll() says
-// whether anything answered. rcssserver answers any datagram from an unknown client with
-// an error; nothing answering within the wait means no offer.
+// Non-blocking check for a server on the init port, by the handshake every real capture
+// starts with: sends (dispinit version 5); the server answers from a new (dedicated) port with
+// server_param, and poll() then says (dispbye) there so the server forgets the probe, and
+// reports true. Nothing answering within `give_up_ms` means no offer (and no output).
+// Costs one socket and one datagram at launch; nothing blocks.
 class ServerProbe {
  public:
   explicit ServerProbe(std::uint16_t port = 6000);

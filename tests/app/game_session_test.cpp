@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include "app/gui/game_session.h"
+#include "monitor/capture_file.h"
 #include "monitor/rcg_reader.h"
+#include "tests/monitor/loopback_server.h"
 
 namespace fieldlens::gui {
 namespace {
@@ -72,6 +74,52 @@ TEST(GameSession, ALogLoadsInTheBackground) {
   while (session.loading()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   EXPECT_FALSE(session.take_error());
   EXPECT_EQ(session.source().size(), monitor::load_rcg_file(path.string()).timeline->size());
+}
+
+// Polls like the window's loop does (every few ms) until the probe gives its answer.
+bool poll_until_done(ServerProbe& probe, int give_up_ms) {
+  while (!probe.done()) {
+    probe.poll(give_up_ms);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return probe.poll(give_up_ms);
+}
+
+TEST(ServerProbe, AServerOnTheInitPortIsFoundByTheRecordedHandshakeAndToldGoodbye) {
+  const auto path = monitor::testing::fixture_path("nogame_mixed_monitor_v5.bin.gz");
+  if (!path) GTEST_SKIP() << "fixture nogame_mixed_monitor_v5.bin.gz absent under FIELDLENS_FIXTURES_DIR";
+  monitor::CaptureLoad capture = monitor::load_capture(*path);
+  ASSERT_FALSE(capture.error) << *capture.error;
+  monitor::testing::LoopbackServer server(std::move(capture.records));
+  ASSERT_TRUE(server.start());
+  ServerProbe probe(server.init_endpoint().port);
+  EXPECT_FALSE(probe.done());  // nothing waited for in the constructor
+  EXPECT_TRUE(poll_until_done(probe, 10000));
+  // The peer saw a real monitor's dispinit on the init port, then the goodbye on the port it
+  // answered from, so a real server drops the probe instead of streaming shows to it.
+  ASSERT_TRUE(server.wait_for_received([](const auto& r) { return r.size() >= 2; }, std::chrono::seconds(10)));
+  const auto received = server.received();
+  EXPECT_TRUE(received[0].on_init_port);
+  EXPECT_EQ(received[0].text, std::string("(dispinit version 5)\0", 21));
+  EXPECT_FALSE(received[1].on_init_port);
+  EXPECT_EQ(received[1].text, std::string("(dispbye)\0", 10));
+}
+
+TEST(ServerProbe, NoServerMeansNoOfferAndNoOutput) {
+  std::uint16_t free_port = 0;
+  {
+    auto socket = monitor::UdpSocket::bind(monitor::UdpEndpoint{monitor::kLoopbackIp, 0});
+    ASSERT_TRUE(socket);
+    free_port = socket->local_endpoint().port;
+  }  // closed: nothing listens there now
+  ::testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStdout();
+  ServerProbe probe(free_port);
+  EXPECT_FALSE(probe.done());
+  EXPECT_FALSE(probe.poll(100));
+  EXPECT_FALSE(poll_until_done(probe, 100));
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
 }  // namespace
