@@ -1,40 +1,62 @@
 #!/usr/bin/env bash
 # The window's launch time and CPU use under Xvfb (BENCHMARKS.md "App: frames").
-#   scripts/measure_gui.sh [BUILD_DIR] [LOG]
-# 1. launch: FIELDLENS_TRACE_STARTUP prints when the first frame with shows and the whole
-#    log are on screen, measured from the process's own start time (/proc/self/stat).
-# 2. CPU %: utime+stime of the fieldlens process (/proc/PID/stat fields 14+15) over 5 s,
-#    paused (idle window) and playing the sample at 1x (FIELDLENS_AUTOPLAY=1).
+#   scripts/measure_gui.sh [BUILD_DIR] [LOG] [RUNS]
+# 1. launch: FIELDLENS_TRACE_STARTUP prints when the window, the first frame with shows and
+#    the whole log are on screen, measured from the process's own start time (/proc/self/stat).
+# 2. CPU %: utime+stime of the fieldlens process (/proc/PID/stat fields 14+15, all threads)
+#    over 5 s after 3 s of settling, paused (idle window) and playing the sample at 1x
+#    (FIELDLENS_AUTOPLAY=1).
+# One Xvfb of our own on a free display (-displayfd), and fieldlens started directly with
+# DISPLAY set, so `$!` is fieldlens's own pid (no xvfb-run in between to search under).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 log=${2:-../shared/fixtures/game1_v6.rcg.gz}
+runs=${3:-5}
 bin="$build/app/fieldlens"
-export XDG_CONFIG_HOME=$(mktemp -d)
+[ -x "$bin" ] || { echo "measure_gui: no $bin (build it first)" >&2; exit 2; }
 
-echo "== launch to loaded $log"
-for i in 1 2 3; do
-  FIELDLENS_TRACE_STARTUP=1 FIELDLENS_EXIT_AFTER_FRAMES=400 xvfb-run -a -s "-screen 0 1280x800x24" \
-    "$bin" "$log" 2>&1 | grep '^startup' || true
+work=$(mktemp -d)
+export XDG_CONFIG_HOME="$work/config"
+xvfb_pid=""
+cleanup() {
+  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null && wait "$xvfb_pid" 2>/dev/null
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.05; done
+[ -s "$work/display" ] || { echo "measure_gui: Xvfb did not start:" >&2; cat "$work/xvfb.log" >&2; exit 1; }
+export DISPLAY=":$(head -n1 "$work/display")"
+echo "== Xvfb on $DISPLAY; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+
+echo "== launch to loaded $log ($runs runs)"
+for _ in $(seq "$runs"); do
+  FIELDLENS_TRACE_STARTUP=1 FIELDLENS_EXIT_WHEN_LOADED=1 \
+    "$bin" "$log" 2>&1 | sed -nE \
+      -e 's/^startup: glfwCreateWindow at ([0-9]+) ms \(main thread CPU ([0-9]+).*/window + GL context \1 ms (main thread CPU \2 ms), /p' \
+      -e 's/^startup: first frame swapped at ([0-9]+) ms \(main thread CPU ([0-9]+).*/first frame \1 ms (main thread CPU \2 ms), /p' \
+      -e 's/^startup: whole log \(([0-9]+) shows\) loaded and on screen at ([0-9]+) ms after exec \(process CPU ([0-9]+).*/whole log (\1 shows) on screen \2 ms (process CPU \3 ms)/p' |
+      tr -d '\n' || true
+  echo
 done
 
 cpu_of() {  # cpu_of NAME ENV...: CPU % of fieldlens over 5 s, after 3 s of settling
   local name=$1; shift
-  env "$@" xvfb-run -a -s "-screen 0 1280x800x24" "$bin" >/dev/null 2>&1 &
-  local runner=$!
-  local pid=""
-  for _ in $(seq 50); do pid=$(pgrep -P "$runner" -f "$bin" || true); [ -n "$pid" ] && break
-    pid=$(pgrep -n -f "^$bin\$" || true); [ -n "$pid" ] && break; sleep 0.1; done
+  env "$@" "$bin" >"$work/cpu.log" 2>&1 &
+  local pid=$!
   sleep 3
   local hz; hz=$(getconf CLK_TCK)
-  local a; a=$(awk '{print $14+$15}' "/proc/$pid/stat")
+  local a b
+  a=$(awk '{print $14+$15}' "/proc/$pid/stat")
   sleep 5
-  local b; b=$(awk '{print $14+$15}' "/proc/$pid/stat")
-  echo "$name: $(awk -v a="$a" -v b="$b" -v hz="$hz" 'BEGIN{printf "%.1f", (b-a)/hz/5*100}') % CPU (pid $pid)"
+  b=$(awk '{print $14+$15}' "/proc/$pid/stat")
+  echo "$name: $(awk -v a="$a" -v b="$b" -v hz="$hz" 'BEGIN{printf "%.1f", (b-a)/hz/5*100}') % CPU ($((b - a)) ticks of $hz Hz in 5 s, pid $pid)"
   kill "$pid" 2>/dev/null || true
-  wait "$runner" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
 }
-echo "== CPU"
+echo "== CPU (load average: $(cut -d' ' -f1-3 /proc/loadavg))"
 cpu_of "paused (sample, idle window)" FIELDLENS_NOTHING=1
 cpu_of "playing the sample at 1x" FIELDLENS_AUTOPLAY=1
-rm -rf "$XDG_CONFIG_HOME"
