@@ -7,10 +7,12 @@ add_library(fieldlens_monitor STATIC
   message_decoder.cpp
   compact_show.cpp
   timeline.cpp
+  show_store.cpp
   rcg_reader.cpp
   rcg_writer.cpp
   log_summary.cpp
   fast_show.cpp
+  log_block_decoder.cpp
 )
 # --- monitor live: append the live client's sources below with target_sources ---
 

@@ -8,18 +8,24 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
+#include "monitor/log_block_decoder.h"
 #include "monitor/message_decoder.h"
 
 namespace monitor {
 namespace {
 
 constexpr std::size_t kInflateChunk = 1 << 20;
+// Below this a part is not worth a thread.
+constexpr std::size_t kMinPartBytes = 64 << 10;
 
 // Cuts the unpacked text into lines and applies each; stops at the first fault.
 class LineFeeder {
  public:
-  LineFeeder(Timeline& timeline, LoadResult& result) : timeline_(timeline), result_(result) {}
+  LineFeeder(Timeline& timeline, LoadResult& result, unsigned threads)
+      : timeline_(timeline), result_(result), threads_(std::max(1u, threads)) {}
 
   // Feeds more text; false once a fault was recorded.
   bool feed(std::string_view bytes) {
@@ -36,16 +42,38 @@ class LineFeeder {
       if (!line_done(line, line.size() + 1)) return false;
       bytes.remove_prefix(nl + 1);
     }
-    while (!bytes.empty()) {
-      const void* hit = std::memchr(bytes.data(), '\n', bytes.size());
-      if (hit == nullptr) {
-        pending_.assign(bytes);
-        return true;
-      }
-      const std::size_t nl = static_cast<std::size_t>(static_cast<const char*>(hit) - bytes.data());
-      if (!line_done(bytes.substr(0, nl), nl + 1)) return false;
-      bytes.remove_prefix(nl + 1);
+    const std::size_t last_nl = bytes.rfind('\n');
+    if (last_nl == std::string_view::npos) {
+      pending_.assign(bytes);
+      return true;
     }
+    if (!whole_lines(bytes.substr(0, last_nl + 1))) return false;
+    pending_.assign(bytes.substr(last_nl + 1));
+    return true;
+  }
+
+  // Lines each ending in '\n': split into parts at line starts, the first read here while
+  // helper threads decode the others, which are then appended in order.
+  bool whole_lines(std::string_view block) {
+    const std::size_t parts = std::min<std::size_t>(threads_, block.size() / kMinPartBytes);
+    if (parts < 2) return serial_lines(block);
+    while (decoders_.size() < parts - 1) decoders_.push_back(std::make_unique<LogBlockDecoder>());
+    std::vector<std::string_view> views;
+    std::size_t at = 0;
+    for (std::size_t k = 1; k <= parts; ++k) {
+      std::size_t end = block.size();
+      if (k < parts) end = block.find('\n', std::max(at, block.size() * k / parts)) + 1;
+      views.push_back(block.substr(at, end - at));
+      at = end;
+    }
+    std::vector<std::thread> helpers;
+    for (std::size_t k = 1; k < parts; ++k)
+      helpers.emplace_back([this, k, &views] { decoders_[k - 1]->decode(views[k]); });
+    const bool ok = serial_lines(views[0]);
+    for (auto& h : helpers) h.join();
+    if (!ok) return false;
+    for (std::size_t k = 1; k < parts; ++k)
+      if (!append_decoded(*decoders_[k - 1], views[k])) return false;
     return true;
   }
 
@@ -76,6 +104,32 @@ class LineFeeder {
   std::uint64_t offset() const { return offset_; }
 
  private:
+  bool serial_lines(std::string_view block) {
+    while (!block.empty()) {
+      const std::size_t nl = static_cast<std::size_t>(
+          static_cast<const char*>(std::memchr(block.data(), '\n', block.size())) - block.data());
+      if (!line_done(block.substr(0, nl), nl + 1)) return false;
+      block.remove_prefix(nl + 1);
+    }
+    return true;
+  }
+
+  // A part decoded on a helper thread: packed shows go straight in, the rest as text.
+  bool append_decoded(LogBlockDecoder& decoder, std::string_view part) {
+    const auto& shows = decoder.shows();
+    for (const LogBlockDecoder::Line& line : decoder.lines()) {
+      if (line.show >= 0 && timeline_.append_packed(shows[static_cast<std::size_t>(line.show)],
+                                                    decoder.dictionaries(), decoder.index_in_timeline(),
+                                                    line.own_play_mode, line.own_teams)) {
+        ++line_no_;
+        offset_ += line.length + 1;
+        continue;
+      }
+      if (!line_done(part.substr(line.begin, line.length), line.length + 1)) return false;
+    }
+    return true;
+  }
+
   bool line_done(std::string_view line, std::size_t consumed) {
     ++line_no_;
     const std::uint64_t start = offset_;
@@ -110,6 +164,8 @@ class LineFeeder {
 
   Timeline& timeline_;
   LoadResult& result_;
+  unsigned threads_;
+  std::vector<std::unique_ptr<LogBlockDecoder>> decoders_;  // one per helper thread, kept across blocks
   std::string pending_;
   std::uint64_t offset_ = 0;
   std::uint64_t line_no_ = 0;
@@ -187,7 +243,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // Pieces of the stored input in order (gzip detected on the first one), fed on as they come.
 class StreamLoader {
  public:
-  explicit StreamLoader(LoadResult& result) : result_(result), feeder_(*result.timeline, result) {}
+  StreamLoader(LoadResult& result, unsigned threads)
+      : result_(result), feeder_(*result.timeline, result, threads) {}
 
   // False once loading stopped (fault); `last` marks the final piece.
   bool push(std::string_view piece, bool last) {
@@ -218,14 +275,19 @@ class StreamLoader {
 
 constexpr std::size_t kReadStep = 4 << 20;
 
+unsigned threads_to_use(unsigned asked) {
+  if (asked > 0) return asked;
+  return std::clamp(std::thread::hardware_concurrency(), 1u, kMaxLoadThreads);
+}
+
 }  // namespace
 
 LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline> timeline,
-                               const Progress& progress) {
+                               const Progress& progress, unsigned threads) {
   const auto t0 = std::chrono::steady_clock::now();
   LoadResult result;
   result.timeline = timeline ? std::move(timeline) : std::make_shared<Timeline>();
-  StreamLoader loader(result);
+  StreamLoader loader(result, threads_to_use(threads));
   const std::uint64_t total = bytes.size();
   std::size_t at = 0;
   do {
@@ -239,12 +301,12 @@ LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline>
   return result;
 }
 
-LoadResult load_rcg_bytes(std::string_view bytes, const Progress& progress) {
-  return load_rcg_bytes_into(bytes, nullptr, progress);
+LoadResult load_rcg_bytes(std::string_view bytes, const Progress& progress, unsigned threads) {
+  return load_rcg_bytes_into(bytes, nullptr, progress, threads);
 }
 
 // Read and parsed piece by piece: memory stays at a few MB beyond the timeline.
-LoadResult load_rcg_file(const std::string& path, const Progress& progress) {
+LoadResult load_rcg_file(const std::string& path, const Progress& progress, unsigned threads) {
   const auto t0 = std::chrono::steady_clock::now();
   LoadResult result;
   result.timeline = std::make_shared<Timeline>();
@@ -259,7 +321,7 @@ LoadResult load_rcg_file(const std::string& path, const Progress& progress) {
     total = size > 0 ? static_cast<std::uint64_t>(size) : 0;
   }
   std::fseek(f, 0, SEEK_SET);
-  StreamLoader loader(result);
+  StreamLoader loader(result, threads_to_use(threads));
   std::string piece(kReadStep, '\0');
   std::uint64_t done = 0;
   while (true) {

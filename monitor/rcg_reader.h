@@ -32,11 +32,14 @@ struct LoadResult {
   bool gzip = false;
 };
 
-LoadResult load_rcg_file(const std::string& path, const Progress& progress = {});
-LoadResult load_rcg_bytes(std::string_view bytes, const Progress& progress = {});
+// Show lines are decoded on `threads` threads (0: one per core, at most kMaxLoadThreads);
+// the timeline and any fault are the same for every thread count.
+inline constexpr unsigned kMaxLoadThreads = 8;
+LoadResult load_rcg_file(const std::string& path, const Progress& progress = {}, unsigned threads = 0);
+LoadResult load_rcg_bytes(std::string_view bytes, const Progress& progress = {}, unsigned threads = 0);
 
 // Appends into an existing timeline (e.g. one the GUI already shows).
 LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline> timeline,
-                               const Progress& progress = {});
+                               const Progress& progress = {}, unsigned threads = 0);
 
 }  // namespace monitor

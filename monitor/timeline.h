@@ -78,7 +78,9 @@ struct GameParams {  // from server_param / player_param / player_type
 };
 
 namespace detail {
-struct ShowStore;  // compact storage, defined in timeline.cpp
+struct ShowStore;  // compact storage, show_store.h
+struct PackedShow;
+struct ForeignIndex;
 }
 
 class Timeline {
@@ -96,6 +98,12 @@ class Timeline {
   void set_player_type(const model::PlayerType& type, model::ParamSet all = {});
   // Appends a show. Its play mode / teams also update the current ones (monitor shows).
   void append_show(const model::WorldState& world);
+  // A show packed by another store (a log block parsed on a helper thread), appended as
+  // append_show would append it: it takes the current play mode / teams unless it carried
+  // its own. False when it does not fit; then nothing was appended and the caller applies
+  // the show's text instead.
+  bool append_packed(const detail::PackedShow& show, const detail::ShowStore& from,
+                     detail::ForeignIndex& map, bool own_play_mode, bool own_teams);
   void add_message(ServerMessage message);  // show_index is filled in here
   void set_player_type_of(PlayerTypeChange change);  // show_index is filled in here
   // Log-only lines: (playmode T name) and (team T L R sl sr ...). They apply to the

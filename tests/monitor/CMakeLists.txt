@@ -14,6 +14,7 @@ fieldlens_monitor_logs_test(test_rcg_writer test_rcg_writer.cpp)
 fieldlens_monitor_logs_test(test_sexpr test_sexpr.cpp)
 fieldlens_monitor_logs_test(test_timeline test_timeline.cpp)
 fieldlens_monitor_logs_test(test_decoder_fast test_decoder_fast.cpp)
+fieldlens_monitor_logs_test(test_rcg_parallel test_rcg_parallel.cpp)
 
 # ---- live monitor client (monitor live helper) ----
 add_library(fieldlens_loopback_server STATIC loopback_server.cpp)

@@ -1,0 +1,115 @@
+// Loading on several threads gives exactly what loading on one gives: the same timeline
+// (every show, side table and parameter), the same fault at the same byte and line, on
+// every fixture log and on cut and corrupted copies of it.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "monitor/rcg_reader.h"
+#include "test_rcg_util.h"
+
+namespace monitor {
+namespace {
+
+using test::fixture_path;
+
+void expect_same_load(const LoadResult& serial, const LoadResult& parallel, const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_EQ(serial.error.has_value(), parallel.error.has_value())
+      << (serial.error ? serial.error->message : parallel.error->message);
+  if (serial.error) {
+    EXPECT_EQ(serial.error->byte_offset, parallel.error->byte_offset);
+    EXPECT_EQ(serial.error->line, parallel.error->line);
+    EXPECT_EQ(serial.error->message, parallel.error->message);
+  }
+  EXPECT_EQ(serial.log_version, parallel.log_version);
+  EXPECT_EQ(serial.text_bytes, parallel.text_bytes);
+  EXPECT_EQ(serial.gzip, parallel.gzip);
+  const Timeline& a = *serial.timeline;
+  const Timeline& b = *parallel.timeline;
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.key(i), b.key(i)) << "show " << i;
+    ASSERT_EQ(a.world(i), b.world(i)) << "show " << i;
+  }
+  EXPECT_EQ(a.play_mode_changes(), b.play_mode_changes());
+  EXPECT_EQ(a.score_changes(), b.score_changes());
+  EXPECT_EQ(a.player_type_changes(), b.player_type_changes());
+  EXPECT_EQ(a.messages(), b.messages());
+  EXPECT_EQ(a.params(), b.params());
+  EXPECT_EQ(a.current_play_mode(), b.current_play_mode());
+  EXPECT_EQ(a.current_teams(), b.current_teams());
+  EXPECT_EQ(a.uncompact_show_count(), b.uncompact_show_count());
+  for (int cycle : {1, 2, 3000, 8000, 99999})
+    EXPECT_EQ(a.index_of(cycle), b.index_of(cycle)) << "cycle " << cycle;
+}
+
+TEST(RcgParallel, EveryFixtureLogLoadsTheSameOnOneAndOnSeveralThreads) {
+  int logs = 0;
+  for (const char* name : {"game1_v6.rcg.gz", "game4_short_v6.rcg.gz"}) {
+    if (!test::have_fixture(name)) continue;
+    ++logs;
+    const std::string plain = test::gunzip_file(fixture_path(name));
+    const LoadResult serial = load_rcg_bytes(plain, {}, 1);
+    ASSERT_FALSE(serial.error) << serial.error->message;
+    for (unsigned threads : {2u, 5u})
+      expect_same_load(serial, load_rcg_bytes(plain, {}, threads),
+                       std::string(name) + " on " + std::to_string(threads) + " threads");
+  }
+  // Through gzip: the text comes in inflated pieces, each parsed on the threads.
+  if (test::have_fixture("game4_short_v6.rcg.gz")) {
+    const std::string packed = test::read_file(fixture_path("game4_short_v6.rcg.gz"));
+    expect_same_load(load_rcg_bytes(packed, {}, 1), load_rcg_bytes(packed, {}, 3), "game4 gzip");
+  }
+  if (logs == 0) GTEST_SKIP() << "no fixture logs in " << FIELDLENS_FIXTURES_DIR;
+}
+
+TEST(RcgParallel, CutLogsFaultAtTheSameByteAndLine) {
+  FIELDLENS_REQUIRE_FIXTURE("game4_short_v6.rcg.gz");
+  const std::string plain = test::gunzip_file(fixture_path("game4_short_v6.rcg.gz"));
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<std::size_t> pick(1, plain.size() - 1);
+  for (int k = 0; k < 40; ++k) {
+    const std::string_view cut = std::string_view(plain).substr(0, pick(rng));
+    expect_same_load(load_rcg_bytes(cut, {}, 1), load_rcg_bytes(cut, {}, 4),
+                     "cut at " + std::to_string(cut.size()));
+  }
+}
+
+TEST(RcgParallel, CorruptedLogsFaultAtTheSameByteAndLine) {
+  FIELDLENS_REQUIRE_FIXTURE("game4_short_v6.rcg.gz");
+  const std::string plain = test::gunzip_file(fixture_path("game4_short_v6.rcg.gz"));
+  std::mt19937 rng(99);
+  int faults = 0;
+  for (int k = 0; k < 60; ++k) {
+    std::string bytes = plain;
+    std::uniform_int_distribution<std::size_t> pos(0, bytes.size() - 1);
+    for (int f = 0; f < 1 + k % 4; ++f) {
+      const std::size_t at = pos(rng);
+      bytes[at] = static_cast<char>(bytes[at] ^ (1 << (rng() % 8)));
+    }
+    const LoadResult serial = load_rcg_bytes(bytes, {}, 1);
+    faults += serial.error.has_value();
+    expect_same_load(serial, load_rcg_bytes(bytes, {}, 3), "flips #" + std::to_string(k));
+  }
+  EXPECT_GT(faults, 10);  // the flips did hit the parser, not only numbers' digits
+}
+
+// A show broken in the second half (a helper thread's part) keeps everything before it.
+TEST(RcgParallel, AFaultInAHelpersPartKeepsEveryShowBeforeIt) {
+  FIELDLENS_REQUIRE_FIXTURE("game4_short_v6.rcg.gz");
+  std::string plain = test::gunzip_file(fixture_path("game4_short_v6.rcg.gz"));
+  const std::size_t line = plain.find("\n(show 150 ") + 1;
+  ASSERT_GT(line, plain.size() / 2);
+  plain[line + 12] = 'x';  // "((x) ...": no such object
+  const LoadResult serial = load_rcg_bytes(plain, {}, 1);
+  const LoadResult parallel = load_rcg_bytes(plain, {}, 2);
+  ASSERT_TRUE(parallel.error);
+  EXPECT_EQ(parallel.error->byte_offset, line);
+  EXPECT_EQ(parallel.timeline->key(parallel.timeline->size() - 1).cycle, 149);
+  expect_same_load(serial, parallel, "show 150 broken");
+}
+
+}  // namespace
+}  // namespace monitor
