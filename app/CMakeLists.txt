@@ -64,6 +64,7 @@ add_library(fieldlens_render STATIC
   ui/inspector_panel.cpp
   ui/player_types_panel.cpp
   ui/help_panel.cpp
+  ui/field_menu.cpp
   headless/egl_context.cpp
   headless/headless_renderer.cpp
   headless/image.cpp
@@ -76,6 +77,7 @@ target_link_libraries(fieldlens_render PUBLIC fieldlens_view fieldlens_embedded 
 add_library(fieldlens_gui STATIC
   gui/settings.cpp
   gui/game_session.cpp
+  gui/scene_requests.cpp
   gui/window.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json

@@ -14,6 +14,7 @@
 #include "app/headless/headless_renderer.h"
 #include "app/render/field_layers.h"
 #include "app/scene/scene_file.h"
+#include "app/scene/scene_view.h"
 #include "app/view/decision_series.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
@@ -100,10 +101,10 @@ int run_scene_render(const RenderOptions& o, view::ViewState view, int width, in
   }
   const scene::Scene& sc = loaded.value();
   // The timeline is the scene's base world; its edits go into the what-if layer, as in the GUI.
-  view.what_if.load(sc.what_if);
-  view.d_unit = sc.params.d_unit;
-  if (o.select.empty() && sc.selection && !sc.selection->is_ball) view.selected = sc.selection->player;
-  const view::WorldListSource source({sc.world}, sc.field, sc.player_types);
+  const std::optional<model::PlayerRef> selected = view.selected;
+  scene::show_scene(sc, view);
+  if (!o.select.empty()) view.selected = selected;
+  const view::TimelineSource source(view::world_timeline(sc.world, sc.field, sc.player_types));
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(width, height, error);
   if (!renderer) {
@@ -199,9 +200,8 @@ int run_render(const RenderOptions& o) {
   status.source_label = label;
   // The window's decision strip, with the whole log decided first (~80 ms a game).
   std::unique_ptr<view::DecisionSeries> decisions;
-  if (view.show_ui && render::default_formation()) {
-    const model::Formation& f = *render::default_formation();
-    view::SeriesConfig config{{f, f}, {}};
+  if (const auto formations = render::formations_for(view); view.show_ui && formations) {
+    view::SeriesConfig config{*formations, {}};
     config.params.d_unit = view.d_unit;
     decisions = std::make_unique<view::DecisionSeries>(source, std::move(config));
     decisions->wait_for(source->size(), 600000);

@@ -35,6 +35,13 @@ void GameSession::open_sample() {
   replace(r.timeline, view::sample_name());
 }
 
+void GameSession::open_world(const model::WorldState& world, const model::FieldGeometry& field,
+                             const model::PlayerTypes& types, std::string label) {
+  disconnect();
+  join_loader();
+  replace(view::world_timeline(world, field, types), std::move(label));
+}
+
 bool GameSession::open_log(const std::string& path, std::string& error) {
   // Only the open is checked here; reading and parsing happen on the loader thread, so the
   // window comes up meanwhile (launch time, BENCHMARKS.md "App: frames").

@@ -26,6 +26,9 @@ class GameSession {
   // HOST[:PORT]; false (and error) when the address is bad or the socket cannot open.
   bool connect(const std::string& host_port, std::string& error);
   void disconnect();
+  // One world as the whole timeline (a what-if scene's base, the sandbox), labelled `label`.
+  void open_world(const model::WorldState& world, const model::FieldGeometry& field,
+                  const model::PlayerTypes& types, std::string label);
 
   const view::ShowSource& source() const { return *source_; }
   const monitor::Timeline& timeline() const { return *timeline_; }

@@ -17,6 +17,7 @@
 #include "backends/imgui_impl_opengl3.h"
 
 #include "app/gui/game_session.h"
+#include "app/gui/scene_requests.h"
 #include "app/gui/settings.h"
 #include "app/headless/image.h"
 #include "app/render/frame_renderer.h"
@@ -189,11 +190,16 @@ int run_window(const WindowOptions& options) {
         seen_revision = session.source().revision();
         redraw = true;
       }
-      if (render::default_formation() &&
-          (!decisions || decisions_timeline != session.shared_timeline() || decisions->config().params.d_unit != view.d_unit)) {
+      const auto formations = render::formations_for(view);
+      const auto same_formations = [&] {
+        const auto& f = decisions->config().formations;
+        return f[0].name == (*formations)[0].name && f[1].name == (*formations)[1].name;
+      };
+      if (formations && (!decisions || decisions_timeline != session.shared_timeline() ||
+                         decisions->config().params.d_unit != view.d_unit || !same_formations())) {
         decisions.reset();  // its thread stops before the next one starts
         decisions_timeline = session.shared_timeline();
-        view::SeriesConfig config{{*render::default_formation(), *render::default_formation()}, {}};
+        view::SeriesConfig config{*formations, {}};
         config.params.d_unit = view.d_unit;
         decisions = std::make_unique<view::DecisionSeries>(std::make_shared<view::TimelineSource>(decisions_timeline),
                                                            std::move(config));
@@ -273,13 +279,26 @@ int run_window(const WindowOptions& options) {
           add_recent(settings, *requests.open_path);
           view.current = 0;
           view.playing = false;
+          forget_what_if(view);
         } else {
           std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
         }
       }
       if (requests.connect && !session.connect(options.connect_host.empty() ? "127.0.0.1:6000" : options.connect_host, error))
         std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
-      if (requests.connect) view.follow_live = true;
+      if (requests.connect) {
+        view.follow_live = true;
+        if (session.live()) forget_what_if(view);
+      }
+      const auto report = [](const std::string& message) {
+        if (!message.empty()) std::fprintf(stderr, "fieldlens: %s\n", message.c_str());
+      };
+      if (requests.open_sandbox) report(open_sandbox(session, view, (*requests.open_sandbox)[0], (*requests.open_sandbox)[1]));
+      if (requests.open_scene) report(open_scene(session, view, *requests.open_scene));
+      if (requests.save_scene) {
+        const std::string e = save_scene(session, view, *requests.save_scene);
+        report(e.empty() ? "saved scene " + *requests.save_scene : e);
+      }
       if (requests.disconnect) session.disconnect();
       if (requests.kick_off) session.send(monitor::format_dispstart());
       if (requests.drop_ball && session.source().size() > 0) {

@@ -60,6 +60,10 @@ void FrameRenderer::handle_what_if_keys(view::ViewState& view) {
       view.what_if.reset_all();
     }
   }
+  if (pressed(k::kDelete) && view.selected && world_.player(view.selected->side, view.selected->unum).on_pitch()) {
+    view.what_if.remove(*view.selected);
+    view.selected.reset();
+  }
   if (io.KeyCtrl && pressed(k::letter('Z'))) view.what_if.undo();
   if (io.KeyCtrl && pressed(k::letter('Y'))) view.what_if.redo();
 }
@@ -126,6 +130,13 @@ void FrameRenderer::handle_field_mouse(view::ViewState& view, const model::Field
   if (over_field && (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ImGui::IsMouseClicked(ImGuiMouseButton_Middle)))
     dragging_field_ = true;
   if (!io.MouseDown[ImGuiMouseButton_Right] && !io.MouseDown[ImGuiMouseButton_Middle]) dragging_field_ = false;
+  // A right click that did not pan opens the field menu (add / remove players) there.
+  if (over_field && ImGui::IsMouseReleased(ImGuiMouseButton_Right) &&
+      io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Right] < 16.0f) {
+    field_menu_at_ = t.to_field(mouse);
+    field_menu_player_ = view::pick_player(world_, t, mouse, std::max(12.0, t.to_screen_length(1.5)));
+    ImGui::OpenPopup(ui::kFieldMenuId);
+  }
   if (dragging_field_ && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
     view.camera = view::pan(view.camera, field_viewport_, field, to_vec(io.MouseDelta));
   // Left button: a click selects the player under it (grass: unselects); a drag moves the
@@ -163,7 +174,7 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   if (size > 0) view.current = std::min(view.current, size - 1);
 
   float top = 0, bottom = 0;
-  if (view.show_ui) top = ui::main_menu(view, status, requests, open_path_buffer_);
+  if (view.show_ui) top = ui::main_menu(view, status, requests, open_path_buffer_, scene_path_buffer_);
   const bool strip = view.show_ui && view.show_decision_strip && status.decisions;
   if (view.show_ui) bottom = ui::kTimelineHeight + (strip ? ui::kDecisionStripHeight : 0.0f);
   field_viewport_ = view::Viewport{{0.0, top}, {io.DisplaySize.x, std::max(1.0f, io.DisplaySize.y - top - bottom)}};
@@ -207,6 +218,7 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
     if (view.show_player_types) ui::player_types_panel(view, types);
     if (view.show_help) ui::help_panel(view);
   }
+  ui::field_menu(view, world_, {field_menu_at_, field_menu_player_});
 
   view_changed_ = view.current != before.current || !(view.camera == before.camera) ||
                   view.selected != before.selected || !(view.overlays == before.overlays) ||

@@ -40,6 +40,9 @@ struct FrameStatus {
 struct UiRequests {
   std::optional<std::string> open_path;
   std::optional<std::string> save_screenshot;  // PNG path
+  std::optional<std::array<std::string, 2>> open_sandbox;  // formation names, left and right
+  std::optional<std::string> open_scene;  // a what-if scene file (JSON)
+  std::optional<std::string> save_scene;  // the shown show + edits as a scene file
   bool connect = false;
   bool disconnect = false;
   bool kick_off = false;
@@ -47,8 +50,8 @@ struct UiRequests {
   bool toggle_record = false;
   bool quit = false;
   bool any() const {
-    return open_path || save_screenshot || connect || disconnect || kick_off || drop_ball ||
-           toggle_record || quit;
+    return open_path || save_screenshot || open_sandbox || open_scene || save_scene || connect ||
+           disconnect || kick_off || drop_ball || toggle_record || quit;
   }
 };
 
@@ -100,7 +103,10 @@ class FrameRenderer {
   FieldBackground background_;
   bool dragging_field_ = false;
   bool press_moved_ = false;  // the left button moved since it went down
+  model::Vec2 field_menu_at_ = model::Vec2::Zero();  // the right click that opened the field menu
+  std::optional<model::PlayerRef> field_menu_player_;
   std::string open_path_buffer_;
+  std::string scene_path_buffer_ = "fieldlens-scene.json";
 };
 
 }  // namespace fieldlens::render

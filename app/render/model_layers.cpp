@@ -25,6 +25,12 @@ const std::optional<model::Formation>& default_formation() {
   return formation;
 }
 
+std::optional<std::array<model::Formation, 2>> formations_for(const view::ViewState& view) {
+  if (view.formations) return view.formations;
+  if (!default_formation()) return std::nullopt;
+  return std::array<model::Formation, 2>{*default_formation(), *default_formation()};
+}
+
 namespace {
 
 void arrow(ImDrawList& d, ImVec2 a, ImVec2 b, ImU32 colour, float width = 1.5f) {
@@ -70,11 +76,11 @@ class DecisionsLayer final : public FieldLayer {
   std::string_view name() const override { return "decisions"; }
   void draw(const LayerContext& c) const override {
     if (!c.view.overlays[view::Overlay::Decisions]) return;
-    const auto& formation = default_formation();
-    if (!formation) return;
+    const auto formations = formations_for(c.view);
+    if (!formations) return;
     model::ModelParams params;
     params.d_unit = c.view.d_unit;
-    const model::WorldDecisions all = model::decide_all(c.world, c.field, c.types, {*formation, *formation}, params);
+    const model::WorldDecisions all = model::decide_all(c.world, c.field, c.types, *formations, params);
     for (const model::PlayerDecision& d : all.players) {
       const model::Player& p = c.world.player(d.player.side, d.player.unum);
       const ImVec2 s = to_im(c.transform.to_screen(p.position));
@@ -101,9 +107,10 @@ class ZonesLayer final : public FieldLayer {
   std::string_view name() const override { return "zones"; }
   void draw(const LayerContext& c) const override {
     if (!c.view.overlays[view::Overlay::Zones]) return;
-    const auto& formation = default_formation();
-    if (!formation) return;
+    const auto formations = formations_for(c.view);
+    if (!formations) return;
     const model::Side side = c.view.selected ? c.view.selected->side : model::Side::Left;
+    const model::Formation* formation = &(*formations)[static_cast<std::size_t>(model::side_index(side))];
     const double l = c.field.pitch_length, w = c.field.pitch_width;
     const double cw = l / formation->columns, rh = w / formation->rows;
     // The grid in the left side's frame, turned by 180 degrees for the right side.

@@ -5,8 +5,11 @@ add_library(fieldlens_scene STATIC
   scene_file.cpp
   embedded_formations.cpp
   scene_from_log.cpp
+  scene_view.cpp
 )
 target_include_directories(fieldlens_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fieldlens_scene PUBLIC fieldlens_model fieldlens_monitor fieldlens_embedded nlohmann_json::nlohmann_json
+target_link_libraries(fieldlens_scene PUBLIC fieldlens_model fieldlens_monitor fieldlens_embedded fieldlens_view
+                      nlohmann_json::nlohmann_json
                       PRIVATE fieldlens_warnings)
 target_link_libraries(fieldlens PRIVATE fieldlens_scene)
+target_link_libraries(fieldlens_gui PUBLIC fieldlens_scene)  # File > Open / Save scene, New sandbox

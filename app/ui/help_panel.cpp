@@ -21,6 +21,8 @@ const std::vector<Shortcut>& shortcuts() {
       {"left drag", "what-if: move a player or the ball (wheel: turn the body)"},
       {"Esc / Shift+Esc", "what-if: reset all / the selected player"},
       {"Ctrl+Z / Ctrl+Y", "what-if: undo / redo an edit"},
+      {"right click", "what-if: add a player at the cursor, remove the one under it"},
+      {"Delete", "what-if: take the selected player off the pitch"},
       {"I", "fit the pitch"},
       {"S", "swap sides"},
       {"Ctrl+H", "player-type table"},

@@ -1,4 +1,7 @@
 // File / View / Server / Help menus.
+#include <algorithm>
+#include <array>
+#include <optional>
 #include <string>
 
 #include "imgui.h"
@@ -8,6 +11,33 @@
 
 namespace fieldlens::ui {
 namespace {
+
+// A path input like the open-log dialog: Enter or `action` puts the path into `result`.
+void path_dialog(const char* title, const char* prompt, const char* action, bool& open, std::string& path,
+                 std::optional<std::string>& result) {
+  if (!open) return;
+  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x / 2, 120), ImGuiCond_Appearing, ImVec2(0.5f, 0));
+  if (ImGui::Begin(title, &open, ImGuiWindowFlags_NoCollapse)) {
+    char buffer[1024];
+    path.copy(buffer, sizeof buffer - 1);
+    buffer[std::min(path.size(), sizeof buffer - 1)] = '\0';
+    ImGui::TextUnformatted(prompt);
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool enter = ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+    path = buffer;
+    if ((enter || ImGui::Button(action)) && !path.empty()) {
+      result = path;
+      open = false;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) open = false;
+  }
+  ImGui::End();
+}
+
+const char* const kFormationNames[] = {"4-4-2", "4-3-3"};  // assets/formations
 
 void open_dialog(view::ViewState& view, render::UiRequests& requests, std::string& path) {
   if (!view.show_open_dialog) return;
@@ -35,7 +65,7 @@ void open_dialog(view::ViewState& view, render::UiRequests& requests, std::strin
 }  // namespace
 
 float main_menu(view::ViewState& view, const render::FrameStatus& status, render::UiRequests& requests,
-                std::string& open_path_buffer) {
+                std::string& open_path_buffer, std::string& scene_path_buffer) {
   float height = 0;
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
@@ -45,6 +75,17 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
           if (ImGui::MenuItem(f.c_str())) requests.open_path = f;
         ImGui::EndMenu();
       }
+      ImGui::Separator();
+      if (ImGui::BeginMenu("New sandbox")) {  // both teams at kick-off, to edit from scratch
+        for (const char* l : kFormationNames)
+          for (const char* r : kFormationNames) {
+            const std::string label = std::string(l) + " vs " + r;
+            if (ImGui::MenuItem(label.c_str())) requests.open_sandbox = std::array<std::string, 2>{l, r};
+          }
+        ImGui::EndMenu();
+      }
+      if (ImGui::MenuItem("Open scene...")) view.show_open_scene_dialog = true;
+      if (ImGui::MenuItem("Save scene...")) view.show_save_scene_dialog = true;
       ImGui::Separator();
       if (ImGui::MenuItem("Save screenshot (PNG)")) requests.save_screenshot = "fieldlens-screenshot.png";
       if (ImGui::MenuItem("Record live game", nullptr, status.recording, status.live)) requests.toggle_record = true;
@@ -109,6 +150,10 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
     ImGui::EndMainMenuBar();
   }
   open_dialog(view, requests, open_path_buffer);
+  path_dialog("Open what-if scene", "Path of a scene .json:", "Open", view.show_open_scene_dialog, scene_path_buffer,
+              requests.open_scene);
+  path_dialog("Save what-if scene", "Save the shown world, its edits, d unit, formations and selection to:", "Save",
+              view.show_save_scene_dialog, scene_path_buffer, requests.save_scene);
   return height;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The ImGui panels around the field, one file each. Each reads the view state and the
 // source, and changes only the view state (or asks the host via UiRequests).
+#include <optional>
 #include <vector>
 
 #include "app/render/frame_renderer.h"
@@ -13,7 +14,7 @@ namespace fieldlens::ui {
 
 // The main menu bar; returns its height in pixels.
 float main_menu(view::ViewState& view, const render::FrameStatus& status, render::UiRequests& requests,
-                std::string& open_path_buffer);
+                std::string& open_path_buffer, std::string& scene_path_buffer);
 // The timeline strip at the bottom: play/pause, speed, scrubber with goal and play-mode
 // marks and, when the host computes status.decisions, the decision strip under it
 // (possession, the holder's decision, its S over the game with shots and goals marked;
@@ -33,6 +34,15 @@ ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& sourc
 void inspector_panel(view::ViewState& view, const model::WorldState& world,
                      const model::FieldGeometry& field, const model::PlayerTypes& types);
 void player_types_panel(view::ViewState& view, const model::PlayerTypes& types);
+// The field's right-click popup (open it with ImGui::OpenPopup(kFieldMenuId)): add the
+// lowest free unum of either side at the click, remove the player under it. Edits go
+// through view.what_if, one undo step each.
+inline constexpr const char* kFieldMenuId = "##field_menu";
+struct FieldMenuTarget {
+  model::Vec2 at = model::Vec2::Zero();  // field point of the click
+  std::optional<model::PlayerRef> player;  // under the click
+};
+void field_menu(view::ViewState& view, const model::WorldState& world, const FieldMenuTarget& target);
 void help_panel(view::ViewState& view);
 // Shortcut list (shown by the help window, and in README).
 struct Shortcut {

@@ -99,4 +99,17 @@ std::string describe_range(const monitor::Timeline& timeline) {
          " shows)";
 }
 
+std::shared_ptr<monitor::Timeline> world_timeline(const model::WorldState& world, const model::FieldGeometry& field,
+                                                  const model::PlayerTypes& types) {
+  auto timeline = std::make_shared<monitor::Timeline>();
+  monitor::GameParams params;
+  // The timeline derives its geometry from these server_param names (field_geometry_from).
+  params.server.values = {{"pitch_length", field.pitch_length}, {"pitch_width", field.pitch_width},
+                          {"goal_width", field.goal_width}, {"ball_size", field.ball_size}};
+  params.player_types = types;
+  timeline->set_params(std::move(params));
+  timeline->append_show(world);
+  return timeline;
+}
+
 }  // namespace fieldlens::view

@@ -38,6 +38,11 @@ class LogFile {
   std::string read_;  // what was read when it could not be mapped
 };
 
+// One world as a whole timeline: a what-if scene's base or the sandbox, for the GUI and
+// `render --scene` alike (so both draw the same marks and numbers).
+std::shared_ptr<monitor::Timeline> world_timeline(const model::WorldState& world, const model::FieldGeometry& field,
+                                                  const model::PlayerTypes& types);
+
 // "cycles 1000..1200 (251 shows)" for messages.
 std::string describe_range(const monitor::Timeline& timeline);
 

@@ -7,6 +7,7 @@
 
 #include "app/view/field_transform.h"
 #include "app/view/what_if_editor.h"
+#include "model/formation.h"
 #include "model/player.h"
 
 namespace fieldlens::view {
@@ -44,8 +45,12 @@ struct ViewState {
   bool show_player_types = false;
   bool show_help = false;
   bool show_open_dialog = false;
+  bool show_open_scene_dialog = false;
+  bool show_save_scene_dialog = false;
   double d_unit = 1.0;             // model-spec "d_unit" (metres per unit of d)
   WhatIfEditor what_if;            // edits shown over the current show, never in the timeline
+  // The formations of an opened scene or sandbox (by side_index); none: the default for both.
+  std::optional<std::array<model::Formation, 2>> formations;
 
   double speed() const { return kSpeeds[static_cast<std::size_t>(speed_step)]; }
 };

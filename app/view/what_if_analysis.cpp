@@ -9,7 +9,8 @@ namespace fieldlens::view {
 
 std::optional<PlayerAnalysis> analyse_player(const model::WorldState& world, const model::FieldGeometry& field,
                                              const model::PlayerTypes& types, model::PlayerRef player,
-                                             double d_unit, const std::optional<model::Formation>& formation) {
+                                             double d_unit,
+                                             const std::optional<std::array<model::Formation, 2>>& formations) {
   if (player.unum < 1 || player.unum > model::kMaxPlayersPerSide) return std::nullopt;
   const model::Player& p = world.player(player.side, player.unum);
   if (!p.on_pitch()) return std::nullopt;
@@ -25,8 +26,8 @@ std::optional<PlayerAnalysis> analyse_player(const model::WorldState& world, con
   a.defensive = model::defensive(a.own_d, a.own_alpha);
   a.paper_gradient = model::paper_gradient(a.own_d, a.own_alpha);
   a.field_gradient = model::field_gradient(p.position, field, own_x, d_unit);
-  if (!formation) return a;
-  const model::WorldDecisions all = model::decide_all(world, field, types, {*formation, *formation}, params);
+  if (!formations) return a;
+  const model::WorldDecisions all = model::decide_all(world, field, types, *formations, params);
   if (all.holder) {
     a.holder = all.holder->player;
     // Believe weighs a teammate's message (Model 3): only the holder's own side hears it.

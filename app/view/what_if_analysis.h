@@ -4,6 +4,7 @@
 // (D, the paper's gradient (4), the field gradient), Believe (5) to the ball holder, and the
 // player's decision with explain()'s reason. A pure function, so tests check what the
 // panel prints without pixels.
+#include <array>
 #include <optional>
 #include <string>
 
@@ -27,13 +28,14 @@ struct PlayerAnalysis {
   std::optional<model::PlayerRef> holder;             // the model's ball holder
   std::optional<double> believe;                      // to a teammate holder (else none)
   bool trusted = false;
-  std::optional<model::PlayerDecision> decision;  // none without a formation
+  std::optional<model::PlayerDecision> decision;  // none without formations
   std::string reason;                             // explain(decision)
 };
 
 // None when `player` is not on the pitch of `world`.
 std::optional<PlayerAnalysis> analyse_player(const model::WorldState& world, const model::FieldGeometry& field,
                                              const model::PlayerTypes& types, model::PlayerRef player,
-                                             double d_unit, const std::optional<model::Formation>& formation);
+                                             double d_unit,
+                                             const std::optional<std::array<model::Formation, 2>>& formations);
 
 }  // namespace fieldlens::view

@@ -52,6 +52,32 @@ void WhatIfEditor::reset(const model::ObjectRef& object) {
   if (history_.commit(std::move(next))) changed();
 }
 
+bool WhatIfEditor::add(model::Player player) {
+  end_drag();
+  model::WhatIfLayer next = history_.current();
+  if (!next.add_player(std::move(player)) || !history_.commit(std::move(next))) return false;
+  changed();
+  return true;
+}
+
+bool WhatIfEditor::remove(model::PlayerRef player) {
+  end_drag();
+  model::WhatIfLayer next = history_.current();
+  if (!next.remove_player(player) || !history_.commit(std::move(next))) return false;
+  changed();
+  return true;
+}
+
+model::Player new_player(model::PlayerRef ref, const model::Vec2& at) {
+  model::Player p;
+  p.side = ref.side;
+  p.unum = ref.unum;
+  p.state = model::player_state::kStand | (ref.unum == 1 ? model::player_state::kGoalie : 0u);
+  p.position = at;
+  p.body_deg = ref.side == model::Side::Left ? 0.0 : 180.0;
+  return p;
+}
+
 bool WhatIfEditor::undo() {
   end_drag();
   const bool done = history_.undo();

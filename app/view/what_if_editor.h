@@ -34,6 +34,10 @@ class WhatIfEditor {
   void reset(const model::ObjectRef& object);
   bool undo();
   bool redo();
+  // Puts `player` on the pitch in its slot (an empty one, or over who stands there).
+  bool add(model::Player player);
+  // Takes the slot off the pitch (the recording keeps it: the layer hides it).
+  bool remove(model::PlayerRef player);
   // Replaces everything (a scene file's edits): history starts afresh from `layer`.
   void load(model::WhatIfLayer layer);
 
@@ -46,6 +50,10 @@ class WhatIfEditor {
   double body_deg_ = 0;                             // the dragged player's body now
   std::uint64_t revision_ = 0;
 };
+
+// A player to add at `at`: standing, facing the goal its side attacks, default type; unum 1
+// is the goalie.
+model::Player new_player(model::PlayerRef ref, const model::Vec2& at);
 
 // The object under `screen_point` in `world`: the nearest on-pitch player within
 // `player_pixels` (pick_player), or the ball when it is within `ball_pixels` and nearer.

@@ -10,6 +10,8 @@
 
 #include "app/headless/headless_renderer.h"
 #include "app/render/field_layers.h"
+#include "app/scene/embedded_formations.h"
+#include "app/ui/panels.h"
 #include "app/view/keys.h"
 #include "app/view/what_if_analysis.h"
 #include "model/decision_text.h"
@@ -137,7 +139,7 @@ TEST_F(WhatIfUi, DraggingADefenderMovesItInTheLayerAndTheModelFollowsOnTheEdited
   EXPECT_EQ(l9_after->offense->own.interference.in_triangle, l9_before->offense->own.interference.in_triangle + 1);
   EXPECT_LT(l9_after->offense->own.s, l9_before->offense->own.s);
   const auto analysis = view::analyse_player(shown(), source_->geometry(), source_->player_types(), kL9,
-                                             view_.d_unit, render::default_formation());
+                                             view_.d_unit, render::formations_for(view_));
   ASSERT_TRUE(analysis);
   EXPECT_EQ(analysis->reason, model::explain(*l9_after));
   EXPECT_DOUBLE_EQ(analysis->shot.s, l9_after->offense->own.s);
@@ -194,11 +196,93 @@ TEST_F(WhatIfUi, EscapeResetsAllShiftEscapeTheSelectedPlayerOnly) {
   EXPECT_EQ(view_.what_if.layer().edited_objects().size(), 2u);
 }
 
+TEST_F(WhatIfUi, DeleteTakesTheSelectedPlayerOffThePitchInTheLayerOnly) {
+  press(view::keys::kDigit0 + 5);  // select L5
+  ASSERT_EQ(view_.selected, (PlayerRef{Side::Left, 5}));
+  press(view::keys::kDelete);
+  EXPECT_FALSE(view_.selected);
+  EXPECT_FALSE(shown().player(Side::Left, 5).on_pitch());
+  EXPECT_TRUE(source_->world(2).player(Side::Left, 5).on_pitch());  // the recording keeps it
+  EXPECT_FALSE(decisions(shown()).find({Side::Left, 5}));          // and the model no longer sees it
+  press(view::keys::letter('Z'), true);
+  EXPECT_TRUE(shown().player(Side::Left, 5).on_pitch());
+  press(view::keys::kDelete);  // nobody selected: nothing happens
+  EXPECT_TRUE(view_.what_if.empty());
+}
+
+TEST_F(WhatIfUi, TheFieldMenuAddsAPlayerAtTheRightClickAndRemovesTheOneUnderIt) {
+  press(view::keys::kDigit0 + 5);
+  press(view::keys::kDelete);  // a free slot on the left: unum 5
+  const model::Vec2 spot{-10, 20};
+  const model::Vec2 at = screen_of(spot);
+  mouse_to(at);
+  io().MouseDown[1] = true;
+  idle();
+  io().MouseDown[1] = false;
+  idle(2);
+  // The popup opens at the cursor; its first item is "Add left 5 here".
+  mouse_to(at + model::Vec2{40, 16});
+  io().MouseDown[0] = true;
+  idle();
+  io().MouseDown[0] = false;
+  idle(2);
+  const model::Player& l5 = shown().player(Side::Left, 5);
+  ASSERT_TRUE(l5.on_pitch());
+  EXPECT_NEAR(l5.position.x(), spot.x(), 0.5);
+  EXPECT_NEAR(l5.position.y(), spot.y(), 0.5);
+  EXPECT_EQ(view_.selected, (PlayerRef{Side::Left, 5}));
+  ASSERT_TRUE(decisions(shown()).find({Side::Left, 5}));  // the model sees the new player
+  EXPECT_EQ(view_.what_if.history().undo_depth(), 2u);     // remove, add: one step each
+  press(view::keys::letter('Z'), true);
+  EXPECT_FALSE(shown().player(Side::Left, 5).on_pitch());
+
+  // Right click on R5: the menu's third item removes it.
+  const model::Vec2 r5 = screen_of(shown().player(Side::Right, 5).position);
+  mouse_to(r5);
+  io().MouseDown[1] = true;
+  idle();
+  io().MouseDown[1] = false;
+  idle(2);
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  mouse_to(r5 + model::Vec2{40, 16 + 2 * line});
+  io().MouseDown[0] = true;
+  idle();
+  io().MouseDown[0] = false;
+  idle(2);
+  EXPECT_FALSE(shown().player(Side::Right, 5).on_pitch());
+  EXPECT_TRUE(source_->world(2).player(Side::Right, 5).on_pitch());
+}
+
+TEST_F(WhatIfUi, OverlaysAndTheInspectorUseTheScenesFormations) {
+  const model::Formation f442 = scene::embedded_formation("4-4-2").value();
+  const model::Formation f433 = scene::embedded_formation("4-3-3").value();
+  EXPECT_EQ(render::formations_for(view_)->at(1).name, render::default_formation()->name);
+  view_.formations = std::array<model::Formation, 2>{f442, f433};
+  EXPECT_EQ(render::formations_for(view_)->at(1).name, "4-3-3");
+  // The ball in the left side's own half: right players go home, and some home differs
+  // between 4-3-3 and 4-4-2.
+  model::WorldState w = recorded();
+  w.player(Side::Left, 9).position = {-30, 0};
+  w.ball.position = {-29.4, 0};
+  const auto with_433 = model::decide_all(w, {}, source_->player_types(), {f442, f433}, {});
+  const auto with_442 = model::decide_all(w, {}, source_->player_types(), {f442, f442}, {});
+  std::optional<PlayerRef> differs;
+  for (int unum = 2; unum <= 11 && !differs; ++unum) {
+    const auto* a = with_433.find({Side::Right, unum});
+    const auto* b = with_442.find({Side::Right, unum});
+    if (a && b && a->defense && b->defense && a->defense->target != b->defense->target) differs = PlayerRef{Side::Right, unum};
+  }
+  ASSERT_TRUE(differs) << "no right player's decision depends on the formation here";
+  const auto a = view::analyse_player(w, {}, source_->player_types(), *differs, 1.0, render::formations_for(view_));
+  ASSERT_TRUE(a && a->decision && a->decision->defense);
+  EXPECT_EQ(a->decision->defense->target, with_433.find(*differs)->defense->target);
+}
+
 TEST(WhatIfAnalysis, TheInspectorNumbersAreTheModelFunctions) {
   const model::WorldState world = testing::attack_scene();
   const model::FieldGeometry field;
   const auto types = testing::three_types();
-  const auto a = view::analyse_player(world, field, types, kR5, 1.0, render::default_formation());
+  const auto a = view::analyse_player(world, field, types, kR5, 1.0, render::formations_for(view::ViewState{}));
   ASSERT_TRUE(a);
   const model::ShotEvaluation& s = a->shot;
   EXPECT_DOUBLE_EQ(s.s, model::shooting_success(s.d, s.alpha, s.kick.f, s.kick.f_max, s.interference.xi()));
@@ -208,7 +292,7 @@ TEST(WhatIfAnalysis, TheInspectorNumbersAreTheModelFunctions) {
   ASSERT_TRUE(a->holder);
   EXPECT_EQ(*a->holder, kL9);
   EXPECT_FALSE(a->believe);  // the holder is an opponent: no message to weigh
-  const auto l5 = view::analyse_player(world, field, types, {Side::Left, 5}, 1.0, render::default_formation());
+  const auto l5 = view::analyse_player(world, field, types, {Side::Left, 5}, 1.0, render::formations_for(view::ViewState{}));
   ASSERT_TRUE(l5 && l5->believe);
   const double dist = (world.player(kL9.side, kL9.unum).position - world.player(Side::Left, 5).position).norm();
   EXPECT_DOUBLE_EQ(*l5->believe, model::believe(dist));

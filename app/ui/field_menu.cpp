@@ -1,0 +1,47 @@
+// The field's right-click menu: add a player at the cursor, remove the one under it.
+#include <cstdio>
+
+#include "imgui.h"
+
+#include "app/ui/panels.h"
+
+namespace fieldlens::ui {
+namespace {
+
+const char* side_word(model::Side side) { return side == model::Side::Left ? "left" : "right"; }
+
+std::optional<int> lowest_free_unum(const model::WorldState& world, model::Side side) {
+  for (int unum = 1; unum <= model::kMaxPlayersPerSide; ++unum)
+    if (!world.player(side, unum).on_pitch()) return unum;
+  return std::nullopt;
+}
+
+}  // namespace
+
+void field_menu(view::ViewState& view, const model::WorldState& world, const FieldMenuTarget& target) {
+  if (!ImGui::BeginPopup(kFieldMenuId)) return;
+  char label[64];
+  for (const model::Side side : {model::Side::Left, model::Side::Right}) {
+    if (const auto unum = lowest_free_unum(world, side)) {
+      std::snprintf(label, sizeof label, "Add %s %d here", side_word(side), *unum);
+      if (ImGui::MenuItem(label)) {
+        const model::PlayerRef ref{side, *unum};
+        if (view.what_if.add(view::new_player(ref, target.at))) view.selected = ref;
+      }
+    } else {
+      std::snprintf(label, sizeof label, "Add %s player (all 11 on the pitch)", side_word(side));
+      ImGui::MenuItem(label, nullptr, false, false);
+    }
+  }
+  if (target.player) {
+    std::snprintf(label, sizeof label, "Remove %c%d", target.player->side == model::Side::Left ? 'l' : 'r',
+                  target.player->unum);
+    if (ImGui::MenuItem(label, "Delete") && view.what_if.remove(*target.player) && view.selected == target.player)
+      view.selected.reset();
+  }
+  ImGui::Separator();
+  ImGui::TextDisabled("at (%.1f, %.1f)", target.at.x(), target.at.y());
+  ImGui::EndPopup();
+}
+
+}  // namespace fieldlens::ui
