@@ -42,6 +42,7 @@ add_library(fieldlens_view STATIC
   view/what_if_analysis.cpp
   view/decision_series.cpp
   view/decision_strip.cpp
+  view/what_if_apply.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded PRIVATE fieldlens_warnings)
@@ -78,6 +79,7 @@ add_library(fieldlens_gui STATIC
   gui/settings.cpp
   gui/game_session.cpp
   gui/scene_requests.cpp
+  gui/server_apply.cpp
   gui/window.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json

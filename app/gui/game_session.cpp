@@ -124,6 +124,10 @@ void GameSession::disconnect() {
 
 bool GameSession::send(const std::string& command) { return client_ && client_->send(command); }
 
+std::vector<monitor::ServerReply> GameSession::take_replies() {
+  return client_ ? client_->take_replies() : std::vector<monitor::ServerReply>{};
+}
+
 std::optional<std::string> GameSession::take_error() {
   if (loading_) return std::nullopt;
   std::optional<std::string> e;

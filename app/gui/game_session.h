@@ -42,6 +42,8 @@ class GameSession {
   // A load error to show once (taken).
   std::optional<std::string> take_error();
   bool send(const std::string& command);
+  // The server's ok / error / warning replies since the last call (none when not live).
+  std::vector<monitor::ServerReply> take_replies();
 
   // Recording the live game to a v6 log (monitor::RcgWriter): start, keep it in sync each
   // frame, stop. start_recording fails (error) when the file cannot be created.

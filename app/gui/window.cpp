@@ -18,6 +18,7 @@
 
 #include "app/gui/game_session.h"
 #include "app/gui/scene_requests.h"
+#include "app/gui/server_apply.h"
 #include "app/gui/settings.h"
 #include "app/headless/image.h"
 #include "app/render/frame_renderer.h"
@@ -231,6 +232,7 @@ int run_window(const WindowOptions& options) {
       status.source_label = session.label();
       status.recent_files = settings.recent_files;
       status.decisions = decisions.get();
+      if (std::string reply = take_reply_line(session); !reply.empty()) status.server_reply = std::move(reply);
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
@@ -293,6 +295,10 @@ int run_window(const WindowOptions& options) {
       const auto report = [](const std::string& message) {
         if (!message.empty()) std::fprintf(stderr, "fieldlens: %s\n", message.c_str());
       };
+      if (requests.apply_what_if) {
+        status.server_reply = apply_to_server(session, view.what_if.layer(), renderer.world());
+        std::fprintf(stderr, "fieldlens: %s\n", status.server_reply.c_str());
+      }
       if (requests.open_sandbox) report(open_sandbox(session, view, (*requests.open_sandbox)[0], (*requests.open_sandbox)[1]));
       if (requests.open_scene) report(open_scene(session, view, *requests.open_scene));
       if (requests.save_scene) {

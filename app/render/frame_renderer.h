@@ -34,6 +34,7 @@ struct FrameStatus {
   // The ball holder's decision per show of the source, for the strip under the scrubber
   // (none: no strip). Computed by the host off the UI thread; read here only.
   const view::DecisionSeries* decisions = nullptr;
+  std::string server_reply;  // the last apply report or server reply, for the menu bar
 };
 
 // What the user asked the host to do this frame (menus, shortcuts).
@@ -47,11 +48,12 @@ struct UiRequests {
   bool disconnect = false;
   bool kick_off = false;
   bool drop_ball = false;
+  bool apply_what_if = false;  // send the what-if edits to the live server
   bool toggle_record = false;
   bool quit = false;
   bool any() const {
     return open_path || save_screenshot || open_sandbox || open_scene || save_scene || connect ||
-           disconnect || kick_off || drop_ball || toggle_record || quit;
+           disconnect || kick_off || drop_ball || apply_what_if || toggle_record || quit;
   }
 };
 

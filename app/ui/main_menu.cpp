@@ -136,11 +136,19 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
       ImGui::Separator();
       if (ImGui::MenuItem("Kick off", "Ctrl+K", false, status.live)) requests.kick_off = true;
       if (ImGui::MenuItem("Drop ball", nullptr, false, status.live)) requests.drop_ball = true;
+      ImGui::Separator();
+      // Only on request: players by (dispplayer ..), the ball by (move (ball) ..) or a drop ball.
+      if (ImGui::MenuItem("Apply what-if to server", nullptr, false, status.live && !view.what_if.empty()))
+        requests.apply_what_if = true;
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Help")) {
       ImGui::MenuItem("Shortcuts", "F1", &view.show_help);
       ImGui::EndMenu();
+    }
+    if (!status.server_reply.empty()) {
+      ImGui::Separator();
+      ImGui::TextDisabled("%s", status.server_reply.c_str());
     }
     if (status.server_offer && !status.live) {
       ImGui::Separator();

@@ -68,3 +68,10 @@ add_dependencies(app_what_if_cli_tests fieldlens)
 target_compile_definitions(app_what_if_cli_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
                            FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(app_what_if_cli_tests DISCOVERY_MODE PRE_TEST)
+
+# Server > Apply what-if: the commands, and the datagrams that reach the loopback server.
+add_executable(app_server_apply_tests server_apply_test.cpp)
+target_include_directories(app_server_apply_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/monitor)
+target_link_libraries(app_server_apply_tests PRIVATE fieldlens_gui fieldlens_loopback_server GTest::gtest_main
+                      fieldlens_warnings)
+gtest_discover_tests(app_server_apply_tests DISCOVERY_MODE PRE_TEST)
