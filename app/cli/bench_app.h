@@ -4,5 +4,8 @@ namespace fieldlens::cli::bench_app {
 
 double frame();          // full UI, no overlays, stepping one show a frame; median of 200
 double frame_heatmap();  // the same with the heatmap overlay (recomputed every frame)
+// The decision strip's series of a whole log, from start to the last show (median of 5):
+// the sample, or $FIELDLENS_BENCH_LOG.
+double decision_series();
 
 }  // namespace fieldlens::cli::bench_app

@@ -19,6 +19,8 @@ const std::vector<BenchCase>& bench_cases() {
       {"frame", "headless frame 1280x800, full UI, sample game, no overlays (median of 200)",
        bench_app::frame},
       {"frame_heatmap", "the same frame with the GPU heatmap recomputed every frame", bench_app::frame_heatmap},
+      {"decision_series", "the decision strip's series of a whole log on its thread (sample; $FIELDLENS_BENCH_LOG=PATH)",
+       bench_app::decision_series},
       {"log_load", "parse a game log into a Timeline (embedded sample; $FIELDLENS_BENCH_LOG=PATH)",
        bench_monitor::log_load},
       // Other areas: one line each here, e.g. {"log_load", "...", bench_monitor::log_load},
