@@ -57,6 +57,7 @@ add_library(fieldlens_render STATIC
   render/arcs_layer.cpp
   render/model_layers.cpp
   render/pitch_layer.cpp
+  render/static_field_cache.cpp
   render/player_layers.cpp
   render/ghost_layer.cpp
   render/scoreboard_layer.cpp

@@ -155,6 +155,9 @@ int run_window(const WindowOptions& options) {
   {
 
     render::FrameRenderer renderer;
+    // Measured under Xvfb/GLX: blitting the cached pitch into the back buffer costs ~1.5-2 ms
+    // of CPU a frame more than drawing it (BENCHMARKS.md "App: frames").
+    renderer.use_static_field_cache(false);
     view::ViewState view;
     view.show_stamina = settings.show_stamina;
     view.show_inspector = settings.show_inspector;
@@ -243,7 +246,7 @@ int run_window(const WindowOptions& options) {
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
       glViewport(0, 0, fb_w, fb_h);
-      render::clear_field_background(renderer.background(), fb_h, io.DisplayFramebufferScale.x);
+      renderer.draw_background(fb_w, fb_h, io.DisplayFramebufferScale.x);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       ++frames;
       const bool last_frame = options.exit_after_frames > 0 && frames >= options.exit_after_frames;

@@ -104,7 +104,7 @@ render::UiRequests HeadlessRenderer::frame(view::ViewState& view, const view::Sh
   ImGui::Render();
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, width_, height_);
-  render::clear_field_background(renderer_->background(), height_);
+  renderer_->draw_background(width_, height_);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   return requests;
 }

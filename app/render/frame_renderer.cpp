@@ -6,6 +6,7 @@
 #include "imgui.h"
 
 #include "app/render/heatmap_renderer.h"
+#include "app/render/static_field_cache.h"
 #include "app/ui/panels.h"
 #include "app/view/keys.h"
 #include "app/view/picking.h"
@@ -163,6 +164,16 @@ void FrameRenderer::handle_field_mouse(view::ViewState& view, const model::Field
   }
 }
 
+void FrameRenderer::draw_background(int framebuffer_width, int framebuffer_height, float scale) {
+  if (!pitch_cached_) {
+    clear_field_background(background_, framebuffer_height, scale);
+    return;
+  }
+  if (!static_field_) static_field_ = std::make_unique<StaticFieldCache>();
+  static_field_->draw(background_, *pitch_lines_, ImGui::GetIO().DisplaySize, framebuffer_width, framebuffer_height,
+                      scale);
+}
+
 UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& source, const FrameStatus& status) {
   const view::ViewState before = view;
   UiRequests requests;
@@ -200,12 +211,27 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   const view::FieldTransform transform(field_viewport_, field, view.camera);
   background_ = field_background(transform, field);
   ImDrawList& draw = *ImGui::GetBackgroundDrawList();
-  draw.PushClipRect(to_im(field_viewport_.origin), to_im(field_viewport_.origin + field_viewport_.size), true);
+  const ImVec2 clip0 = to_im(field_viewport_.origin), clip1 = to_im(field_viewport_.origin + field_viewport_.size);
+  draw.PushClipRect(clip0, clip1, true);
   const LayerContext context{world_, field, types, transform, view, draw, status.live_status,
                              heatmap_inputs_ ? heatmap_.get() : nullptr,
                              heatmap_inputs_ ? &*heatmap_inputs_ : nullptr, &recorded_};
-  for (const auto& layer : layers_) layer->draw(context);
+  // The pitch lines go to a list of their own that the static field cache draws under
+  // everything (draw_background), unless the heatmap, which lies under them, is on.
+  pitch_cached_ = static_field_wanted_ && !heatmap_inputs_;
+  if (pitch_cached_) {
+    if (!pitch_lines_) pitch_lines_ = std::make_unique<ImDrawList>(ImGui::GetDrawListSharedData());
+    pitch_lines_->_ResetForNewFrame();
+    pitch_lines_->Flags = draw.Flags;  // the same anti-aliasing as ImGui's own lists
+    pitch_lines_->PushTextureID(ImGui::GetIO().Fonts->TexID);
+    pitch_lines_->PushClipRectFullScreen();
+    pitch_lines_->PushClipRect(clip0, clip1, true);
+  }
+  const LayerContext pitch_context{world_, field, types, transform, view, pitch_cached_ ? *pitch_lines_ : draw,
+                                   status.live_status, nullptr, nullptr, &recorded_};
+  for (const auto& layer : layers_) layer->draw(layer->name() == "pitch-lines" ? pitch_context : context);
   draw.PopClipRect();
+  if (pitch_cached_) pitch_lines_->PopClipRect();
 
   scrubber_rect_ = {};
   decision_strip_rect_ = {};

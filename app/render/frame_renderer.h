@@ -22,6 +22,7 @@ class DecisionSeries;
 namespace fieldlens::render {
 
 class HeatmapRenderer;
+class StaticFieldCache;
 
 // What the host (window, headless) tells the UI about itself.
 struct FrameStatus {
@@ -81,6 +82,14 @@ class FrameRenderer {
   const std::array<float, 4>& decision_strip_rect() const { return decision_strip_rect_; }
   // What the host clears before drawing this frame's ImGui lists (see field_layers.h).
   const FieldBackground& background() const { return background_; }
+  // The host calls this after ImGui::Render(), before rendering ImGui's draw data, with the
+  // bound framebuffer's size: the margin, the grass and (unless the heatmap, which lies under
+  // them, is on) the pitch lines, from the static field cache.
+  void draw_background(int framebuffer_width, int framebuffer_height, float scale = 1.0f);
+  // On by default; the window turns it off (the blit to its back buffer is not a copy).
+  void use_static_field_cache(bool on) { static_field_wanted_ = on; }
+  // The cache, when the last frame used it (tests).
+  const StaticFieldCache* static_field() const { return pitch_cached_ ? static_field_.get() : nullptr; }
 
  private:
   void handle_shortcuts(view::ViewState& view, const view::ShowSource& source, UiRequests& requests);
@@ -103,6 +112,10 @@ class FrameRenderer {
   std::array<float, 4> scrubber_rect_{};
   std::array<float, 4> decision_strip_rect_{};
   FieldBackground background_;
+  std::unique_ptr<ImDrawList> pitch_lines_;  // this frame's pitch lines when pitch_cached_
+  std::unique_ptr<StaticFieldCache> static_field_;
+  bool pitch_cached_ = false;
+  bool static_field_wanted_ = true;
   bool dragging_field_ = false;
   bool press_moved_ = false;  // the left button moved since it went down
   model::Vec2 field_menu_at_ = model::Vec2::Zero();  // the right click that opened the field menu

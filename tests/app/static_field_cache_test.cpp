@@ -1,0 +1,63 @@
+// The static field cache (margin, grass and pitch lines drawn once into a texture): the
+// frames it gives are the pixels of the uncached path, and it redraws only when the pitch
+// would look different (here: a zoom), not when only the players move.
+#include <gtest/gtest.h>
+
+#include "app/headless/headless_renderer.h"
+#include "app/render/static_field_cache.h"
+#include "app/view/game_loading.h"
+#include "app/view/timeline_source.h"
+
+namespace fieldlens {
+namespace {
+
+struct Frames {
+  std::unique_ptr<headless::HeadlessRenderer> renderer;
+  view::ViewState view;
+  render::FrameStatus status;
+};
+
+std::unique_ptr<headless::HeadlessRenderer> make(bool cached, std::string& error) {
+  auto r = headless::HeadlessRenderer::create(640, 400, error);
+  if (r) r->renderer().use_static_field_cache(cached);
+  return r;
+}
+
+TEST(StaticFieldCache, SamePixelsAsDrawingThePitchEachFrameAndRedrawnOnlyWhenThePitchChanges) {
+  std::string error;
+  auto cached = make(true, error);
+  if (!cached) GTEST_SKIP() << "no headless EGL here: " << error;
+  auto direct = make(false, error);
+  ASSERT_TRUE(direct) << error;
+  const monitor::LoadResult sample = view::load_sample();
+  ASSERT_GT(sample.timeline->size(), 40u);
+  const view::TimelineSource source(sample.timeline);
+  render::FrameStatus status;
+  status.source_label = "sample";
+  view::ViewState a, b;
+  a.show_stamina = b.show_stamina = true;
+  for (std::size_t i = 0; i < 40; i += 13) {
+    a.current = b.current = i;
+    const headless::Image with_cache = cached->render(a, source, status, 2);
+    const headless::Image without = direct->render(b, source, status, 2);
+    ASSERT_EQ(with_cache.rgba.size(), without.rgba.size());
+    EXPECT_TRUE(with_cache.rgba == without.rgba) << "show " << i << " differs";
+  }
+  ASSERT_NE(cached->renderer().static_field(), nullptr);
+  EXPECT_EQ(direct->renderer().static_field(), nullptr);
+  EXPECT_EQ(cached->renderer().static_field()->redraws(), 1);  // players moved, the pitch did not
+
+  a.camera = view::zoom_about(a.camera, cached->renderer().field_viewport(), source.geometry(), {320, 200}, 1.5);
+  b.camera = a.camera;
+  const headless::Image zoomed = cached->render(a, source, status, 2);
+  EXPECT_TRUE(zoomed.rgba == direct->render(b, source, status, 2).rgba);
+  EXPECT_EQ(cached->renderer().static_field()->redraws(), 2);
+
+  a.overlays.set(view::Overlay::Heatmap, true);  // lies under the pitch lines: no cache
+  a.selected = model::PlayerRef{model::Side::Left, 9};
+  cached->render(a, source, status, 2);
+  EXPECT_EQ(cached->renderer().static_field(), nullptr);
+}
+
+}  // namespace
+}  // namespace fieldlens
