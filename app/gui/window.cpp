@@ -178,7 +178,7 @@ int run_window(const WindowOptions& options) {
       // Wait: forever-ish when idle (0 % CPU), until the next show while playing, short
       // while live or loading (new shows arrive without events).
       double timeout = 0.5;
-      if (view.playing) timeout = 1.0 / (view::kShowsPerSecond * view.speed());
+      if (const auto next = view::seconds_to_next_show(view)) timeout = *next;
       const bool strip_filling = decisions && decisions->size() < session.source().size();
       if (session.live() || session.loading() || strip_filling || (probe && !probe->done()))
         timeout = std::min(timeout, 0.05);

@@ -22,6 +22,11 @@ bool advance_playback(ViewState& view, double dt, std::size_t size) {
   return view.current != before;
 }
 
+std::optional<double> seconds_to_next_show(const ViewState& view) {
+  if (!view.playing) return std::nullopt;
+  return std::max(0.0, 1.0 - view.play_accumulator) / (view.speed() * kShowsPerSecond);
+}
+
 void seek(ViewState& view, std::size_t index, std::size_t size) {
   if (size == 0) {
     view.current = 0;

@@ -16,6 +16,9 @@ inline constexpr double kShowsPerSecond = 10.0;  // rcssserver: 100 ms per cycle
 // Advances `view.current` by dt seconds of playback; stops at the end. Returns true when
 // the index changed.
 bool advance_playback(ViewState& view, double dt_seconds, std::size_t size);
+// While playing: seconds until advance_playback next moves to a new show (the window sleeps
+// that long, so 1x draws 10 frames a second and nothing in between); nullopt when paused.
+std::optional<double> seconds_to_next_show(const ViewState& view);
 // Step by `delta` shows (clamped); stops playing, leaves live follow when not at the end.
 void step(ViewState& view, long delta, std::size_t size);
 void seek(ViewState& view, std::size_t index, std::size_t size);

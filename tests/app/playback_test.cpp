@@ -22,6 +22,19 @@ TEST(Playback, AdvancesTenShowsASecondTimesTheSpeed) {
   EXPECT_EQ(v.current, 16u);
 }
 
+TEST(Playback, TheWindowSleepsExactlyUntilTheNextShowIsDue) {
+  ViewState view;
+  EXPECT_FALSE(seconds_to_next_show(view));  // paused: no timer
+  view.playing = true;
+  EXPECT_DOUBLE_EQ(*seconds_to_next_show(view), 0.1);  // 1x: 10 shows a second
+  // Sleeping that long (plus a late wake-up) advances exactly one show and leaves the rest.
+  EXPECT_TRUE(advance_playback(view, *seconds_to_next_show(view) + 0.003, 100));
+  EXPECT_EQ(view.current, 1u);
+  EXPECT_NEAR(*seconds_to_next_show(view), 0.097, 1e-9);
+  change_speed(view, +2);  // 4x
+  EXPECT_NEAR(*seconds_to_next_show(view), 0.097 / 4, 1e-9);
+}
+
 TEST(Playback, StopsAtTheEndAndNotWhenPaused) {
   ViewState v;
   EXPECT_FALSE(advance_playback(v, 10, 100));
