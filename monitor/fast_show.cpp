@@ -19,34 +19,40 @@ constexpr auto kBlank = [] {
   return t;
 }();
 
+// Scans the body of a show whose last non-blank byte, at `end`, is its closing ')'.
+// That ')' is a sentinel: it is no blank, digit or atom byte, so every scanning loop stops
+// on it without a bounds check, and lit(')') never consumes it (only p < end may be
+// consumed), so the scan never passes it.
 struct Scanner {
   const char* p;
   const char* end;
 
-  bool at_end() const { return p >= end; }
   void ws() {
-    while (p < end && kBlank[static_cast<unsigned char>(*p)]) ++p;
+    p += *p == ' ';  // the server's separator: one space
+    if (kBlank[static_cast<unsigned char>(*p)]) [[unlikely]] {
+      while (kBlank[static_cast<unsigned char>(*p)]) ++p;
+    }
   }
   bool lit(char c) {
     ws();
-    if (p < end && *p == c) {
+    if (*p == c && p < end) {
       ++p;
       return true;
     }
     return false;
   }
   // A one-letter tag such as the `s` of `(s ...)`: the letter, then a space.
-  bool tag(char c) { return lit(c) && p < end && (*p == ' ' || *p == '\t'); }
+  bool tag(char c) { return lit(c) && (*p == ' ' || *p == '\t'); }
   bool peek(char c) {
     ws();
-    return p < end && *p == c;
+    return *p == c;
   }
   // An atom: up to a delimiter.
   bool word(std::string_view& w) {
     ws();
     const char* s = p;
-    while (p < end && *p != ' ' && *p != '(' && *p != ')' && *p != '"' && *p != '\t' && *p != '\n' &&
-           *p != '\r' && *p != '\0')
+    while (*p != ' ' && *p != '(' && *p != ')' && *p != '"' && *p != '\t' && *p != '\n' && *p != '\r' &&
+           *p != '\0')
       ++p;
     if (p == s) return false;
     w = std::string_view(s, static_cast<std::size_t>(p - s));
@@ -55,15 +61,15 @@ struct Scanner {
   bool integer(int& v) {
     ws();
     bool neg = false;
-    if (p < end && *p == '-') {
+    if (*p == '-') {
       neg = true;
       ++p;
     }
     const char* s = p;
     long long x = 0;
-    while (p < end && static_cast<unsigned>(*p - '0') < 10 && p - s < 10) x = x * 10 + (*p++ - '0');
-    if (p == s || (p < end && static_cast<unsigned>(*p - '0') < 10)) return false;
-    if (p < end && *p != ' ' && *p != ')' && *p != '(') return false;
+    while (static_cast<unsigned>(*p - '0') < 10 && p - s < 10) x = x * 10 + (*p++ - '0');
+    if (p == s || static_cast<unsigned>(*p - '0') < 10) return false;
+    if (*p != ' ' && *p != ')' && *p != '(') return false;
     if (x > 2147483647LL + (neg ? 1 : 0)) return false;
     v = static_cast<int>(neg ? -x : x);
     return true;
@@ -72,11 +78,11 @@ struct Scanner {
   // other form goes through number() and is truncated as before.
   bool counter(int& v) {
     const char* q = p;
-    while (q < end && *q == ' ') ++q;
+    while (*q == ' ') ++q;
     const char* const s = q;
     unsigned x = 0;
-    while (q < end && static_cast<unsigned>(*q - '0') < 10 && q - s < 9) x = x * 10 + static_cast<unsigned>(*q++ - '0');
-    if (q != s && (q == end || *q == ' ' || *q == ')' || *q == '(')) {
+    while (static_cast<unsigned>(*q - '0') < 10 && q - s < 9) x = x * 10 + static_cast<unsigned>(*q++ - '0');
+    if (q != s && (*q == ' ' || *q == ')' || *q == '(')) {
       p = q;
       v = static_cast<int>(x);
       return true;
@@ -90,34 +96,33 @@ struct Scanner {
   // |exp10| <= 22); anything longer goes to that function.
   bool number(double& v) {
     const char* q = p;
-    const char* const e = end;
-    while (q < e && *q == ' ') ++q;
+    while (*q == ' ') ++q;
     const char* const s = q;
-    const bool neg = q < e && *q == '-';
+    const bool neg = *q == '-';
     q += neg;
     std::uint64_t m = 0;
     const char* const d0 = q;
-    while (q < e && static_cast<unsigned>(*q - '0') < 10) m = m * 10 + static_cast<unsigned>(*q++ - '0');
+    while (static_cast<unsigned>(*q - '0') < 10) m = m * 10 + static_cast<unsigned>(*q++ - '0');
     int ndigits = static_cast<int>(q - d0);
     int exp10 = 0;
-    if (q < e && *q == '.') {
+    if (*q == '.') {
       const char* const f0 = ++q;
-      while (q < e && static_cast<unsigned>(*q - '0') < 10) m = m * 10 + static_cast<unsigned>(*q++ - '0');
+      while (static_cast<unsigned>(*q - '0') < 10) m = m * 10 + static_cast<unsigned>(*q++ - '0');
       exp10 = -static_cast<int>(q - f0);
       ndigits -= exp10;
     }
     if (ndigits == 0) return false;
-    if (q < e && (*q == 'e' || *q == 'E')) {
+    if (*q == 'e' || *q == 'E') {
       ++q;
       bool eneg = false;
-      if (q < e && (*q == '-' || *q == '+')) eneg = *q++ == '-';
+      if (*q == '-' || *q == '+') eneg = *q++ == '-';
       const char* const e0 = q;
       int x = 0;
-      while (q < e && static_cast<unsigned>(*q - '0') < 10 && q - e0 < 4) x = x * 10 + (*q++ - '0');
+      while (static_cast<unsigned>(*q - '0') < 10 && q - e0 < 4) x = x * 10 + (*q++ - '0');
       if (q == e0) return false;
       exp10 += eneg ? -x : x;
     }
-    if (q < e && *q != ' ' && *q != ')' && *q != '(') return false;
+    if (*q != ' ' && *q != ')' && *q != '(') return false;
     p = q;
     if (ndigits <= 15 && exp10 >= -22 && exp10 <= 22) {
       double x = static_cast<double>(m);
@@ -147,7 +152,11 @@ bool read_team(Scanner& sc, model::Team& team) {
   return true;
 }
 
+// Sets every field of `pl` but side and unum (the slot's), so the caller need not reset it.
 bool read_player(Scanner& sc, model::Player& pl) {
+  pl.point_to.reset();
+  pl.focus_dist = pl.focus_dir_deg = 0;
+  pl.attention_to.reset();
   std::string_view state;
   if (!sc.integer(pl.type_id) || !sc.word(state)) return false;
   const auto word = sexpr::parse_state_word(state);
@@ -202,6 +211,7 @@ bool read_player(Scanner& sc, model::Player& pl) {
     ++k;
   }
   if (k < 11) return false;
+  for (; k < static_cast<int>(model::Counter::Count); ++k) pl.counters[k] = 0;
   return sc.lit(')') && sc.lit(')');
 }
 
@@ -211,12 +221,14 @@ bool fast_decode_show(std::string_view text, model::WorldState& out, model::Play
                       const std::array<model::Team, 2>& teams, bool& had_play_mode, bool& had_teams) {
   static const model::WorldState kEmpty{};
   had_play_mode = had_teams = false;
-  Scanner sc{text.data(), text.data() + text.size()};
+  while (!text.empty() && kBlank[static_cast<unsigned char>(text.back())]) text.remove_suffix(1);
+  if (text.empty() || text.back() != ')') return false;
+  Scanner sc{text.data(), text.data() + text.size() - 1};
   if (!sc.lit('(')) return false;
   std::string_view head;
   if (!sc.word(head) || head != "show") return false;
-  // Assign piecewise: the team names usually equal the context's, so no allocation.
-  out.players = kEmpty.players;
+  // Assign piecewise: the team names usually equal the context's, so no allocation; the
+  // players read are set whole by read_player, the others reset at the end.
   out.ball = kEmpty.ball;
   out.play_mode = play_mode;
   out.teams[0].score = teams[0].score;
@@ -248,6 +260,8 @@ bool fast_decode_show(std::string_view text, model::WorldState& out, model::Play
       const int slot = model::WorldState::slot_index(side, unum);
       if (seen[slot]) return false;
       seen[slot] = true;
+      out.players[slot].side = side;
+      out.players[slot].unum = unum;
       if (!read_player(sc, out.players[slot])) return false;
       continue;
     }
@@ -281,9 +295,11 @@ bool fast_decode_show(std::string_view text, model::WorldState& out, model::Play
       return false;
     }
   }
-  if (!sc.lit(')')) return false;
   sc.ws();
-  return sc.at_end();
+  if (sc.p != sc.end) return false;  // the closing ')', then only blanks
+  for (int slot = 0; slot < 2 * model::kMaxPlayersPerSide; ++slot)
+    if (!seen[slot]) out.players[slot] = kEmpty.players[slot];
+  return true;
 }
 
 }  // namespace monitor

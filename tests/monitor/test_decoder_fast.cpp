@@ -30,8 +30,10 @@ void expect_identical(const model::WorldState& a, const model::WorldState& b, co
 void check_all(const std::vector<std::string>& shows, const std::string& name) {
   const std::array<model::Team, 2> teams{model::Team{"Ctx", 2, std::nullopt}, model::Team{}};
   int fast = 0;
+  // Reused across shows, as apply_datagram reuses it: nothing of the previous show may stay.
+  model::WorldState quick;
   for (std::size_t i = 0; i < shows.size(); ++i) {
-    model::WorldState general, quick;
+    model::WorldState general;
     ASSERT_FALSE(decode_show(shows[i], general, model::PlayMode::PlayOn, teams)) << name << " " << i;
     bool pm = false, tm = false;
     if (fast_decode_show(shows[i], quick, model::PlayMode::PlayOn, teams, pm, tm)) {
