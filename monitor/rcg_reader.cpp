@@ -2,8 +2,12 @@
 
 #include <zlib.h>
 
+#include <array>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
+#include <optional>
 #include <algorithm>
 #include <cstring>
 #include <memory>
@@ -176,19 +180,100 @@ bool is_gzip(std::string_view bytes) {
          static_cast<unsigned char>(bytes[1]) == 0x8b;
 }
 
-// Streams gzip (concatenated members too) through the feeder.
+// Inflated text goes to a sink: buffer() is where to inflate, emit(n) hands on the n
+// bytes written there (false: stop), fail() reports a fault of the packed stream.
+// The parsing thread's own sink: each inflated piece is parsed at once.
+class FeederSink {
+ public:
+  explicit FeederSink(LineFeeder& feeder) : feeder_(feeder) { out_.resize(kInflateChunk); }
+  char* buffer(std::size_t& capacity) {
+    capacity = out_.size();
+    return out_.data();
+  }
+  bool emit(std::size_t n) { return feeder_.feed(std::string_view(out_.data(), n)); }
+  void fail(const std::string& what) { feeder_.fail_stream(what); }
+
+ private:
+  LineFeeder& feeder_;
+  std::string out_;
+};
+
+// Hands inflated text from an inflating thread to the parsing one through a few buffers
+// in turn, so inflate and parse overlap (a .gz then loads in about the inflate time).
+class TextRelay {
+ public:
+  TextRelay() {
+    for (auto& s : slots_) s.resize(kInflateChunk);
+  }
+  // ---- inflating thread ----
+  char* buffer(std::size_t& capacity) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return head_ - tail_ < kSlots || stopped_; });
+    capacity = kInflateChunk;
+    return slots_[head_ % kSlots].data();
+  }
+  bool emit(std::size_t n) {
+    std::lock_guard lock(mutex_);
+    if (stopped_) return false;
+    sizes_[head_ % kSlots] = n;
+    ++head_;
+    changed_.notify_all();
+    return true;
+  }
+  void fail(const std::string& what) {
+    std::lock_guard lock(mutex_);
+    error_ = what;
+  }
+  void close() {
+    std::lock_guard lock(mutex_);
+    closed_ = true;
+    changed_.notify_all();
+  }
+  // ---- parsing thread ----
+  // The next inflated text (valid until done()); false once the inflater closed.
+  bool next(std::string_view& text) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return tail_ < head_ || closed_; });
+    if (tail_ == head_) return false;
+    text = std::string_view(slots_[tail_ % kSlots].data(), sizes_[tail_ % kSlots]);
+    return true;
+  }
+  void done() {
+    std::lock_guard lock(mutex_);
+    ++tail_;
+    changed_.notify_all();
+  }
+  void stop() {
+    std::lock_guard lock(mutex_);
+    stopped_ = true;
+    changed_.notify_all();
+  }
+  const std::optional<std::string>& error() const { return error_; }  // after the inflater ended
+
+ private:
+  static constexpr std::size_t kSlots = 4;
+  std::array<std::string, kSlots> slots_;
+  std::array<std::size_t, kSlots> sizes_{};
+  std::size_t head_ = 0, tail_ = 0;  // published / released
+  bool closed_ = false, stopped_ = false;
+  std::optional<std::string> error_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+};
+
+// Streams gzip (concatenated members too) into a sink.
 class GzipSource {
  public:
   GzipSource() {
     std::memset(&zs_, 0, sizeof(zs_));
     ok_ = inflateInit2(&zs_, 15 + 16) == Z_OK;
-    out_.resize(kInflateChunk);
   }
   ~GzipSource() { inflateEnd(&zs_); }
   bool ok() const { return ok_; }
 
   // Inflates `in` (one piece of the file); `last` when no more follows.
-  bool push(std::string_view in, bool last, LineFeeder& feeder, std::uint64_t& packed_done) {
+  template <class Sink>
+  bool push(std::string_view in, bool last, Sink& sink, std::uint64_t& packed_done) {
     zs_.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
     zs_.avail_in = static_cast<uInt>(in.size());
     while (zs_.avail_in > 0 || (last && !ended_)) {
@@ -196,32 +281,33 @@ class GzipSource {
         // Another gzip member follows (or trailing junk).
         if (!is_gzip(std::string_view(reinterpret_cast<const char*>(zs_.next_in), zs_.avail_in))) {
           if (zs_.avail_in == 1 && last) break;  // a lone byte is not a member
-          feeder.fail_stream("junk after the gzip stream at packed byte " +
-                             std::to_string(packed_done + (in.size() - zs_.avail_in)));
+          sink.fail("junk after the gzip stream at packed byte " +
+                    std::to_string(packed_done + (in.size() - zs_.avail_in)));
           return false;
         }
         inflateReset(&zs_);
         ended_ = false;
       }
-      zs_.next_out = reinterpret_cast<Bytef*>(out_.data());
-      zs_.avail_out = static_cast<uInt>(out_.size());
+      std::size_t capacity = 0;
+      char* out = sink.buffer(capacity);
+      zs_.next_out = reinterpret_cast<Bytef*>(out);
+      zs_.avail_out = static_cast<uInt>(capacity);
       const int rc = inflate(&zs_, Z_NO_FLUSH);
-      const std::size_t produced = out_.size() - zs_.avail_out;
-      if (produced > 0 && !feeder.feed(std::string_view(out_.data(), produced))) return false;
+      const std::size_t produced = capacity - zs_.avail_out;
+      if (produced > 0 && !sink.emit(produced)) return false;
       if (rc == Z_STREAM_END) {
         ended_ = true;
         continue;
       }
       if (rc == Z_BUF_ERROR || (rc == Z_OK && produced == 0 && zs_.avail_in == 0)) {
         if (last) {
-          feeder.fail_stream("the gzip stream is truncated");
+          sink.fail("the gzip stream is truncated");
           return false;
         }
         break;  // needs more input
       }
       if (rc != Z_OK) {
-        feeder.fail_stream(std::string("the gzip stream is corrupt (") + (zs_.msg ? zs_.msg : "zlib error") +
-                           ")");
+        sink.fail(std::string("the gzip stream is corrupt (") + (zs_.msg ? zs_.msg : "zlib error") + ")");
         return false;
       }
     }
@@ -233,7 +319,6 @@ class GzipSource {
   z_stream zs_;
   bool ok_ = false;
   bool ended_ = false;
-  std::string out_;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -244,7 +329,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 class StreamLoader {
  public:
   StreamLoader(LoadResult& result, unsigned threads)
-      : result_(result), feeder_(*result.timeline, result, threads) {}
+      : result_(result), feeder_(*result.timeline, result, threads), overlap_(threads > 1) {}
 
   // False once loading stopped (fault); `last` marks the final piece.
   bool push(std::string_view piece, bool last) {
@@ -259,15 +344,45 @@ class StreamLoader {
         }
       }
     }
-    bool ok = gz_ ? gz_->push(piece, last, feeder_, packed_done_) : feeder_.feed(piece);
+    bool ok = !gz_ ? feeder_.feed(piece) : overlap_ ? inflate_beside(piece, last) : inflate_here(piece, last);
     if (ok && last) ok = feeder_.finish();
     result_.text_bytes = feeder_.offset();
     return ok;
   }
 
  private:
+  bool inflate_here(std::string_view piece, bool last) {
+    FeederSink sink(feeder_);
+    return gz_->push(piece, last, sink, packed_done_);
+  }
+  // The piece inflated on a second thread while this one parses what it has inflated.
+  bool inflate_beside(std::string_view piece, bool last) {
+    TextRelay relay;
+    std::thread inflater([&] {
+      gz_->push(piece, last, relay, packed_done_);
+      relay.close();
+    });
+    bool ok = true;
+    std::string_view text;
+    while (relay.next(text)) {
+      ok = feeder_.feed(text);
+      relay.done();
+      if (!ok) {
+        relay.stop();
+        break;
+      }
+    }
+    inflater.join();
+    if (ok && relay.error()) {
+      feeder_.fail_stream(*relay.error());
+      ok = false;
+    }
+    return ok;
+  }
+
   LoadResult& result_;
   LineFeeder feeder_;
+  bool overlap_;
   std::unique_ptr<GzipSource> gz_;
   std::uint64_t packed_done_ = 0;
   bool first_ = true;

@@ -34,6 +34,12 @@ std::string gunzip(std::string_view packed) {
   return out;
 }
 
+// Keeps a result alive so the timed work is not optimised away.
+void benchmark_sink(std::size_t n) {
+  static volatile std::size_t sink = 0;
+  sink = sink + n;
+}
+
 }  // namespace
 
 double log_load() {
@@ -49,8 +55,14 @@ double log_load() {
   const std::string text = gunzip(packed);
   std::size_t shows = 0;
   const double ms = median_ms(5, [&] { shows = monitor::load_rcg_bytes(text).timeline->size(); });
-  std::fprintf(stderr, "log_load: %zu shows, %.1f MB of text, %.0f MB/s\n", shows, text.size() / 1e6,
-               text.size() / 1e6 / (ms / 1e3));
+  std::fprintf(stderr, "log_load: %zu shows, %.1f MB of text, %.0f MB/s, %.0f shows/s (plain, from memory)\n",
+               shows, text.size() / 1e6, text.size() / 1e6 / (ms / 1e3), shows / (ms / 1e3));
+  if (packed.size() != text.size()) {  // the .gz too: inflate overlapped with the parse
+    const double gz_ms = median_ms(5, [&] { monitor::load_rcg_bytes(packed); });
+    const double inflate_ms = median_ms(5, [&] { benchmark_sink(gunzip(packed).size()); });
+    std::fprintf(stderr, "log_load: .gz %.1f ms (%.0f MB/s of text), inflate alone %.1f ms\n", gz_ms,
+                 text.size() / 1e6 / (gz_ms / 1e3), inflate_ms);
+  }
   return ms;
 }
 

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -61,7 +62,10 @@ void print_text(const monitor::LogSummary& s, const monitor::LoadResult& r, cons
     std::printf("%s%s %d", sep, name.c_str(), count);
     sep = ", ";
   }
-  std::printf("\nloaded in:  %.3f s (%.1f MB of text)\n", r.seconds, r.text_bytes / 1e6);
+  const double s_or_tiny = std::max(r.seconds, 1e-9);
+  std::printf("\nloaded in:  %.3f s (%.1f MB of text, %.0f MB/s, %.0f shows/s; timeline %.1f MB)\n",
+              r.seconds, r.text_bytes / 1e6, r.text_bytes / 1e6 / s_or_tiny, s.shows / s_or_tiny,
+              r.timeline->memory_bytes() / 1e6);
 }
 
 int run_info(const InfoOptions& o) {

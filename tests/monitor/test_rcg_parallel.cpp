@@ -5,6 +5,7 @@
 
 #include <random>
 #include <string>
+#include <vector>
 
 #include "monitor/rcg_reader.h"
 #include "test_rcg_util.h"
@@ -53,7 +54,8 @@ TEST(RcgParallel, EveryFixtureLogLoadsTheSameOnOneAndOnSeveralThreads) {
     const std::string plain = test::gunzip_file(fixture_path(name));
     const LoadResult serial = load_rcg_bytes(plain, {}, 1);
     ASSERT_FALSE(serial.error) << serial.error->message;
-    for (unsigned threads : {2u, 5u})
+    const bool big = std::string(name) == "game1_v6.rcg.gz";  // one extra count only: keep it quick
+    for (unsigned threads : big ? std::vector<unsigned>{2} : std::vector<unsigned>{2, 5})
       expect_same_load(serial, load_rcg_bytes(plain, {}, threads),
                        std::string(name) + " on " + std::to_string(threads) + " threads");
   }
@@ -94,6 +96,21 @@ TEST(RcgParallel, CorruptedLogsFaultAtTheSameByteAndLine) {
     expect_same_load(serial, load_rcg_bytes(bytes, {}, 3), "flips #" + std::to_string(k));
   }
   EXPECT_GT(faults, 10);  // the flips did hit the parser, not only numbers' digits
+}
+
+// Inflating on a second thread (overlapped with parsing) faults where inflating in turn does.
+TEST(RcgParallel, CutAndCorruptedGzipFaultTheSameWithTheInflaterOnItsOwnThread) {
+  FIELDLENS_REQUIRE_FIXTURE("game4_short_v6.rcg.gz");
+  const std::string packed = test::read_file(fixture_path("game4_short_v6.rcg.gz"));
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<std::size_t> pick(1, packed.size() - 1);
+  for (int k = 0; k < 30; ++k) {
+    std::string bytes = packed;
+    if (k % 2 == 0) bytes.resize(pick(rng));
+    else bytes[pick(rng)] ^= static_cast<char>(1 << (rng() % 8));
+    expect_same_load(load_rcg_bytes(bytes, {}, 1), load_rcg_bytes(bytes, {}, 2),
+                     (k % 2 == 0 ? "gzip cut at " : "gzip flip #") + std::to_string(k));
+  }
 }
 
 // A show broken in the second half (a helper thread's part) keeps everything before it.
