@@ -17,6 +17,7 @@ add_library(fieldlens_model STATIC
   world_decisions.cpp
   decision_text.cpp
   what_if.cpp
+  ball_course.cpp
   shooting_grid.cpp
 )
 target_include_directories(fieldlens_model PUBLIC ${PROJECT_SOURCE_DIR})

@@ -30,7 +30,8 @@ ImU32 action_colour(model::OffensiveAction action) {
 }
 
 // Rows from the top: possession, decision, then the plot of S (log scale) with the shoot
-// threshold dotted, shots as ticks and goals as lines across it.
+// threshold dotted, played shots (the ball heading into a goal) as white ticks, the model's
+// shoot decisions as red triangles and goals as lines across it.
 StripRect decision_strip(view::ViewState& view, const view::ShowSource& source, const view::DecisionSeries& series,
                          const std::vector<view::TimelineMark>& marks, float width) {
   const ImGuiIO& io = ImGui::GetIO();
@@ -62,6 +63,10 @@ StripRect decision_strip(view::ViewState& view, const view::ShowSource& source, 
     if (col.possession) draw.AddRectFilled(ImVec2(x, o.y), ImVec2(x + 1.0f, o.y + band), side_colour(*col.possession));
     if (col.action)
       draw.AddRectFilled(ImVec2(x, o.y + band + 1.0f), ImVec2(x + 1.0f, o.y + 2 * band + 1.0f), action_colour(*col.action));
+    if (col.recorded_shot)  // a played shot: a white tick through the plot's top
+      draw.AddLine(ImVec2(x + 0.5f, plot_top - 1.0f), ImVec2(x + 0.5f, plot_top + 7.0f), IM_COL32(250, 250, 250, 255), 1.5f);
+    if (col.shot) draw.AddTriangleFilled(ImVec2(x - 3.0f, plot_top - 1.0f), ImVec2(x + 3.0f, plot_top - 1.0f),
+                                         ImVec2(x + 0.5f, plot_top + 5.0f), IM_COL32(255, 80, 80, 255));
     if (std::isnan(col.max_s)) {
       has_previous = false;
       continue;
@@ -71,8 +76,6 @@ StripRect decision_strip(view::ViewState& view, const view::ShowSource& source, 
     else draw.AddRectFilled(ImVec2(point.x - 0.5f, point.y - 0.5f), ImVec2(point.x + 0.5f, point.y + 0.5f), IM_COL32(230, 230, 240, 220));
     previous = point;
     has_previous = true;
-    if (col.shot) draw.AddTriangleFilled(ImVec2(x - 3.0f, plot_top - 1.0f), ImVec2(x + 3.0f, plot_top - 1.0f),
-                                         ImVec2(x + 0.5f, plot_top + 5.0f), IM_COL32(255, 80, 80, 255));
   }
   for (const view::TimelineMark& m : marks) {
     if (m.kind != view::TimelineMark::Kind::Goal) continue;

@@ -8,6 +8,7 @@ ShowDecision show_decision(const model::WorldState& world, const model::FieldGeo
                            const model::PlayerTypes& types, const SeriesConfig& config) {
   ShowDecision out;
   out.cycle = world.cycle;
+  out.ball_into_goal = model::heading_into_goal(world.ball, field);
   const model::WorldDecisions all = model::decide_all(world, field, types, config.formations, config.params);
   out.possession = all.possession.side;
   if (!all.holder) return out;

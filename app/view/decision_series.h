@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "app/view/show_source.h"
+#include "model/ball_course.h"
 #include "model/formation.h"
 #include "model/model_params.h"
 #include "model/offense.h"
@@ -30,6 +31,8 @@ struct ShowDecision {
   std::optional<model::OffensiveAction> action;           // the holder's
   std::optional<int> pass_to;                             // unum, when action is Pass
   double holder_s = std::numeric_limits<double>::quiet_NaN();  // S at the holder; NaN without one
+  // The recorded ball's course ends in the goal this side attacks (a shot, as played).
+  std::optional<model::Side> ball_into_goal;
   bool operator==(const ShowDecision&) const = default;
 };
 

@@ -18,6 +18,9 @@ int rank(model::OffensiveAction action) {
 }
 
 bool is_shot(const ShowDecision& d) { return d.action == model::OffensiveAction::Shoot; }
+bool starts_recorded_shot(const DecisionSeries& s, std::size_t i) {
+  return s[i].ball_into_goal && (i == 0 || s[i - 1].ball_into_goal != s[i].ball_into_goal);
+}
 
 }  // namespace
 
@@ -36,6 +39,7 @@ std::vector<StripColumn> strip_columns(const DecisionSeries& series, std::size_t
     if (d.action && (!col.action || rank(*d.action) > rank(*col.action))) col.action = d.action;
     if (!std::isnan(d.holder_s) && (std::isnan(col.max_s) || d.holder_s > col.max_s)) col.max_s = d.holder_s;
     if (is_shot(d) && (i == 0 || !is_shot(series[i - 1]))) col.shot = true;
+    if (starts_recorded_shot(series, i)) col.recorded_shot = true;
   }
   for (std::size_t c = 0; c < out.size(); ++c) {
     const auto& k = possession_counts[c];
@@ -54,6 +58,14 @@ std::vector<std::size_t> shot_shows(const DecisionSeries& series) {
   return out;
 }
 
+std::vector<std::size_t> recorded_shot_shows(const DecisionSeries& series) {
+  std::vector<std::size_t> out;
+  const std::size_t n = series.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (starts_recorded_shot(series, i)) out.push_back(i);
+  return out;
+}
+
 std::string strip_hover_text(const DecisionSeries& series, const ShowSource& source, std::size_t index) {
   char buffer[160];
   const int cycle = index < source.size() ? source.cycle(index) : 0;
@@ -62,13 +74,15 @@ std::string strip_hover_text(const DecisionSeries& series, const ShowSource& sou
     return buffer;
   }
   const ShowDecision& d = series[index];
+  const char* shot = !d.ball_into_goal ? "" : *d.ball_into_goal == model::Side::Left ? "  ball heading into r's goal"
+                                                                                  : "  ball heading into l's goal";
   if (!d.holder) {
-    std::snprintf(buffer, sizeof buffer, "cycle %d  %s", cycle, describe(d).c_str());
+    std::snprintf(buffer, sizeof buffer, "cycle %d  %s%s", cycle, describe(d).c_str(), shot);
     return buffer;
   }
-  std::snprintf(buffer, sizeof buffer, "cycle %d  %c%d %s  S %.3f", cycle,
+  std::snprintf(buffer, sizeof buffer, "cycle %d  %c%d %s  S %.3f%s", cycle,
                 d.holder->side == model::Side::Left ? 'l' : 'r', d.holder->unum, describe(d).c_str(),
-                d.holder_s);
+                d.holder_s, shot);
   return buffer;
 }
 

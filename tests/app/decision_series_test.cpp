@@ -59,6 +59,26 @@ TEST(DecisionSeries, EveryShowOfGame1AgreesWithDecideAll) {
     with_holder += series[i].holder.has_value();
   }
   EXPECT_GT(with_holder, series.size() / 2);
+
+  // Played shots: each goal of game1 follows a shot of the scoring side within 5 s of play,
+  // and the ball's course is the recording's (model::heading_into_goal on each show).
+  const std::vector<std::size_t> shots = view::recorded_shot_shows(series);
+  int left = 0, right = 0, goals = 0;
+  for (const monitor::ScoreChange& c : r.timeline->score_changes()) {
+    if (c.left.score == left && c.right.score == right) continue;
+    const model::Side scorer = c.left.score > left ? model::Side::Left : model::Side::Right;
+    left = c.left.score;
+    right = c.right.score;
+    ++goals;
+    bool found = false;
+    for (const std::size_t s : shots)
+      found |= s < c.show_index && s + 50 >= c.show_index && series[s].ball_into_goal == scorer;
+    EXPECT_TRUE(found) << "goal at cycle " << c.cycle << " without a shot just before it";
+  }
+  EXPECT_GT(goals, 0);
+  EXPECT_GE(shots.size(), static_cast<std::size_t>(goals));
+  for (std::size_t i = 0; i < series.size(); i += 97)
+    EXPECT_EQ(series[i].ball_into_goal, model::heading_into_goal(source->world(i).ball, field)) << i;
 }
 
 TEST(DecisionSeries, GrowsWithALiveTimelineAndKeepsWhatItHas) {
@@ -168,8 +188,14 @@ TEST_F(DecisionStrip, ColumnsPastTheComputedShowsStayEmpty) {
 
 TEST_F(DecisionStrip, HoverSaysCycleHolderDecisionAndS) {
   char expected[96];
-  std::snprintf(expected, sizeof expected, "cycle 310  l9 shoot  S %.3f", (*series_)[10].holder_s);
+  // Show 10: the ball (0.8 m a cycle, 0.8 m from the line) rolls into the right side's goal.
+  std::snprintf(expected, sizeof expected, "cycle 310  l9 shoot  S %.3f  ball heading into r's goal",
+                (*series_)[10].holder_s);
   EXPECT_EQ(view::strip_hover_text(*series_, *source_, 10), expected);
+  std::snprintf(expected, sizeof expected, "cycle 300  l9 %s  S %.3f", view::describe((*series_)[0]).c_str(),
+                (*series_)[0].holder_s);
+  EXPECT_EQ(view::strip_hover_text(*series_, *source_, 0), expected);
+  EXPECT_EQ(view::recorded_shot_shows(*series_), (std::vector<std::size_t>{10, 30}));
   EXPECT_EQ(view::strip_hover_text(*series_, *source_, 99), "cycle 0  (decision not computed yet)");
 }
 

@@ -5,6 +5,7 @@ add_executable(model_tests
   interference_test.cpp
   formation_test.cpp
   decisions_test.cpp
+  ball_course_test.cpp
 )
 target_link_libraries(model_tests PRIVATE fieldlens_model GTest::gtest_main fieldlens_warnings)
 target_compile_definitions(model_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
