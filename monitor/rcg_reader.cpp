@@ -62,11 +62,15 @@ class LineFeeder {
     const std::size_t parts = std::min<std::size_t>(threads_, block.size() / kMinPartBytes);
     if (parts < 2) return serial_lines(block);
     while (decoders_.size() < parts - 1) decoders_.push_back(std::make_unique<LogBlockDecoder>());
+    // The first part is this thread's, which also appends the others afterwards: give it
+    // 0.9 of an even share (balances two threads on game1, by instruction counts).
+    const std::size_t first = block.size() * 9 / (10 * parts);
     std::vector<std::string_view> views;
     std::size_t at = 0;
     for (std::size_t k = 1; k <= parts; ++k) {
       std::size_t end = block.size();
-      if (k < parts) end = block.find('\n', std::max(at, block.size() * k / parts)) + 1;
+      if (k < parts)
+        end = block.find('\n', std::max(at, first + (block.size() - first) * (k - 1) / (parts - 1))) + 1;
       views.push_back(block.substr(at, end - at));
       at = end;
     }
