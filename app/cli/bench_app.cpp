@@ -2,7 +2,11 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <string_view>
 #include <stdexcept>
+
+#include <sys/resource.h>
 
 #include "app/cli/bench_registry.h"
 #include "app/headless/headless_renderer.h"
@@ -10,28 +14,90 @@
 #include "app/view/decision_series.h"
 #include "monitor/rcg_reader.h"
 #include "app/view/game_loading.h"
+#include "app/view/playback.h"
 #include "app/view/timeline_source.h"
 
 namespace fieldlens::cli::bench_app {
 namespace {
 
-double frames_median(bool heatmap) {
+enum class Motion {
+  StepOneShow,  // one show further each frame (paused)
+  Playing16x,   // playback at 16x, 60 frames a second: 2-3 shows a frame, the world always moves
+  Static,       // the same show every frame
+};
+
+double frames_median(const view::OverlaySet& overlays, Motion motion) {
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(1280, 800, error);
   if (!renderer) throw std::runtime_error("no headless OpenGL: " + error);
   const monitor::LoadResult sample = view::load_sample();
   const view::TimelineSource source(sample.timeline);
   view::ViewState view;
-  view.overlays.set(view::Overlay::Heatmap, heatmap);
+  view.overlays = overlays;
   view.show_stamina = true;
+  // A show with a clear attack in the middle of the sample (its goal is near the end).
+  view.current = source.size() / 2;
   render::FrameStatus status;
   status.source_label = "bench";
-  for (int i = 0; i < 5; ++i) renderer->frame(view, source, status);  // shader JIT, font atlas
-  return median_ms(200, [&] {
-    view.current = (view.current + 1) % source.size();
+  const auto next = [&] {
+    switch (motion) {
+      case Motion::StepOneShow:
+        view.current = (view.current + 1) % source.size();
+        break;
+      case Motion::Playing16x:
+        if (!view.playing) {  // the end of the sample stops playback: start again
+          view.current = 0;
+          view.playing = true;
+          view.speed_step = static_cast<int>(view::kSpeeds.size()) - 1;
+        }
+        view::advance_playback(view, 1.0 / 60.0, source.size());
+        break;
+      case Motion::Static:
+        break;
+    }
+  };
+  for (int i = 0; i < 5; ++i) {  // shader JIT, font atlas
+    next();
+    renderer->frame(view, source, status);
+  }
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  const double median = median_ms(200, [&] {
+    next();
     renderer->frame(view, source, status);
     renderer->finish();
   });
+  getrusage(RUSAGE_SELF, &after);
+  // The process's CPU (llvmpipe rasterises on its own threads): steadier than wall on a loaded machine.
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+  const double cpu = seconds(after.ru_utime) - seconds(before.ru_utime) + seconds(after.ru_stime) - seconds(before.ru_stime);
+  std::fprintf(stderr, "  process CPU %.2f ms a frame (201 frames)\n", cpu * 1000.0 / 201);
+  return median;
+}
+
+view::OverlaySet only(std::initializer_list<view::Overlay> list) {
+  view::OverlaySet set;
+  for (const view::Overlay o : list) set.set(o, true);
+  return set;
+}
+
+// Every overlay, or only those of $FIELDLENS_BENCH_OVERLAYS (a comma list), to see what each costs.
+view::OverlaySet all_overlays() {
+  view::OverlaySet set;
+  const char* env = std::getenv("FIELDLENS_BENCH_OVERLAYS");
+  if (!env) {
+    for (std::size_t i = 0; i < set.on.size(); ++i) set.on[i] = true;
+    return set;
+  }
+  std::string_view list(env);
+  while (!list.empty()) {
+    const std::size_t comma = list.find(',');
+    const std::string_view name = list.substr(0, comma);
+    if (const auto o = view::overlay_from_name(name)) set.set(*o, true);
+    else if (!name.empty()) throw std::runtime_error("FIELDLENS_BENCH_OVERLAYS: unknown overlay '" + std::string(name) + "'");
+    list = comma == std::string_view::npos ? std::string_view{} : list.substr(comma + 1);
+  }
+  return set;
 }
 
 }  // namespace
@@ -51,7 +117,10 @@ double decision_series() {
   return ms;
 }
 
-double frame() { return frames_median(false); }
-double frame_heatmap() { return frames_median(true); }
+double frame() { return frames_median({}, Motion::StepOneShow); }
+double frame_static() { return frames_median({}, Motion::Static); }
+double frame_heatmap() { return frames_median(only({view::Overlay::Heatmap}), Motion::StepOneShow); }
+double frame_overlays_playing() { return frames_median(all_overlays(), Motion::Playing16x); }
+double frame_overlays_static() { return frames_median(all_overlays(), Motion::Static); }
 
 }  // namespace fieldlens::cli::bench_app

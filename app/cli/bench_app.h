@@ -2,8 +2,11 @@
 // `fieldlens bench` cases of the app: headless frames of the sample at 1280x800.
 namespace fieldlens::cli::bench_app {
 
-double frame();          // full UI, no overlays, stepping one show a frame; median of 200
-double frame_heatmap();  // the same with the heatmap overlay (recomputed every frame)
+double frame();                   // full UI, no overlays, stepping one show a frame; median of 200
+double frame_static();            // the same, the same show every frame
+double frame_heatmap();           // heatmap overlay, stepping one show a frame (recomputed every frame)
+double frame_overlays_playing();  // every overlay on, playing at 16x (the world changes every frame)
+double frame_overlays_static();   // every overlay on, the same show every frame
 // The decision strip's series of a whole log, from start to the last show (median of 5):
 // the sample, or $FIELDLENS_BENCH_LOG.
 double decision_series();

@@ -27,7 +27,7 @@ class ArcsLayer final : public FieldLayer {
       for (const auto& line : model::iso_angle_arc_polylines(arc, c.field, goal_x, 96)) {
         for (std::size_t i = 1; i < line.size(); ++i)
           c.draw.AddLine(to_im(c.transform.to_screen(line[i - 1])), to_im(c.transform.to_screen(line[i])),
-                         IM_COL32(255, 255, 255, 150), 1.25f);
+                         IM_COL32(255, 255, 255, 150), 1.0f);
         if (line.size() >= 2) {
           char label[16];
           std::snprintf(label, sizeof label, "%.0f", deg);

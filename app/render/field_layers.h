@@ -60,7 +60,16 @@ inline constexpr float kFieldMargin[3] = {36 / 255.0f, 112 / 255.0f, 44 / 255.0f
 inline constexpr float kFieldGrass[3] = {44 / 255.0f, 132 / 255.0f, 52 / 255.0f};
 struct FieldBackground {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the pitch on screen (pixels, top-left origin), clipped
+  // When set, the heatmap over the grass (HeatmapRenderer::compose), copied in place of the
+  // grass clear: the heatmap costs a copy per frame, not a blended full-pitch quad.
+  unsigned heatmap_framebuffer = 0;
+  int heatmap_width = 0, heatmap_height = 0;
 };
+struct ScreenRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels, top-left origin
+};
+// The whole pitch on screen (not clipped to the view).
+ScreenRect pitch_rect(const view::FieldTransform& transform, const model::FieldGeometry& field);
 // Needs the current GL context; `framebuffer_height` and `scale` (framebuffer pixels per
 // ImGui pixel) map the rectangle to GL's bottom-left origin.
 FieldBackground field_background(const view::FieldTransform& transform, const model::FieldGeometry& field);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <malloc.h>
 
 #include "imgui.h"
 
@@ -19,9 +21,22 @@ model::Vec2 to_vec(ImVec2 v) { return {v.x, v.y}; }
 
 bool pressed(int key) { return ImGui::IsKeyPressed(key, true); }
 
+// Mesa (llvmpipe) and ImGui allocate and free the same large buffers every frame; glibc's
+// default thresholds hand them back to the kernel each time, and the page faults of getting
+// them back cost several ms a frame. Keep freed memory in the process instead.
+void keep_frame_memory() {
+  static const bool once = [] {
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_TOP_PAD, 16 << 20);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    return true;
+  }();
+  (void)once;
+}
+
 }  // namespace
 
-FrameRenderer::FrameRenderer() : layers_(default_layers()) {}
+FrameRenderer::FrameRenderer() : layers_(default_layers()) { keep_frame_memory(); }
 FrameRenderer::~FrameRenderer() = default;
 
 const model::WorldState& FrameRenderer::fetch_world(const view::ShowSource& source, std::size_t index) {
@@ -210,6 +225,12 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
 
   const view::FieldTransform transform(field_viewport_, field, view.camera);
   background_ = field_background(transform, field);
+  if (heatmap_inputs_) {
+    heatmap_->compose(background_, pitch_rect(transform, field), view.camera.swapped);
+    background_.heatmap_framebuffer = heatmap_->composite_framebuffer();
+    background_.heatmap_width = heatmap_->composite_width();
+    background_.heatmap_height = heatmap_->composite_height();
+  }
   ImDrawList& draw = *ImGui::GetBackgroundDrawList();
   const ImVec2 clip0 = to_im(field_viewport_.origin), clip1 = to_im(field_viewport_.origin + field_viewport_.size);
   draw.PushClipRect(clip0, clip1, true);

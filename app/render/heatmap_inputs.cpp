@@ -1,6 +1,9 @@
 #include "app/render/heatmap_inputs.h"
 
+#include "model/evaluation.h"
+#include "model/interference.h"
 #include "model/possession.h"
+#include "model/visual_angle.h"
 #include "model/kick_ability.h"
 #include "model/model_params.h"
 
@@ -25,11 +28,19 @@ std::optional<HeatmapInputs> heatmap_inputs(const model::WorldState& world,
                                             const model::PlayerTypes& types,
                                             std::optional<model::PlayerRef> selected,
                                             double d_unit) {
+  model::ModelParams params;
+  params.d_unit = d_unit;
+  return heatmap_inputs(world, field, types, selected, params);
+}
+
+std::optional<HeatmapInputs> heatmap_inputs(const model::WorldState& world,
+                                            const model::FieldGeometry& field,
+                                            const model::PlayerTypes& types,
+                                            std::optional<model::PlayerRef> selected,
+                                            const model::ModelParams& params) {
   const auto shooter = heatmap_shooter(world, field, types, selected);
   if (!shooter) return std::nullopt;
   const model::Player& p = world.player(shooter->side, shooter->unum);
-  model::ModelParams params;
-  params.d_unit = d_unit;
   HeatmapInputs in;
   in.shooter = *shooter;
   in.goal_x = model::attacked_goal_x(field, shooter->side);
@@ -48,6 +59,48 @@ std::optional<HeatmapInputs> heatmap_inputs(const model::WorldState& world,
   for (const model::Player& o : world.side_players(model::opponent(shooter->side)))
     if (o.on_pitch()) in.opponents.push_back(o.position);
   return in;
+}
+
+model::Side defending_side(const model::WorldState& world, std::optional<model::PlayerRef> selected) {
+  const model::Possession p = model::possession(world);
+  if (p.side) return model::opponent(*p.side);
+  return selected ? selected->side : model::Side::Left;
+}
+
+HeatmapInputs defensive_inputs(const model::FieldGeometry& field, model::Side side, const model::ModelParams& params) {
+  HeatmapInputs in;
+  in.shooter = model::PlayerRef{side, 0};
+  in.goal_x = model::own_goal_x(field, side);
+  const model::GoalPosts posts = model::goal_posts(field, in.goal_x);
+  in.post1 = posts.first;
+  in.post2 = posts.second;
+  in.pitch_length = field.pitch_length;
+  in.pitch_width = field.pitch_width;
+  in.d_unit = params.d_unit;
+  in.count_triangle = in.count_press = false;
+  in.defensive = true;
+  return in;
+}
+
+HeatmapReadout heatmap_readout(const HeatmapInputs& in, const model::Vec2& point) {
+  HeatmapReadout r;
+  const model::GoalPosts posts{in.post1, in.post2};
+  r.d = model::goal_line_distance(point.x(), in.goal_x, in.d_unit);
+  r.alpha = model::visual_angle(point, posts);
+  if (in.defensive) {
+    r.value = model::defensive(r.d, r.alpha);
+    return r;
+  }
+  model::ModelParams params;
+  params.d_unit = in.d_unit;
+  params.press_radius = in.press_radius;
+  params.xi_triangle_rule = in.count_triangle;
+  params.xi_press_rule = in.count_press;
+  const model::Interference xi = model::interference(point, posts, in.opponents, params);
+  r.in_triangle = xi.in_triangle;
+  r.pressing = xi.pressing;
+  r.value = model::shooting_success(r.d, r.alpha, in.f, in.f_max, xi.xi());
+  return r;
 }
 
 }  // namespace fieldlens::render

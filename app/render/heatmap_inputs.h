@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "model/field_geometry.h"
+#include "model/model_params.h"
 #include "model/player.h"
 #include "model/player_type.h"
 #include "model/vec2.h"
@@ -28,6 +29,9 @@ struct HeatmapInputs {
   bool count_press = true;
   std::vector<model::Vec2> opponents;  // on the pitch, goalie included (at most 11)
   double cell = 0.1;                   // metres per texel (kHeatmapCell; coarser while playing)
+  bool defensive = false;  // Defensive (Model 2) for the goal at goal_x instead of S; no xi
+  bool log_scale = true;   // colour by log10 from kHeatmapLogMin to 0, else linearly from 0 to 1
+  double opacity = 0.85;
 
   bool operator==(const HeatmapInputs&) const = default;
 };
@@ -39,16 +43,41 @@ std::optional<model::PlayerRef> heatmap_shooter(const model::WorldState& world,
                                                 const model::PlayerTypes& types,
                                                 std::optional<model::PlayerRef> selected);
 
+// Shooting_Success for heatmap_shooter with `params` (d_unit, press radius, xi rules, f
+// override); none when nobody shoots.
+std::optional<HeatmapInputs> heatmap_inputs(const model::WorldState& world,
+                                            const model::FieldGeometry& field,
+                                            const model::PlayerTypes& types,
+                                            std::optional<model::PlayerRef> selected,
+                                            const model::ModelParams& params);
+// The same with the default parameters but `d_unit`.
 std::optional<HeatmapInputs> heatmap_inputs(const model::WorldState& world,
                                             const model::FieldGeometry& field,
                                             const model::PlayerTypes& types,
                                             std::optional<model::PlayerRef> selected,
                                             double d_unit);
 
+// The side the Defensive field and the gradient arrows are for: the side not in possession;
+// with nobody in possession, the selected player's side, else the left side.
+model::Side defending_side(const model::WorldState& world, std::optional<model::PlayerRef> selected);
+// Defensive (Model 2) for `side`'s own goal: shooter is {side, 0}, no opponents (no xi).
+HeatmapInputs defensive_inputs(const model::FieldGeometry& field, model::Side side, const model::ModelParams& params);
+
+// The model at one field point for the heatmap's inputs, as the hover tooltip shows it: the
+// value drawn there (S or D) and what it is made of, in double precision.
+struct HeatmapReadout {
+  double value = 0;  // S, or D for a Defensive heatmap
+  double d = 0;      // distance to the goal line in d_unit
+  double alpha = 0;  // visual angle of the goal, radians
+  int in_triangle = 0, pressing = 0;  // xi = in_triangle + pressing (S only)
+  int xi() const { return in_triangle + pressing; }
+};
+HeatmapReadout heatmap_readout(const HeatmapInputs& inputs, const model::Vec2& point);
+
 // Metres per heatmap texel: 0.1 m, so the default pitch is 1050 x 680 texels. While the
-// game plays the inputs change every show, so the frame uses a 0.2 m grid (4x fewer
-// fragments for llvmpipe) and goes back to 0.1 m when paused.
+// game plays the inputs change every show, so the frame uses a 0.4 m grid (16x fewer
+// fragments for llvmpipe: 263 x 170) and refines to 0.1 m as soon as it is paused.
 inline constexpr double kHeatmapCell = 0.1;
-inline constexpr double kHeatmapCellPlaying = 0.2;
+inline constexpr double kHeatmapCellPlaying = 0.4;
 
 }  // namespace fieldlens::render

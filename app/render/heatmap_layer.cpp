@@ -1,5 +1,5 @@
-// The Shooting_Success heatmap (the texture HeatmapRenderer made) as one quad over the
-// pitch, and its legend bar (log scale).
+// The heatmap's legend bar. The heatmap itself is not in the ImGui lists: the host copies
+// HeatmapRenderer's composite in place of the grass (FieldBackground), under every layer.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -15,13 +15,6 @@ class HeatmapLayer final : public FieldLayer {
   std::string_view name() const override { return "heatmap"; }
   void draw(const LayerContext& c) const override {
     if (!c.heatmap || !c.heatmap_inputs) return;
-    const double hl = c.field.pitch_length / 2, hw = c.field.pitch_width / 2;
-    const model::Vec2 a = c.transform.to_screen({-hl, -hw}), b = c.transform.to_screen({hl, hw});
-    // Texture row 0 is y = -hw (top when not swapped); a swap turns the picture round.
-    const bool swapped = c.view.camera.swapped;
-    const ImTextureID tex = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(c.heatmap->colour_texture()));
-    c.draw.AddImage(tex, to_im(a.cwiseMin(b)), to_im(a.cwiseMax(b)), swapped ? ImVec2(1, 1) : ImVec2(0, 0),
-                    swapped ? ImVec2(0, 0) : ImVec2(1, 1));
     draw_legend(c);
   }
 

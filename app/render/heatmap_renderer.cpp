@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace fieldlens::render {
 namespace {
@@ -36,15 +37,25 @@ class GlStateGuard {
   GLboolean blend_ = GL_FALSE, scissor_ = GL_FALSE;
 };
 
-GLuint make_program(const char* fragment_name) {
+// The value shader with the colour map appended (GLSL has no #include).
+GLuint make_heatmap_program() {
+  std::string fragment(shader_source("heatmap.frag"));
+  fragment += shader_source("colormap.glsl");
   std::string error;
-  const GLuint program =
-      link_program(shader_source("fullscreen.vert"), shader_source(fragment_name), error);
-  if (!program) throw std::runtime_error(std::string("shaders/") + fragment_name + ": " + error);
+  const GLuint program = link_program(shader_source("fullscreen.vert"), fragment, error);
+  if (!program) throw std::runtime_error("shaders/heatmap.frag + colormap.glsl: " + error);
   return program;
 }
 
-GLuint make_target(GLenum internal_format, GLenum format, GLenum type, int w, int h, GLuint& fbo) {
+GLuint make_composite_program() {
+  std::string error;
+  const GLuint program =
+      link_program(shader_source("fullscreen.vert"), shader_source("heatmap_composite.frag"), error);
+  if (!program) throw std::runtime_error("shaders/heatmap_composite.frag: " + error);
+  return program;
+}
+
+GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int w, int h) {
   GLuint texture = 0;
   glGenTextures(1, &texture);
   glBindTexture(GL_TEXTURE_2D, texture);
@@ -53,11 +64,6 @@ GLuint make_target(GLenum internal_format, GLenum format, GLenum type, int w, in
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glGenFramebuffers(1, &fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("heatmap: framebuffer incomplete");
   return texture;
 }
 
@@ -65,29 +71,39 @@ GLuint make_target(GLenum internal_format, GLenum format, GLenum type, int w, in
 
 HeatmapRenderer::HeatmapRenderer() {
   GlStateGuard guard;
-  value_program_ = make_program("heatmap.frag");
-  colour_program_ = make_program("colormap.frag");
+  program_ = make_heatmap_program();
+  for (const char* name : {"u_origin", "u_cell", "u_goal_x", "u_post1", "u_post2", "u_d_unit", "u_f", "u_f_max",
+                           "u_press_radius", "u_defensive", "u_count_triangle", "u_count_press",
+                           "u_opponent_count", "u_opponents", "u_log_scale", "u_log_min", "u_opacity"})
+    uniforms_.push_back(glGetUniformLocation(program_, name));
+  composite_program_ = make_composite_program();
   glGenVertexArrays(1, &vao_);
 }
 
 HeatmapRenderer::~HeatmapRenderer() {
-  glDeleteFramebuffers(1, &value_fbo_);
-  glDeleteFramebuffers(1, &colour_fbo_);
+  glDeleteFramebuffers(1, &fbo_);
   glDeleteTextures(1, &value_texture_);
   glDeleteTextures(1, &colour_texture_);
   glDeleteVertexArrays(1, &vao_);
-  glDeleteProgram(value_program_);
-  glDeleteProgram(colour_program_);
+  glDeleteProgram(program_);
+  glDeleteFramebuffers(1, &composite_fbo_);
+  glDeleteTextures(1, &composite_texture_);
+  glDeleteProgram(composite_program_);
 }
 
 void HeatmapRenderer::resize(int width, int height) {
   if (width == width_ && height == height_) return;
-  glDeleteFramebuffers(1, &value_fbo_);
-  glDeleteFramebuffers(1, &colour_fbo_);
+  glDeleteFramebuffers(1, &fbo_);
   glDeleteTextures(1, &value_texture_);
   glDeleteTextures(1, &colour_texture_);
-  value_texture_ = make_target(GL_R32F, GL_RED, GL_FLOAT, width, height, value_fbo_);
-  colour_texture_ = make_target(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height, colour_fbo_);
+  value_texture_ = make_texture(GL_R32F, GL_RED, GL_FLOAT, width, height);
+  colour_texture_ = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height);
+  glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, value_texture_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, colour_texture_, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("heatmap: framebuffer incomplete");
   width_ = width;
   height_ = height;
 }
@@ -103,43 +119,44 @@ bool HeatmapRenderer::update(const HeatmapInputs& in) {
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(vao_);
   glViewport(0, 0, w, h);
-
-  // Pass 1: S per texel.
-  glBindFramebuffer(GL_FRAMEBUFFER, value_fbo_);
-  const GLuint p = value_program_;
-  glUseProgram(p);
-  glUniform2f(glGetUniformLocation(p, "u_origin"), static_cast<float>(-in.pitch_length / 2),
-              static_cast<float>(-in.pitch_width / 2));
-  glUniform2f(glGetUniformLocation(p, "u_cell"), static_cast<float>(in.pitch_length / w),
-              static_cast<float>(in.pitch_width / h));
-  glUniform1f(glGetUniformLocation(p, "u_goal_x"), static_cast<float>(in.goal_x));
-  glUniform2f(glGetUniformLocation(p, "u_post1"), static_cast<float>(in.post1.x()), static_cast<float>(in.post1.y()));
-  glUniform2f(glGetUniformLocation(p, "u_post2"), static_cast<float>(in.post2.x()), static_cast<float>(in.post2.y()));
-  glUniform1f(glGetUniformLocation(p, "u_d_unit"), static_cast<float>(in.d_unit));
-  glUniform1f(glGetUniformLocation(p, "u_f"), static_cast<float>(in.f));
-  glUniform1f(glGetUniformLocation(p, "u_f_max"), static_cast<float>(in.f_max));
-  glUniform1f(glGetUniformLocation(p, "u_press_radius"), static_cast<float>(in.press_radius));
-  glUniform1i(glGetUniformLocation(p, "u_count_triangle"), in.count_triangle ? 1 : 0);
-  glUniform1i(glGetUniformLocation(p, "u_count_press"), in.count_press ? 1 : 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  const GLenum targets[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, targets);
+  glUseProgram(program_);
+  const auto u = [&](Uniform which) { return uniforms_[static_cast<std::size_t>(which)]; };
+  const auto f = [](double v) { return static_cast<float>(v); };
+  glUniform2f(u(Uniform::Origin), f(-in.pitch_length / 2), f(-in.pitch_width / 2));
+  glUniform2f(u(Uniform::Cell), f(in.pitch_length / w), f(in.pitch_width / h));
+  glUniform1f(u(Uniform::GoalX), f(in.goal_x));
+  glUniform2f(u(Uniform::Post1), f(in.post1.x()), f(in.post1.y()));
+  glUniform2f(u(Uniform::Post2), f(in.post2.x()), f(in.post2.y()));
+  glUniform1f(u(Uniform::DUnit), f(in.d_unit));
+  glUniform1f(u(Uniform::F), f(in.f));
+  glUniform1f(u(Uniform::FMax), f(in.f_max));
+  glUniform1f(u(Uniform::PressRadius), f(in.press_radius));
+  glUniform1i(u(Uniform::Defensive), in.defensive ? 1 : 0);
+  glUniform1i(u(Uniform::CountTriangle), in.count_triangle ? 1 : 0);
+  glUniform1i(u(Uniform::CountPress), in.count_press ? 1 : 0);
   const int n = static_cast<int>(std::min<std::size_t>(in.opponents.size(), 11));
-  float opponents[22] = {};
+  float opponents[33] = {};
+  // Which side of the goal-line edge (post1, post2) each opponent is on: constant over the grid.
+  const float p1x = f(in.post1.x()), p1y = f(in.post1.y()), p2x = f(in.post2.x()), p2y = f(in.post2.y());
   for (int i = 0; i < n; ++i) {
-    opponents[2 * i] = static_cast<float>(in.opponents[static_cast<std::size_t>(i)].x());
-    opponents[2 * i + 1] = static_cast<float>(in.opponents[static_cast<std::size_t>(i)].y());
+    const float ox = f(in.opponents[static_cast<std::size_t>(i)].x());
+    const float oy = f(in.opponents[static_cast<std::size_t>(i)].y());
+    const float edge = (p2x - p1x) * (oy - p1y) - (p2y - p1y) * (ox - p1x);
+    opponents[3 * i] = ox;
+    opponents[3 * i + 1] = oy;
+    opponents[3 * i + 2] = edge > 0 ? 1.0f : edge < 0 ? -1.0f : 0.0f;
   }
-  glUniform1i(glGetUniformLocation(p, "u_opponent_count"), n);
-  glUniform2fv(glGetUniformLocation(p, "u_opponents"), 11, opponents);
+  glUniform1i(u(Uniform::OpponentCount), n);
+  glUniform3fv(u(Uniform::Opponents), 11, opponents);
+  glUniform1i(u(Uniform::LogScale), in.log_scale ? 1 : 0);
+  glUniform1f(u(Uniform::LogMin), kHeatmapLogMin);
+  glUniform1f(u(Uniform::Opacity), f(in.opacity));
   glDrawArrays(GL_TRIANGLES, 0, 3);
-
-  // Pass 2: colour.
-  glBindFramebuffer(GL_FRAMEBUFFER, colour_fbo_);
-  glUseProgram(colour_program_);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, value_texture_);
-  glUniform1i(glGetUniformLocation(colour_program_, "u_values"), 0);
-  glUniform1f(glGetUniformLocation(colour_program_, "u_log_min"), kHeatmapLogMin);
-  glUniform1f(glGetUniformLocation(colour_program_, "u_opacity"), 0.85f);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  const GLenum first = GL_COLOR_ATTACHMENT0;
+  glDrawBuffers(1, &first);
 
   last_ = in;
   have_last_ = true;
@@ -147,12 +164,61 @@ bool HeatmapRenderer::update(const HeatmapInputs& in) {
   return true;
 }
 
+void HeatmapRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch, bool swapped) {
+  const long x0 = std::lround(bg.x0), x1 = std::lround(bg.x1), y0 = std::lround(bg.y0), y1 = std::lround(bg.y1);
+  const int w = static_cast<int>(std::clamp(x1 - x0, 0L, 8192L)), h = static_cast<int>(std::clamp(y1 - y0, 0L, 8192L));
+  if (w == 0 || h == 0 || render_count_ == 0) {
+    composite_width_ = composite_height_ = 0;
+    return;
+  }
+  const std::array<float, 9> key = {static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(w),
+                                    static_cast<float>(h), pitch.x0, pitch.y0, pitch.x1, pitch.y1,
+                                    swapped ? 1.0f : 0.0f};
+  if (composed_render_ == render_count_ && key == composed_for_ && composite_width_ == w && composite_height_ == h)
+    return;
+  GlStateGuard guard;
+  if (w != composite_width_ || h != composite_height_ || !composite_fbo_) {
+    glDeleteFramebuffers(1, &composite_fbo_);
+    glDeleteTextures(1, &composite_texture_);
+    composite_texture_ = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h);
+    glGenFramebuffers(1, &composite_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, composite_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, composite_texture_, 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("heatmap: composite framebuffer incomplete");
+    composite_width_ = w;
+    composite_height_ = h;
+  }
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_FRAMEBUFFER, composite_fbo_);
+  glViewport(0, 0, w, h);
+  glUseProgram(composite_program_);
+  glBindVertexArray(vao_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, colour_texture_);
+  const GLuint p = composite_program_;
+  glUniform1i(glGetUniformLocation(p, "u_colours"), 0);
+  glUniform2f(glGetUniformLocation(p, "u_origin"), static_cast<float>(x0), static_cast<float>(y0));
+  glUniform1f(glGetUniformLocation(p, "u_height"), static_cast<float>(h));
+  glUniform2f(glGetUniformLocation(p, "u_pitch_min"), pitch.x0, pitch.y0);
+  glUniform2f(glGetUniformLocation(p, "u_pitch_size"), std::max(1.0f, pitch.x1 - pitch.x0),
+              std::max(1.0f, pitch.y1 - pitch.y0));
+  glUniform1i(glGetUniformLocation(p, "u_swapped"), swapped ? 1 : 0);
+  glUniform3f(glGetUniformLocation(p, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  composed_for_ = key;
+  composed_render_ = render_count_;
+  ++compose_count_;
+}
+
 std::vector<float> HeatmapRenderer::read_values() const {
   std::vector<float> values(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
   if (values.empty()) return values;
   GLint previous = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, value_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RED, GL_FLOAT, values.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));

@@ -1,11 +1,14 @@
 #pragma once
-// Shooting_Success over the pitch, computed in a fragment shader (shaders/heatmap.frag) into
-// an R32F field-resolution texture, then mapped to colour (shaders/colormap.frag) into an
-// RGBA8 texture the field draws as one quad. Both passes run only when the inputs change.
+// Shooting_Success (or Defensive) over the pitch, computed in a fragment shader
+// (shaders/heatmap.frag) into an R32F field-resolution texture and, in the same pass, mapped
+// to colour (shaders/colormap.glsl) into an RGBA8 texture the field draws as one quad. The
+// pass runs only when the inputs change; nothing is read back during a frame.
 // Needs a current GL 3.3 core context for its whole life.
+#include <array>
 #include <cstdint>
 #include <vector>
 
+#include "app/render/field_layers.h"
 #include "app/render/gl.h"
 #include "app/render/heatmap_inputs.h"
 
@@ -23,22 +26,42 @@ class HeatmapRenderer {
   // Re-renders when `inputs` differ from the last ones; returns true when it did.
   bool update(const HeatmapInputs& inputs);
   GLuint colour_texture() const { return colour_texture_; }
+  // The colour texture laid over the grass at the screen's resolution for the pitch
+  // rectangle `background` (clipped to the view) of a pitch drawn over `pitch` (its whole
+  // rectangle, screen pixels). Redrawn only when the values or the rectangles changed; the
+  // host then copies it into the frame instead of clearing the grass (FieldBackground).
+  void compose(const FieldBackground& background, const ScreenRect& pitch, bool swapped);
+  GLuint composite_framebuffer() const { return composite_fbo_; }
+  int composite_width() const { return composite_width_; }
+  int composite_height() const { return composite_height_; }
+  int compose_count() const { return compose_count_; }
   int width() const { return width_; }
   int height() const { return height_; }
   int render_count() const { return render_count_; }
-  // S per texel, row-major, row j at y = -pitch_width/2 + (j + 0.5) * cell.
+  // The value (S, or D) per texel, row-major, row j at y = -pitch_width/2 + (j + 0.5) * cell.
   std::vector<float> read_values() const;
 
  private:
   void resize(int width, int height);
 
-  GLuint value_program_ = 0;
-  GLuint colour_program_ = 0;
+  // Uniform locations, looked up once, in the order of the constructor's list.
+  enum class Uniform {
+    Origin, Cell, GoalX, Post1, Post2, DUnit, F, FMax, PressRadius, Defensive, CountTriangle, CountPress,
+    OpponentCount, Opponents, LogScale, LogMin, Opacity
+  };
+  GLuint program_ = 0;
+  std::vector<GLint> uniforms_;
   GLuint vao_ = 0;
-  GLuint value_texture_ = 0;
-  GLuint colour_texture_ = 0;
-  GLuint value_fbo_ = 0;
-  GLuint colour_fbo_ = 0;
+  GLuint value_texture_ = 0;   // attachment 0: the value per texel
+  GLuint colour_texture_ = 0;  // attachment 1: its colour
+  GLuint fbo_ = 0;
+  GLuint composite_program_ = 0;
+  GLuint composite_texture_ = 0;
+  GLuint composite_fbo_ = 0;
+  int composite_width_ = 0, composite_height_ = 0;
+  int compose_count_ = 0;
+  int composed_render_ = -1;  // render_count_ when the composite was made
+  std::array<float, 9> composed_for_{};
   int width_ = 0;
   int height_ = 0;
   int render_count_ = 0;

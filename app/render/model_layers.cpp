@@ -33,13 +33,19 @@ std::optional<std::array<model::Formation, 2>> formations_for(const view::ViewSt
 
 namespace {
 
-void arrow(ImDrawList& d, ImVec2 a, ImVec2 b, ImU32 colour, float width = 1.5f) {
+// llvmpipe pays per triangle: keep widths whole numbers (ImGui then draws an anti-aliased
+// line as one textured quad instead of three) and, for the many arrows of a grid, draw the
+// head without its anti-aliased fringe (one triangle instead of seven).
+void arrow(ImDrawList& d, ImVec2 a, ImVec2 b, ImU32 colour, float width = 1.0f, bool smooth_head = true) {
   d.AddLine(a, b, colour, width);
   const float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
   if (len < 1e-3f) return;
   const float ux = dx / len, uy = dy / len, head = std::min(7.0f, len * 0.5f);
+  const ImDrawListFlags flags = d.Flags;
+  if (!smooth_head) d.Flags &= ~ImDrawListFlags_AntiAliasedFill;
   d.AddTriangleFilled(b, ImVec2(b.x - head * (ux - 0.5f * uy), b.y - head * (uy + 0.5f * ux)),
                       ImVec2(b.x - head * (ux + 0.5f * uy), b.y - head * (uy - 0.5f * ux)), colour);
+  d.Flags = flags;
 }
 
 model::Side defending_side(const LayerContext& c) {
@@ -66,7 +72,7 @@ class GradientLayer final : public FieldLayer {
         const double strength = std::clamp((std::log10(n) + 5.0) / 4.0, 0.15, 1.0);
         const model::Vec2 tip = p + g / n * (step * 0.7);
         arrow(c.draw, to_im(c.transform.to_screen(p)), to_im(c.transform.to_screen(tip)),
-              IM_COL32(120, 200, 255, static_cast<int>(255 * strength)), 1.2f);
+              IM_COL32(120, 200, 255, static_cast<int>(255 * strength)), 1.0f, false);
       }
   }
 };
@@ -88,7 +94,7 @@ class DecisionsLayer final : public FieldLayer {
       if (d.offense) {
         static constexpr const char* kNames[] = {"shoot", "pass", "dribble", "hold"};
         std::snprintf(label, sizeof label, "%s S=%.3f", kNames[static_cast<int>(d.offense->action)], d.offense->own.s);
-        arrow(c.draw, s, to_im(c.transform.to_screen(d.offense->target)), IM_COL32(255, 255, 120, 255), 2.5f);
+        arrow(c.draw, s, to_im(c.transform.to_screen(d.offense->target)), IM_COL32(255, 255, 120, 255), 2.0f);
       } else if (d.defense) {
         static constexpr ImU32 kColours[] = {IM_COL32(255, 80, 80, 220), IM_COL32(255, 170, 60, 220),
                                              IM_COL32(200, 200, 200, 160)};
@@ -135,8 +141,8 @@ class ZonesLayer final : public FieldLayer {
       }
     for (int unum = 1; unum <= 11; ++unum) {
       const ImVec2 h = to_im(c.transform.to_screen(model::home_position(unum, side, *formation, c.field)));
-      c.draw.AddLine(ImVec2(h.x - 4, h.y - 4), ImVec2(h.x + 4, h.y + 4), team_colour(side, unum == 1), 1.5f);
-      c.draw.AddLine(ImVec2(h.x - 4, h.y + 4), ImVec2(h.x + 4, h.y - 4), team_colour(side, unum == 1), 1.5f);
+      c.draw.AddLine(ImVec2(h.x - 4, h.y - 4), ImVec2(h.x + 4, h.y + 4), team_colour(side, unum == 1), 2.0f);
+      c.draw.AddLine(ImVec2(h.x - 4, h.y + 4), ImVec2(h.x + 4, h.y - 4), team_colour(side, unum == 1), 2.0f);
     }
   }
 };
@@ -153,7 +159,7 @@ class TrustLayer final : public FieldLayer {
     const ImVec2 s = to_im(c.transform.to_screen(p.position));
     // Believe(d) >= threshold  <=>  d <= 1 / sqrt(threshold).
     const double reach = 1.0 / std::sqrt(params.trust_threshold);
-    c.draw.AddCircle(s, static_cast<float>(c.transform.to_screen_length(reach)), IM_COL32(180, 255, 180, 160), 96, 1.5f);
+    c.draw.AddCircle(s, static_cast<float>(c.transform.to_screen_length(reach)), IM_COL32(180, 255, 180, 160), 96, 2.0f);
     for (const model::Player& t : c.world.side_players(p.side)) {
       if (!t.on_pitch() || t.unum == p.unum) continue;
       const bool ok = model::trusted(model::believe((t.position - p.position).norm()), params.trust_threshold);

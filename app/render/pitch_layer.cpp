@@ -92,6 +92,14 @@ FieldBackground field_background(const view::FieldTransform& t, const model::Fie
                          static_cast<float>(hi.y())};
 }
 
+ScreenRect pitch_rect(const view::FieldTransform& t, const model::FieldGeometry& f) {
+  const model::Vec2 a = t.to_screen({-f.pitch_length / 2, -f.pitch_width / 2});
+  const model::Vec2 b = t.to_screen({f.pitch_length / 2, f.pitch_width / 2});
+  const model::Vec2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+  return ScreenRect{static_cast<float>(lo.x()), static_cast<float>(lo.y()), static_cast<float>(hi.x()),
+                    static_cast<float>(hi.y())};
+}
+
 std::unique_ptr<FieldLayer> make_pitch_lines_layer() { return std::make_unique<PitchLinesLayer>(); }
 
 }  // namespace fieldlens::render

@@ -110,9 +110,12 @@ TEST_F(HeatmapGpu, TheCoarsePlayingGridHasTheSameValuesAtItsCentres) {
   in->cell = kHeatmapCellPlaying;
   HeatmapRenderer heatmap;
   heatmap.update(*in);
-  ASSERT_EQ(heatmap.width(), 525);
-  ASSERT_EQ(heatmap.height(), 340);
-  EXPECT_LE(compare_with_cpu(*in, heatmap.read_values(), 525, 340).max_abs_diff, 1e-4);
+  const int w = static_cast<int>(std::lround(105.0 / kHeatmapCellPlaying));
+  const int h = static_cast<int>(std::lround(68.0 / kHeatmapCellPlaying));
+  ASSERT_EQ(heatmap.width(), w);
+  ASSERT_EQ(heatmap.height(), h);
+  EXPECT_LT(w, 1050 / 2);  // coarser than the paused grid
+  EXPECT_LE(compare_with_cpu(*in, heatmap.read_values(), w, h).max_abs_diff, 1e-4);
 }
 
 TEST_F(HeatmapGpu, RendersOnlyWhenItsInputsChange) {

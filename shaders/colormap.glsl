@@ -1,10 +1,4 @@
-#version 330 core
-// Shooting_Success on a log scale through a viridis-like perceptual map.
-uniform sampler2D u_values;   // R32F, S in [0, 1]
-uniform float u_log_min;      // log10(S) drawn as the darkest colour (e.g. -4)
-uniform float u_opacity;
-in vec2 v_uv;
-out vec4 o_colour;
+// The perceptual colour map of the heatmap: appended to heatmap.frag's source (no #version).
 
 // Polynomial fit of matplotlib's viridis (public domain fit by Matt Zucker).
 vec3 viridis(float t) {
@@ -16,10 +10,4 @@ vec3 viridis(float t) {
   const vec3 c5 = vec3(4.776384997670288, -13.74514537774601, -65.35303263337234);
   const vec3 c6 = vec3(-5.435455855934631, 4.645852612178535, 26.3124352495832);
   return c0 + t * (c1 + t * (c2 + t * (c3 + t * (c4 + t * (c5 + t * c6)))));
-}
-
-void main() {
-  float s = texture(u_values, v_uv).r;
-  float t = clamp((log(max(s, 1e-12)) / log(10.0) - u_log_min) / -u_log_min, 0.0, 1.0);
-  o_colour = vec4(clamp(viridis(t), 0.0, 1.0), u_opacity);
 }
