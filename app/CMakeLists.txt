@@ -53,6 +53,7 @@ add_library(fieldlens_render STATIC
   render/frame_renderer.cpp
   render/heatmap_inputs.cpp
   render/heatmap_renderer.cpp
+  render/heatmap_contours.cpp
   render/heatmap_layer.cpp
   render/arcs_layer.cpp
   render/model_layers.cpp
@@ -67,6 +68,8 @@ add_library(fieldlens_render STATIC
   ui/player_types_panel.cpp
   ui/help_panel.cpp
   ui/field_menu.cpp
+  ui/model_params_panel.cpp
+  ui/heatmap_tooltip.cpp
   headless/egl_context.cpp
   headless/headless_renderer.cpp
   headless/image.cpp

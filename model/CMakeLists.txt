@@ -19,6 +19,7 @@ add_library(fieldlens_model STATIC
   what_if.cpp
   ball_course.cpp
   shooting_grid.cpp
+  contour_lines.cpp
 )
 target_include_directories(fieldlens_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_model PUBLIC Eigen3::Eigen

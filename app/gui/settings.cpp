@@ -31,6 +31,13 @@ std::string settings_to_json(const Settings& s) {
   for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i)
     overlays[std::string(view::kOverlayNames[i])] = s.overlays.on[i];
   j["overlays"] = overlays;
+  const view::OverlayOptions& o = s.overlay_options;
+  j["overlay_options"] = {{"heatmap_field", o.heatmap_field == view::HeatmapField::Defensive ? "defensive" : "shooting"},
+                          {"log_scale", o.log_scale},
+                          {"opacity", o.opacity},
+                          {"contour_levels", o.contour_levels},
+                          {"gradient_spacing", o.gradient_spacing}};
+  j["show_model_panel"] = s.show_model_panel;
   j["recent_files"] = s.recent_files;
   return j.dump(2);
 }
@@ -71,6 +78,21 @@ Settings settings_from_json(const std::string& text, std::string* warning) {
   if (auto o = j.find("overlays"); o != j.end() && o->is_object())
     for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i)
       s.overlays.on[i] = field(*o, std::string(view::kOverlayNames[i]).c_str(), false, w);
+  if (auto o = j.find("overlay_options"); o != j.end() && o->is_object()) {
+    view::OverlayOptions& out = s.overlay_options;
+    const std::string field_name = field(*o, "heatmap_field", std::string("shooting"), w);
+    out.heatmap_field = field_name == "defensive" ? view::HeatmapField::Defensive : view::HeatmapField::ShootingSuccess;
+    out.log_scale = field(*o, "log_scale", out.log_scale, w);
+    out.opacity = std::clamp(field(*o, "opacity", out.opacity, w), 0.0, 1.0);
+    out.gradient_spacing = std::clamp(field(*o, "gradient_spacing", out.gradient_spacing, w), 1.0, 20.0);
+    if (auto l = o->find("contour_levels"); l != o->end() && l->is_array()) {
+      out.contour_levels.clear();
+      for (const auto& v : *l)
+        if (v.is_number() && v.get<double>() > 0 && v.get<double>() < 1 && out.contour_levels.size() < 8)
+          out.contour_levels.push_back(v.get<double>());
+    }
+  }
+  s.show_model_panel = field(j, "show_model_panel", s.show_model_panel, w);
   if (auto r = j.find("recent_files"); r != j.end() && r->is_array())
     for (const auto& f : *r)
       if (f.is_string() && s.recent_files.size() < kMaxRecent) s.recent_files.push_back(f.get<std::string>());

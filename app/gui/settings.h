@@ -16,6 +16,8 @@ struct Settings {
   bool show_inspector = true;
   view::OverlaySet overlays;
   double d_unit = 1.0;
+  view::OverlayOptions overlay_options;
+  bool show_model_panel = false;
   std::vector<std::string> recent_files;  // newest first, at most kMaxRecent
   bool operator==(const Settings&) const = default;
 };

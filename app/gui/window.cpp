@@ -163,6 +163,8 @@ int run_window(const WindowOptions& options) {
     view.show_inspector = settings.show_inspector;
     view.overlays = settings.overlays;
     view.d_unit = settings.d_unit;
+    view.overlay_options = settings.overlay_options;
+    view.show_model_panel = settings.show_model_panel;
     view.playing = options.autoplay;
     bool traced_first = false, traced_loaded = false;
     render::FrameStatus status;
@@ -337,6 +339,8 @@ int run_window(const WindowOptions& options) {
     settings.show_inspector = view.show_inspector;
     settings.overlays = view.overlays;
     settings.d_unit = view.d_unit;
+    settings.overlay_options = view.overlay_options;
+    settings.show_model_panel = view.show_model_panel;
     if (!save_settings(settings_file, settings, &error)) std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
   }
   ImGui_ImplOpenGL3_Shutdown();

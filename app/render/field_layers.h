@@ -19,6 +19,7 @@
 namespace fieldlens::render {
 
 class HeatmapRenderer;
+class HeatmapContours;
 struct HeatmapInputs;
 
 struct LayerContext {
@@ -32,6 +33,7 @@ struct LayerContext {
   const HeatmapRenderer* heatmap = nullptr;  // set when the heatmap overlay is on and ready
   const HeatmapInputs* heatmap_inputs = nullptr;
   const model::WorldState* recorded = nullptr;  // the show before what-if edits (ghosts)
+  const HeatmapContours* contours = nullptr;     // with the heatmap: its contour lines
 };
 
 class FieldLayer {
@@ -76,6 +78,28 @@ FieldBackground field_background(const view::FieldTransform& transform, const mo
 void clear_field_background(const FieldBackground& background, int framebuffer_height, float scale = 1.0f);
 // The viridis-like colour the heatmap uses, t in [0, 1] (same polynomial as colormap.frag).
 ImU32 viridis(double t);
+// The gradient overlay's grid: at the centre of each `spacing`-metre cell of the pitch, the
+// direction of grad D (Model 2, field space) for the `defending` side's own goal, drawn to
+// 0.7 spacing; strength in [0.15, 1] from log10 |grad D| (the arrow's opacity).
+struct GradientArrow {
+  model::Vec2 base, tip;
+  double strength = 1;
+};
+std::vector<GradientArrow> gradient_arrows(const model::FieldGeometry& field, model::Side defending, double d_unit,
+                                           double spacing);
+// The arcs overlay's geometry, exactly the polylines the layer draws: the attacked goal's
+// arcs at the fixed angles, the defending side's own goal's too when `own_goal` (the
+// Defensive heatmap), and the shooter's own angle.
+enum class ArcKind { Attacked, OwnGoal, Shooter };
+struct DrawnArc {
+  ArcKind kind = ArcKind::Attacked;
+  double goal_x = 0;
+  double alpha = 0;                 // radians: every point sees the goal's posts under it
+  std::vector<model::Vec2> points;  // field metres, at least 2
+};
+std::vector<DrawnArc> drawn_arcs(const model::WorldState& world, const model::FieldGeometry& field,
+                                 const model::PlayerTypes& types, std::optional<model::PlayerRef> selected,
+                                 bool own_goal);
 // Team colours (rcssmonitor's convention: left yellow, right red).
 ImU32 team_colour(model::Side side, bool goalie);
 

@@ -7,6 +7,7 @@
 
 #include "imgui.h"
 
+#include "app/render/heatmap_contours.h"
 #include "app/render/heatmap_renderer.h"
 #include "app/render/static_field_cache.h"
 #include "app/ui/panels.h"
@@ -215,11 +216,19 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
 
   heatmap_inputs_.reset();
   if (view.overlays[view::Overlay::Heatmap] && size > 0) {
-    heatmap_inputs_ = heatmap_inputs(world_, field, types, view.selected, view.d_unit);
+    const model::ModelParams params = view::model_params(view);
+    if (view.overlay_options.heatmap_field == view::HeatmapField::Defensive)
+      heatmap_inputs_ = defensive_inputs(field, defending_side(world_, view.selected), params);
+    else
+      heatmap_inputs_ = heatmap_inputs(world_, field, types, view.selected, params);
     if (heatmap_inputs_) {
+      heatmap_inputs_->log_scale = view.overlay_options.log_scale;
+      heatmap_inputs_->opacity = view.overlay_options.opacity;
       heatmap_inputs_->cell = view.playing ? kHeatmapCellPlaying : kHeatmapCell;
       if (!heatmap_) heatmap_ = std::make_unique<HeatmapRenderer>();
       heatmap_->update(*heatmap_inputs_);
+      if (!contours_) contours_ = std::make_unique<HeatmapContours>();
+      contours_->update(*heatmap_inputs_, view.overlay_options.contour_levels, params.shoot_threshold);
     }
   }
 
@@ -236,7 +245,8 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   draw.PushClipRect(clip0, clip1, true);
   const LayerContext context{world_, field, types, transform, view, draw, status.live_status,
                              heatmap_inputs_ ? heatmap_.get() : nullptr,
-                             heatmap_inputs_ ? &*heatmap_inputs_ : nullptr, &recorded_};
+                             heatmap_inputs_ ? &*heatmap_inputs_ : nullptr, &recorded_,
+                             heatmap_inputs_ ? contours_.get() : nullptr};
   // The pitch lines go to a list of their own that the static field cache draws under
   // everything (draw_background), unless the heatmap, which lies under them, is on.
   pitch_cached_ = static_field_wanted_ && !heatmap_inputs_;
@@ -264,6 +274,8 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
     if (view.show_inspector && view.selected) ui::inspector_panel(view, world_, field, types);
     if (view.show_player_types) ui::player_types_panel(view, types);
     if (view.show_help) ui::help_panel(view);
+    if (view.show_model_panel) ui::model_params_panel(view);
+    if (heatmap_inputs_) ui::heatmap_tooltip(*heatmap_inputs_, transform, field_viewport_, view.what_if.dragging().has_value());
   }
   ui::field_menu(view, world_, {field_menu_at_, field_menu_player_});
 
@@ -274,7 +286,9 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
                   view.show_help != before.show_help || view.show_player_types != before.show_player_types ||
                   view.show_inspector != before.show_inspector ||
                   view.show_decision_strip != before.show_decision_strip ||
-                  view.what_if.revision() != before.what_if.revision();
+                  view.what_if.revision() != before.what_if.revision() || view.d_unit != before.d_unit ||
+                  !(view.params == before.params) || !(view.overlay_options == before.overlay_options) ||
+                  view.show_model_panel != before.show_model_panel;
   return requests;
 }
 

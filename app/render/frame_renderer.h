@@ -23,6 +23,7 @@ namespace fieldlens::render {
 
 class HeatmapRenderer;
 class StaticFieldCache;
+class HeatmapContours;
 
 // What the host (window, headless) tells the UI about itself.
 struct FrameStatus {
@@ -72,6 +73,7 @@ class FrameRenderer {
   // The show at the current index as the source has it (no edits).
   const model::WorldState& recorded_world() const { return recorded_; }
   const HeatmapRenderer* heatmap() const { return heatmap_.get(); }
+  const HeatmapContours* contours() const { return contours_.get(); }
   // The heatmap's inputs of the last frame (none when the overlay is off or nobody shoots).
   const std::optional<HeatmapInputs>& last_heatmap_inputs() const { return heatmap_inputs_; }
   // True when the last draw changed what the next frame shows (index, camera, overlays ...).
@@ -100,6 +102,7 @@ class FrameRenderer {
 
   std::vector<std::unique_ptr<FieldLayer>> layers_;
   std::unique_ptr<HeatmapRenderer> heatmap_;
+  std::unique_ptr<HeatmapContours> contours_;
   std::optional<HeatmapInputs> heatmap_inputs_;
   view::Viewport field_viewport_;
   model::WorldState recorded_;  // the source's show, cached by index and revision

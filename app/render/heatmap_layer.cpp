@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/render/field_layers.h"
+#include "app/render/heatmap_contours.h"
 #include "app/render/heatmap_renderer.h"
 
 namespace fieldlens::render {
@@ -15,10 +16,27 @@ class HeatmapLayer final : public FieldLayer {
   std::string_view name() const override { return "heatmap"; }
   void draw(const LayerContext& c) const override {
     if (!c.heatmap || !c.heatmap_inputs) return;
+    if (c.contours) draw_contours(c);
     draw_legend(c);
   }
 
  private:
+  // Thin white lines at the chosen levels, the shoot threshold thicker in orange, each
+  // labelled once (at its middle segment in the marching order).
+  static void draw_contours(const LayerContext& c) {
+    for (const ContourLine& line : c.contours->lines()) {
+      if (line.segments.empty()) continue;
+      const ImU32 colour = line.shoot_threshold ? IM_COL32(255, 150, 40, 255) : IM_COL32(255, 255, 255, 170);
+      const float width = line.shoot_threshold ? 2.0f : 1.0f;
+      for (const model::ContourSegment& s : line.segments)
+        c.draw.AddLine(to_im(c.transform.to_screen(s.a)), to_im(c.transform.to_screen(s.b)), colour, width);
+      char label[32];
+      std::snprintf(label, sizeof label, line.shoot_threshold ? "shoot %.3g" : "%.3g", line.level);
+      const model::ContourSegment& s = line.segments[line.segments.size() / 2];
+      c.draw.AddText(to_im(c.transform.to_screen(s.a)), colour, label);
+    }
+  }
+
   static void draw_legend(const LayerContext& c) {
     const auto& vp = c.transform.viewport();
     const float x1 = static_cast<float>(vp.origin.x() + vp.size.x()) - 46.0f;
@@ -32,15 +50,18 @@ class HeatmapLayer final : public FieldLayer {
       c.draw.AddRectFilled(ImVec2(x1, ya), ImVec2(x1 + w, yb + 0.5f), viridis(t));
     }
     char label[48];
-    std::snprintf(label, sizeof label, "S %c%d", model::side_char(c.heatmap_inputs->shooter.side),
-                  c.heatmap_inputs->shooter.unum);
+    const HeatmapInputs& in = *c.heatmap_inputs;
+    if (in.defensive) std::snprintf(label, sizeof label, "D %c", model::side_char(in.shooter.side));
+    else std::snprintf(label, sizeof label, "S %c%d", model::side_char(in.shooter.side), in.shooter.unum);
     c.draw.AddText(ImVec2(x1 - 30, y0 - 18), IM_COL32(255, 255, 255, 255), label);
-    const int decades = static_cast<int>(-kHeatmapLogMin);
-    for (int k = 0; k <= decades; k += 1) {
-      const float y = y0 + h * k / decades;
+    // Log: one tick a decade from 1 down to 10^kHeatmapLogMin; linear: quarters of [0, 1].
+    const int ticks = in.log_scale ? static_cast<int>(-kHeatmapLogMin) : 4;
+    for (int k = 0; k <= ticks; k += 1) {
+      const float y = y0 + h * k / ticks;
       c.draw.AddLine(ImVec2(x1 - 3, y), ImVec2(x1, y), IM_COL32(255, 255, 255, 255));
       char tick[16];
-      if (k == 0) std::snprintf(tick, sizeof tick, "1");
+      if (!in.log_scale) std::snprintf(tick, sizeof tick, "%.2g", 1.0 - static_cast<double>(k) / ticks);
+      else if (k == 0) std::snprintf(tick, sizeof tick, "1");
       else std::snprintf(tick, sizeof tick, "1e-%d", k);
       c.draw.AddText(ImVec2(x1 + w + 4, y - 7), IM_COL32(255, 255, 255, 255), tick);
     }

@@ -31,6 +31,29 @@ std::optional<std::array<model::Formation, 2>> formations_for(const view::ViewSt
   return std::array<model::Formation, 2>{*default_formation(), *default_formation()};
 }
 
+std::vector<GradientArrow> gradient_arrows(const model::FieldGeometry& field, model::Side defending, double d_unit,
+                                           double spacing) {
+  std::vector<GradientArrow> arrows;
+  const double goal_x = model::own_goal_x(field, defending);
+  const double step = std::clamp(spacing, 0.5, 50.0);
+  // Whole cells of `step` metres centred on the pitch: a spacing that does not divide the
+  // pitch leaves an even margin.
+  const int nx = std::max(1, static_cast<int>(field.pitch_length / step));
+  const int ny = std::max(1, static_cast<int>(field.pitch_width / step));
+  const double x0 = -(nx - 1) * step / 2, y0 = -(ny - 1) * step / 2;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const model::Vec2 p{x0 + i * step, y0 + j * step};
+      const model::Vec2 g = model::field_gradient(p, field, goal_x, d_unit);
+      const double n = g.norm();
+      if (n <= 0 || !std::isfinite(n)) continue;
+      // Direction to scale, strength as opacity on a log scale (grad D spans decades).
+      const double strength = std::clamp((std::log10(n) + 5.0) / 4.0, 0.15, 1.0);
+      arrows.push_back({p, p + g / n * (step * 0.7), strength});
+    }
+  return arrows;
+}
+
 namespace {
 
 // llvmpipe pays per triangle: keep widths whole numbers (ImGui then draws an anti-aliased
@@ -48,32 +71,15 @@ void arrow(ImDrawList& d, ImVec2 a, ImVec2 b, ImU32 colour, float width = 1.0f, 
   d.Flags = flags;
 }
 
-model::Side defending_side(const LayerContext& c) {
-  const model::Possession p = model::possession(c.world);
-  if (c.view.selected) return c.view.selected->side;
-  return p.side ? model::opponent(*p.side) : model::Side::Left;
-}
-
 class GradientLayer final : public FieldLayer {
  public:
   std::string_view name() const override { return "gradient"; }
   void draw(const LayerContext& c) const override {
     if (!c.view.overlays[view::Overlay::Gradient]) return;
-    const model::Side side = defending_side(c);
-    const double goal_x = model::own_goal_x(c.field, side);
-    const double step = 5.0, hl = c.field.pitch_length / 2, hw = c.field.pitch_width / 2;
-    for (double x = -hl + step / 2; x < hl; x += step)
-      for (double y = -hw + step / 2; y < hw; y += step) {
-        const model::Vec2 p{x, y};
-        const model::Vec2 g = model::field_gradient(p, c.field, goal_x, c.view.d_unit);
-        const double n = g.norm();
-        if (n <= 0 || !std::isfinite(n)) continue;
-        // Direction to scale, strength as opacity on a log scale (grad D spans decades).
-        const double strength = std::clamp((std::log10(n) + 5.0) / 4.0, 0.15, 1.0);
-        const model::Vec2 tip = p + g / n * (step * 0.7);
-        arrow(c.draw, to_im(c.transform.to_screen(p)), to_im(c.transform.to_screen(tip)),
-              IM_COL32(120, 200, 255, static_cast<int>(255 * strength)), 1.0f, false);
-      }
+    const model::Side side = defending_side(c.world, c.view.selected);
+    for (const GradientArrow& a : gradient_arrows(c.field, side, c.view.d_unit, c.view.overlay_options.gradient_spacing))
+      arrow(c.draw, to_im(c.transform.to_screen(a.base)), to_im(c.transform.to_screen(a.tip)),
+            IM_COL32(120, 200, 255, static_cast<int>(255 * a.strength)), 1.0f, false);
   }
 };
 
@@ -84,8 +90,7 @@ class DecisionsLayer final : public FieldLayer {
     if (!c.view.overlays[view::Overlay::Decisions]) return;
     const auto formations = formations_for(c.view);
     if (!formations) return;
-    model::ModelParams params;
-    params.d_unit = c.view.d_unit;
+    const model::ModelParams params = view::model_params(c.view);
     const model::WorldDecisions all = model::decide_all(c.world, c.field, c.types, *formations, params);
     for (const model::PlayerDecision& d : all.players) {
       const model::Player& p = c.world.player(d.player.side, d.player.unum);
@@ -154,7 +159,7 @@ class TrustLayer final : public FieldLayer {
     if (!c.view.overlays[view::Overlay::Trust]) return;
     const auto who = heatmap_shooter(c.world, c.field, c.types, c.view.selected);
     if (!who) return;
-    const model::ModelParams params;
+    const model::ModelParams params = view::model_params(c.view);
     const model::Player& p = c.world.player(who->side, who->unum);
     const ImVec2 s = to_im(c.transform.to_screen(p.position));
     // Believe(d) >= threshold  <=>  d <= 1 / sqrt(threshold).

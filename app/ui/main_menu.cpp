@@ -107,6 +107,7 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
       ImGui::MenuItem("Inspector", nullptr, &view.show_inspector);
       ImGui::MenuItem("Decision strip", nullptr, &view.show_decision_strip);
       ImGui::MenuItem("Player types", "Ctrl+H", &view.show_player_types);
+      ImGui::MenuItem("Model parameters", nullptr, &view.show_model_panel);
       ImGui::Separator();
       if (ImGui::MenuItem("Fit pitch", "I")) view.camera = view::fit(view.camera);
       if (ImGui::MenuItem("Swap sides", "S", view.camera.swapped)) view.camera = view::swap_sides(view.camera);

@@ -44,6 +44,13 @@ struct FieldMenuTarget {
 };
 void field_menu(view::ViewState& view, const model::WorldState& world, const FieldMenuTarget& target);
 void help_panel(view::ViewState& view);
+// The model's parameters and the overlays' options (View > Model parameters): every overlay
+// follows the values at once.
+void model_params_panel(view::ViewState& view);
+// Under the cursor over the field, with the heatmap on: the value there and its d, alpha,
+// xi, from the model at that exact point (not read back from the texture).
+void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTransform& transform,
+                     const view::Viewport& field_viewport, bool dragging);
 // Shortcut list (shown by the help window, and in README).
 struct Shortcut {
   const char* keys;

@@ -10,4 +10,10 @@ std::optional<Overlay> overlay_from_name(std::string_view name) {
 
 bool overlay_implemented(Overlay overlay) { return overlay != Overlay::Count; }
 
+model::ModelParams model_params(const ViewState& view) {
+  model::ModelParams params = view.params;
+  params.d_unit = view.d_unit;
+  return params;
+}
+
 }  // namespace fieldlens::view

@@ -6,8 +6,10 @@
 #include <string_view>
 
 #include "app/view/field_transform.h"
+#include "app/view/overlay_options.h"
 #include "app/view/what_if_editor.h"
 #include "model/formation.h"
+#include "model/model_params.h"
 #include "model/player.h"
 
 namespace fieldlens::view {
@@ -51,8 +53,14 @@ struct ViewState {
   WhatIfEditor what_if;            // edits shown over the current show, never in the timeline
   // The formations of an opened scene or sandbox (by side_index); none: the default for both.
   std::optional<std::array<model::Formation, 2>> formations;
+  OverlayOptions overlay_options;  // heatmap field, scale, opacity, contours, arrow spacing
+  model::ModelParams params;       // every overlay's model parameters; d_unit is d_unit above
+  bool show_model_panel = false;
 
   double speed() const { return kSpeeds[static_cast<std::size_t>(speed_step)]; }
 };
+
+// The parameters the overlays, panels and decisions use: `params` with `d_unit`.
+model::ModelParams model_params(const ViewState& view);
 
 }  // namespace fieldlens::view

@@ -90,6 +90,41 @@ TEST(Screenshot, SampleGame) {
                                 });
 }
 
+// Each analysis overlay alone, the Defensive field, and all of them together, on the
+// sample's attack before the goal at 1138 (the right side's 9 shoots), with its model numbers.
+TEST(Screenshot, EachOverlayAloneAndAllTogether) {
+  const monitor::LoadResult sample = view::load_sample();
+  ASSERT_FALSE(sample.timeline->empty()) << (sample.error ? sample.error->message : "");
+  std::string error;
+  auto renderer = headless::HeadlessRenderer::create(kWidth, kHeight, error);
+  if (!renderer) GTEST_SKIP() << "no headless EGL here: " << error;
+  const view::TimelineSource source(sample.timeline);
+  render::FrameStatus status;
+  status.source_label = "golden";
+  const auto index = sample.timeline->index_of(1135);
+  ASSERT_TRUE(index);
+  const auto shot = [&](const std::string& name, const std::vector<view::Overlay>& overlays,
+                        view::HeatmapField field = view::HeatmapField::ShootingSuccess) {
+    SCOPED_TRACE(name);
+    view::ViewState view;
+    view.current = *index;
+    view.show_ui = false;
+    view.selected = model::PlayerRef{model::Side::Right, 9};
+    view.overlay_options.heatmap_field = field;
+    for (const view::Overlay o : overlays) view.overlays.set(o, true);
+    check_golden(name, renderer->render(view, source, status, 3));
+  };
+  using O = view::Overlay;
+  shot("overlay_1135_heatmap", {O::Heatmap});
+  shot("overlay_1135_defensive", {O::Heatmap, O::Arcs}, view::HeatmapField::Defensive);
+  shot("overlay_1135_arcs", {O::Arcs});
+  shot("overlay_1135_gradient", {O::Gradient});
+  shot("overlay_1135_decisions", {O::Decisions});
+  shot("overlay_1135_zones", {O::Zones});
+  shot("overlay_1135_trust", {O::Trust});
+  shot("overlay_1135_all", {O::Heatmap, O::Arcs, O::Gradient, O::Decisions, O::Zones, O::Trust});
+}
+
 TEST(Screenshot, FixtureGame4) {
   const std::filesystem::path log = std::filesystem::path(FIELDLENS_FIXTURES_DIR) / "game4_short_v6.rcg.gz";
   if (!std::filesystem::exists(log)) GTEST_SKIP() << "fixture absent: " << log;

@@ -1,0 +1,37 @@
+#pragma once
+// The heatmap's contour lines: the model's CPU grid (ShootingGrid) of the same inputs,
+// marched at each level (model/contour_lines.h). Recomputed only when the inputs or the
+// levels change, like the texture.
+#include <optional>
+#include <vector>
+
+#include "app/render/heatmap_inputs.h"
+#include "model/contour_lines.h"
+
+namespace fieldlens::render {
+
+struct ContourLine {
+  double level = 0;
+  bool shoot_threshold = false;  // the model's shoot threshold (S only): always drawn
+  std::vector<model::ContourSegment> segments;
+};
+
+class HeatmapContours {
+ public:
+  // `threshold`: the shoot threshold, added to the levels for a Shooting_Success heatmap.
+  // Returns true when it recomputed.
+  bool update(const HeatmapInputs& inputs, const std::vector<double>& levels, double threshold);
+  const std::vector<ContourLine>& lines() const { return lines_; }
+
+ private:
+  std::optional<HeatmapInputs> last_inputs_;
+  std::vector<double> last_levels_;
+  double last_threshold_ = -1;
+  std::vector<ContourLine> lines_;
+};
+
+// Metres per cell of the contours' grid: the heatmap's texel, but at least 0.25 m (finer
+// adds segments, not accuracy a viewer can see).
+inline constexpr double kContourCellMin = 0.25;
+
+}  // namespace fieldlens::render

@@ -1,0 +1,33 @@
+// The heatmap's hover readout: the model evaluated at the exact field point under the cursor
+// (heatmap_readout), so it shows what the texel approximates, with the inputs behind it.
+#include <cmath>
+#include <numbers>
+
+#include "imgui.h"
+
+#include "app/render/heatmap_inputs.h"
+#include "app/ui/panels.h"
+
+namespace fieldlens::ui {
+
+void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTransform& transform,
+                     const view::Viewport& field_viewport, bool dragging) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const model::Vec2 mouse{io.MousePos.x, io.MousePos.y};
+  if (dragging || io.WantCaptureMouse || !field_viewport.contains(mouse)) return;
+  const model::Vec2 p = transform.to_field(mouse);
+  if (std::abs(p.x()) > inputs.pitch_length / 2 || std::abs(p.y()) > inputs.pitch_width / 2) return;
+  const render::HeatmapReadout r = render::heatmap_readout(inputs, p);
+  ImGui::BeginTooltip();
+  ImGui::Text("(%.2f, %.2f)", p.x(), p.y());
+  if (inputs.defensive) {
+    ImGui::Text("D %.3g  (%c's own goal)", r.value, model::side_char(inputs.shooter.side));
+  } else {
+    ImGui::Text("S %.3g  (%c%d)", r.value, model::side_char(inputs.shooter.side), inputs.shooter.unum);
+  }
+  ImGui::Text("d %.2f  alpha %.2f deg", r.d, r.alpha * 180.0 / std::numbers::pi);
+  if (!inputs.defensive) ImGui::Text("xi %d (%d in the triangle + %d pressing)", r.xi(), r.in_triangle, r.pressing);
+  ImGui::EndTooltip();
+}
+
+}  // namespace fieldlens::ui
