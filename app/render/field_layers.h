@@ -66,6 +66,7 @@ struct FieldBackground {
   // grass clear: the heatmap costs a copy per frame, not a blended full-pitch quad.
   unsigned heatmap_framebuffer = 0;
   int heatmap_width = 0, heatmap_height = 0;
+  int heatmap_generation = 0;  // HeatmapRenderer::compose_count: the composite's contents changed
 };
 struct ScreenRect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels, top-left origin

@@ -239,6 +239,7 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
     background_.heatmap_framebuffer = heatmap_->composite_framebuffer();
     background_.heatmap_width = heatmap_->composite_width();
     background_.heatmap_height = heatmap_->composite_height();
+    background_.heatmap_generation = heatmap_->compose_count();
   }
   ImDrawList& draw = *ImGui::GetBackgroundDrawList();
   const ImVec2 clip0 = to_im(field_viewport_.origin), clip1 = to_im(field_viewport_.origin + field_viewport_.size);
@@ -249,7 +250,17 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
                              heatmap_inputs_ ? contours_.get() : nullptr};
   // The pitch lines go to a list of their own that the static field cache draws under
   // everything (draw_background), unless the heatmap, which lies under them, is on.
-  pitch_cached_ = static_field_wanted_ && !heatmap_inputs_;
+  // While the world is still, the overlays under the players (heatmap legend and contours,
+  // zones, arcs, gradient, trust: all drawn before them) join the cached list, so a paused
+  // frame with every overlay on costs about what one without them does. While playing they
+  // change every frame, and so does the heatmap under the lines: not cached then.
+  pitch_cached_ = static_field_wanted_ && !(heatmap_inputs_ && view.playing);
+  const bool overlays_cached = pitch_cached_ && !view.playing;
+  const auto cached = [&](std::string_view name) {
+    if (name == "pitch-lines") return true;
+    return overlays_cached && (name == "heatmap" || name == "zones" || name == "arcs" || name == "gradient" ||
+                               name == "trust");
+  };
   if (pitch_cached_) {
     if (!pitch_lines_) pitch_lines_ = std::make_unique<ImDrawList>(ImGui::GetDrawListSharedData());
     pitch_lines_->_ResetForNewFrame();
@@ -259,8 +270,9 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
     pitch_lines_->PushClipRect(clip0, clip1, true);
   }
   const LayerContext pitch_context{world_, field, types, transform, view, pitch_cached_ ? *pitch_lines_ : draw,
-                                   status.live_status, nullptr, nullptr, &recorded_};
-  for (const auto& layer : layers_) layer->draw(layer->name() == "pitch-lines" ? pitch_context : context);
+                                   status.live_status, context.heatmap, context.heatmap_inputs, &recorded_,
+                                   context.contours};
+  for (const auto& layer : layers_) layer->draw(cached(layer->name()) ? pitch_context : context);
   draw.PopClipRect();
   if (pitch_cached_) pitch_lines_->PopClipRect();
 

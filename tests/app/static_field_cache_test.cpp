@@ -53,8 +53,15 @@ TEST(StaticFieldCache, SamePixelsAsDrawingThePitchEachFrameAndRedrawnOnlyWhenThe
   EXPECT_TRUE(zoomed.rgba == direct->render(b, source, status, 2).rgba);
   EXPECT_EQ(cached->renderer().static_field()->redraws(), 2);
 
-  a.overlays.set(view::Overlay::Heatmap, true);  // lies under the pitch lines: no cache
+  // Paused, the heatmap (under the pitch lines) and the overlays drawn before the players
+  // join the cache, with the same pixels; playing, the heatmap changes every show: no cache.
+  for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) a.overlays.on[i] = true;
   a.selected = model::PlayerRef{model::Side::Left, 9};
+  b.overlays = a.overlays;
+  b.selected = a.selected;
+  EXPECT_TRUE(cached->render(a, source, status, 2).rgba == direct->render(b, source, status, 2).rgba);
+  EXPECT_NE(cached->renderer().static_field(), nullptr);
+  a.playing = true;
   cached->render(a, source, status, 2);
   EXPECT_EQ(cached->renderer().static_field(), nullptr);
 }
