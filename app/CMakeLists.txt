@@ -51,6 +51,8 @@ target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fi
 add_library(fieldlens_render STATIC
   render/gl.cpp
   render/frame_renderer.cpp
+  render/dirty_region.cpp
+  render/partial_frame.cpp
   render/heatmap_inputs.cpp
   render/heatmap_renderer.cpp
   render/heatmap_contours.cpp
@@ -85,6 +87,7 @@ add_library(fieldlens_gui STATIC
   gui/scene_requests.cpp
   gui/server_apply.cpp
   gui/window.cpp
+  gui/sub_buffer_present.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json
                       PRIVATE fieldlens_warnings)

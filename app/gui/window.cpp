@@ -20,8 +20,10 @@
 #include "app/gui/scene_requests.h"
 #include "app/gui/server_apply.h"
 #include "app/gui/settings.h"
+#include "app/gui/sub_buffer_present.h"
 #include "app/headless/image.h"
 #include "app/render/frame_renderer.h"
+#include "app/render/partial_frame.h"
 #include "app/render/field_layers.h"
 #include "app/render/gl.h"
 #include "app/view/decision_series.h"
@@ -63,6 +65,7 @@ void trace(bool on, const char* what) {
 bool g_dirty = true;  // set by any GLFW event; the loop redraws and clears it
 
 void mark_dirty(GLFWwindow*) { g_dirty = true; }
+bool g_exposed = true;  // the window's content was lost or is new: draw and present all of it
 
 headless::Image read_back_buffer(int w, int h) {
   headless::Image image;
@@ -134,8 +137,14 @@ int run_window(const WindowOptions& options) {
   glfwSwapInterval(1);
   if (options.trace_startup) std::fprintf(stderr, "startup: window and GL context at %.0f ms\n", ms_since_process_start());
   // Ours first: the ImGui backend chains to them.
-  glfwSetWindowRefreshCallback(window, mark_dirty);
-  glfwSetWindowSizeCallback(window, [](GLFWwindow* w, int, int) { mark_dirty(w); });
+  glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) {
+    g_exposed = true;
+    mark_dirty(w);
+  });
+  glfwSetWindowSizeCallback(window, [](GLFWwindow* w, int, int) {
+    g_exposed = true;
+    mark_dirty(w);
+  });
   glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) { mark_dirty(w); });
   glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int, int, int) { mark_dirty(w); });
   glfwSetScrollCallback(window, [](GLFWwindow* w, double, double) { mark_dirty(w); });
@@ -158,6 +167,13 @@ int run_window(const WindowOptions& options) {
     // Measured under Xvfb/GLX: blitting the cached pitch into the back buffer costs ~1.5-2 ms
     // of CPU a frame more than drawing it (BENCHMARKS.md "App: frames").
     renderer.use_static_field_cache(false);
+    // Redraw and present only what changed (BENCHMARKS.md "App: window CPU, redraw only what
+    // changed"); FIELDLENS_FULL_REDRAW=1 swaps whole frames as before.
+    const SubBufferPresent sub_buffer(window);
+    const char* full_redraw_env = std::getenv("FIELDLENS_FULL_REDRAW");
+    const bool partial_redraw = sub_buffer.available() && !(full_redraw_env && *full_redraw_env == '1');
+    render::PartialRedraw partial;
+    partial.set_enabled(partial_redraw);
     view::ViewState view;
     view.show_stamina = settings.show_stamina;
     view.show_inspector = settings.show_inspector;
@@ -248,8 +264,9 @@ int run_window(const WindowOptions& options) {
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
       glViewport(0, 0, fb_w, fb_h);
-      renderer.draw_background(fb_w, fb_h, io.DisplayFramebufferScale.x);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      const std::vector<render::PixelRect>& drawn =
+          partial.draw(*ImGui::GetDrawData(), renderer, fb_w, fb_h, g_exposed || frames == 0);
+      g_exposed = false;
       ++frames;
       const bool last_frame = options.exit_after_frames > 0 && frames >= options.exit_after_frames;
       std::optional<std::string> shot = requests.save_screenshot;
@@ -261,7 +278,10 @@ int run_window(const WindowOptions& options) {
           std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
       }
       if (frames == 1) trace(options.trace_startup, "first frame rendered");
-      glfwSwapBuffers(window);
+      if (partial_redraw)
+        sub_buffer.present(drawn, fb_h);  // the back buffer stays: the next frame draws over it
+      else
+        glfwSwapBuffers(window);
       if (frames == 1) trace(options.trace_startup, "first frame swapped");
       if (options.trace_startup && !traced_first && session.source().size() > 0) {
         glFinish();

@@ -104,8 +104,13 @@ render::UiRequests HeadlessRenderer::frame(view::ViewState& view, const view::Sh
   ImGui::Render();
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, width_, height_);
+  if (partial_on_) {
+    drawn_ = partial_.draw(*ImGui::GetDrawData(), *renderer_, width_, height_, false);
+    return requests;
+  }
   renderer_->draw_background(width_, height_);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  drawn_.assign(1, render::PixelRect{0, 0, width_, height_});
   return requests;
 }
 

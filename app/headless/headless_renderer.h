@@ -8,6 +8,7 @@
 #include "app/headless/egl_context.h"
 #include "app/headless/image.h"
 #include "app/render/frame_renderer.h"
+#include "app/render/partial_frame.h"
 
 struct ImGuiContext;
 struct ImGuiIO;
@@ -33,6 +34,13 @@ class HeadlessRenderer {
 
   ImGuiIO& io();
   render::FrameRenderer& renderer() { return *renderer_; }
+  // Draw each frame over the last one, only where it changed, as the window does (off: whole
+  // frames); the rectangles the last frame drew.
+  void set_partial_redraw(bool on) {
+    partial_on_ = on;
+    partial_.set_enabled(on);
+  }
+  const std::vector<render::PixelRect>& last_drawn_rects() const { return drawn_; }
   int width() const { return width_; }
   int height() const { return height_; }
 
@@ -41,6 +49,9 @@ class HeadlessRenderer {
   std::unique_ptr<EglContext> egl_;
   ImGuiContext* imgui_ = nullptr;
   std::unique_ptr<render::FrameRenderer> renderer_;
+  render::PartialRedraw partial_;
+  bool partial_on_ = false;
+  std::vector<render::PixelRect> drawn_;
   unsigned fbo_ = 0, colour_ = 0;
   int width_ = 0, height_ = 0;
 };

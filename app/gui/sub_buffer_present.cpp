@@ -1,0 +1,39 @@
+#include "app/gui/sub_buffer_present.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <GL/glx.h>
+
+// glfw3native.h's own declarations (GLFW 3.3), which that header only gives together with
+// <X11/extensions/Xrandr.h>, not installed here.
+extern "C" {
+GLFWAPI Display* glfwGetX11Display(void);
+GLFWAPI GLXWindow glfwGetGLXWindow(GLFWwindow* window);
+}
+
+namespace fieldlens::gui {
+namespace {
+using CopySubBuffer = void (*)(Display*, GLXDrawable, int x, int y, int width, int height);
+}  // namespace
+
+SubBufferPresent::SubBufferPresent(GLFWwindow* window) {
+  if (glfwGetWindowAttrib(window, GLFW_CONTEXT_CREATION_API) != GLFW_NATIVE_CONTEXT_API) return;
+  if (!glfwExtensionSupported("GLX_MESA_copy_sub_buffer")) return;  // looks in the GLX extensions too
+  Display* display = glfwGetX11Display();
+  const GLXWindow drawable = glfwGetGLXWindow(window);
+  const GLFWglproc copy = glfwGetProcAddress("glXCopySubBufferMESA");
+  if (!display || !drawable || !copy) return;
+  display_ = display;
+  drawable_ = drawable;
+  copy_ = copy;
+}
+
+void SubBufferPresent::present(const std::vector<render::PixelRect>& rects, int framebuffer_height) const {
+  const auto copy = reinterpret_cast<CopySubBuffer>(copy_);
+  auto* display = static_cast<Display*>(display_);
+  // GLX counts rows from the bottom, as glScissor does.
+  for (const render::PixelRect& r : rects)
+    if (!r.empty()) copy(display, drawable_, r.x0, framebuffer_height - r.y1, r.x1 - r.x0, r.y1 - r.y0);
+}
+
+}  // namespace fieldlens::gui

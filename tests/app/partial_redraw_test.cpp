@@ -1,0 +1,163 @@
+// Redrawing only what changed: which rectangles a change damages (pure logic over copied draw
+// data), and frames drawn over the last one only there are the pixels of whole redraws.
+#include <gtest/gtest.h>
+
+#include "app/headless/headless_renderer.h"
+#include "app/render/dirty_region.h"
+#include "app/view/game_loading.h"
+#include "app/view/timeline_source.h"
+
+namespace fieldlens {
+namespace {
+
+using render::PixelRect;
+
+ImTextureID font() { return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(1)); }
+
+ImDrawVert vertex(float x, float y, ImU32 colour = 0xffffffff) { return ImDrawVert{ImVec2(x, y), ImVec2(0, 0), colour}; }
+
+// A 200x100 frame whose one list holds one command of the given triangles (three corners each).
+render::FrameSnapshot frame(const std::vector<std::array<ImVec2, 3>>& triangles, ImTextureID texture = font()) {
+  render::FrameSnapshot s;
+  s.valid = true;
+  s.width = 200;
+  s.height = 100;
+  render::DrawListCopy list;
+  for (const auto& t : triangles)
+    for (const ImVec2& p : t) {
+      list.indices.push_back(static_cast<ImDrawIdx>(list.vertices.size()));
+      list.vertices.push_back(vertex(p.x, p.y));
+    }
+  list.commands.push_back({ImVec4(0, 0, 200, 100), texture, 0, 0, static_cast<unsigned>(list.indices.size()), false});
+  s.lists.push_back(std::move(list));
+  return s;
+}
+
+std::array<ImVec2, 3> at(float x, float y) { return {ImVec2(x, y), ImVec2(x + 10, y), ImVec2(x, y + 10)}; }
+
+bool covers(const std::vector<PixelRect>& rects, const PixelRect& r) {
+  for (const PixelRect& d : rects)
+    if (render::intersection(d, r) == r) return true;
+  return false;
+}
+
+TEST(DirtyRegion, AMovedTriangleDamagesItsOldAndNewBoxOnly) {
+  const auto before = frame({at(10, 10), at(100, 50), at(150, 20)});
+  const auto after = frame({at(10, 10), at(120, 60), at(150, 20)});
+  const auto damage = render::damage_between(before, after, font());
+  ASSERT_TRUE(damage);
+  EXPECT_TRUE(covers(*damage, {100, 50, 110, 60}));
+  EXPECT_TRUE(covers(*damage, {120, 60, 130, 70}));
+  long area = 0;
+  for (const PixelRect& r : *damage) {
+    area += r.area();
+    EXPECT_TRUE(render::intersection(r, {10, 10, 20, 20}).empty()) << "the unmoved triangle is not redrawn";
+  }
+  EXPECT_LT(area, 40 * 40);
+
+  const auto same = render::damage_between(before, before, font());
+  ASSERT_TRUE(same);
+  EXPECT_TRUE(same->empty());
+}
+
+TEST(DirtyRegion, AGrownTextDamagesOnlyBetweenTheSamePrefixAndSuffix) {
+  // A triangle inserted in the middle shifts the later ones in the buffer; they did not move.
+  const auto before = frame({at(10, 10), at(150, 20)});
+  const auto after = frame({at(10, 10), at(80, 40), at(150, 20)});
+  const auto damage = render::damage_between(before, after, font());
+  ASSERT_TRUE(damage);
+  ASSERT_EQ(damage->size(), 1u);
+  EXPECT_TRUE(covers(*damage, {80, 40, 90, 50}));
+  EXPECT_TRUE(render::intersection(damage->front(), {150, 20, 160, 30}).empty());
+  EXPECT_TRUE(render::intersection(damage->front(), {10, 10, 20, 20}).empty());
+}
+
+TEST(DirtyRegion, WhatTheDrawDataDoesNotDescribeAsksForAFullRedraw) {
+  const auto base = frame({at(10, 10)});
+  auto resized = base;
+  resized.width = 300;
+  EXPECT_FALSE(render::damage_between(base, resized, font()));
+  auto moved_pitch = base;
+  moved_pitch.background.x1 = 5;
+  EXPECT_FALSE(render::damage_between(base, moved_pitch, font()));
+  // another texture (the heatmap's) may change its content under the same triangles
+  const auto other = frame({at(10, 10)}, reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(7)));
+  EXPECT_FALSE(render::damage_between(other, other, font()));
+  EXPECT_FALSE(render::damage_between(render::FrameSnapshot{}, base, font()));
+  auto bad = base;  // an index past the vertices
+  bad.lists[0].indices[1] = 99;
+  EXPECT_FALSE(render::damage_between(base, bad, font()));
+}
+
+TEST(DirtyRegion, ChangedClipRectangleDamagesBothClips) {
+  const auto before = frame({at(10, 10)});
+  auto after = before;
+  after.lists[0].commands[0].clip_rect = ImVec4(0, 0, 50, 50);
+  const auto damage = render::damage_between(before, after, font());
+  ASSERT_TRUE(damage);
+  EXPECT_TRUE(covers(*damage, {0, 0, 200, 100}));
+}
+
+TEST(DirtyRegion, MergeJoinsOverlapsAndKeepsAtMostTheLimit) {
+  const auto merged = render::merge_rects({{0, 0, 10, 10}, {5, 5, 20, 20}, {100, 100, 110, 110}}, 8);
+  ASSERT_EQ(merged.size(), 2u);
+  EXPECT_TRUE(covers(merged, {0, 0, 20, 20}));
+  EXPECT_TRUE(covers(merged, {100, 100, 110, 110}));
+  const auto one = render::merge_rects({{0, 0, 10, 10}, {50, 0, 60, 10}, {200, 200, 210, 210}}, 2);
+  ASSERT_EQ(one.size(), 2u);
+  EXPECT_TRUE(covers(one, {0, 0, 60, 10}));  // the nearer pair joined, the far one kept alone
+  EXPECT_TRUE(covers(one, {200, 200, 210, 210}));
+}
+
+TEST(DirtyRegion, ScissorBoxIsWhatTheOpenGl3BackendCuts) {
+  // backend: x = int(10.5) = 10, w = int(89.7) = 89; GL y = int(100 - 60.2) = 39, h = int(40.1) = 40
+  EXPECT_EQ(render::scissor_box(ImVec4(10.5f, 20.1f, 100.2f, 60.2f), 100), (PixelRect{10, 21, 99, 61}));
+  EXPECT_TRUE(render::scissor_box(ImVec4(10, 10, 10, 50), 100).empty());
+}
+
+// The window's case: the sample played show by show (players, ball, scoreboard, timeline
+// cursor move), a zoom, a selection; each frame drawn over the last only where it changed.
+TEST(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
+  std::string error;
+  auto whole = headless::HeadlessRenderer::create(640, 400, error);
+  if (!whole) GTEST_SKIP() << "no headless EGL here: " << error;
+  auto partial = headless::HeadlessRenderer::create(640, 400, error);
+  ASSERT_TRUE(partial) << error;
+  whole->renderer().use_static_field_cache(false);
+  partial->renderer().use_static_field_cache(false);
+  partial->set_partial_redraw(true);
+  const monitor::LoadResult sample = view::load_sample();
+  ASSERT_GT(sample.timeline->size(), 30u);
+  const view::TimelineSource source(sample.timeline);
+  render::FrameStatus status;
+  status.source_label = "sample";
+  view::ViewState a, b;
+  a.show_stamina = b.show_stamina = true;
+  whole->render(a, source, status, 2);
+  partial->render(b, source, status, 2);
+  const long frame_area = 640L * 400L;
+  long smallest = frame_area;
+  for (std::size_t i = 1; i <= 24; ++i) {
+    a.current = b.current = i;
+    if (i == 8) {
+      a.camera = view::zoom_about(a.camera, whole->renderer().field_viewport(), source.geometry(), {300, 200}, 1.4);
+      b.camera = a.camera;
+    }
+    if (i == 16) a.selected = b.selected = model::PlayerRef{model::Side::Left, 9};
+    whole->frame(a, source, status);
+    partial->frame(b, source, status);
+    long drawn = 0;
+    for (const PixelRect& r : partial->last_drawn_rects()) drawn += r.area();
+    if (i != 8) smallest = std::min(smallest, drawn);
+    const headless::Image full = whole->read_pixels();
+    const headless::Image part = partial->read_pixels();
+    ASSERT_EQ(full.rgba.size(), part.rgba.size());
+    ASSERT_TRUE(full.rgba == part.rgba) << "show " << i << " differs";
+  }
+  EXPECT_LT(smallest, frame_area / 2) << "one show's step should redraw well under half the frame";
+  partial->frame(b, source, status);  // nothing changed
+  EXPECT_TRUE(partial->last_drawn_rects().empty());
+}
+
+}  // namespace
+}  // namespace fieldlens
