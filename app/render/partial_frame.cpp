@@ -1,5 +1,6 @@
 #include "app/render/partial_frame.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "backends/imgui_impl_opengl3.h"
@@ -36,28 +37,105 @@ void clear_background_in(const FieldBackground& bg, const PixelRect& rect, int f
 
 void draw_frame_in_rects(ImDrawData& data, const FieldBackground& background, int framebuffer_width,
                          int framebuffer_height, const std::vector<PixelRect>& rects) {
-  std::vector<ImVec4> clips;
-  for (int l = 0; l < data.CmdListsCount; ++l)
-    for (const ImDrawCmd& cmd : data.CmdLists[l]->CmdBuffer) clips.push_back(cmd.ClipRect);
+  // Each rectangle's pass draws only the triangles that can reach it, in their order, from
+  // only the vertices they use (llvmpipe pays per vertex and triangle even for what its
+  // scissor throws away, and the backend uploads whole buffers), with integer clip
+  // rectangles: the backend's truncations then give exactly the box cut here.
+  struct Saved {
+    ImVector<ImDrawVert> vertices;
+    ImVector<ImDrawIdx> indices;
+    ImVector<ImDrawCmd> commands;
+    std::vector<ImVec4> boxes;  // per triangle: x0, y0, x1, y1, 1 px wider
+    std::vector<unsigned> batch_of;   // per vertex: the last batch (pass or command) that used it
+    std::vector<ImDrawIdx> moved_to;  // per vertex: its index in that batch
+  };
+  std::vector<Saved> saved(static_cast<std::size_t>(data.CmdListsCount));
+  for (int l = 0; l < data.CmdListsCount; ++l) {
+    ImDrawList& list = *data.CmdLists[l];
+    Saved& s = saved[static_cast<std::size_t>(l)];
+    s.vertices.swap(list.VtxBuffer);
+    s.indices.swap(list.IdxBuffer);
+    s.commands = list.CmdBuffer;
+    s.boxes.resize(static_cast<std::size_t>(s.indices.Size / 3));
+    s.batch_of.assign(static_cast<std::size_t>(s.vertices.Size), 0);
+    s.moved_to.resize(static_cast<std::size_t>(s.vertices.Size));
+    for (const ImDrawCmd& cmd : s.commands)
+      for (unsigned i = 0; i + 2 < cmd.ElemCount; i += 3) {
+        const unsigned at = cmd.IdxOffset + i;
+        const ImVec2 a = s.vertices[static_cast<int>(cmd.VtxOffset + s.indices[static_cast<int>(at)])].pos;
+        const ImVec2 b = s.vertices[static_cast<int>(cmd.VtxOffset + s.indices[static_cast<int>(at + 1)])].pos;
+        const ImVec2 c = s.vertices[static_cast<int>(cmd.VtxOffset + s.indices[static_cast<int>(at + 2)])].pos;
+        s.boxes[at / 3] = ImVec4(std::min({a.x, b.x, c.x}) - 1, std::min({a.y, b.y, c.y}) - 1,
+                                 std::max({a.x, b.x, c.x}) + 1, std::max({a.y, b.y, c.y}) + 1);
+      }
+  }
   const PixelRect screen{0, 0, framebuffer_width, framebuffer_height};
+  std::vector<ImDrawList*> lists;
+  // With base vertices each command gets its own vertices (a command's indices fit 16 bits,
+  // a list's may not); without, a list has fewer than 64 Ki vertices and one batch per pass.
+  const bool base_vertex = (ImGui::GetIO().BackendFlags & ImGuiBackendFlags_RendererHasVtxOffset) != 0;
+  unsigned batch = 0;
   for (const PixelRect& wanted : rects) {
     const PixelRect rect = intersection(wanted, screen);
     if (rect.empty()) continue;
+    ++batch;
     clear_background_in(background, rect, framebuffer_height);
-    // Integer clip rectangles: the backend's truncations then give exactly the box cut here.
-    std::size_t k = 0;
-    for (int l = 0; l < data.CmdListsCount; ++l)
-      for (ImDrawCmd& cmd : data.CmdLists[l]->CmdBuffer) {
-        const PixelRect box = intersection(scissor_box(clips[k++], framebuffer_height), rect);
-        cmd.ClipRect = box.empty() ? ImVec4(0, 0, 0, 0)
-                                   : ImVec4(static_cast<float>(box.x0), static_cast<float>(box.y0),
-                                            static_cast<float>(box.x1), static_cast<float>(box.y1));
+    lists.clear();
+    int total_indices = 0, total_vertices = 0;
+    for (int l = 0; l < data.CmdListsCount; ++l) {
+      ImDrawList& list = *data.CmdLists[l];
+      Saved& s = saved[static_cast<std::size_t>(l)];
+      list.VtxBuffer.resize(0);
+      list.IdxBuffer.resize(0);
+      for (int c = 0; c < list.CmdBuffer.Size; ++c) {
+        ImDrawCmd& cmd = list.CmdBuffer[c];
+        const ImDrawCmd& original = s.commands[c];
+        const PixelRect box = intersection(scissor_box(original.ClipRect, framebuffer_height), rect);
+        cmd.IdxOffset = static_cast<unsigned>(list.IdxBuffer.Size);
+        if (base_vertex) ++batch;
+        cmd.VtxOffset = base_vertex ? static_cast<unsigned>(list.VtxBuffer.Size) : 0;
+        cmd.ElemCount = 0;
+        cmd.ClipRect = ImVec4(0, 0, 0, 0);
+        if (box.empty() || original.UserCallback) continue;
+        const float x0 = static_cast<float>(box.x0), y0 = static_cast<float>(box.y0);
+        const float x1 = static_cast<float>(box.x1), y1 = static_cast<float>(box.y1);
+        for (unsigned i = 0; i + 2 < original.ElemCount; i += 3) {
+          const unsigned at = original.IdxOffset + i;
+          const ImVec4& t = s.boxes[at / 3];
+          if (t.z < x0 || t.x > x1 || t.w < y0 || t.y > y1) continue;
+          for (unsigned k = 0; k < 3; ++k) {
+            const unsigned v = original.VtxOffset + s.indices[static_cast<int>(at + k)];
+            if (s.batch_of[v] != batch) {
+              s.batch_of[v] = batch;
+              s.moved_to[v] = static_cast<ImDrawIdx>(static_cast<unsigned>(list.VtxBuffer.Size) - cmd.VtxOffset);
+              list.VtxBuffer.push_back(s.vertices[static_cast<int>(v)]);
+            }
+            list.IdxBuffer.push_back(s.moved_to[v]);
+          }
+        }
+        cmd.ElemCount = static_cast<unsigned>(list.IdxBuffer.Size) - cmd.IdxOffset;
+        if (cmd.ElemCount > 0) cmd.ClipRect = ImVec4(x0, y0, x1, y1);
       }
-    ImGui_ImplOpenGL3_RenderDrawData(&data);
+      if (list.IdxBuffer.Size == 0) continue;
+      lists.push_back(&list);
+      total_indices += list.IdxBuffer.Size;
+      total_vertices += list.VtxBuffer.Size;
+    }
+    if (lists.empty()) continue;
+    ImDrawData pass = data;  // the lists with something to draw here
+    pass.CmdLists = lists.data();
+    pass.CmdListsCount = static_cast<int>(lists.size());
+    pass.TotalIdxCount = total_indices;
+    pass.TotalVtxCount = total_vertices;
+    ImGui_ImplOpenGL3_RenderDrawData(&pass);
   }
-  std::size_t k = 0;
-  for (int l = 0; l < data.CmdListsCount; ++l)
-    for (ImDrawCmd& cmd : data.CmdLists[l]->CmdBuffer) cmd.ClipRect = clips[k++];
+  for (int l = 0; l < data.CmdListsCount; ++l) {
+    ImDrawList& list = *data.CmdLists[l];
+    Saved& s = saved[static_cast<std::size_t>(l)];
+    list.VtxBuffer.swap(s.vertices);
+    list.IdxBuffer.swap(s.indices);
+    list.CmdBuffer.swap(s.commands);
+  }
 }
 
 const std::vector<PixelRect>& PartialRedraw::draw(ImDrawData& data, FrameRenderer& renderer, int framebuffer_width,
