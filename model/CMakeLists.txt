@@ -20,6 +20,7 @@ add_library(fieldlens_model STATIC
   ball_course.cpp
   shooting_grid.cpp
   contour_lines.cpp
+  offside_line.cpp
 )
 target_include_directories(fieldlens_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_model PUBLIC Eigen3::Eigen

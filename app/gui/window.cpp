@@ -33,6 +33,21 @@
 namespace fieldlens::gui {
 namespace {
 
+// F11: the primary monitor's whole screen, and back to the window's last place and size.
+void toggle_full_screen(GLFWwindow* window) {
+  static int x = 0, y = 0, width = 1280, height = 800;
+  if (glfwGetWindowMonitor(window)) {
+    glfwSetWindowMonitor(window, nullptr, x, y, width, height, GLFW_DONT_CARE);
+    return;
+  }
+  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+  if (!mode) return;
+  glfwGetWindowPos(window, &x, &y);
+  glfwGetWindowSize(window, &width, &height);
+  glfwSetWindowMonitor(window, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+}
+
 // Milliseconds since this process was started (exec included), from /proc/self/stat's
 // starttime and CLOCK_BOOTTIME: the launch-time benchmark.
 double ms_since_process_start() {
@@ -347,6 +362,7 @@ int run_window(const WindowOptions& options) {
           else std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
         }
       }
+      if (requests.toggle_full_screen) toggle_full_screen(window);
       if (requests.quit || last_frame) glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
     int w = 0, h = 0;

@@ -92,6 +92,9 @@ void FrameRenderer::handle_shortcuts(view::ViewState& view, const view::ShowSour
   namespace k = view::keys;
   const std::size_t size = source.size();
   const bool ctrl = io.KeyCtrl;
+  const auto zoom_about_centre = [&](view::ViewState& v, double factor) {
+    v.camera = view::zoom_about(v.camera, field_viewport_, source.geometry(), field_viewport_.centre(), factor);
+  };
   if (pressed(k::kSpace)) {
     if (!view.playing && size > 0 && view.current + 1 >= size) view.current = 0;  // replay
     view.playing = !view.playing && size > 1;
@@ -111,8 +114,29 @@ void FrameRenderer::handle_shortcuts(view::ViewState& view, const view::ShowSour
     }
   }
   if (pressed(k::letter('I'))) view.camera = view::fit(view.camera);
-  if (pressed(k::letter('S')) && !ctrl) view.camera = view::swap_sides(view.camera);
-  if (pressed(k::letter('A'))) view.auto_select = !view.auto_select;
+  if (pressed(k::letter('Z')) && !ctrl) zoom_about_centre(view, 1.25);
+  if (pressed(k::letter('X')) && !ctrl) zoom_about_centre(view, 1 / 1.25);
+  if (pressed(k::letter('S')) && !ctrl) view.show_stamina = !view.show_stamina;
+  if (pressed(k::letter('R')) && ctrl) view.camera = view::swap_sides(view.camera);
+  if (pressed(k::letter('V'))) view.show_view_cones = !view.show_view_cones;
+  if (pressed(k::letter('O')) && !ctrl) view.show_offside_lines = !view.show_offside_lines;
+  if (pressed(k::letter('O')) && ctrl) view.show_open_dialog = true;
+  // A: the player nearest the ball, L / R: the left / right team's; the same key again stops.
+  const auto toggle_auto_select = [&](std::optional<model::Side> side) {
+    const bool same = view.auto_select && view.auto_select_side == side;
+    view.auto_select = !same;
+    view.auto_select_side = side;
+  };
+  if (pressed(k::letter('A'))) toggle_auto_select(std::nullopt);
+  if (pressed(k::letter('L')) && !ctrl) toggle_auto_select(model::Side::Left);
+  if (pressed(k::letter('R')) && !ctrl) toggle_auto_select(model::Side::Right);
+  // F2..F7: the overlays in the View menu's order.
+  for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) {
+    const auto overlay = static_cast<view::Overlay>(i);
+    if (pressed(k::function_key(2 + static_cast<int>(i))) && view::overlay_implemented(overlay))
+      view.overlays.set(overlay, !view.overlays[overlay]);
+  }
+  if (pressed(k::kF11)) requests.toggle_full_screen = true;
   if (pressed(k::letter('U'))) {
     view.selected.reset();
     view.auto_select = false;
@@ -212,7 +236,7 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   apply_what_if(view);
   handle_field_mouse(view, field);
   apply_what_if(view);  // this frame's drag reaches the heatmap, overlays and panels now
-  if (view.auto_select) view.selected = view::nearest_to_ball(world_);
+  if (view.auto_select) view.selected = view::nearest_to_ball(world_, view.auto_select_side);
 
   heatmap_inputs_.reset();
   if (view.overlays[view::Overlay::Heatmap] && size > 0) {
@@ -300,7 +324,9 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
                   view.show_decision_strip != before.show_decision_strip ||
                   view.what_if.revision() != before.what_if.revision() || view.d_unit != before.d_unit ||
                   !(view.params == before.params) || !(view.overlay_options == before.overlay_options) ||
-                  view.show_model_panel != before.show_model_panel;
+                  view.show_model_panel != before.show_model_panel ||
+                  view.show_view_cones != before.show_view_cones ||
+                  view.show_offside_lines != before.show_offside_lines;
   return requests;
 }
 

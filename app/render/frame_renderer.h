@@ -52,10 +52,11 @@ struct UiRequests {
   bool drop_ball = false;
   bool apply_what_if = false;  // send the what-if edits to the live server
   bool toggle_record = false;
+  bool toggle_full_screen = false;  // F11
   bool quit = false;
   bool any() const {
     return open_path || save_screenshot || open_sandbox || open_scene || save_scene || connect ||
-           disconnect || kick_off || drop_ball || apply_what_if || toggle_record || quit;
+           disconnect || kick_off || drop_ball || apply_what_if || toggle_record || toggle_full_screen || quit;
   }
 };
 

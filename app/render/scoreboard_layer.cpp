@@ -55,6 +55,7 @@ std::unique_ptr<FieldLayer> make_gradient_layer();
 std::unique_ptr<FieldLayer> make_decisions_layer();
 std::unique_ptr<FieldLayer> make_zones_layer();
 std::unique_ptr<FieldLayer> make_trust_layer();
+std::unique_ptr<FieldLayer> make_offside_lines_layer();
 std::unique_ptr<FieldLayer> make_players_layer();
 std::unique_ptr<FieldLayer> make_ball_layer();
 std::unique_ptr<FieldLayer> make_ghost_layer();
@@ -67,6 +68,7 @@ std::vector<std::unique_ptr<FieldLayer>> default_layers() {
   layers.push_back(make_arcs_layer());
   layers.push_back(make_gradient_layer());
   layers.push_back(make_trust_layer());
+  layers.push_back(make_offside_lines_layer());
   layers.push_back(make_ghost_layer());
   layers.push_back(make_players_layer());
   layers.push_back(make_ball_layer());

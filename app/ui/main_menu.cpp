@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <optional>
+#include <cstdio>
 #include <string>
 
 #include "imgui.h"
@@ -69,7 +70,7 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
   float height = 0;
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
-      if (ImGui::MenuItem("Open log...")) view.show_open_dialog = true;
+      if (ImGui::MenuItem("Open log...", "Ctrl+O")) view.show_open_dialog = true;
       if (ImGui::BeginMenu("Recent", !status.recent_files.empty())) {
         for (const std::string& f : status.recent_files)
           if (ImGui::MenuItem(f.c_str())) requests.open_path = f;
@@ -100,17 +101,21 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
         std::string label(view::kOverlayNames[i]);
         if (!implemented) label += " (not yet)";
         bool on = view.overlays[overlay];
-        if (ImGui::MenuItem(label.c_str(), nullptr, &on, implemented)) view.overlays.set(overlay, on);
+        char key[8];
+        std::snprintf(key, sizeof key, "F%zu", 2 + i);
+        if (ImGui::MenuItem(label.c_str(), key, &on, implemented)) view.overlays.set(overlay, on);
       }
       ImGui::Separator();
-      ImGui::MenuItem("Stamina bars", nullptr, &view.show_stamina);
+      ImGui::MenuItem("Stamina bars", "S", &view.show_stamina);
+      ImGui::MenuItem("View cones", "V", &view.show_view_cones);
+      ImGui::MenuItem("Offside lines", "O", &view.show_offside_lines);
       ImGui::MenuItem("Inspector", nullptr, &view.show_inspector);
       ImGui::MenuItem("Decision strip", nullptr, &view.show_decision_strip);
       ImGui::MenuItem("Player types", "Ctrl+H", &view.show_player_types);
       ImGui::MenuItem("Model parameters", nullptr, &view.show_model_panel);
       ImGui::Separator();
       if (ImGui::MenuItem("Fit pitch", "I")) view.camera = view::fit(view.camera);
-      if (ImGui::MenuItem("Swap sides", "S", view.camera.swapped)) view.camera = view::swap_sides(view.camera);
+      if (ImGui::MenuItem("Swap sides", "Ctrl+R", view.camera.swapped)) view.camera = view::swap_sides(view.camera);
       float d_unit = static_cast<float>(view.d_unit);
       ImGui::SetNextItemWidth(120);
       if (ImGui::SliderFloat("d unit (m)", &d_unit, 0.1f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic))

@@ -21,7 +21,9 @@ inline constexpr int kTab = 258;
 inline constexpr int kBackspace = 259;
 inline constexpr int kInsert = 260;
 inline constexpr int kDelete = 261;
-inline constexpr int kF1 = 290;
+inline constexpr int kF1 = 290;  // F2..F10 follow: kF1 + 1 .. kF1 + 9
+constexpr int function_key(int n) { return kF1 + n - 1; }
+inline constexpr int kF11 = 300;
 constexpr int letter(char upper) { return static_cast<int>(upper); }  // 'A'..'Z'
 
 }  // namespace fieldlens::view::keys

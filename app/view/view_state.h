@@ -39,9 +39,12 @@ struct ViewState {
   bool follow_live = true;         // live: stay on the newest show until the user scrubs back
   std::optional<model::PlayerRef> selected;
   bool auto_select = false;        // A: keep selecting the player nearest the ball
+  std::optional<model::Side> auto_select_side;  // L / R: only that team's players (A: either)
   OverlaySet overlays;
   bool show_ui = true;             // menus, panels, timeline
   bool show_stamina = false;
+  bool show_view_cones = false;    // V
+  bool show_offside_lines = false; // O
   bool show_inspector = true;
   bool show_decision_strip = true;  // under the scrubber, when the host computes the series
   bool show_player_types = false;

@@ -11,6 +11,7 @@
 #include "app/ui/panels.h"
 #include "app/view/decision_series.h"
 #include "app/view/keys.h"
+#include "app/view/picking.h"
 #include "app/view/playback.h"
 #include "scene.h"
 
@@ -80,6 +81,39 @@ TEST_F(HeadlessUi, ClickingAPlayerSelectsItAndClickingGrassUnselects) {
   EXPECT_FALSE(view_.selected);
 }
 
+TEST_F(HeadlessUi, ViewKeysToggleConesOffsideOverlaysZoomAndTeamAutoSelect) {
+  press(view::keys::letter('V'));
+  EXPECT_TRUE(view_.show_view_cones);
+  press(view::keys::letter('O'));
+  EXPECT_TRUE(view_.show_offside_lines);
+  EXPECT_FALSE(view_.show_open_dialog);
+  press(view::keys::letter('O'), /*ctrl=*/true);
+  EXPECT_TRUE(view_.show_open_dialog);
+  view_.show_open_dialog = false;
+  idle(2);
+  press(view::keys::function_key(2));
+  EXPECT_TRUE(view_.overlays[view::Overlay::Heatmap]);
+  press(view::keys::function_key(7));
+  EXPECT_TRUE(view_.overlays[view::Overlay::Trust]);
+  press(view::keys::function_key(2));
+  EXPECT_FALSE(view_.overlays[view::Overlay::Heatmap]);
+  const double zoom = view_.camera.zoom;
+  press(view::keys::letter('Z'));
+  EXPECT_NEAR(view_.camera.zoom, zoom * 1.25, 1e-9);
+  press(view::keys::letter('X'));
+  press(view::keys::letter('X'));
+  EXPECT_NEAR(view_.camera.zoom, zoom / 1.25, 1e-9);
+  const model::WorldState& w = source_->world(0);
+  press(view::keys::letter('R'));
+  ASSERT_TRUE(view_.selected);
+  EXPECT_EQ(view_.selected->side, model::Side::Right);
+  EXPECT_EQ(*view_.selected, *view::nearest_to_ball(w, model::Side::Right));
+  press(view::keys::letter('L'));
+  EXPECT_EQ(*view_.selected, *view::nearest_to_ball(w, model::Side::Left));
+  press(view::keys::letter('L'));  // again: stops following
+  EXPECT_FALSE(view_.auto_select);
+}
+
 TEST_F(HeadlessUi, SpaceTogglesPlayAndTheFrameAdvancesWhilePlaying) {
   move_mouse(600, 400);
   press(view::keys::kSpace);
@@ -118,6 +152,9 @@ TEST_F(HeadlessUi, KeysStepJumpAndSelect) {
   press(view::keys::letter('H'), /*ctrl=*/true);
   EXPECT_TRUE(view_.show_player_types);
   press(view::keys::letter('S'));
+  EXPECT_TRUE(view_.show_stamina);
+  EXPECT_FALSE(view_.camera.swapped);
+  press(view::keys::letter('R'), /*ctrl=*/true);
   EXPECT_TRUE(view_.camera.swapped);
   press(view::keys::letter('A'));
   EXPECT_TRUE(view_.auto_select);
