@@ -1,5 +1,6 @@
 #include "app/view/decision_series.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace fieldlens::view {
@@ -55,6 +56,7 @@ void DecisionSeries::run() {
   // Batches keep the geometry / types reads (a mutex in the timeline) off the per-show path;
   // a live timeline's params may still arrive, so they are read again for every batch.
   constexpr std::size_t kBatch = 256;
+  int idle_ms = 20;
   while (true) {
     {
       std::unique_lock lock(mutex_);
@@ -65,10 +67,13 @@ void DecisionSeries::run() {
     if (done >= available) {
       std::unique_lock lock(mutex_);
       // New shows come without a signal (the writer is the log loader or the live client):
-      // look again shortly. A live game adds 10 shows a second.
-      progress_.wait_for(lock, std::chrono::milliseconds(20), [&] { return stop_; });
+      // look again shortly, less and less often while none come (a finished log), so an
+      // idle window does not wake 50 times a second. A live game adds 10 shows a second.
+      progress_.wait_for(lock, std::chrono::milliseconds(idle_ms), [&] { return stop_; });
+      idle_ms = std::min(idle_ms * 2, 320);
       continue;
     }
+    idle_ms = 20;
     const model::FieldGeometry field = source_->geometry();
     const model::PlayerTypes types = source_->player_types();
     const std::size_t end = std::min(available, done + kBatch);
