@@ -224,6 +224,16 @@ GameParams Timeline::params() const {
   return params_;
 }
 
+model::FieldGeometry Timeline::geometry() const {
+  std::lock_guard lock(side_mutex_);
+  return params_.geometry;
+}
+
+model::PlayerTypes Timeline::player_types() const {
+  std::lock_guard lock(side_mutex_);
+  return params_.player_types;
+}
+
 std::vector<ServerMessage> Timeline::messages() const {
   std::lock_guard lock(side_mutex_);
   return messages_;

@@ -126,6 +126,9 @@ class Timeline {
   std::vector<ScoreChange> score_changes() const;
   std::vector<PlayerTypeChange> player_type_changes() const;
   GameParams params() const;
+  // Two parts of params() without copying the rest (the maps of every parameter): per frame.
+  model::FieldGeometry geometry() const;
+  model::PlayerTypes player_types() const;
   std::vector<ServerMessage> messages() const;
   std::size_t message_count() const;
   std::vector<ServerMessage> messages_from(std::size_t first) const;  // [first, count)

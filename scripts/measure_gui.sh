@@ -49,11 +49,13 @@ cpu_of() {  # cpu_of NAME ENV...: CPU % of fieldlens over 5 s, after 3 s of sett
   local pid=$!
   sleep 3
   local hz; hz=$(getconf CLK_TCK)
-  local a b
+  local a b xa xb
   a=$(awk '{print $14+$15}' "/proc/$pid/stat")
+  xa=$(awk '{print $14+$15}' "/proc/$xvfb_pid/stat")
   sleep 5
   b=$(awk '{print $14+$15}' "/proc/$pid/stat")
-  echo "$name: $(awk -v a="$a" -v b="$b" -v hz="$hz" 'BEGIN{printf "%.1f", (b-a)/hz/5*100}') % CPU ($((b - a)) ticks of $hz Hz in 5 s, pid $pid)"
+  xb=$(awk '{print $14+$15}' "/proc/$xvfb_pid/stat")
+  echo "$name: $(awk -v a="$a" -v b="$b" -v hz="$hz" 'BEGIN{printf "%.1f", (b-a)/hz/5*100}') % CPU ($((b - a)) ticks of $hz Hz in 5 s, pid $pid; Xvfb meanwhile $((xb - xa)) ticks)"
   kill "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
 }

@@ -31,9 +31,12 @@ SubBufferPresent::SubBufferPresent(GLFWwindow* window) {
 void SubBufferPresent::present(const std::vector<render::PixelRect>& rects, int framebuffer_height) const {
   const auto copy = reinterpret_cast<CopySubBuffer>(copy_);
   auto* display = static_cast<Display*>(display_);
+  // One copy of their bounding box: each glXCopySubBufferMESA waits for the X server (XSync),
+  // which costs this process more than the server's copying of the pixels between them.
+  render::PixelRect r;
+  for (const render::PixelRect& each : rects) r = render::bounding(r, each);
   // GLX counts rows from the bottom, as glScissor does.
-  for (const render::PixelRect& r : rects)
-    if (!r.empty()) copy(display, drawable_, r.x0, framebuffer_height - r.y1, r.x1 - r.x0, r.y1 - r.y0);
+  if (!r.empty()) copy(display, drawable_, r.x0, framebuffer_height - r.y1, r.x1 - r.x0, r.y1 - r.y0);
 }
 
 }  // namespace fieldlens::gui

@@ -15,7 +15,7 @@ class SubBufferPresent {
   // Needs `window`'s context current.
   explicit SubBufferPresent(GLFWwindow* window);
   bool available() const { return copy_ != nullptr; }
-  // Copies `rects` (framebuffer pixels, top-left origin) to the screen.
+  // Copies `rects` (framebuffer pixels, top-left origin) to the screen, as their bounding box.
   void present(const std::vector<render::PixelRect>& rects, int framebuffer_height) const;
 
  private:

@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -276,8 +277,9 @@ int run_window(const WindowOptions& options) {
       const render::UiRequests requests = renderer.draw(view, session.source(), status);
       ImGui::Render();
       if (frames == 0) trace(options.trace_startup, "first frame built");
-      int fb_w = 0, fb_h = 0;
-      glfwGetFramebufferSize(window, &fb_w, &fb_h);
+      // What ImGui_ImplGlfw_NewFrame just asked X for (each glfwGetFramebufferSize is a round trip)
+      const int fb_w = static_cast<int>(std::lround(io.DisplaySize.x * io.DisplayFramebufferScale.x));
+      const int fb_h = static_cast<int>(std::lround(io.DisplaySize.y * io.DisplayFramebufferScale.y));
       glViewport(0, 0, fb_w, fb_h);
       const std::vector<render::PixelRect>& drawn =
           partial.draw(*ImGui::GetDrawData(), renderer, fb_w, fb_h, g_exposed || frames == 0);

@@ -12,8 +12,8 @@ std::size_t TimelineSource::size() const { return timeline_->size(); }
 model::WorldState TimelineSource::world(std::size_t index) const { return timeline_->world(index); }
 int TimelineSource::cycle(std::size_t index) const { return timeline_->key(index).cycle; }
 std::vector<TimelineMark> TimelineSource::marks() const { return timeline_marks(*timeline_); }
-model::FieldGeometry TimelineSource::geometry() const { return timeline_->params().geometry; }
-model::PlayerTypes TimelineSource::player_types() const { return timeline_->params().player_types; }
+model::FieldGeometry TimelineSource::geometry() const { return timeline_->geometry(); }
+model::PlayerTypes TimelineSource::player_types() const { return timeline_->player_types(); }
 
 std::vector<TimelineMark> timeline_marks(const monitor::Timeline& timeline) {
   std::vector<TimelineMark> marks;
