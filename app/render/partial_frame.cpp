@@ -33,10 +33,117 @@ void clear_background_in(const FieldBackground& bg, const PixelRect& rect, int f
   glDisable(GL_SCISSOR_TEST);
 }
 
+// Per triangle of `list`: the box of its corners, 1 px wider.
+void triangle_boxes(const ImDrawList& list, std::vector<ImVec4>& boxes) {
+  boxes.resize(static_cast<std::size_t>(list.IdxBuffer.Size / 3));
+  for (const ImDrawCmd& cmd : list.CmdBuffer)
+    for (unsigned i = 0; i + 2 < cmd.ElemCount; i += 3) {
+      const unsigned at = cmd.IdxOffset + i;
+      const ImVec2 a = list.VtxBuffer[static_cast<int>(cmd.VtxOffset + list.IdxBuffer[static_cast<int>(at)])].pos;
+      const ImVec2 b = list.VtxBuffer[static_cast<int>(cmd.VtxOffset + list.IdxBuffer[static_cast<int>(at + 1)])].pos;
+      const ImVec2 c = list.VtxBuffer[static_cast<int>(cmd.VtxOffset + list.IdxBuffer[static_cast<int>(at + 2)])].pos;
+      boxes[at / 3] = ImVec4(std::min({a.x, b.x, c.x}) - 1, std::min({a.y, b.y, c.y}) - 1,
+                             std::max({a.x, b.x, c.x}) + 1, std::max({a.y, b.y, c.y}) + 1);
+    }
+}
+
+struct ClearJob {
+  const FieldBackground* background;
+  PixelRect rect;
+  int framebuffer_height;
+};
+
+void clear_callback(const ImDrawList*, const ImDrawCmd* cmd) {
+  const auto& job = *static_cast<const ClearJob*>(cmd->UserCallbackData);
+  clear_background_in(*job.background, job.rect, job.framebuffer_height);
+  glEnable(GL_SCISSOR_TEST);  // the backend set it up so for its commands
+}
+
+// All rectangles in one ImGui_ImplOpenGL3_RenderDrawData call: one list holding, per
+// rectangle, a callback that clears it and the triangles that reach it (each command with its
+// own base vertex). One upload: llvmpipe flushes its whole scene whenever a buffer the scene
+// still reads is overwritten, which one call per rectangle did each time.
+void draw_in_one_call(ImDrawData& data, const FieldBackground& background, int framebuffer_width,
+                      int framebuffer_height, const std::vector<PixelRect>& rects) {
+  struct Source {
+    std::vector<ImVec4> boxes;
+    std::vector<unsigned> command_of;  // per vertex: the last output command that used it
+    std::vector<ImDrawIdx> moved_to;   // per vertex: its index in that command
+  };
+  std::vector<Source> sources(static_cast<std::size_t>(data.CmdListsCount));
+  for (int l = 0; l < data.CmdListsCount; ++l) {
+    Source& s = sources[static_cast<std::size_t>(l)];
+    triangle_boxes(*data.CmdLists[l], s.boxes);
+    s.command_of.assign(static_cast<std::size_t>(data.CmdLists[l]->VtxBuffer.Size), 0);
+    s.moved_to.resize(s.command_of.size());
+  }
+  ImDrawList out(nullptr);  // only its buffers are used
+  std::vector<ClearJob> jobs;
+  jobs.reserve(rects.size());  // the callbacks point into it
+  const PixelRect screen{0, 0, framebuffer_width, framebuffer_height};
+  unsigned command_number = 0;
+  for (const PixelRect& wanted : rects) {
+    const PixelRect rect = intersection(wanted, screen);
+    if (rect.empty()) continue;
+    jobs.push_back({&background, rect, framebuffer_height});
+    ImDrawCmd clear;
+    clear.UserCallback = clear_callback;
+    clear.UserCallbackData = &jobs.back();
+    out.CmdBuffer.push_back(clear);
+    for (int l = 0; l < data.CmdListsCount; ++l) {
+      const ImDrawList& list = *data.CmdLists[l];
+      Source& s = sources[static_cast<std::size_t>(l)];
+      for (const ImDrawCmd& original : list.CmdBuffer) {
+        const PixelRect box = intersection(scissor_box(original.ClipRect, framebuffer_height), rect);
+        if (box.empty() || original.UserCallback) continue;
+        const float x0 = static_cast<float>(box.x0), y0 = static_cast<float>(box.y0);
+        const float x1 = static_cast<float>(box.x1), y1 = static_cast<float>(box.y1);
+        ImDrawCmd cmd;
+        cmd.ClipRect = ImVec4(x0, y0, x1, y1);
+        cmd.TextureId = original.TextureId;
+        cmd.VtxOffset = static_cast<unsigned>(out.VtxBuffer.Size);
+        cmd.IdxOffset = static_cast<unsigned>(out.IdxBuffer.Size);
+        ++command_number;
+        for (unsigned i = 0; i + 2 < original.ElemCount; i += 3) {
+          const unsigned at = original.IdxOffset + i;
+          const ImVec4& t = s.boxes[at / 3];
+          if (t.z < x0 || t.x > x1 || t.w < y0 || t.y > y1) continue;
+          for (unsigned k = 0; k < 3; ++k) {
+            const unsigned v = original.VtxOffset + list.IdxBuffer[static_cast<int>(at + k)];
+            if (s.command_of[v] != command_number) {
+              s.command_of[v] = command_number;
+              s.moved_to[v] = static_cast<ImDrawIdx>(static_cast<unsigned>(out.VtxBuffer.Size) - cmd.VtxOffset);
+              out.VtxBuffer.push_back(list.VtxBuffer[static_cast<int>(v)]);
+            }
+            out.IdxBuffer.push_back(s.moved_to[v]);
+          }
+        }
+        cmd.ElemCount = static_cast<unsigned>(out.IdxBuffer.Size) - cmd.IdxOffset;
+        if (cmd.ElemCount > 0) out.CmdBuffer.push_back(cmd);
+      }
+    }
+  }
+  if (jobs.empty()) return;
+  ImDrawList* lists[] = {&out};
+  ImDrawData pass = data;
+  pass.CmdLists = lists;
+  pass.CmdListsCount = 1;
+  pass.TotalIdxCount = out.IdxBuffer.Size;
+  pass.TotalVtxCount = out.VtxBuffer.Size;
+  ImGui_ImplOpenGL3_RenderDrawData(&pass);
+  glDisable(GL_SCISSOR_TEST);
+}
+
 }  // namespace
 
 void draw_frame_in_rects(ImDrawData& data, const FieldBackground& background, int framebuffer_width,
                          int framebuffer_height, const std::vector<PixelRect>& rects) {
+  if (ImGui::GetIO().BackendFlags & ImGuiBackendFlags_RendererHasVtxOffset) {
+    draw_in_one_call(data, background, framebuffer_width, framebuffer_height, rects);
+    return;
+  }
+  // Without base vertices (a list may not fit 16-bit indices from one base), one call per
+  // rectangle with the lists cut down in place.
   // Each rectangle's pass draws only the triangles that can reach it, in their order, from
   // only the vertices they use (llvmpipe pays per vertex and triangle even for what its
   // scissor throws away, and the backend uploads whole buffers), with integer clip
