@@ -29,18 +29,9 @@ void expect_same_load(const LoadResult& serial, const LoadResult& parallel, cons
   EXPECT_EQ(serial.gzip, parallel.gzip);
   const Timeline& a = *serial.timeline;
   const Timeline& b = *parallel.timeline;
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a.key(i), b.key(i)) << "show " << i;
-    ASSERT_EQ(a.world(i), b.world(i)) << "show " << i;
-  }
-  EXPECT_EQ(a.play_mode_changes(), b.play_mode_changes());
-  EXPECT_EQ(a.score_changes(), b.score_changes());
+  test::expect_equal_timelines(a, b);
   EXPECT_EQ(a.player_type_changes(), b.player_type_changes());
-  EXPECT_EQ(a.messages(), b.messages());
-  EXPECT_EQ(a.params(), b.params());
   EXPECT_EQ(a.current_play_mode(), b.current_play_mode());
-  EXPECT_EQ(a.current_teams(), b.current_teams());
   EXPECT_EQ(a.uncompact_show_count(), b.uncompact_show_count());
   for (int cycle : {1, 2, 3000, 8000, 99999})
     EXPECT_EQ(a.index_of(cycle), b.index_of(cycle)) << "cycle " << cycle;

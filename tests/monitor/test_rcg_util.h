@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "monitor/timeline.h"
 #include "tests/support/fixture_files.h"
 
 namespace monitor::test {
@@ -30,6 +31,20 @@ inline bool have_fixture(const std::string& name) {
       GTEST_SKIP() << "fixture " << ::monitor::test::fixture_path(name)                   \
                    << " is absent (set FIELDLENS_FIXTURES_DIR)";                          \
   } while (0)
+
+// Two timelines hold the same game: every show with its key, the side tables, the parameters.
+inline void expect_equal_timelines(const Timeline& a, const Timeline& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.key(i), b.key(i)) << "show " << i;
+    ASSERT_EQ(a.world(i), b.world(i)) << "show " << i;
+  }
+  EXPECT_EQ(a.play_mode_changes(), b.play_mode_changes());
+  EXPECT_EQ(a.score_changes(), b.score_changes());
+  EXPECT_EQ(a.messages(), b.messages());
+  EXPECT_EQ(a.params(), b.params());
+  EXPECT_EQ(a.current_teams(), b.current_teams());
+}
 
 using fieldlens::test::gunzip_file;
 using fieldlens::test::read_file;

@@ -13,18 +13,7 @@
 namespace monitor {
 namespace {
 
-void expect_equal_timelines(const Timeline& a, const Timeline& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a.key(i), b.key(i)) << "show " << i;
-    ASSERT_EQ(a.world(i), b.world(i)) << "show " << i;
-  }
-  EXPECT_EQ(a.play_mode_changes(), b.play_mode_changes());
-  EXPECT_EQ(a.score_changes(), b.score_changes());
-  EXPECT_EQ(a.messages(), b.messages());
-  EXPECT_EQ(a.params(), b.params());
-  EXPECT_EQ(a.current_teams(), b.current_teams());
-}
+using test::expect_equal_timelines;
 
 std::filesystem::path temp_file(const std::string& name) {
   return std::filesystem::temp_directory_path() /
