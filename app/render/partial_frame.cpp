@@ -47,6 +47,38 @@ void triangle_boxes(const ImDrawList& list, std::vector<ImVec4>& boxes) {
     }
 }
 
+// Per vertex of a list: the last batch that took it, and its index there.
+struct VertexTags {
+  std::vector<unsigned> batch_of;
+  std::vector<ImDrawIdx> moved_to;
+  void reset(std::size_t vertices) {
+    batch_of.assign(vertices, 0);
+    moved_to.resize(vertices);
+  }
+};
+
+// Appends the triangles of `cmd` (over `vertices` / `indices`) whose boxes reach `clip`, in their
+// order, each vertex once per `batch`; indices are relative to `base`, the batch's first vertex.
+void append_triangles_in(const ImVector<ImDrawVert>& vertices, const ImVector<ImDrawIdx>& indices,
+                         const ImDrawCmd& cmd, const std::vector<ImVec4>& boxes, const ImVec4& clip,
+                         unsigned batch, unsigned base, VertexTags& tags, ImVector<ImDrawVert>& out_vertices,
+                         ImVector<ImDrawIdx>& out_indices) {
+  for (unsigned i = 0; i + 2 < cmd.ElemCount; i += 3) {
+    const unsigned at = cmd.IdxOffset + i;
+    const ImVec4& t = boxes[at / 3];
+    if (t.z < clip.x || t.x > clip.z || t.w < clip.y || t.y > clip.w) continue;
+    for (unsigned k = 0; k < 3; ++k) {
+      const unsigned v = cmd.VtxOffset + indices[static_cast<int>(at + k)];
+      if (tags.batch_of[v] != batch) {
+        tags.batch_of[v] = batch;
+        tags.moved_to[v] = static_cast<ImDrawIdx>(static_cast<unsigned>(out_vertices.Size) - base);
+        out_vertices.push_back(vertices[static_cast<int>(v)]);
+      }
+      out_indices.push_back(tags.moved_to[v]);
+    }
+  }
+}
+
 struct ClearJob {
   const FieldBackground* background;
   PixelRect rect;
@@ -67,15 +99,13 @@ void draw_in_one_call(ImDrawData& data, const FieldBackground& background, int f
                       int framebuffer_height, const std::vector<PixelRect>& rects) {
   struct Source {
     std::vector<ImVec4> boxes;
-    std::vector<unsigned> command_of;  // per vertex: the last output command that used it
-    std::vector<ImDrawIdx> moved_to;   // per vertex: its index in that command
+    VertexTags tags;  // a batch is one output command
   };
   std::vector<Source> sources(static_cast<std::size_t>(data.CmdListsCount));
   for (int l = 0; l < data.CmdListsCount; ++l) {
     Source& s = sources[static_cast<std::size_t>(l)];
     triangle_boxes(*data.CmdLists[l], s.boxes);
-    s.command_of.assign(static_cast<std::size_t>(data.CmdLists[l]->VtxBuffer.Size), 0);
-    s.moved_to.resize(s.command_of.size());
+    s.tags.reset(static_cast<std::size_t>(data.CmdLists[l]->VtxBuffer.Size));
   }
   ImDrawList out(nullptr);  // only its buffers are used
   std::vector<ClearJob> jobs;
@@ -104,20 +134,8 @@ void draw_in_one_call(ImDrawData& data, const FieldBackground& background, int f
         cmd.VtxOffset = static_cast<unsigned>(out.VtxBuffer.Size);
         cmd.IdxOffset = static_cast<unsigned>(out.IdxBuffer.Size);
         ++command_number;
-        for (unsigned i = 0; i + 2 < original.ElemCount; i += 3) {
-          const unsigned at = original.IdxOffset + i;
-          const ImVec4& t = s.boxes[at / 3];
-          if (t.z < x0 || t.x > x1 || t.w < y0 || t.y > y1) continue;
-          for (unsigned k = 0; k < 3; ++k) {
-            const unsigned v = original.VtxOffset + list.IdxBuffer[static_cast<int>(at + k)];
-            if (s.command_of[v] != command_number) {
-              s.command_of[v] = command_number;
-              s.moved_to[v] = static_cast<ImDrawIdx>(static_cast<unsigned>(out.VtxBuffer.Size) - cmd.VtxOffset);
-              out.VtxBuffer.push_back(list.VtxBuffer[static_cast<int>(v)]);
-            }
-            out.IdxBuffer.push_back(s.moved_to[v]);
-          }
-        }
+        append_triangles_in(list.VtxBuffer, list.IdxBuffer, original, s.boxes, cmd.ClipRect, command_number,
+                            cmd.VtxOffset, s.tags, out.VtxBuffer, out.IdxBuffer);
         cmd.ElemCount = static_cast<unsigned>(out.IdxBuffer.Size) - cmd.IdxOffset;
         if (cmd.ElemCount > 0) out.CmdBuffer.push_back(cmd);
       }
@@ -152,35 +170,22 @@ void draw_frame_in_rects(ImDrawData& data, const FieldBackground& background, in
     ImVector<ImDrawVert> vertices;
     ImVector<ImDrawIdx> indices;
     ImVector<ImDrawCmd> commands;
-    std::vector<ImVec4> boxes;  // per triangle: x0, y0, x1, y1, 1 px wider
-    std::vector<unsigned> batch_of;   // per vertex: the last batch (pass or command) that used it
-    std::vector<ImDrawIdx> moved_to;  // per vertex: its index in that batch
+    std::vector<ImVec4> boxes;
+    VertexTags tags;  // a batch is one rectangle's pass
   };
   std::vector<Saved> saved(static_cast<std::size_t>(data.CmdListsCount));
   for (int l = 0; l < data.CmdListsCount; ++l) {
     ImDrawList& list = *data.CmdLists[l];
     Saved& s = saved[static_cast<std::size_t>(l)];
+    triangle_boxes(list, s.boxes);
+    s.tags.reset(static_cast<std::size_t>(list.VtxBuffer.Size));
     s.vertices.swap(list.VtxBuffer);
     s.indices.swap(list.IdxBuffer);
     s.commands = list.CmdBuffer;
-    s.boxes.resize(static_cast<std::size_t>(s.indices.Size / 3));
-    s.batch_of.assign(static_cast<std::size_t>(s.vertices.Size), 0);
-    s.moved_to.resize(static_cast<std::size_t>(s.vertices.Size));
-    for (const ImDrawCmd& cmd : s.commands)
-      for (unsigned i = 0; i + 2 < cmd.ElemCount; i += 3) {
-        const unsigned at = cmd.IdxOffset + i;
-        const ImVec2 a = s.vertices[static_cast<int>(cmd.VtxOffset + s.indices[static_cast<int>(at)])].pos;
-        const ImVec2 b = s.vertices[static_cast<int>(cmd.VtxOffset + s.indices[static_cast<int>(at + 1)])].pos;
-        const ImVec2 c = s.vertices[static_cast<int>(cmd.VtxOffset + s.indices[static_cast<int>(at + 2)])].pos;
-        s.boxes[at / 3] = ImVec4(std::min({a.x, b.x, c.x}) - 1, std::min({a.y, b.y, c.y}) - 1,
-                                 std::max({a.x, b.x, c.x}) + 1, std::max({a.y, b.y, c.y}) + 1);
-      }
   }
   const PixelRect screen{0, 0, framebuffer_width, framebuffer_height};
   std::vector<ImDrawList*> lists;
-  // With base vertices each command gets its own vertices (a command's indices fit 16 bits,
-  // a list's may not); without, a list has fewer than 64 Ki vertices and one batch per pass.
-  const bool base_vertex = (ImGui::GetIO().BackendFlags & ImGuiBackendFlags_RendererHasVtxOffset) != 0;
+  // Without base vertices a list has fewer than 64 Ki vertices: one batch per pass.
   unsigned batch = 0;
   for (const PixelRect& wanted : rects) {
     const PixelRect rect = intersection(wanted, screen);
@@ -199,29 +204,16 @@ void draw_frame_in_rects(ImDrawData& data, const FieldBackground& background, in
         const ImDrawCmd& original = s.commands[c];
         const PixelRect box = intersection(scissor_box(original.ClipRect, framebuffer_height), rect);
         cmd.IdxOffset = static_cast<unsigned>(list.IdxBuffer.Size);
-        if (base_vertex) ++batch;
-        cmd.VtxOffset = base_vertex ? static_cast<unsigned>(list.VtxBuffer.Size) : 0;
+        cmd.VtxOffset = 0;
         cmd.ElemCount = 0;
         cmd.ClipRect = ImVec4(0, 0, 0, 0);
         if (box.empty() || original.UserCallback) continue;
-        const float x0 = static_cast<float>(box.x0), y0 = static_cast<float>(box.y0);
-        const float x1 = static_cast<float>(box.x1), y1 = static_cast<float>(box.y1);
-        for (unsigned i = 0; i + 2 < original.ElemCount; i += 3) {
-          const unsigned at = original.IdxOffset + i;
-          const ImVec4& t = s.boxes[at / 3];
-          if (t.z < x0 || t.x > x1 || t.w < y0 || t.y > y1) continue;
-          for (unsigned k = 0; k < 3; ++k) {
-            const unsigned v = original.VtxOffset + s.indices[static_cast<int>(at + k)];
-            if (s.batch_of[v] != batch) {
-              s.batch_of[v] = batch;
-              s.moved_to[v] = static_cast<ImDrawIdx>(static_cast<unsigned>(list.VtxBuffer.Size) - cmd.VtxOffset);
-              list.VtxBuffer.push_back(s.vertices[static_cast<int>(v)]);
-            }
-            list.IdxBuffer.push_back(s.moved_to[v]);
-          }
-        }
+        const ImVec4 clip(static_cast<float>(box.x0), static_cast<float>(box.y0), static_cast<float>(box.x1),
+                          static_cast<float>(box.y1));
+        append_triangles_in(s.vertices, s.indices, original, s.boxes, clip, batch, 0, s.tags, list.VtxBuffer,
+                            list.IdxBuffer);
         cmd.ElemCount = static_cast<unsigned>(list.IdxBuffer.Size) - cmd.IdxOffset;
-        if (cmd.ElemCount > 0) cmd.ClipRect = ImVec4(x0, y0, x1, y1);
+        if (cmd.ElemCount > 0) cmd.ClipRect = clip;
       }
       if (list.IdxBuffer.Size == 0) continue;
       lists.push_back(&list);
