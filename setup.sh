@@ -12,7 +12,7 @@ packages=(
   libgl-dev libegl-dev libgles-dev libopengl-dev
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0 libgl1
   libgtest-dev libgmock-dev libbenchmark-dev
-  zlib1g-dev libcli11-dev nlohmann-json3-dev
+  zlib1g-dev libdeflate-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth
 )
 

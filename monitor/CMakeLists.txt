@@ -13,12 +13,13 @@ add_library(fieldlens_monitor STATIC
   log_summary.cpp
   fast_show.cpp
   log_block_decoder.cpp
+  gzip_whole.cpp
 )
 # --- monitor live: append the live client's sources below with target_sources ---
 
 target_include_directories(fieldlens_monitor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_monitor PUBLIC fieldlens_model ZLIB::ZLIB Threads::Threads
-                      PRIVATE fieldlens_warnings)
+                      PRIVATE fieldlens_warnings PkgConfig::LIBDEFLATE)
 target_sources(fieldlens_monitor PRIVATE
   udp_socket.cpp
   monitor_commands.cpp

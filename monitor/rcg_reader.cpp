@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "monitor/gzip_whole.h"
 #include "monitor/log_block_decoder.h"
 #include "monitor/message_decoder.h"
 
@@ -399,6 +400,31 @@ unsigned threads_to_use(unsigned asked) {
   return std::clamp(std::thread::hardware_concurrency(), 1u, kMaxLoadThreads);
 }
 
+// A whole-buffer inflate reports no progress while it runs: its share of the stored bytes
+// is reported when it ends, the rest as the text is parsed (about their shares of the wall
+// time on two cores: libdeflate ~32 ms CPU for game1, the parse ~120 ms CPU over two threads).
+constexpr double kInflateShare = 0.35;
+
+// The text of a .gz inflated whole, parsed in pieces (each on the threads) with progress.
+void parse_inflated(std::string_view text, std::uint64_t packed_total, LoadResult& result,
+                    unsigned threads, const Progress& progress) {
+  const auto inflated = static_cast<std::uint64_t>(kInflateShare * static_cast<double>(packed_total));
+  if (progress) progress(inflated, packed_total);
+  LineFeeder feeder(*result.timeline, result, threads);
+  bool ok = true;
+  for (std::size_t at = 0; ok && at < text.size();) {
+    const std::string_view piece = text.substr(at, kReadStep);
+    at += piece.size();
+    ok = feeder.feed(piece);
+    if (progress && at < text.size())
+      progress(inflated + (packed_total - inflated) * at / text.size(), packed_total);
+  }
+  if (ok) feeder.finish();
+  if (progress) progress(packed_total, packed_total);
+  result.text_bytes = feeder.offset();
+  result.gzip = true;
+}
+
 }  // namespace
 
 LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline> timeline,
@@ -406,6 +432,14 @@ LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline>
   const auto t0 = std::chrono::steady_clock::now();
   LoadResult result;
   result.timeline = timeline ? std::move(timeline) : std::make_shared<Timeline>();
+  if (is_gzip(bytes)) {
+    // Nothing is appended before the inflate succeeds, so a fault can still go the streaming way.
+    if (const std::optional<InflatedText> text = inflate_gzip_whole(bytes)) {
+      parse_inflated(text->view(), bytes.size(), result, threads_to_use(threads), progress);
+      result.seconds = seconds_since(t0);
+      return result;
+    }
+  }
   StreamLoader loader(result, threads_to_use(threads));
   const std::uint64_t total = bytes.size();
   std::size_t at = 0;
@@ -443,8 +477,25 @@ LoadResult load_rcg_file(const std::string& path, const Progress& progress, unsi
   StreamLoader loader(result, threads_to_use(threads));
   std::string piece(kReadStep, '\0');
   std::uint64_t done = 0;
+  bool first = true;
   while (true) {
-    const std::size_t n = std::fread(piece.data(), 1, piece.size(), f);
+    std::size_t n = std::fread(piece.data(), 1, piece.size(), f);
+    if (first && is_gzip(std::string_view(piece.data(), n)) && !std::ferror(f)) {
+      // A .gz is small beside its text: read it whole and inflate it in one go.
+      piece.resize(n);
+      piece.reserve(std::max<std::uint64_t>(total, n));
+      char more[1 << 16];
+      while ((n = std::fread(more, 1, sizeof(more), f)) > 0) piece.append(more, n);
+      if (!std::ferror(f)) {
+        std::fclose(f);
+        LoadResult whole = load_rcg_bytes_into(piece, nullptr, progress, threads);
+        whole.seconds = seconds_since(t0);
+        return whole;
+      }
+      result.error = LoadError{0, 0, "read error in '" + path + "'"};
+      break;
+    }
+    first = false;
     if (std::ferror(f)) {
       if (!result.error) result.error = LoadError{done, 0, "read error in '" + path + "'"};
       break;
