@@ -14,6 +14,7 @@ add_library(fieldlens_monitor STATIC
   fast_show.cpp
   log_block_decoder.cpp
   gzip_whole.cpp
+  binary_monitor.cpp
 )
 # --- monitor live: append the live client's sources below with target_sources ---
 

@@ -1,5 +1,6 @@
 #include "monitor/message_decoder.h"
 
+#include "monitor/binary_monitor.h"
 #include "monitor/fast_show.h"
 #include "monitor/sexpr.h"
 #include "monitor/show_decoder.h"
@@ -27,6 +28,7 @@ std::string_view head_of(std::string_view text) {
 }  // namespace
 
 DecodeOutcome apply_datagram(std::string_view raw, Timeline& timeline) {
+  if (looks_binary(raw)) return apply_binary_datagram(raw, timeline);  // v1 / v2 monitors
   const std::string_view text = sexpr::trim_message(raw);
   const std::string_view head = head_of(text);
   if (head.empty()) {

@@ -3,7 +3,8 @@
 // timeline: show -> append_show, server_param / player_param / player_type -> params,
 // msg -> add_message (+ set_player_type_of for change_player_type), log-only
 // (playmode ..) / (team ..) -> note_play_mode / note_teams, bare (error ..) / (ok ..) /
-// (warning ..) / (init ..) -> returned as a reply.
+// (warning ..) / (init ..) -> returned as a reply. Binary v1/v2 datagrams go to
+// apply_binary_datagram (binary_monitor.h).
 #include <string>
 #include <string_view>
 
