@@ -1,5 +1,6 @@
 #include "monitor/monitor_client.h"
 
+#include "monitor/binary_monitor.h"
 #include "monitor/message_decoder.h"
 #include "monitor/timeline.h"
 
@@ -247,14 +248,15 @@ void MonitorClient::run() {
     }
     const std::string_view text = inflated ? std::string_view(*inflated) : raw;
 
-    if (text.starts_with("(show ")) {
+    const auto binary_mode = binary_mode_of(text);  // v1 / v2 monitors
+    if (text.starts_with("(show ") || binary_mode == DispMode::Show) {
       if (last_show != Clock::time_point{}) {
         const double interval = ms_between(last_show, at);
         st.interval_ms = st.interval_ms == 0 ? interval : 0.9 * st.interval_ms + 0.1 * interval;
         st.jitter_ms = 0.9 * st.jitter_ms + 0.1 * std::abs(interval - st.interval_ms);
       }
       last_show = at;
-    } else if (auto reply = parse_server_reply(text)) {
+    } else if (auto reply = parse_server_reply(binary_mode ? binary_msg_text(text).value_or("") : text)) {
       if (command_sent_at && ms_between(*command_sent_at, at) <= 1000.0)
         st.reply_rtt_ms = ms_between(*command_sent_at, at);
       command_sent_at.reset();

@@ -40,14 +40,17 @@ struct LiveRun {
   std::shared_ptr<Timeline> timeline = std::make_shared<Timeline>();
   ClientStatus status;
   std::vector<ServerReply> replies;
+  std::vector<testing::ReceivedCommand> sent;  // what the client sent, as the server got it
 };
 
 // Plays `records` as fast as the socket takes them into a client with a timeline sink.
-LiveRun play_live(const std::vector<CaptureRecord>& records) {
+LiveRun play_live(const std::vector<CaptureRecord>& records, int version = 5) {
   LiveRun run;
   LoopbackServer server(records);
   EXPECT_TRUE(server.start());
-  MonitorClient client(testing::options_for(server.init_endpoint()), timeline_sink(run.timeline));
+  MonitorClientOptions options = testing::options_for(server.init_endpoint());
+  options.version = version;
+  MonitorClient client(options, timeline_sink(run.timeline));
   EXPECT_TRUE(client.start());
   EXPECT_TRUE(server.wait_for_sent(records.size(), 60s));
   EXPECT_TRUE(wait_until([&] { return client.status().datagrams >= records.size(); }, 60s))
@@ -55,6 +58,7 @@ LiveRun play_live(const std::vector<CaptureRecord>& records) {
   client.stop();
   run.status = client.status();
   run.replies = client.take_replies();
+  run.sent = server.received();
   return run;
 }
 
@@ -106,8 +110,40 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, TextCapturePlayback,
                                            "nogame_mixed_monitor_v5", "nogame_commands_monitor_v5",
                                            "nogame_compression0_monitor_v5"));
 
-// The decoders read text only: binary v1/v2 and JSON datagrams are counted as rejected,
-// with a message, and nothing lands in the timeline; the client keeps running.
+// A client that asks for (dispinit version 1|2) gets the binary v1/v2 capture of game1
+// and ends with the timeline decoded straight from it.
+struct BinaryCapture {
+  const char* name;
+  int version;
+};
+void PrintTo(const BinaryCapture& c, std::ostream* os) { *os << c.name; }
+
+class BinaryCapturePlayback : public ::testing::TestWithParam<BinaryCapture> {};
+
+TEST_P(BinaryCapturePlayback, LiveTimelineEqualsTheCaptureDecodedStraight) {
+  const BinaryCapture capture = GetParam();
+  const std::string name = std::string(capture.name) + ".bin.gz";
+  const auto records = load_records(name);
+  if (!records) GTEST_SKIP() << "fixture " << name << " not found under FIELDLENS_FIXTURES_DIR";
+  const auto reference = decode_straight(*records);
+  ASSERT_EQ(reference->size(), 410u);
+
+  const LiveRun run = play_live(*records, capture.version);
+  EXPECT_EQ(run.status.datagrams, records->size());
+  EXPECT_EQ(run.status.sink_errors, 0u) << run.status.last_error;
+  EXPECT_EQ(run.status.ignored, 0u);
+  EXPECT_GT(run.status.interval_ms, 0.0);  // binary shows count as shows
+  ASSERT_FALSE(run.sent.empty());
+  EXPECT_EQ(run.sent.front().text, "(dispinit version " + std::to_string(capture.version) + ")" + '\0');
+  expect_same_timeline(*run.timeline, *reference);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, BinaryCapturePlayback,
+                         ::testing::Values(BinaryCapture{"game1_monitor_v1_first300", 1},
+                                           BinaryCapture{"game1_monitor_v2_first300", 2}));
+
+// The decoders read no JSON: its datagrams are counted as rejected, with a message, and
+// nothing lands in the timeline; the client keeps running.
 class UnsupportedCapturePlayback : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(UnsupportedCapturePlayback, ReportedAsUnsupportedCleanly) {
@@ -122,9 +158,7 @@ TEST_P(UnsupportedCapturePlayback, ReportedAsUnsupportedCleanly) {
   EXPECT_EQ(run.status.connects, 1u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, UnsupportedCapturePlayback,
-                         ::testing::Values("game1_monitor_v1_first300",
-                                           "game1_monitor_v2_first300", "nogame_monitor_json"));
+INSTANTIATE_TEST_SUITE_P(Fixtures, UnsupportedCapturePlayback, ::testing::Values("nogame_monitor_json"));
 
 // The same match seen by a live monitor and written by the server to its log: at every
 // (cycle, sub_step) both have, the ball and all 22 players stand at the same place.
