@@ -239,8 +239,9 @@ int run_window(const WindowOptions& options) {
         decisions_timeline = session.shared_timeline();
         view::SeriesConfig config{*formations, {}};
         config.params.d_unit = view.d_unit;
+        // Held while a log loads: resumed once the whole log is on screen (launch time).
         decisions = std::make_unique<view::DecisionSeries>(std::make_shared<view::TimelineSource>(decisions_timeline),
-                                                           std::move(config));
+                                                           std::move(config), session.loading());
         decisions_seen = 0;
       }
       if (decisions && decisions->size() != decisions_seen) {  // the strip fills in
@@ -272,6 +273,7 @@ int run_window(const WindowOptions& options) {
       if (std::string reply = take_reply_line(session); !reply.empty()) status.server_reply = std::move(reply);
 
       ImGui_ImplOpenGL3_NewFrame();
+      if (frames == 0) trace(options.trace_startup, "ImGui shaders and font atlas");
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       const render::UiRequests requests = renderer.draw(view, session.source(), status);
@@ -315,6 +317,7 @@ int run_window(const WindowOptions& options) {
         std::fprintf(stderr, "startup: whole log (%zu shows) loaded and on screen at %.0f ms after exec (process CPU %.0f ms)\n",
                      session.source().size(), ms_since_process_start(), cpu_ms);
       }
+      if (drawing_whole_log && decisions && decisions->held()) decisions->resume();
       if (options.exit_when_loaded && drawing_whole_log) glfwSetWindowShouldClose(window, GLFW_TRUE);
       if (renderer.view_changed() || requests.any()) settle_frames = std::max(settle_frames, 2);
 

@@ -35,8 +35,8 @@ std::string describe(const ShowDecision& decision) {
   return "hold";
 }
 
-DecisionSeries::DecisionSeries(std::shared_ptr<const ShowSource> source, SeriesConfig config)
-    : source_(std::move(source)), config_(std::move(config)), worker_([this] { run(); }) {}
+DecisionSeries::DecisionSeries(std::shared_ptr<const ShowSource> source, SeriesConfig config, bool held)
+    : source_(std::move(source)), config_(std::move(config)), held_(held), worker_([this] { run(); }) {}
 
 DecisionSeries::~DecisionSeries() {
   {
@@ -52,7 +52,24 @@ bool DecisionSeries::wait_for(std::size_t count, int timeout_ms) const {
   return progress_.wait_for(lock, std::chrono::milliseconds(timeout_ms), [&] { return size() >= count; });
 }
 
+void DecisionSeries::resume() {
+  {
+    std::lock_guard lock(mutex_);
+    held_ = false;
+  }
+  progress_.notify_all();
+}
+
+bool DecisionSeries::held() const {
+  std::lock_guard lock(mutex_);
+  return held_;
+}
+
 void DecisionSeries::run() {
+  {
+    std::unique_lock lock(mutex_);
+    progress_.wait(lock, [&] { return stop_ || !held_; });
+  }
   // Batches keep the geometry / types reads (a mutex in the timeline) off the per-show path;
   // a live timeline's params may still arrive, so they are read again for every batch.
   constexpr std::size_t kBatch = 256;

@@ -51,9 +51,12 @@ std::string describe(const ShowDecision& decision);
 
 // One worker thread appends show_decision() of source[size()..] until the destructor; any
 // thread reads entries below size() without locks. Holds the source so it outlives the worker.
+// A series made `held` computes nothing until resume(): the window holds its strip's series
+// while it launches, so the ~90 ms of decide_all do not compete with the log and the GL
+// context for the two cores (BENCHMARKS.md "App: launch").
 class DecisionSeries {
  public:
-  DecisionSeries(std::shared_ptr<const ShowSource> source, SeriesConfig config);
+  DecisionSeries(std::shared_ptr<const ShowSource> source, SeriesConfig config, bool held = false);
   ~DecisionSeries();
   DecisionSeries(const DecisionSeries&) = delete;
   DecisionSeries& operator=(const DecisionSeries&) = delete;
@@ -64,6 +67,9 @@ class DecisionSeries {
   const SeriesConfig& config() const { return config_; }
   // Waits until size() >= count or `timeout_ms` passed; true when it got there.
   bool wait_for(std::size_t count, int timeout_ms) const;
+  // Lets a held series start (no effect on one already running).
+  void resume();
+  bool held() const;
 
  private:
   void run();
@@ -76,6 +82,7 @@ class DecisionSeries {
   mutable std::mutex mutex_;
   mutable std::condition_variable progress_;
   bool stop_ = false;
+  bool held_ = false;
   std::thread worker_;
 };
 

@@ -126,6 +126,24 @@ TEST(DecisionSeries, EachShowGetsTheEntryOfItsOwnWorld) {
   EXPECT_GT(series[20].holder_s, series[1].holder_s);
 }
 
+TEST(DecisionSeries, AHeldSeriesComputesNothingUntilResumed) {
+  // The window holds its strip's series while a log loads (launch time), then resumes it.
+  std::vector<model::WorldState> worlds;
+  for (int i = 0; i < 30; ++i) worlds.push_back(testing::attack_scene(400 + i));
+  const auto source = std::make_shared<view::WorldListSource>(worlds, model::FieldGeometry{}, testing::three_types());
+  const view::SeriesConfig config = config_442_433();
+  view::DecisionSeries series(source, config, /*held=*/true);
+  EXPECT_TRUE(series.held());
+  EXPECT_FALSE(series.wait_for(1, 100));  // an unheld one has the 30 shows in well under 1 ms
+  EXPECT_EQ(series.size(), 0u);
+  series.resume();
+  EXPECT_FALSE(series.held());
+  ASSERT_TRUE(series.wait_for(source->size(), kWaitMs));
+  for (std::size_t i = 0; i < series.size(); ++i)
+    expect_entry_matches_model(series[i], worlds[i], {}, testing::three_types(), config, i);
+  { view::DecisionSeries never_resumed(source, config, /*held=*/true); }  // its destructor must not hang
+}
+
 class DecisionStrip : public ::testing::Test {
  protected:
   void SetUp() override {
