@@ -88,9 +88,10 @@ add_library(fieldlens_gui STATIC
   gui/server_apply.cpp
   gui/window.cpp
   gui/sub_buffer_present.cpp
+  gui/glx_context.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json
-                      PRIVATE fieldlens_warnings)
+                      PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)
 
 # ---- the executable ----
 file(GLOB FIELDLENS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -1,5 +1,7 @@
 #include "app/gui/sub_buffer_present.h"
 
+#include "app/gui/glx_context.h"
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <GL/glx.h>
@@ -26,6 +28,13 @@ SubBufferPresent::SubBufferPresent(GLFWwindow* window) {
   display_ = display;
   drawable_ = drawable;
   copy_ = copy;
+}
+
+SubBufferPresent::SubBufferPresent(const GlxContext& context) {
+  if (!context.has_extension("GLX_MESA_copy_sub_buffer")) return;
+  display_ = context.display();
+  drawable_ = context.drawable();
+  copy_ = context.proc_address("glXCopySubBufferMESA");
 }
 
 void SubBufferPresent::present(const std::vector<render::PixelRect>& rects, int framebuffer_height) const {

@@ -10,10 +10,14 @@ struct GLFWwindow;
 
 namespace fieldlens::gui {
 
+class GlxContext;
+
 class SubBufferPresent {
  public:
   // Needs `window`'s context current.
   explicit SubBufferPresent(GLFWwindow* window);
+  // The same for the window's own GLX context (GlxContext).
+  explicit SubBufferPresent(const GlxContext& context);
   bool available() const { return copy_ != nullptr; }
   // Copies `rects` (framebuffer pixels, top-left origin) to the screen, as their bounding box.
   void present(const std::vector<render::PixelRect>& rects, int framebuffer_height) const;

@@ -18,6 +18,7 @@
 #include "backends/imgui_impl_opengl3.h"
 
 #include "app/gui/game_session.h"
+#include "app/gui/glx_context.h"
 #include "app/gui/scene_requests.h"
 #include "app/gui/server_apply.h"
 #include "app/gui/settings.h"
@@ -139,18 +140,41 @@ int run_window(const WindowOptions& options) {
   std::optional<ServerProbe> probe;
   if (options.probe_server && options.connect_host.empty()) probe.emplace();
 
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
-  GLFWwindow* window = glfwCreateWindow(settings.window_width, settings.window_height, "fieldlens", nullptr, nullptr);
-  trace(options.trace_startup, "glfwCreateWindow");
+  // The GL context: our own GLX one on a window made without (app/gui/glx_context.h: 50-80 ms
+  // less of this thread's CPU), else GLFW's. FIELDLENS_GLFW_CONTEXT=1 asks for GLFW's.
+  std::unique_ptr<GlxContext> glx;
+  GLFWwindow* window = nullptr;
+  if (const char* glfw_context = std::getenv("FIELDLENS_GLFW_CONTEXT"); !(glfw_context && *glfw_context == '1')) {
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    window = glfwCreateWindow(settings.window_width, settings.window_height, "fieldlens", nullptr, nullptr);
+    glfwDefaultWindowHints();
+    if (window) glx = GlxContext::create(window, error);
+    if (window && !glx) {
+      if (options.trace_startup) std::fprintf(stderr, "startup: %s; GLFW makes the context\n", error.c_str());
+      glfwDestroyWindow(window);
+      window = nullptr;
+    }
+  }
+  if (!glx) {
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
+    window = glfwCreateWindow(settings.window_width, settings.window_height, "fieldlens", nullptr, nullptr);
+  }
+  trace(options.trace_startup, glx ? "glfwCreateWindow and GLX context" : "glfwCreateWindow");
   if (!window) {
     glfwTerminate();
     return 1;
   }
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(1);
+  if (glx) {
+    glx->make_current();
+    glx->set_swap_interval(1);
+  } else {
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(1);
+  }
+  trace(options.trace_startup, "context made current");
   if (options.trace_startup) std::fprintf(stderr, "startup: window and GL context at %.0f ms\n", ms_since_process_start());
   // Ours first: the ImGui backend chains to them.
   glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) {
@@ -185,7 +209,7 @@ int run_window(const WindowOptions& options) {
     renderer.use_static_field_cache(false);
     // Redraw and present only what changed (BENCHMARKS.md "App: window CPU, redraw only what
     // changed"); FIELDLENS_FULL_REDRAW=1 swaps whole frames as before.
-    const SubBufferPresent sub_buffer(window);
+    const SubBufferPresent sub_buffer = glx ? SubBufferPresent(*glx) : SubBufferPresent(window);
     const char* full_redraw_env = std::getenv("FIELDLENS_FULL_REDRAW");
     const bool partial_redraw = sub_buffer.available() && !(full_redraw_env && *full_redraw_env == '1');
     render::PartialRedraw partial;
@@ -299,6 +323,8 @@ int run_window(const WindowOptions& options) {
       if (frames == 1) trace(options.trace_startup, "first frame rendered");
       if (partial_redraw)
         sub_buffer.present(drawn, fb_h);  // the back buffer stays: the next frame draws over it
+      else if (glx)
+        glx->swap_buffers();
       else
         glfwSwapBuffers(window);
       if (frames == 1) trace(options.trace_startup, "first frame swapped");
@@ -387,6 +413,7 @@ int run_window(const WindowOptions& options) {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+  glx.reset();
   glfwDestroyWindow(window);
   glfwTerminate();
   return exit_code;
