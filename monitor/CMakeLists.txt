@@ -15,6 +15,7 @@ add_library(fieldlens_monitor STATIC
   log_block_decoder.cpp
   gzip_whole.cpp
   binary_monitor.cpp
+  binary_log_reader.cpp
 )
 # --- monitor live: append the live client's sources below with target_sources ---
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "monitor/gzip_whole.h"
+#include "monitor/binary_log_reader.h"
 #include "monitor/log_block_decoder.h"
 #include "monitor/message_decoder.h"
 
@@ -35,6 +36,8 @@ class LineFeeder {
   // Feeds more text; false once a fault was recorded.
   bool feed(std::string_view bytes) {
     if (failed()) return false;
+    if (binary_ || (line_no_ == 0 && pending_.empty() && bytes.starts_with(kBinaryLogV3Magic)))
+      return feed_binary(bytes);
     if (!pending_.empty()) {
       const std::size_t nl = bytes.find('\n');
       if (nl == std::string_view::npos) {
@@ -89,6 +92,10 @@ class LineFeeder {
   // The end of input: a last line without newline is still a line.
   bool finish() {
     if (failed()) return false;
+    if (binary_) {
+      if (!binary_->finish()) result_.error = binary_->error();
+      return !failed();
+    }
     if (!pending_.empty()) {
       const std::string line = std::move(pending_);
       pending_.clear();
@@ -105,6 +112,10 @@ class LineFeeder {
   // A fault of the packed stream: it hits the line being assembled.
   void fail_stream(const std::string& what) {
     if (failed()) return;
+    if (binary_) {
+      result_.error = LoadError{offset_, 0, "byte " + std::to_string(offset_) + ": " + what};
+      return;
+    }
     result_.error = LoadError{offset_, line_no_ + 1,
                               "line " + std::to_string(line_no_ + 1) + " (byte " + std::to_string(offset_) +
                                   "): " + what};
@@ -113,6 +124,18 @@ class LineFeeder {
   std::uint64_t offset() const { return offset_; }
 
  private:
+  // Binary v3 logs are records, not lines: they go to their own reader.
+  bool feed_binary(std::string_view bytes) {
+    if (!binary_) {
+      binary_ = std::make_unique<BinaryLogReader>(timeline_);
+      result_.log_version = 3;
+    }
+    const bool ok = binary_->feed(bytes);
+    offset_ = binary_->offset();
+    if (!ok) result_.error = binary_->error();
+    return ok;
+  }
+
   bool serial_lines(std::string_view block) {
     while (!block.empty()) {
       const std::size_t nl = static_cast<std::size_t>(
@@ -175,6 +198,7 @@ class LineFeeder {
   LoadResult& result_;
   unsigned threads_;
   std::vector<std::unique_ptr<LogBlockDecoder>> decoders_;  // one per helper thread, kept across blocks
+  std::unique_ptr<BinaryLogReader> binary_;  // set once the header says ULG 3
   std::string pending_;
   std::uint64_t offset_ = 0;
   std::uint64_t line_no_ = 0;

@@ -41,3 +41,13 @@ target_link_libraries(test_client_record PRIVATE fieldlens_loopback_server GTest
 target_compile_definitions(test_client_record PRIVATE FIELDLENS_EXE="$<TARGET_FILE:fieldlens>")
 add_dependencies(test_client_record fieldlens)
 gtest_discover_tests(test_client_record DISCOVERY_MODE PRE_TEST)
+
+# Binary v3 game logs built from the real v2 capture's records, read back, and `fieldlens info`
+# on one (spawns the binary, so kept apart like test_client_record).
+add_executable(test_binary_log test_binary_log.cpp)
+target_link_libraries(test_binary_log PRIVATE fieldlens_monitor GTest::gtest_main ZLIB::ZLIB
+                      nlohmann_json::nlohmann_json fieldlens_warnings)
+target_compile_definitions(test_binary_log PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
+                           FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>")
+add_dependencies(test_binary_log fieldlens)
+gtest_discover_tests(test_binary_log DISCOVERY_MODE PRE_TEST)
