@@ -26,3 +26,30 @@ else()
            COMMAND fuzz_sexpr_show --runs 20000 ${FUZZ_CORPUS}
                    ${FIELDLENS_FIXTURES_DIR}/game4_short_v6.rcg.gz)
 endif()
+
+# The binary monitor decoders and the v3 log reader, same scheme. Seeds: records of the
+# real v1/v2 captures, read at run time (skipped when the fixtures are absent).
+add_executable(fuzz_binary_monitor fuzz_binary_monitor.cpp)
+target_link_libraries(fuzz_binary_monitor PRIVATE fieldlens_warnings)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(M ${PROJECT_SOURCE_DIR}/monitor)
+  target_sources(fuzz_binary_monitor PRIVATE ${M}/binary_monitor.cpp ${M}/binary_log_reader.cpp
+                 ${M}/sexpr.cpp ${M}/show_decoder.cpp ${M}/message_decoder.cpp ${M}/fast_show.cpp
+                 ${M}/compact_show.cpp ${M}/timeline.cpp ${M}/show_store.cpp)
+  target_include_directories(fuzz_binary_monitor PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fuzz_binary_monitor PRIVATE fieldlens_model Threads::Threads)
+  target_compile_options(fuzz_binary_monitor PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_binary_monitor PRIVATE -fsanitize=fuzzer,address,undefined)
+  set(FUZZ_BINARY_WORK ${CMAKE_CURRENT_BINARY_DIR}/fuzz_binary_monitor_corpus)
+  file(MAKE_DIRECTORY ${FUZZ_BINARY_WORK})
+  add_test(NAME fuzz_binary_monitor
+           COMMAND fuzz_binary_monitor -runs=20000 -max_len=4096 -seed=1 ${FUZZ_BINARY_WORK})
+else()
+  target_sources(fuzz_binary_monitor PRIVATE fuzz_driver_main.cpp)
+  target_link_libraries(fuzz_binary_monitor PRIVATE fieldlens_monitor ZLIB::ZLIB)
+  add_test(NAME fuzz_binary_monitor
+           COMMAND fuzz_binary_monitor --runs 20000
+                   ${FIELDLENS_FIXTURES_DIR}/game1_monitor_v1_first300.bin.gz
+                   ${FIELDLENS_FIXTURES_DIR}/game1_monitor_v2_first300.bin.gz)
+  set_tests_properties(fuzz_binary_monitor PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -48,6 +48,27 @@ void seeds_from_log(const std::string& path, std::vector<std::string>& seeds) {
   }
 }
 
+// A few records of each mode from a real monitor capture ([uint32 LE length][datagram],
+// gzip'd): binary datagrams for the binary target.
+void seeds_from_capture(const std::string& path, std::vector<std::string>& seeds) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (f == nullptr) return;
+  std::string raw;
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = gzread(f, buf, sizeof(buf))) > 0 && raw.size() < (1u << 20)) raw.append(buf, n);
+  gzclose(f);
+  std::vector<int> per_mode(256, 0);
+  for (std::size_t at = 0; at + 4 <= raw.size();) {
+    const auto* p = reinterpret_cast<const unsigned char*>(raw.data() + at);
+    const std::uint32_t len = p[0] | (p[1] << 8) | (p[2] << 16) | (std::uint32_t{p[3]} << 24);
+    if (at + 4 + len > raw.size() || len < 2) break;
+    const std::string record = raw.substr(at + 4, len);
+    at += 4 + len;
+    if (per_mode[static_cast<unsigned char>(record[1])]++ < 4) seeds.push_back(record);
+  }
+}
+
 void run(const std::string& input) {
   LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(input.data()), input.size());
 }
@@ -69,13 +90,15 @@ int main(int argc, char** argv) {
         if (e.is_regular_file()) seeds.push_back(read_all(e.path()));
     } else if (arg.size() > 7 && arg.substr(arg.size() - 7) == ".rcg.gz") {
       if (std::filesystem::exists(p)) seeds_from_log(arg, seeds);
+    } else if (arg.size() > 7 && arg.substr(arg.size() - 7) == ".bin.gz") {
+      if (std::filesystem::exists(p)) seeds_from_capture(arg, seeds);
     } else if (std::filesystem::exists(p)) {
       seeds.push_back(read_all(p));
     }
   }
   if (seeds.empty()) {
     std::fprintf(stderr, "fuzz driver: no seeds\n");
-    return 1;
+    return 77;  // CTest's SKIP_RETURN_CODE where the seeds are fixtures that may be absent
   }
   for (const std::string& s : seeds) run(s);
   std::mt19937_64 rng(20261214);
