@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli/commands.h"
+#include "app/gui/huge_pages.h"
 
 int main(int argc, char** argv) {
   using namespace fieldlens::cli;
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadUsage;
   }
   if (run) return run();
+  fieldlens::gui::restart_with_huge_pages(argv);  // the window's launch: returns when done once
   gui.connect = root.count("--connect") > 0;
   if (gui.connect && gui.connect_host.empty()) gui.connect_host = "127.0.0.1:6000";
   return run_gui(gui);
