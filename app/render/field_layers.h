@@ -52,8 +52,9 @@ ImVec2 to_im(const model::Vec2& v);
 // embedded one (assets/formations/); none when no embedded file parses (no decisions then).
 const std::optional<model::Formation>& default_formation();
 // The formations the view's overlays, inspector and decision strip use: the scene's
-// (view.formations) or default_formation() for both; none when neither exists.
-std::optional<std::array<model::Formation, 2>> formations_for(const view::ViewState& view);
+// (view.formations) or default_formation() for both; null when neither exists. Points into
+// `view` or a static: valid while view.formations is not reassigned (no copy a frame).
+const std::array<model::Formation, 2>* formations_for(const view::ViewState& view);
 // The pitch's grass and margin are not drawn as quads: llvmpipe pays per blended pixel, and
 // two quads covering the view cost as much as the rest of the frame. The host clears the
 // framebuffer with the margin colour and, scissored, the pitch rectangle with the grass

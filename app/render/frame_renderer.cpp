@@ -237,6 +237,8 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   handle_field_mouse(view, field);
   apply_what_if(view);  // this frame's drag reaches the heatmap, overlays and panels now
   if (view.auto_select) view.selected = view::nearest_to_ball(world_, view.auto_select_side);
+  // Before anything reads the parameters, so an edit shows in the frame that made it.
+  if (view.show_ui && view.show_model_panel) ui::model_params_panel(view);
 
   heatmap_inputs_.reset();
   if (view.overlays[view::Overlay::Heatmap] && size > 0) {
@@ -310,7 +312,6 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
     if (view.show_inspector && view.selected) ui::inspector_panel(view, world_, field, types);
     if (view.show_player_types) ui::player_types_panel(view, types);
     if (view.show_help) ui::help_panel(view);
-    if (view.show_model_panel) ui::model_params_panel(view);
     if (heatmap_inputs_) ui::heatmap_tooltip(*heatmap_inputs_, transform, field_viewport_, view.what_if.dragging().has_value());
   }
   ui::field_menu(view, world_, {field_menu_at_, field_menu_player_});

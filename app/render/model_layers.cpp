@@ -25,10 +25,12 @@ const std::optional<model::Formation>& default_formation() {
   return formation;
 }
 
-std::optional<std::array<model::Formation, 2>> formations_for(const view::ViewState& view) {
-  if (view.formations) return view.formations;
-  if (!default_formation()) return std::nullopt;
-  return std::array<model::Formation, 2>{*default_formation(), *default_formation()};
+const std::array<model::Formation, 2>* formations_for(const view::ViewState& view) {
+  if (view.formations) return &*view.formations;
+  static const std::optional<std::array<model::Formation, 2>> both =
+      default_formation() ? std::optional(std::array<model::Formation, 2>{*default_formation(), *default_formation()})
+                          : std::nullopt;
+  return both ? &*both : nullptr;
 }
 
 std::vector<GradientArrow> gradient_arrows(const model::FieldGeometry& field, model::Side defending, double d_unit,
@@ -88,7 +90,7 @@ class DecisionsLayer final : public FieldLayer {
   std::string_view name() const override { return "decisions"; }
   void draw(const LayerContext& c) const override {
     if (!c.view.overlays[view::Overlay::Decisions]) return;
-    const auto formations = formations_for(c.view);
+    const auto* formations = formations_for(c.view);
     if (!formations) return;
     const model::ModelParams params = view::model_params(c.view);
     const model::WorldDecisions all = model::decide_all(c.world, c.field, c.types, *formations, params);
@@ -118,7 +120,7 @@ class ZonesLayer final : public FieldLayer {
   std::string_view name() const override { return "zones"; }
   void draw(const LayerContext& c) const override {
     if (!c.view.overlays[view::Overlay::Zones]) return;
-    const auto formations = formations_for(c.view);
+    const auto* formations = formations_for(c.view);
     if (!formations) return;
     const model::Side side = c.view.selected ? c.view.selected->side : model::Side::Left;
     const model::Formation* formation = &(*formations)[static_cast<std::size_t>(model::side_index(side))];

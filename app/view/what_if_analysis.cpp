@@ -9,8 +9,7 @@ namespace fieldlens::view {
 
 std::optional<PlayerAnalysis> analyse_player(const model::WorldState& world, const model::FieldGeometry& field,
                                              const model::PlayerTypes& types, model::PlayerRef player,
-                                             double d_unit,
-                                             const std::optional<std::array<model::Formation, 2>>& formations) {
+                                             double d_unit, const std::array<model::Formation, 2>* formations) {
   if (player.unum < 1 || player.unum > model::kMaxPlayersPerSide) return std::nullopt;
   const model::Player& p = world.player(player.side, player.unum);
   if (!p.on_pitch()) return std::nullopt;

@@ -32,10 +32,9 @@ struct PlayerAnalysis {
   std::string reason;                             // explain(decision)
 };
 
-// None when `player` is not on the pitch of `world`.
+// None when `player` is not on the pitch of `world`; no decision when `formations` is null.
 std::optional<PlayerAnalysis> analyse_player(const model::WorldState& world, const model::FieldGeometry& field,
                                              const model::PlayerTypes& types, model::PlayerRef player,
-                                             double d_unit,
-                                             const std::optional<std::array<model::Formation, 2>>& formations);
+                                             double d_unit, const std::array<model::Formation, 2>* formations);
 
 }  // namespace fieldlens::view

@@ -109,5 +109,22 @@ TEST(OverlayGeometry, TheDefendingSideIsTheOneWithoutTheBall) {
   EXPECT_EQ(defending_side(world, model::PlayerRef{model::Side::Left, 9}), model::Side::Right);
 }
 
+// The overlays, the inspector and the window ask for the formations every frame: they get
+// the same objects each time (the scene's own or one shared default pair), not copies.
+TEST(OverlayGeometry, FormationsForPointsAtTheSceneOrOneSharedDefault) {
+  if (!default_formation()) GTEST_SKIP() << "no embedded formation parses";
+  const view::ViewState plain;
+  const std::array<model::Formation, 2>* defaults = formations_for(plain);
+  ASSERT_NE(defaults, nullptr);
+  EXPECT_EQ(formations_for(view::ViewState{}), defaults);
+  EXPECT_EQ((*defaults)[0].name, default_formation()->name);
+  EXPECT_EQ((*defaults)[1].name, default_formation()->name);
+  view::ViewState scene;
+  scene.formations = std::array<model::Formation, 2>{*default_formation(), *default_formation()};
+  (*scene.formations)[1].name = "scene's right";
+  EXPECT_EQ(formations_for(scene), &*scene.formations);
+  EXPECT_EQ(formations_for(scene)->at(1).name, "scene's right");
+}
+
 }  // namespace
 }  // namespace fieldlens::render

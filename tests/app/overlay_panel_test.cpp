@@ -1,5 +1,5 @@
 // The model-parameter panel drives the overlays: a click in the real panel (headless, injected
-// mouse input) changes the heatmap's inputs, its texture and its contours in the next frame;
+// mouse input) changes the heatmap's inputs, its texture and its contours in the same frame;
 // the hover readout is the model at the point.
 #include <gtest/gtest.h>
 
@@ -66,7 +66,7 @@ TEST_F(OverlayPanel, UntickingTheTriangleRuleRedrawsTheHeatmapWithoutIt) {
   const std::vector<float> before = frame.heatmap()->read_values();
   click(first_checkbox());
   EXPECT_FALSE(view_.params.xi_triangle_rule);
-  idle();  // the panel is drawn after the field: the frame after the click shows it
+  // The frame of the click already shows it (the panel runs before the field's overlays).
   ASSERT_TRUE(frame.last_heatmap_inputs());
   EXPECT_FALSE(frame.last_heatmap_inputs()->count_triangle);
   EXPECT_GT(frame.heatmap()->render_count(), renders);

@@ -298,7 +298,7 @@ TEST(WhatIfAnalysis, TheInspectorNumbersAreTheModelFunctions) {
   EXPECT_DOUBLE_EQ(*l5->believe, model::believe(dist));
   EXPECT_EQ(l5->trusted, model::trusted(*l5->believe, model::ModelParams{}.trust_threshold));
   EXPECT_FALSE(a->reason.empty());
-  EXPECT_FALSE(view::analyse_player(world, field, types, {Side::Left, 12}, 1.0, std::nullopt));
+  EXPECT_FALSE(view::analyse_player(world, field, types, {Side::Left, 12}, 1.0, nullptr));
 }
 
 }  // namespace
