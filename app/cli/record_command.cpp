@@ -206,8 +206,8 @@ void add_record_command(CLI::App& root, CommandRunner& run) {
   cmd->add_option("--cycles", options->cycles, "Stop after N cycles (default: until time_over)");
   cmd->add_option("--timeout", options->timeout_s,
                   "Give up (exit 1) when no server answers for S seconds (default: keep trying)");
-  cmd->add_option("--version", options->version, "Monitor protocol version (3, 4 or 5)")
-      ->check(CLI::Range(3, 5))
+  cmd->add_option("--version", options->version, "Monitor protocol version (1, 2: binary; 3, 4 or 5: text)")
+      ->check(CLI::Range(1, 5))
       ->capture_default_str();
   cmd->callback([&run, options] { run = [options] { return record(*options); }; });
 }

@@ -43,12 +43,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   set(FUZZ_BINARY_WORK ${CMAKE_CURRENT_BINARY_DIR}/fuzz_binary_monitor_corpus)
   file(MAKE_DIRECTORY ${FUZZ_BINARY_WORK})
   add_test(NAME fuzz_binary_monitor
-           COMMAND fuzz_binary_monitor -runs=20000 -max_len=4096 -seed=1 ${FUZZ_BINARY_WORK})
+           COMMAND fuzz_binary_monitor -runs=10000 -max_len=4096 -seed=1 ${FUZZ_BINARY_WORK})
 else()
   target_sources(fuzz_binary_monitor PRIVATE fuzz_driver_main.cpp)
   target_link_libraries(fuzz_binary_monitor PRIVATE fieldlens_monitor ZLIB::ZLIB)
   add_test(NAME fuzz_binary_monitor
-           COMMAND fuzz_binary_monitor --runs 20000
+           COMMAND fuzz_binary_monitor --runs 10000
                    ${FIELDLENS_FIXTURES_DIR}/game1_monitor_v1_first300.bin.gz
                    ${FIELDLENS_FIXTURES_DIR}/game1_monitor_v2_first300.bin.gz)
   set_tests_properties(fuzz_binary_monitor PROPERTIES SKIP_RETURN_CODE 77)

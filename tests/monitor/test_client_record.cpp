@@ -166,6 +166,36 @@ TEST_F(RecordCommand, StopsAfterNCycles) {
   expect_same_shows(*log.timeline, *decoded(*records, through));
 }
 
+// --version 2: the binary stream (game1's v2 capture) goes into the text log and loads back
+// with the same shows, the binary values kept exactly (they print as shortest round trips).
+TEST_F(RecordCommand, RecordsABinaryV2StreamAndTheLogLoadsBack) {
+  const auto p = fixture_path("game1_monitor_v2_first300.bin.gz");
+  if (!p) GTEST_SKIP() << "fixture game1_monitor_v2_first300 not found";
+  const auto records = load_capture(*p).records;
+  LoopbackServer server(records);
+  ASSERT_TRUE(server.start());
+  const std::string out = path("v2.rcg");
+  // Cycles 0..300 are 301 distinct ones: the log ends at the first show of cycle 300.
+  const Child child = spawn_fieldlens({"record", "--connect",
+                                       "127.0.0.1:" + std::to_string(server.init_endpoint().port),
+                                       "--out", out, "--version", "2", "--cycles", "301"},
+                                      path("stderr.txt"));
+  ASSERT_EQ(wait_exit(child, 30s), 0) << read_text(child.stderr_path);
+  EXPECT_TRUE(server.wait_for_received(
+      [](auto& got) { return !got.empty() && got.front().text == std::string("(dispinit version 2)\0", 21); }, 5s));
+  const LoadResult log = load_rcg_file(out);
+  ASSERT_FALSE(log.error) << log.error->message;
+  std::size_t through = 0;
+  const auto all = decoded(records, records.size());
+  for (std::size_t i = 0; i < all->size() && through == 0; ++i)
+    if (all->key(i).cycle == 300) through = i + 1;
+  ASSERT_GT(through, 0u);
+  const auto want = decoded(records, 20 + through);  // 20 init records, then the shows
+  ASSERT_EQ(want->size(), through);
+  expect_same_shows(*log.timeline, *want);
+  EXPECT_TRUE(log.timeline->params() == want->params());
+}
+
 TEST_F(RecordCommand, CtrlCStillClosesTheGzipFile) {
   auto records = game4();
   if (!records) GTEST_SKIP() << "fixture game4_nocoach_commands_monitor_v5 not found";
