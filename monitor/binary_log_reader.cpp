@@ -48,20 +48,30 @@ bool BinaryLogReader::feed(std::string_view bytes) {
   return true;
 }
 
+std::optional<int> binary_log_version(std::string_view first_bytes) {
+  if (first_bytes.starts_with(kBinaryLogV3Magic)) return 3;
+  if (first_bytes.starts_with(kBinaryLogV2Magic)) return 2;
+  if (!first_bytes.empty() && first_bytes[0] == '\0') return 1;  // a dispinfo_t's mode short
+  return std::nullopt;
+}
+
 std::size_t BinaryLogReader::records_in(std::string_view bytes) {
   std::size_t at = 0;
-  if (!header_done_) {
+  if (version_ == 0) {
     if (bytes.size() < kBinaryLogV3Magic.size()) return 0;
-    if (bytes.substr(0, kBinaryLogV3Magic.size()) != kBinaryLogV3Magic) {
-      fail(0, "not a binary v3 game log (expected the header ULG and byte 3)");
+    const auto version = binary_log_version(bytes);
+    if (!version) {
+      fail(0, "not a binary game log (expected the header ULG and byte 2 or 3, or a v1 record)");
       return 0;
     }
-    header_done_ = true;
-    at = kBinaryLogV3Magic.size();
-    offset_ += at;
+    version_ = *version;
+    if (version_ >= 2) {
+      at = kBinaryLogV3Magic.size();
+      offset_ += at;
+    }
   }
   while (at < bytes.size()) {
-    const auto size = record(bytes.substr(at));
+    const auto size = version_ == 1 ? v1_record(bytes.substr(at)) : record(bytes.substr(at));
     if (!size) return at;  // fault
     if (*size == 0) break;  // cut: wait for more
     at += *size;
@@ -69,6 +79,17 @@ std::size_t BinaryLogReader::records_in(std::string_view bytes) {
     ++records_;
   }
   return at;
+}
+
+// v1: the log is the monitor's dispinfo_t structs back to back.
+std::optional<std::size_t> BinaryLogReader::v1_record(std::string_view bytes) {
+  if (bytes.size() < kDispInfoV1Bytes) return 0;
+  const DecodeOutcome out = apply_binary_datagram(bytes.substr(0, kDispInfoV1Bytes), 1, timeline_);
+  if (out.kind == DecodeOutcome::Error) {
+    fail(offset_, out.detail + " (of the record)");
+    return std::nullopt;
+  }
+  return kDispInfoV1Bytes;
 }
 
 std::optional<std::size_t> BinaryLogReader::record(std::string_view bytes) {
@@ -82,8 +103,19 @@ std::optional<std::size_t> BinaryLogReader::record(std::string_view bytes) {
     fail(offset_, std::string(what) + ": " + e.message + " (at byte " + std::to_string(offset_ + 2 + e.offset) + ")");
     return std::nullopt;
   };
+  if (version_ == 2 && mode != static_cast<int>(DispMode::Show) && mode != static_cast<int>(DispMode::Msg)) {
+    fail(offset_, "mode " + std::to_string(mode) + " is not a v2 log record");
+    return std::nullopt;
+  }
   switch (static_cast<DispMode>(mode)) {
     case DispMode::Show: {
+      if (version_ == 2) {  // showinfo_t, with its own play mode and teams
+        if (auto wait = sized(kShowInfoV1Bytes)) return wait;
+        thread_local model::WorldState shown;
+        if (auto e = decode_showinfo_v1(body, shown)) return bad(*e, "show");
+        timeline_.append_show(shown);
+        return 2 + kShowInfoV1Bytes;
+      }
       if (auto wait = sized(kShortShowInfoV2Bytes)) return wait;
       thread_local model::WorldState world;
       world.play_mode = mode_.value_or(timeline_.current_play_mode());
@@ -149,7 +181,7 @@ std::optional<std::size_t> BinaryLogReader::record(std::string_view bytes) {
     default: break;
   }
   // The payload's size depends on the mode: past an unknown one nothing can be read.
-  fail(offset_, "mode " + std::to_string(mode) + " is not a v3 log record");
+  fail(offset_, "mode " + std::to_string(mode) + " is not a v" + std::to_string(version_) + " log record");
   return std::nullopt;
 }
 
@@ -164,8 +196,8 @@ void BinaryLogReader::flush_pending() {
 
 bool BinaryLogReader::finish() {
   if (error_) return false;
-  if (!header_done_) {
-    fail(0, "not a binary v3 game log (shorter than its header)");
+  if (version_ == 0) {
+    fail(0, "not a binary game log (shorter than its header)");
     return false;
   }
   flush_pending();

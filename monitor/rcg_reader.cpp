@@ -36,7 +36,7 @@ class LineFeeder {
   // Feeds more text; false once a fault was recorded.
   bool feed(std::string_view bytes) {
     if (failed()) return false;
-    if (binary_ || (line_no_ == 0 && pending_.empty() && bytes.starts_with(kBinaryLogV3Magic)))
+    if (binary_ || (line_no_ == 0 && pending_.empty() && binary_log_version(bytes)))
       return feed_binary(bytes);
     if (!pending_.empty()) {
       const std::size_t nl = bytes.find('\n');
@@ -126,11 +126,9 @@ class LineFeeder {
  private:
   // Binary v3 logs are records, not lines: they go to their own reader.
   bool feed_binary(std::string_view bytes) {
-    if (!binary_) {
-      binary_ = std::make_unique<BinaryLogReader>(timeline_);
-      result_.log_version = 3;
-    }
+    if (!binary_) binary_ = std::make_unique<BinaryLogReader>(timeline_);
     const bool ok = binary_->feed(bytes);
+    result_.log_version = binary_->version();
     offset_ = binary_->offset();
     if (!ok) result_.error = binary_->error();
     return ok;
@@ -198,7 +196,7 @@ class LineFeeder {
   LoadResult& result_;
   unsigned threads_;
   std::vector<std::unique_ptr<LogBlockDecoder>> decoders_;  // one per helper thread, kept across blocks
-  std::unique_ptr<BinaryLogReader> binary_;  // set once the header says ULG 3
+  std::unique_ptr<BinaryLogReader> binary_;  // set once the first bytes say binary (v1, ULG2, ULG3)
   std::string pending_;
   std::uint64_t offset_ = 0;
   std::uint64_t line_no_ = 0;

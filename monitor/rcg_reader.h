@@ -1,5 +1,5 @@
 #pragma once
-// Reading rcssserver game logs (.rcg): text ULG4/5/6 (and binary v3, binary_log_reader.h),
+// Reading rcssserver game logs (.rcg): text ULG4/5/6 (and binary v1-v3, binary_log_reader.h),
 // plain or gzip (detected by the content's magic bytes 1f 8b, not the file name),
 // streamed: inflated in chunks and parsed line by line as the bytes come. A bad or truncated file keeps every valid
 // record before the fault and says where the fault is.
@@ -26,7 +26,7 @@ using Progress = std::function<void(std::uint64_t bytes_done, std::uint64_t byte
 struct LoadResult {
   std::shared_ptr<Timeline> timeline;  // always non-null: every valid record before a fault
   std::optional<LoadError> error;
-  int log_version = 0;                 // 3 (binary), 4, 5, 6
+  int log_version = 0;                 // 1, 2, 3 (binary), 4, 5, 6
   double seconds = 0;
   std::uint64_t text_bytes = 0;        // unpacked bytes parsed
   bool gzip = false;

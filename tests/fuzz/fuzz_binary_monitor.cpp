@@ -1,5 +1,5 @@
 // Fuzz target: the binary monitor decoders (v1 dispinfo_t, v2 dispinfo_t2) and the binary
-// v3 game-log reader over arbitrary bytes. With clang it links libFuzzer; with g++ it
+// game-log reader (v1, v2, v3) over arbitrary bytes. With clang it links libFuzzer; with g++ it
 // links fuzz_driver_main.cpp, seeded at run time with records of the real v1/v2 captures.
 #include <cstddef>
 #include <cstdint>
@@ -28,13 +28,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     monitor::Timeline timeline;
     (void)monitor::apply_datagram(bytes, timeline);
   }
-  {  // as the records of a v3 log, fed in two pieces cut in the middle
+  // As the records of a v3 / v2 log, or a v1 log (no header), fed in two pieces.
+  for (const std::string_view header : {monitor::kBinaryLogV3Magic, monitor::kBinaryLogV2Magic, std::string_view()}) {
+    if (header.empty() && !monitor::binary_log_version(bytes)) continue;
     monitor::Timeline timeline;
     monitor::BinaryLogReader reader(timeline);
-    const bool ok = reader.feed(monitor::kBinaryLogV3Magic) && reader.feed(bytes.substr(0, size / 2)) &&
+    const bool ok = reader.feed(header) && reader.feed(bytes.substr(0, size / 2)) &&
                     reader.feed(bytes.substr(size / 2)) && reader.finish();
     if (!ok && !reader.error()) __builtin_trap();
-    if (reader.offset() > size + monitor::kBinaryLogV3Magic.size()) __builtin_trap();
+    if (reader.offset() > size + header.size()) __builtin_trap();
   }
   return 0;
 }

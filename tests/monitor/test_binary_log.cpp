@@ -1,4 +1,4 @@
-// Binary v3 game logs. The fixtures hold none, so each test builds one in memory from the
+// Binary game logs. The fixtures hold none, so each test builds one in memory from the
 // REAL records of game1's v2 monitor capture, re-framed as rcss-protocol.md §7 lays out a
 // v3 log: "ULG" 3, then `short mode` + payload records: the params and player types as they
 // came, and per show a PM_MODE record when the play mode changed, a TEAM_MODE record
@@ -169,6 +169,34 @@ TEST(BinaryLog, CutOrCorruptLogsKeepTheirValidPrefix) {
   EXPECT_EQ(r.error->byte_offset, middle);
   EXPECT_NE(r.error->message.find("is not a v3 log record"), std::string::npos) << r.error->message;
   EXPECT_GT(r.timeline->size(), 100u);
+}
+
+// v1 and v2 logs hold v1 structs: a v1 log is the dispinfo_t structs back to back, which
+// is exactly what game1's v1 capture received, so its datagrams concatenated are one; a v2
+// log is "ULG" 2 and SHOW_MODE + showinfo_t records, re-framed from the same datagrams.
+TEST(BinaryLog, V1AndV2LogsReadBackToTheV1StreamsTimeline) {
+  constexpr const char* kV1 = "game1_monitor_v1_first300.bin.gz";
+  FIELDLENS_REQUIRE_FIXTURE(kV1);
+  const auto datagrams = test::capture_datagrams(kV1);
+  Timeline stream;
+  for (const auto& d : datagrams) ASSERT_EQ(apply_datagram(d, stream).kind, DecodeOutcome::Show);
+  std::string v1_log, v2_log(kBinaryLogV2Magic);
+  for (const auto& d : datagrams) {
+    v1_log += d;
+    v2_log += d.substr(0, 2) + d.substr(2, kShowInfoV1Bytes);
+  }
+  for (const auto& [log, version] : {std::pair{v1_log, 1}, std::pair{v2_log, 2}}) {
+    const LoadResult r = load_rcg_bytes(log);
+    ASSERT_FALSE(r.error) << "v" << version << ": " << r.error->message;
+    EXPECT_EQ(r.log_version, version);
+    test::expect_equal_timelines(*r.timeline, stream);
+    // Cut inside the last record: all the others are kept, the fault is at its start.
+    const std::size_t last = version == 1 ? log.size() - kDispInfoV1Bytes : log.size() - 2 - kShowInfoV1Bytes;
+    const LoadResult cut = load_rcg_bytes(std::string_view(log).substr(0, log.size() - 100));
+    ASSERT_TRUE(cut.error);
+    EXPECT_EQ(cut.error->byte_offset, last);
+    EXPECT_EQ(cut.timeline->size(), stream.size() - 1);
+  }
 }
 
 // `fieldlens info` on a v3 log file, as a user runs it: the summary of the same game.

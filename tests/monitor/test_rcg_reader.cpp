@@ -238,16 +238,14 @@ TEST(RcgReader, MissingFileAndNonLogAreClearErrors) {
   ASSERT_TRUE(junk.error);
   EXPECT_EQ(junk.error->line, 1u);
 
-  const LoadResult binary = load_rcg_bytes(std::string("ULG\x02\x00\x01", 6));
-  ASSERT_TRUE(binary.error);
-  EXPECT_NE(binary.error->message.find("binary"), std::string::npos);
-
-  // Binary v3 is read (test_binary_log.cpp); a record cut short is a fault at its offset.
-  const LoadResult cut_v3 = load_rcg_bytes(std::string("ULG\x03\x00\x08", 6));
-  ASSERT_TRUE(cut_v3.error);
-  EXPECT_EQ(cut_v3.log_version, 3);
-  EXPECT_EQ(cut_v3.error->byte_offset, 4u);
-  EXPECT_NE(cut_v3.error->message.find("cut"), std::string::npos) << cut_v3.error->message;
+  // Binary logs are read (test_binary_log.cpp); a record cut short is a fault at its offset.
+  for (const char version : {'\x02', '\x03'}) {
+    const LoadResult cut = load_rcg_bytes(std::string("ULG") + version + std::string("\x00\x01", 2));
+    ASSERT_TRUE(cut.error);
+    EXPECT_EQ(cut.log_version, version);
+    EXPECT_EQ(cut.error->byte_offset, 4u);
+    EXPECT_NE(cut.error->message.find("cut"), std::string::npos) << cut.error->message;
+  }
 
   const LoadResult empty = load_rcg_bytes("");
   EXPECT_TRUE(empty.error);
