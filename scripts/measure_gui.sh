@@ -36,7 +36,7 @@ echo "== launch to loaded $log ($runs runs)"
 for _ in $(seq "$runs"); do
   FIELDLENS_TRACE_STARTUP=1 FIELDLENS_EXIT_WHEN_LOADED=1 \
     "$bin" "$log" 2>&1 | sed -nE \
-      -e 's/^startup: glfwCreateWindow at ([0-9]+) ms \(main thread CPU ([0-9]+).*/window + GL context \1 ms (main thread CPU \2 ms), /p' \
+      -e 's/^startup: context made current at ([0-9]+) ms \(main thread CPU ([0-9]+).*/window + GL context \1 ms (main thread CPU \2 ms), /p' \
       -e 's/^startup: first frame swapped at ([0-9]+) ms \(main thread CPU ([0-9]+).*/first frame \1 ms (main thread CPU \2 ms), /p' \
       -e 's/^startup: whole log \(([0-9]+) shows\) loaded and on screen at ([0-9]+) ms after exec \(process CPU ([0-9]+).*/whole log (\1 shows) on screen \2 ms (process CPU \3 ms)/p' |
       tr -d '\n' || true

@@ -71,12 +71,20 @@ double ms_since_process_start() {
 }
 
 // One line of the launch trace: wall ms since exec and this thread's CPU ms so far.
+// Also how long this thread was ready to run but had no core (the 2nd field of
+// /proc/thread-self/schedstat): wall minus CPU minus that is time spent blocked (X replies).
 void trace(bool on, const char* what) {
   if (!on) return;
   timespec cpu{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
-  std::fprintf(stderr, "startup: %s at %.0f ms (main thread CPU %.0f ms)\n", what, ms_since_process_start(),
-               static_cast<double>(cpu.tv_sec) * 1000.0 + cpu.tv_nsec * 1e-6);
+  unsigned long long run_ns = 0, wait_ns = 0;
+  if (std::FILE* f = std::fopen("/proc/thread-self/schedstat", "r")) {
+    if (std::fscanf(f, "%llu %llu", &run_ns, &wait_ns) != 2) wait_ns = 0;
+    std::fclose(f);
+  }
+  std::fprintf(stderr, "startup: %s at %.0f ms (main thread CPU %.0f ms, waiting for a core %.0f ms)\n", what,
+               ms_since_process_start(), static_cast<double>(cpu.tv_sec) * 1000.0 + cpu.tv_nsec * 1e-6,
+               static_cast<double>(wait_ns) * 1e-6);
 }
 
 bool g_dirty = true;  // set by any GLFW event; the loop redraws and clears it
@@ -125,7 +133,9 @@ int run_window(const WindowOptions& options) {
       session.open_sample();
     }
   } else if (!options.log_path.empty()) {
-    if (session.open_log(options.log_path, error)) {
+    // One parse thread: the second core is the loader's only while this thread makes the
+    // window; helper threads would take turns on this thread's core (BENCHMARKS.md "App: launch").
+    if (session.open_log(options.log_path, error, 1)) {
       add_recent(settings, options.log_path);
     } else {
       std::fprintf(stderr, "fieldlens: %s; showing the sample\n", error.c_str());
