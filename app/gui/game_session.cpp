@@ -42,7 +42,7 @@ void GameSession::open_world(const model::WorldState& world, const model::FieldG
   replace(view::world_timeline(world, field, types), std::move(label));
 }
 
-bool GameSession::open_log(const std::string& path, std::string& error) {
+bool GameSession::open_log(const std::string& path, std::string& error, unsigned parse_threads) {
   // Only the open is checked here; reading and parsing happen on the loader thread, so the
   // window comes up meanwhile (launch time, BENCHMARKS.md "App: frames").
   std::optional<view::LogFile> file = view::LogFile::open(path, error);
@@ -53,10 +53,11 @@ bool GameSession::open_log(const std::string& path, std::string& error) {
   replace(timeline, path);
   loading_ = true;
   auto pending = pending_error_;
-  loader_ = std::thread([file = std::move(*file), timeline, pending, path, this]() mutable {
+  loader_ = std::thread([file = std::move(*file), timeline, pending, path, parse_threads, this]() mutable {
     std::string error;
     if (!file.load(error)) *pending = error;
-    else if (const monitor::LoadResult r = monitor::load_rcg_bytes_into(file.bytes(), timeline); r.error)
+    else if (const monitor::LoadResult r = monitor::load_rcg_bytes_into(file.bytes(), timeline, {}, parse_threads);
+             r.error)
       *pending = path + ": " + r.error->message;
     loading_ = false;
   });

@@ -22,7 +22,8 @@ class GameSession {
 
   void open_sample();
   // Starts loading `path` on a thread; false (and error) when the file cannot be read.
-  bool open_log(const std::string& path, std::string& error);
+  // `parse_threads` as monitor::load_rcg_bytes_into's (0: one per core).
+  bool open_log(const std::string& path, std::string& error, unsigned parse_threads = 0);
   // HOST[:PORT]; false (and error) when the address is bad or the socket cannot open.
   bool connect(const std::string& host_port, std::string& error);
   void disconnect();

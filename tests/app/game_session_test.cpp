@@ -70,10 +70,14 @@ TEST(GameSession, ALogLoadsInTheBackground) {
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "fixture absent: " << path;
   GameSession session;
   std::string error;
-  ASSERT_TRUE(session.open_log(path.string(), error)) << error;
-  while (session.loading()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  EXPECT_FALSE(session.take_error());
-  EXPECT_EQ(session.source().size(), monitor::load_rcg_file(path.string()).timeline->size());
+  const std::size_t shows = monitor::load_rcg_file(path.string()).timeline->size();
+  // As the window opens its log at launch (one parse thread) and later (one per core).
+  for (const unsigned threads : {1u, 0u}) {
+    ASSERT_TRUE(session.open_log(path.string(), error, threads)) << error;
+    while (session.loading()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_FALSE(session.take_error());
+    EXPECT_EQ(session.source().size(), shows) << threads << " threads";
+  }
 }
 
 // Polls like the window's loop does (every few ms) until the probe gives its answer.
