@@ -7,7 +7,7 @@ target_link_libraries(fuzz_sexpr_show PRIVATE fieldlens_warnings)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # Compile the decoders into the target so libFuzzer sees their coverage.
   set(M ${PROJECT_SOURCE_DIR}/monitor)
-  target_sources(fuzz_sexpr_show PRIVATE ${M}/sexpr.cpp ${M}/show_decoder.cpp
+  target_sources(fuzz_sexpr_show PRIVATE ${M}/sexpr.cpp ${M}/show_decoder.cpp ${M}/binary_monitor.cpp
                  ${M}/message_decoder.cpp ${M}/fast_show.cpp ${M}/compact_show.cpp ${M}/timeline.cpp
                  ${M}/show_store.cpp)
   target_include_directories(fuzz_sexpr_show PRIVATE ${PROJECT_SOURCE_DIR})
