@@ -1,7 +1,8 @@
 // `fieldlens` with no subcommand: the window; with no display, one headless frame instead.
 // Measurement hooks (environment): FIELDLENS_EXIT_AFTER_FRAMES=N, FIELDLENS_SCREENSHOT_AT_EXIT=PNG,
 // FIELDLENS_AUTOPLAY=1, FIELDLENS_TRACE_STARTUP=1,
-// FIELDLENS_EXIT_WHEN_LOADED=1 (see BENCHMARKS.md "App: frames").
+// FIELDLENS_EXIT_WHEN_LOADED=1 (see BENCHMARKS.md "App: frames"), FIELDLENS_GLFW_CONTEXT=1
+// (GLFW's own GLX context instead of app/gui/glx_context's, BENCHMARKS.md "App: launch").
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Launch of several fieldlens builds (or settings) to the whole log on screen, alternating
+# on one Xvfb so each gets the same machine load (BENCHMARKS.md "App: launch").
+#   scripts/compare_launch.sh ROUNDS LOG NAME=COMMAND...
+# e.g. scripts/compare_launch.sh 4 ../shared/fixtures/game1_v6.rcg.gz before=../old/build/app/fieldlens \
+#        now=build/app/fieldlens "glfw-context=env FIELDLENS_GLFW_CONTEXT=1 build/app/fieldlens"
+# Prints per run: the main thread's CPU at the first frame swapped, the wall time and the
+# process CPU at the whole log on screen (FIELDLENS_TRACE_STARTUP), and the load average.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ $# -ge 3 ] || { echo "usage: $0 ROUNDS LOG NAME=COMMAND..." >&2; exit 2; }
+rounds=$1
+log=$2
+shift 2
+
+work=$(mktemp -d)
+export XDG_CONFIG_HOME="$work/config"
+xvfb_pid=""
+cleanup() {
+  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null && wait "$xvfb_pid" 2>/dev/null
+  rm -rf "$work"
+}
+trap cleanup EXIT
+Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.05; done
+[ -s "$work/display" ] || { echo "compare_launch: Xvfb did not start:" >&2; cat "$work/xvfb.log" >&2; exit 1; }
+export DISPLAY=":$(head -n1 "$work/display")"
+
+for _ in $(seq "$rounds"); do
+  for entry in "$@"; do
+    name=${entry%%=*}
+    command=${entry#*=}
+    # shellcheck disable=SC2086  # the command is split on purpose (env VAR=... BIN)
+    out=$(FIELDLENS_TRACE_STARTUP=1 FIELDLENS_EXIT_WHEN_LOADED=1 $command "$log" 2>&1 || true)
+    first=$(echo "$out" | sed -nE 's/^startup: first frame swapped at [0-9]+ ms \(main thread CPU ([0-9]+).*/\1/p')
+    whole=$(echo "$out" | sed -nE 's/^startup: whole log .* at ([0-9]+) ms after exec \(process CPU ([0-9]+).*/\1 ms, process CPU \2 ms/p')
+    echo "$name: main thread CPU at the first frame ${first:-?} ms; whole log on screen ${whole:-?}; load $(cut -d' ' -f1 /proc/loadavg)"
+  done
+done
