@@ -29,6 +29,7 @@ struct GuiOptions {
   std::string log_path;      // empty: the bundled sample game
   std::string connect_host;  // non-empty: connect live (HOST[:PORT])
   bool connect = false;
+  int monitor_version = 5;   // (dispinit version N) for --connect: 1, 2 binary, 3..5 text
 };
 int run_gui(const GuiOptions& options);
 

@@ -71,6 +71,7 @@ int run_gui(const GuiOptions& options) {
   gui::WindowOptions window;
   window.log_path = options.log_path;
   if (options.connect) window.connect_host = options.connect_host;
+  window.monitor_version = options.monitor_version;
   if (const char* frames = std::getenv("FIELDLENS_EXIT_AFTER_FRAMES")) window.exit_after_frames = std::atoi(frames);
   if (const char* shot = std::getenv("FIELDLENS_SCREENSHOT_AT_EXIT")) window.screenshot_at_exit = shot;
   window.autoplay = std::getenv("FIELDLENS_AUTOPLAY") != nullptr;

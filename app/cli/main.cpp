@@ -15,6 +15,10 @@ int main(int argc, char** argv) {
   root.add_option("--connect", gui.connect_host, "Connect live to rcssserver as a monitor")
       ->expected(0, 1)
       ->default_str("127.0.0.1:6000");
+  root.add_option("--monitor-version", gui.monitor_version,
+                  "Monitor protocol for --connect: 1, 2 (binary) or 3, 4, 5 (text)")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
 
   CommandRunner run;
   add_eval_command(root, run);

@@ -64,7 +64,7 @@ bool GameSession::open_log(const std::string& path, std::string& error, unsigned
   return true;
 }
 
-bool GameSession::connect(const std::string& host_port, std::string& error) {
+bool GameSession::connect(const std::string& host_port, std::string& error, int monitor_version) {
   const monitor::EndpointParse endpoint = monitor::parse_endpoint(host_port, 6000);
   if (!endpoint.endpoint) {
     error = endpoint.error;
@@ -75,6 +75,7 @@ bool GameSession::connect(const std::string& host_port, std::string& error) {
   auto timeline = std::make_shared<monitor::Timeline>();
   monitor::MonitorClientOptions options;
   options.server = *endpoint.endpoint;
+  options.version = monitor_version;
   auto client = std::make_unique<monitor::MonitorClient>(options, monitor::timeline_sink(timeline));
   if (!client->start()) {
     error = "cannot connect: " + client->status().last_error;

@@ -24,8 +24,9 @@ class GameSession {
   // Starts loading `path` on a thread; false (and error) when the file cannot be read.
   // `parse_threads` as monitor::load_rcg_bytes_into's (0: one per core).
   bool open_log(const std::string& path, std::string& error, unsigned parse_threads = 0);
-  // HOST[:PORT]; false (and error) when the address is bad or the socket cannot open.
-  bool connect(const std::string& host_port, std::string& error);
+  // HOST[:PORT] as a monitor of protocol `monitor_version` (1, 2 binary; 3..5 text); false
+  // (and error) when the address is bad or the socket cannot open.
+  bool connect(const std::string& host_port, std::string& error, int monitor_version = 5);
   void disconnect();
   // One world as the whole timeline (a what-if scene's base, the sandbox), labelled `label`.
   void open_world(const model::WorldState& world, const model::FieldGeometry& field,

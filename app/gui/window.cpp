@@ -128,7 +128,7 @@ int run_window(const WindowOptions& options) {
   GameSession session;
   std::string error;
   if (!options.connect_host.empty()) {
-    if (!session.connect(options.connect_host, error)) {
+    if (!session.connect(options.connect_host, error, options.monitor_version)) {
       std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
       session.open_sample();
     }
@@ -367,7 +367,8 @@ int run_window(const WindowOptions& options) {
           std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
         }
       }
-      if (requests.connect && !session.connect(options.connect_host.empty() ? "127.0.0.1:6000" : options.connect_host, error))
+      if (requests.connect && !session.connect(options.connect_host.empty() ? "127.0.0.1:6000" : options.connect_host, error,
+                                               options.monitor_version))
         std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
       if (requests.connect) {
         view.follow_live = true;

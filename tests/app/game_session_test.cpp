@@ -80,6 +80,30 @@ TEST(GameSession, ALogLoadsInTheBackground) {
   }
 }
 
+// `fieldlens --connect --monitor-version 2`: the session asks for the binary v2 protocol
+// and its timeline fills with game1's v2 capture (shows, params, player types).
+TEST(GameSession, ConnectsWithTheMonitorVersionAskedFor) {
+  const auto path = monitor::testing::fixture_path("game1_monitor_v2_first300.bin.gz");
+  if (!path) GTEST_SKIP() << "fixture game1_monitor_v2_first300.bin.gz absent under FIELDLENS_FIXTURES_DIR";
+  monitor::CaptureLoad capture = monitor::load_capture(*path);
+  ASSERT_FALSE(capture.error) << *capture.error;
+  monitor::testing::LoopbackServer server(std::move(capture.records));
+  ASSERT_TRUE(server.start());
+  GameSession session;
+  std::string error;
+  ASSERT_TRUE(session.connect("127.0.0.1:" + std::to_string(server.init_endpoint().port), error, 2)) << error;
+  EXPECT_TRUE(session.live());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (session.timeline().size() < 410 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_EQ(session.timeline().size(), 410u);
+  EXPECT_EQ(session.timeline().params().player_types.size(), 18u);
+  const auto received = server.received();
+  ASSERT_FALSE(received.empty());
+  EXPECT_EQ(received[0].text, std::string("(dispinit version 2)\0", 21));
+  session.disconnect();
+}
+
 // Polls like the window's loop does (every few ms) until the probe gives its answer.
 bool poll_until_done(ServerProbe& probe, int give_up_ms) {
   while (!probe.done()) {
