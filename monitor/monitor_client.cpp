@@ -257,6 +257,7 @@ void MonitorClient::run() {
       }
       last_show = at;
     } else if (auto reply = parse_server_reply(binary_mode ? binary_msg_text(text).value_or("") : text)) {
+      // (A binary msg carries no time, so its reply has no cycle, like a bare one.)
       if (command_sent_at && ms_between(*command_sent_at, at) <= 1000.0)
         st.reply_rtt_ms = ms_between(*command_sent_at, at);
       command_sent_at.reset();

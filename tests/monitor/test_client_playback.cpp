@@ -142,6 +142,28 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, BinaryCapturePlayback,
                          ::testing::Values(BinaryCapture{"game1_monitor_v1_first300", 1},
                                            BinaryCapture{"game1_monitor_v2_first300", 2}));
 
+// A v1/v2 monitor gets its command replies as binary msgs: the client surfaces them like
+// the text ones. No capture holds one, so this one is the v1 capture's last show datagram
+// with its mode set to MSG_MODE and a reply written where msginfo_t lies (doc §3.1).
+TEST(BinaryCapturePlaybackReplies, ABinaryMsgReplyIsSurfaced) {
+  auto records = load_records("game1_monitor_v1_first300.bin.gz");
+  if (!records) GTEST_SKIP() << "fixture game1_monitor_v1_first300 not found under FIELDLENS_FIXTURES_DIR";
+  CaptureRecord reply = records->back();
+  const std::string text = "(error illegal_command_form)";
+  std::fill(reply.bytes.begin(), reply.bytes.end(), '\0');
+  reply.bytes[1] = 2;  // MSG_MODE
+  reply.bytes[3] = 1;  // MSG_BOARD
+  std::copy(text.begin(), text.end(), reply.bytes.begin() + 4);
+  reply.tok = "bin:2";
+  records->push_back(reply);
+  const LiveRun run = play_live(*records, 1);
+  EXPECT_EQ(run.status.sink_errors, 0u) << run.status.last_error;
+  ASSERT_EQ(run.replies.size(), 1u);
+  EXPECT_EQ(run.replies[0].kind, ServerReply::Kind::Error);
+  EXPECT_EQ(run.replies[0].text, text);
+  EXPECT_EQ(run.timeline->messages().size(), 1u);
+}
+
 // The decoders read no JSON: its datagrams are counted as rejected, with a message, and
 // nothing lands in the timeline; the client keeps running.
 class UnsupportedCapturePlayback : public ::testing::TestWithParam<const char*> {};
