@@ -16,6 +16,7 @@ add_library(fieldlens_monitor STATIC
   gzip_whole.cpp
   binary_monitor.cpp
   binary_log_reader.cpp
+  packed_show_decoder.cpp
 )
 # --- monitor live: append the live client's sources below with target_sources ---
 

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "monitor/fast_show.h"
+#include "monitor/packed_show_decoder.h"
 
 namespace monitor {
 
@@ -22,8 +23,12 @@ void LogBlockDecoder::decode(std::string_view block) {
     line.length = static_cast<std::uint32_t>(end - at);
     const std::string_view text(base + at, line.length);
     bool had_pm = false, had_tm = false;
-    if (text.starts_with("(show ") &&
-        fast_decode_show(text, world_, model::PlayMode::Null, no_teams, had_pm, had_tm)) {
+    detail::PackedShow direct{};
+    if (text.starts_with("(show ") && decode_log_show_packed(text, dictionaries_, direct)) {
+      line.show = static_cast<std::int32_t>(shows_.size());  // no (pm ..) / (tm ..) in this form
+      shows_.push_back(direct);
+    } else if (text.starts_with("(show ") &&
+               fast_decode_show(text, world_, model::PlayMode::Null, no_teams, had_pm, had_tm)) {
       detail::PackedShow rec{};
       rec.cycle = world_.cycle;
       if (dictionaries_.pack(world_, rec)) {

@@ -167,6 +167,7 @@ class LineFeeder {
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line_no_ == 1) return header(line, start);
     if (line.empty()) return true;
+    if (line.starts_with("(show ") && timeline_.append_show_line(line)) return true;
     const DecodeOutcome out = apply_datagram(line, timeline_);
     if (out.kind == DecodeOutcome::Error) {
       fail(start, "line " + std::to_string(line_no_) + " (byte " + std::to_string(start) +

@@ -16,6 +16,10 @@ bool ShowStore::attrs_of(int slot, const model::Player& p, std::uint16_t& index)
     a.point_x = p.point_to->x();
     a.point_y = p.point_to->y();
   }
+  return attrs_index_for(slot, a, index);
+}
+
+bool ShowStore::attrs_index_for(int slot, const PlayerAttrs& a, std::uint16_t& index) {
   auto& last = last_attrs[slot];
   if (last && last->first == a) {  // the usual case: nothing changed since the last show
     index = last->second;

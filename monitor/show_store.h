@@ -41,6 +41,8 @@ struct ShowStore {
   std::map<std::size_t, model::WorldState> whole;
 
   bool attrs_of(int slot, const model::Player& p, std::uint16_t& index);
+  // The same for attributes already gathered (the packed show decoder's).
+  bool attrs_index_for(int slot, const PlayerAttrs& a, std::uint16_t& index);
   bool teams_of(const std::array<model::Team, 2>& t, std::uint16_t& index);
   // The base the show's counters are stored against, snapshotting a new one if needed.
   bool counter_base_for(const model::WorldState& w, std::uint16_t& index);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "monitor/packed_show_decoder.h"
 #include "monitor/show_store.h"
 
 namespace monitor {
@@ -112,6 +113,28 @@ bool Timeline::append_packed(const detail::PackedShow& show, const detail::ShowS
       score_changes_.push_back({index, rec.cycle, teams[0], teams[1]});
       current_teams_ = teams;
     }
+  }
+  st.shows.push_back(rec);
+  return true;
+}
+
+bool Timeline::append_show_line(std::string_view line) {
+  detail::ShowStore& st = *store_;
+  const std::size_t index = st.shows.size();
+  // A full store and an unpackable play mode take the general path, which knows what to do.
+  const int mode = static_cast<int>(current_mode_);  // this (the writer's) thread's own
+  if (index >= decltype(st.shows)::kCapacity || mode < 0 || mode > 255) return false;
+  PackedShow rec{};
+  if (!decode_log_show_packed(line, st, rec)) return false;
+  // A log show carries no play mode or teams: the current ones, so no change to note.
+  if (!st.teams_of(current_teams_, rec.teams)) return false;
+  rec.play_mode = static_cast<std::uint8_t>(mode);
+  if (index > 0) {
+    const PackedShow& prev = st.shows[index - 1];
+    if (prev.cycle == rec.cycle) {
+      rec.sub_step = static_cast<std::uint16_t>(prev.sub_step == 0xFFFF ? 0xFFFF : prev.sub_step + 1);
+    }
+    if (rec.cycle < prev.cycle) st.keys_sorted = false;
   }
   st.shows.push_back(rec);
   return true;

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/field_geometry.h"
@@ -104,6 +105,10 @@ class Timeline {
   // the show's text instead.
   bool append_packed(const detail::PackedShow& show, const detail::ShowStore& from,
                      detail::ForeignIndex& map, bool own_play_mode, bool own_teams);
+  // A log's show line decoded straight into the compact store (packed_show_decoder.h),
+  // appended as append_show would append its decoded world. False when the line is not in
+  // the exact log layout: then nothing was appended and the caller decodes it generally.
+  bool append_show_line(std::string_view line);
   void add_message(ServerMessage message);  // show_index is filled in here
   void set_player_type_of(PlayerTypeChange change);  // show_index is filled in here
   // Log-only lines: (playmode T name) and (team T L R sl sr ...). They apply to the

@@ -1,0 +1,273 @@
+#include "monitor/packed_show_decoder.h"
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+
+namespace monitor {
+namespace {
+
+using detail::PackedShow;
+using detail::PlayerAttrs;
+using detail::kCounters;
+using detail::kSlots;
+
+constexpr std::uint64_t kPow10i[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
+constexpr std::int64_t kMax24 = (1 << 23) - 1;  // compact_show.cpp's fixed-point range
+constexpr std::int64_t kMax21 = (1 << 20) - 1;  // and its 24-bit decimal's mantissa
+
+// 0x80 in each byte of `w` that is not '0'..'9' (no carries between bytes).
+inline std::uint64_t non_digits(std::uint64_t w) {
+  const std::uint64_t t = w ^ 0x3030303030303030ull;
+  return (((t & 0x7F7F7F7F7F7F7F7Full) + 0x7676767676767676ull) | t) & 0x8080808080808080ull;
+}
+
+// The value of the first n (1..7) digit characters of `w` (first character lowest).
+inline std::uint64_t digits_value(std::uint64_t w, int n) {
+  std::uint64_t v = (w ^ 0x3030303030303030ull) << (8 * (8 - n));  // leading zeros below
+  v = v * 10 + (v >> 8);
+  return (((v & 0x000000FF000000FFull) * (100 + (1000000ull << 32))) +
+          (((v >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >> 32;
+}
+
+// A decimal as written: [-]digits[.digits], value (mantissa / 10^frac), negated if neg.
+struct Decimal {
+  std::uint64_t mantissa = 0;
+  int frac = 0;
+  bool neg = false;
+};
+
+struct Cursor {
+  const char* p;
+  const char* limit;  // one past the line's last byte: nothing at or after it is read
+
+  std::uint64_t load8(const char* q) const {
+    std::uint64_t w = 0;
+    if (limit - q >= 8) [[likely]]
+      std::memcpy(&w, q, 8);
+    else if (q < limit)
+      std::memcpy(&w, q, static_cast<std::size_t>(limit - q));
+    return w;  // zero bytes past the limit: not digits
+  }
+  bool lit(char c) {
+    if (p < limit && *p == c) {
+      ++p;
+      return true;
+    }
+    return false;
+  }
+  template <std::size_t N>
+  bool lit(const char (&s)[N]) {
+    if (limit - p < static_cast<std::ptrdiff_t>(N - 1) || std::memcmp(p, s, N - 1) != 0) return false;
+    p += N - 1;
+    return true;
+  }
+  bool at_end_of_atom() const { return p < limit && (*p == ' ' || *p == ')'); }
+
+  // Up to 7 digits, then a ' ' or ')'.
+  [[gnu::always_inline]] bool natural(std::uint64_t& v) {
+    const std::uint64_t w = load8(p);
+    const std::uint64_t m = non_digits(w);
+    const int n = std::countr_zero(m) >> 3;  // m == 0 gives 8: too long
+    if (n == 0 || n == 8) return false;
+    v = digits_value(w, n);
+    p += n;
+    return at_end_of_atom();
+  }
+  // [-]I[.F] with 1..7 digits each, then a ' ' or ')'.
+  [[gnu::always_inline]] bool decimal(Decimal& d) {
+    d.neg = p < limit && *p == '-';
+    p += d.neg;
+    const std::uint64_t w = load8(p);
+    const int n = std::countr_zero(non_digits(w)) >> 3;
+    if (n == 0 || n == 8) return false;
+    d.mantissa = digits_value(w, n);
+    p += n;
+    d.frac = 0;
+    if (p < limit && *p == '.') {
+      const std::uint64_t f = load8(++p);
+      const int k = std::countr_zero(non_digits(f)) >> 3;
+      if (k == 0 || k == 8) return false;
+      d.mantissa = d.mantissa * kPow10i[k] + digits_value(f, k);
+      d.frac = k;
+      p += k;
+    }
+    return at_end_of_atom();
+  }
+  [[gnu::always_inline]] bool space_decimal(Decimal& d) { return lit(' ') && decimal(d); }
+};
+
+// encode_fixed's integer (value * 10^digits), read off the text: same result, since the
+// text's value is exactly m / 10^digits and the general path parses it correctly rounded.
+bool fixed(const Decimal& d, int digits, std::uint8_t* dst) {
+  if (d.frac > digits) return false;
+  const auto m = static_cast<std::int64_t>(d.mantissa * kPow10i[digits - d.frac]);
+  if (m > kMax24) return false;
+  detail::put24(dst, d.neg ? (m == 0 ? detail::kNegativeZero : static_cast<std::int32_t>(-m))
+                           : static_cast<std::int32_t>(m));
+  return true;
+}
+
+// encode_decimal24 off the text: the fewest decimals that give the value back.
+bool decimal24(Decimal d, std::uint8_t* dst) {
+  while (d.frac > 0 && d.mantissa % 10 == 0) {
+    d.mantissa /= 10;
+    --d.frac;
+  }
+  if (d.frac > 7 || d.mantissa > static_cast<std::uint64_t>(kMax21)) return false;
+  const auto m = static_cast<std::int32_t>(d.mantissa);
+  const std::int32_t packed =
+      static_cast<std::int32_t>(static_cast<std::uint32_t>(d.neg ? -m : m) << 3) | d.frac;
+  detail::put24(dst, packed);
+  return true;
+}
+
+// What Scanner::number gives for the same text (exact mantissa, one exact division).
+double to_double(const Decimal& d) {
+  const double x = static_cast<double>(d.mantissa) / kPow10[d.frac];
+  return d.neg ? -x : x;
+}
+
+// 0x + 1..6 hex digits, then ' ' (parse_state_word's value, small enough to pack).
+bool state_word(Cursor& c, std::uint8_t* dst) {
+  if (!c.lit("0x")) return false;
+  std::uint32_t v = 0;
+  int n = 0;
+  for (; n < 7 && c.p < c.limit; ++n, ++c.p) {
+    const unsigned ch = static_cast<unsigned char>(*c.p);
+    unsigned digit = 0;
+    if (ch - '0' < 10u) digit = ch - '0';
+    else if ((ch | 0x20u) - 'a' < 6u) digit = (ch | 0x20u) - 'a' + 10;
+    else break;
+    v = v * 16 + digit;
+  }
+  if (n == 0 || n == 7 || v > 0xFFFFFFu) return false;
+  detail::put24(dst, static_cast<std::int32_t>(v));
+  return c.p < c.limit && *c.p == ' ';
+}
+
+// One player after "((l 1)" / "((r 1)": everything up to and with its closing ')'.
+bool read_player(Cursor& c, detail::PackedPlayer& q, PlayerAttrs& a, std::int32_t* counters) {
+  std::uint64_t type = 0;
+  if (!c.lit(' ') || !c.natural(type) || type > 1000000) return false;
+  a.type_id = static_cast<std::int32_t>(type);
+  if (!c.lit(' ') || !state_word(c, q.state)) return false;
+  Decimal d;
+  if (!c.space_decimal(d) || !fixed(d, 4, q.pos) || !c.space_decimal(d) || !fixed(d, 4, q.pos + 3) ||
+      !c.space_decimal(d) || !fixed(d, 4, q.vel) || !c.space_decimal(d) || !fixed(d, 4, q.vel + 3) ||
+      !c.space_decimal(d) || !fixed(d, 3, q.body) || !c.space_decimal(d) || !fixed(d, 3, q.neck))
+    return false;
+  if (!c.lit(" (")) {  // the pointing target
+    Decimal x, y;
+    if (!c.space_decimal(x) || !c.space_decimal(y) || !c.lit(" (")) return false;
+    a.has_point = true;
+    a.point_x = to_double(x);
+    a.point_y = to_double(y);
+  }
+  // (v h 90)
+  if (!c.lit("v ")) return false;
+  if (c.lit('h')) a.view_high = true;
+  else if (c.lit('l')) a.view_high = false;
+  else return false;
+  if (!c.space_decimal(d) || !c.lit(") (")) return false;
+  a.view_width_deg = to_double(d);
+  // [(fp d dir)]
+  if (c.lit("fp")) {
+    Decimal dist, dir;
+    if (!c.space_decimal(dist) || !c.space_decimal(dir) || !c.lit(") (")) return false;
+    a.focus_dist = to_double(dist);
+    a.focus_dir_deg = to_double(dir);
+  }
+  // (s stamina effort recovery [capacity])
+  Decimal effort, recovery;
+  if (!c.lit('s') || !c.space_decimal(d) || !decimal24(d, q.stamina) || !c.space_decimal(effort) ||
+      !c.space_decimal(recovery))
+    return false;
+  a.effort = to_double(effort);
+  a.recovery = to_double(recovery);
+  if (c.lit(' ')) {
+    if (!c.decimal(d) || !decimal24(d, q.capacity)) return false;
+  } else {
+    detail::put24(q.capacity, static_cast<std::int32_t>(static_cast<std::uint32_t>(-1) << 3));
+  }
+  if (!c.lit(") (")) return false;
+  // [(f side unum)]
+  q.attention = 0;
+  if (c.lit("f ")) {
+    const bool right = c.lit('r');
+    if (!right && !c.lit('l')) return false;
+    std::uint64_t unum = 0;
+    if (!c.lit(' ') || !c.natural(unum) || unum < 1 || unum > model::kMaxPlayersPerSide || !c.lit(") ("))
+      return false;
+    q.attention = static_cast<std::uint8_t>(unum | (right ? 0x80 : 0));
+  }
+  // (c k d t ...): 11 or 12 counters
+  if (!c.lit('c')) return false;
+  int k = 0;
+  while (c.lit(' ')) {
+    std::uint64_t v = 0;
+    if (k == kCounters || !c.natural(v)) return false;
+    counters[k++] = static_cast<std::int32_t>(v);
+  }
+  if (k < 11) return false;
+  for (; k < kCounters; ++k) counters[k] = 0;
+  return c.lit("))");
+}
+
+bool counters_fit(const detail::CounterBase& counters, const detail::CounterBase& base) {
+  for (int s = 0; s < kSlots; ++s)
+    for (int c = 0; c < kCounters; ++c) {
+      const std::int64_t d = std::int64_t{counters[s][c]} - base[s][c];
+      if (d < 0 || d > 255) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+bool decode_log_show_packed(std::string_view line, detail::ShowStore& store, PackedShow& out) {
+  Cursor c{line.data(), line.data() + line.size()};
+  std::uint64_t cycle = 0;
+  if (!c.lit("(show ") || !c.natural(cycle)) return false;
+  out.cycle = static_cast<std::int32_t>(cycle);
+  Decimal d;
+  if (!c.lit(" ((b)") || !c.space_decimal(d) || !fixed(d, 4, out.ball) || !c.space_decimal(d) ||
+      !fixed(d, 4, out.ball + 3) || !c.space_decimal(d) || !fixed(d, 4, out.ball + 6) ||
+      !c.space_decimal(d) || !fixed(d, 4, out.ball + 9) || !c.lit(')'))
+    return false;
+  PlayerAttrs attrs[kSlots];
+  detail::CounterBase counters;
+  for (int s = 0; s < kSlots; ++s) {
+    const int unum = s % model::kMaxPlayersPerSide + 1;
+    std::uint64_t got = 0;
+    if (!c.lit(s < model::kMaxPlayersPerSide ? " ((l " : " ((r ") || !c.natural(got) ||
+        got != static_cast<std::uint64_t>(unum) || !c.lit(')') ||
+        !read_player(c, out.players[s], attrs[s], counters[s].data()))
+      return false;
+  }
+  if (!c.lit(')')) return false;
+  while (c.p < c.limit && (*c.p == ' ' || *c.p == '\t' || *c.p == '\r' || *c.p == '\n' || *c.p == '\0')) ++c.p;
+  if (c.p != c.limit) return false;
+  // Only now the dictionaries: a line that does not parse leaves them as they were.
+  for (int s = 0; s < kSlots; ++s) {
+    std::uint16_t index = 0;
+    if (!store.attrs_index_for(s, attrs[s], index)) return false;
+    out.players[s].attrs[0] = static_cast<std::uint8_t>(index);
+    out.players[s].attrs[1] = static_cast<std::uint8_t>(index >> 8);
+  }
+  const std::size_t n = store.counter_bases.size();
+  if (n > 0 && counters_fit(counters, store.counter_bases[n - 1])) {
+    out.counter_base = static_cast<std::uint16_t>(n - 1);
+  } else {
+    if (n >= 65535 || !store.counter_bases.push_back(counters)) return false;
+    out.counter_base = static_cast<std::uint16_t>(n);
+  }
+  const detail::CounterBase& base = store.counter_bases[out.counter_base];
+  for (int s = 0; s < kSlots; ++s)
+    for (int k = 0; k < kCounters; ++k)
+      out.players[s].counters[k] = static_cast<std::uint8_t>(counters[s][k] - base[s][k]);
+  return true;
+}
+
+}  // namespace monitor
