@@ -34,5 +34,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     monitor::decode_show(text, expected, model::PlayMode::BeforeKickOff, {});
     if (!(timeline.world(0) == expected)) __builtin_trap();
   }
+  // The log loader's packed decoder: a line it takes reads back as decode_show reads it.
+  monitor::Timeline packed;
+  if (packed.append_show_line(text)) {
+    model::WorldState expected;
+    if (monitor::decode_show(text, expected, model::PlayMode::BeforeKickOff, {}) || !(packed.world(0) == expected))
+      __builtin_trap();
+  }
   return 0;
 }
