@@ -53,13 +53,15 @@ bool GameSession::open_log(const std::string& path, std::string& error, unsigned
   replace(timeline, path);
   loading_ = true;
   auto pending = pending_error_;
-  loader_ = std::thread([file = std::move(*file), timeline, pending, path, parse_threads, this]() mutable {
+  loader_ = std::thread([file = std::move(*file), timeline, pending, path, parse_threads, loaded = on_loaded_,
+                         this]() mutable {
     std::string error;
     if (!file.load(error)) *pending = error;
     else if (const monitor::LoadResult r = monitor::load_rcg_bytes_into(file.bytes(), timeline, {}, parse_threads);
              r.error)
       *pending = path + ": " + r.error->message;
     loading_ = false;
+    if (loaded) loaded();
   });
   return true;
 }

@@ -3,6 +3,7 @@
 // timeline fills while the first shows are already on screen), or a live server through
 // monitor::MonitorClient. The views read it through a TimelineSource; they never know which.
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +40,9 @@ class GameSession {
   std::string label() const { return label_; }
   bool live() const { return client_ != nullptr; }
   bool loading() const { return loading_.load(); }
+  // Called on the loader thread when a log opened after this call has loaded or failed
+  // (the window wakes its loop with it).
+  void on_loaded(std::function<void()> callback) { on_loaded_ = std::move(callback); }
   // "connected to 127.0.0.1:6000, 2 ms" / "waiting for server ..." / "loading 1234 shows".
   std::string status_line() const;
   // A load error to show once (taken).
@@ -64,6 +68,7 @@ class GameSession {
   std::string label_;
   std::thread loader_;
   std::atomic<bool> loading_{false};
+  std::function<void()> on_loaded_;
   std::shared_ptr<std::optional<std::string>> pending_error_;
   std::unique_ptr<monitor::MonitorClient> client_;
   std::unique_ptr<monitor::RcgWriter> writer_;

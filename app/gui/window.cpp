@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <memory>
+#include <mutex>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -87,6 +89,25 @@ void trace(bool on, const char* what) {
                static_cast<double>(wait_ns) * 1e-6);
 }
 
+// Wakes the loop from another thread (the log loader when it is done), so the whole log is
+// drawn at once instead of at the loop's next 50 ms look; armed only between glfwInit and
+// glfwTerminate, as glfwPostEmptyEvent needs.
+class LoopWaker {
+ public:
+  void arm(bool on) {
+    std::lock_guard lock(mutex_);
+    armed_ = on;
+  }
+  void wake() {
+    std::lock_guard lock(mutex_);
+    if (armed_) glfwPostEmptyEvent();
+  }
+
+ private:
+  std::mutex mutex_;
+  bool armed_ = false;
+};
+
 bool g_dirty = true;  // set by any GLFW event; the loop redraws and clears it
 
 void mark_dirty(GLFWwindow*) { g_dirty = true; }
@@ -126,6 +147,8 @@ int run_window(const WindowOptions& options) {
   // The game first: a log starts loading on its own thread before GLFW, X and GL come up
   // (together ~250 ms of this thread's CPU: libGL/LLVM loading, the GLX context, shaders).
   GameSession session;
+  const auto waker = std::make_shared<LoopWaker>();
+  session.on_loaded([waker] { waker->wake(); });
   std::string error;
   if (!options.connect_host.empty()) {
     if (!session.connect(options.connect_host, error, options.monitor_version)) {
@@ -146,6 +169,7 @@ int run_window(const WindowOptions& options) {
   }
   trace(options.trace_startup, "log loader started");
   if (!glfwInit()) return 1;
+  waker->arm(true);
   trace(options.trace_startup, "glfwInit");
   std::optional<ServerProbe> probe;
   if (options.probe_server && options.connect_host.empty()) probe.emplace();
@@ -174,6 +198,7 @@ int run_window(const WindowOptions& options) {
   }
   trace(options.trace_startup, glx ? "glfwCreateWindow and GLX context" : "glfwCreateWindow");
   if (!window) {
+    waker->arm(false);
     glfwTerminate();
     return 1;
   }
@@ -426,6 +451,7 @@ int run_window(const WindowOptions& options) {
   ImGui::DestroyContext();
   glx.reset();
   glfwDestroyWindow(window);
+  waker->arm(false);
   glfwTerminate();
   return exit_code;
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -71,13 +72,25 @@ TEST(GameSession, ALogLoadsInTheBackground) {
   GameSession session;
   std::string error;
   const std::size_t shows = monitor::load_rcg_file(path.string()).timeline->size();
+  // The window wakes its loop with this; it comes once per log, after loading() turned false.
+  std::atomic<int> loaded_calls{0};
+  std::atomic<bool> loading_when_called{false};
+  session.on_loaded([&] {
+    loading_when_called = loading_when_called || session.loading();
+    ++loaded_calls;
+  });
   // As the window opens its log at launch (one parse thread) and later (one per core).
+  int opened = 0;
   for (const unsigned threads : {1u, 0u}) {
     ASSERT_TRUE(session.open_log(path.string(), error, threads)) << error;
-    while (session.loading()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ++opened;
+    while (loaded_calls < opened) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_FALSE(session.loading());
     EXPECT_FALSE(session.take_error());
     EXPECT_EQ(session.source().size(), shows) << threads << " threads";
   }
+  EXPECT_EQ(loaded_calls, 2);
+  EXPECT_FALSE(loading_when_called);
 }
 
 // `fieldlens --connect --monitor-version 2`: the session asks for the binary v2 protocol
