@@ -42,8 +42,9 @@ class ArcsLayer final : public FieldLayer {
                           c.view.overlay_options.heatmap_field == view::HeatmapField::Defensive;
     for (const DrawnArc& arc : drawn_arcs(c.world, c.field, c.types, c.view.selected, own_goal)) {
       const float width = arc.kind == ArcKind::Shooter ? 2.0f : 1.0f;
+      ImDrawList& d = arc.kind == ArcKind::Shooter ? c.moving : c.draw;
       for (std::size_t i = 1; i < arc.points.size(); ++i)
-        c.draw.AddLine(to_im(c.transform.to_screen(arc.points[i - 1])), to_im(c.transform.to_screen(arc.points[i])),
+        d.AddLine(to_im(c.transform.to_screen(arc.points[i - 1])), to_im(c.transform.to_screen(arc.points[i])),
                        colour_of(arc.kind), width);
       if (arc.kind != ArcKind::Shooter) {
         char label[16];

@@ -29,6 +29,10 @@ struct LayerContext {
   const view::FieldTransform& transform;
   const view::ViewState& view;
   ImDrawList& draw;
+  // What changes with the world at this show (contours, the shooter's arc, trust links): the
+  // host may keep `draw` in its static field cache while playing and draw `moving` over it
+  // every frame. Both are the same list when nothing is cached, or everything is (paused).
+  ImDrawList& moving;
   std::string_view live_status;             // "connected to ..." / "" for a log
   const HeatmapRenderer* heatmap = nullptr;  // set when the heatmap overlay is on and ready
   const HeatmapInputs* heatmap_inputs = nullptr;

@@ -270,22 +270,23 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   ImDrawList& draw = *ImGui::GetBackgroundDrawList();
   const ImVec2 clip0 = to_im(field_viewport_.origin), clip1 = to_im(field_viewport_.origin + field_viewport_.size);
   draw.PushClipRect(clip0, clip1, true);
-  const LayerContext context{world_, field, types, transform, view, draw, status.live_status,
+  const LayerContext context{world_, field, types, transform, view, draw, draw, status.live_status,
                              heatmap_inputs_ ? heatmap_.get() : nullptr,
                              heatmap_inputs_ ? &*heatmap_inputs_ : nullptr, &recorded_,
                              heatmap_inputs_ ? contours_.get() : nullptr};
-  // The pitch lines go to a list of their own that the static field cache draws under
-  // everything (draw_background), unless the heatmap, which lies under them, is on.
-  // While the world is still, the overlays under the players (heatmap legend and contours,
-  // zones, arcs, gradient, trust: all drawn before them) join the cached list, so a paused
-  // frame with every overlay on costs about what one without them does. While playing they
-  // change every frame, and so does the heatmap under the lines: not cached then.
+  // The pitch lines and the overlays drawn before the players (heatmap legend and contours,
+  // zones, arcs, gradient, trust) go to a list of their own that the static field cache
+  // draws under everything (draw_background), unless the heatmap, which lies under them,
+  // changes every frame (playing). While the world is still, all of that list is cached, so
+  // a paused frame with every overlay on costs about what one without them does; while
+  // playing, what moves with the world (LayerContext::moving: contours, the shooter's arc,
+  // trust links) is drawn over the cached rest (lines, zones, the goal's arcs, the gradient
+  // grid) each frame.
   pitch_cached_ = static_field_wanted_ && !(heatmap_inputs_ && view.playing);
   const bool overlays_cached = pitch_cached_ && !view.playing;
   const auto cached = [&](std::string_view name) {
-    if (name == "pitch-lines") return true;
-    return overlays_cached && (name == "heatmap" || name == "zones" || name == "arcs" || name == "gradient" ||
-                               name == "trust");
+    return pitch_cached_ && (name == "pitch-lines" || name == "heatmap" || name == "zones" || name == "arcs" ||
+                             name == "gradient" || name == "trust");
   };
   if (pitch_cached_) {
     if (!pitch_lines_) pitch_lines_ = std::make_unique<ImDrawList>(ImGui::GetDrawListSharedData());
@@ -295,8 +296,9 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
     pitch_lines_->PushClipRectFullScreen();
     pitch_lines_->PushClipRect(clip0, clip1, true);
   }
-  const LayerContext pitch_context{world_, field, types, transform, view, pitch_cached_ ? *pitch_lines_ : draw,
-                                   status.live_status, context.heatmap, context.heatmap_inputs, &recorded_,
+  ImDrawList& under_players = pitch_cached_ ? *pitch_lines_ : draw;
+  const LayerContext pitch_context{world_, field, types, transform, view, under_players,
+                                   overlays_cached ? under_players : draw, status.live_status, context.heatmap, context.heatmap_inputs, &recorded_,
                                    context.contours};
   for (const auto& layer : layers_) layer->draw(cached(layer->name()) ? pitch_context : context);
   draw.PopClipRect();

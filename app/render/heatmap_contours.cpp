@@ -7,9 +7,13 @@
 
 namespace fieldlens::render {
 
+double contour_cell(const HeatmapInputs& in) {
+  return in.cell >= kHeatmapCellPlaying ? std::max(in.cell, kContourCellPlaying) : std::max(in.cell, kContourCellMin);
+}
+
 bool HeatmapContours::update(const HeatmapInputs& in, const std::vector<double>& levels, double threshold) {
   if (last_inputs_ && *last_inputs_ == in && last_levels_ == levels && last_threshold_ == threshold) return false;
-  const double cell = std::max(in.cell, kContourCellMin);
+  const double cell = contour_cell(in);
   model::FieldGeometry field;
   field.pitch_length = in.pitch_length;
   field.pitch_width = in.pitch_width;

@@ -31,7 +31,12 @@ class HeatmapContours {
 };
 
 // Metres per cell of the contours' grid: the heatmap's texel, but at least 0.25 m (finer
-// adds segments, not accuracy a viewer can see).
+// adds segments, not accuracy a viewer can see). While playing (the heatmap at
+// kHeatmapCellPlaying) the lines are re-marched every show and llvmpipe pays per segment:
+// kContourCellPlaying then, refined with the texture as soon as it is paused.
 inline constexpr double kContourCellMin = 0.25;
+inline constexpr double kContourCellPlaying = 0.8;
+// The grid the contours of `inputs` are marched on.
+double contour_cell(const HeatmapInputs& inputs);
 
 }  // namespace fieldlens::render

@@ -29,11 +29,11 @@ class HeatmapLayer final : public FieldLayer {
       const ImU32 colour = line.shoot_threshold ? IM_COL32(255, 150, 40, 255) : IM_COL32(255, 255, 255, 170);
       const float width = line.shoot_threshold ? 2.0f : 1.0f;
       for (const model::ContourSegment& s : line.segments)
-        c.draw.AddLine(to_im(c.transform.to_screen(s.a)), to_im(c.transform.to_screen(s.b)), colour, width);
+        c.moving.AddLine(to_im(c.transform.to_screen(s.a)), to_im(c.transform.to_screen(s.b)), colour, width);
       char label[32];
       std::snprintf(label, sizeof label, line.shoot_threshold ? "shoot %.3g" : "%.3g", line.level);
       const model::ContourSegment& s = line.segments[line.segments.size() / 2];
-      c.draw.AddText(to_im(c.transform.to_screen(s.a)), colour, label);
+      c.moving.AddText(to_im(c.transform.to_screen(s.a)), colour, label);
     }
   }
 

@@ -166,11 +166,11 @@ class TrustLayer final : public FieldLayer {
     const ImVec2 s = to_im(c.transform.to_screen(p.position));
     // Believe(d) >= threshold  <=>  d <= 1 / sqrt(threshold).
     const double reach = 1.0 / std::sqrt(params.trust_threshold);
-    c.draw.AddCircle(s, static_cast<float>(c.transform.to_screen_length(reach)), IM_COL32(180, 255, 180, 160), 96, 2.0f);
+    c.moving.AddCircle(s, static_cast<float>(c.transform.to_screen_length(reach)), IM_COL32(180, 255, 180, 160), 96, 2.0f);
     for (const model::Player& t : c.world.side_players(p.side)) {
       if (!t.on_pitch() || t.unum == p.unum) continue;
       const bool ok = model::trusted(model::believe((t.position - p.position).norm()), params.trust_threshold);
-      c.draw.AddLine(s, to_im(c.transform.to_screen(t.position)),
+      c.moving.AddLine(s, to_im(c.transform.to_screen(t.position)),
                      ok ? IM_COL32(120, 255, 120, 120) : IM_COL32(255, 90, 90, 120), 1.0f);
     }
   }

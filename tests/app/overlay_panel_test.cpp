@@ -127,5 +127,39 @@ TEST(HeatmapReadout, IsTheModelAtThePoint) {
   EXPECT_GE(near.xi(), 1);
 }
 
+// While playing the contours are re-marched every show on a coarser grid (llvmpipe pays per
+// segment); they still follow the model's S at their level, and paused they refine.
+TEST(HeatmapContours, PlayingMarchesACoarserGridThatStillFollowsTheLevel) {
+  auto in = render::heatmap_inputs(testing::attack_scene(), model::FieldGeometry{}, testing::three_types(),
+                                   std::nullopt, 1.0);
+  ASSERT_TRUE(in);
+  in->cell = render::kHeatmapCell;
+  EXPECT_DOUBLE_EQ(render::contour_cell(*in), render::kContourCellMin);
+  render::HeatmapContours paused;
+  ASSERT_TRUE(paused.update(*in, {0.01, 0.1}, 0.6));
+  in->cell = render::kHeatmapCellPlaying;
+  EXPECT_DOUBLE_EQ(render::contour_cell(*in), render::kContourCellPlaying);
+  render::HeatmapContours playing;
+  ASSERT_TRUE(playing.update(*in, {0.01, 0.1}, 0.6));
+  ASSERT_EQ(playing.lines().size(), paused.lines().size());
+  for (std::size_t k = 0; k < playing.lines().size(); ++k) {
+    const render::ContourLine& line = playing.lines()[k];
+    ASSERT_FALSE(line.segments.empty()) << line.level;
+    EXPECT_LT(line.segments.size() * 2, paused.lines()[k].segments.size()) << line.level;
+    // Within a coarse cell of each end, S crosses the level: the line is where it belongs.
+    for (const model::ContourSegment& s : line.segments) {
+      double lo = 1e9, hi = -1e9;
+      for (const double dx : {-0.8, 0.0, 0.8})
+        for (const double dy : {-0.8, 0.0, 0.8}) {
+          const double v = render::heatmap_readout(*in, s.a + model::Vec2(dx, dy)).value;
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+      EXPECT_LE(lo, line.level) << s.a.transpose();
+      EXPECT_GE(hi, line.level) << s.a.transpose();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fieldlens

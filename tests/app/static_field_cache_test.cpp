@@ -3,6 +3,8 @@
 // would look different (here: a zoom), not when only the players move.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "app/headless/headless_renderer.h"
 #include "app/render/static_field_cache.h"
 #include "app/view/game_loading.h"
@@ -64,6 +66,48 @@ TEST(StaticFieldCache, SamePixelsAsDrawingThePitchEachFrameAndRedrawnOnlyWhenThe
   a.playing = true;
   cached->render(a, source, status, 2);
   EXPECT_EQ(cached->renderer().static_field(), nullptr);
+}
+
+// Playing without the heatmap, what does not move with the world (here the zones of the
+// selected player's formation) stays in the cache while the players, the shooter's arc and the
+// trust links are drawn over it: the cache takes the zones in once, then holds still as the
+// shows go by, and the frames look like the uncached ones.
+TEST(StaticFieldCache, PlayingKeepsTheOverlaysThatDoNotMoveCached) {
+  std::string error;
+  auto cached = make(true, error);
+  if (!cached) GTEST_SKIP() << "no headless EGL here: " << error;
+  auto direct = make(false, error);
+  ASSERT_TRUE(direct) << error;
+  const monitor::LoadResult sample = view::load_sample();
+  ASSERT_GT(sample.timeline->size(), 40u);
+  const view::TimelineSource source(sample.timeline);
+  render::FrameStatus status;
+  view::ViewState a;
+  a.playing = true;  // the renderer does not advance playback itself: the shows are set below
+  a.selected = model::PlayerRef{model::Side::Left, 9};
+  a.overlays.set(view::Overlay::Arcs, true);
+  a.overlays.set(view::Overlay::Trust, true);
+  cached->render(a, source, status, 2);
+  ASSERT_NE(cached->renderer().static_field(), nullptr);
+  const int before = cached->renderer().static_field()->redraws();
+  a.overlays.set(view::Overlay::Zones, true);
+  cached->render(a, source, status, 2);
+  EXPECT_EQ(cached->renderer().static_field()->redraws(), before + 1);  // the zones joined it
+  for (std::size_t i = 13; i < 40; i += 13) {
+    a.current = i;
+    const headless::Image with_cache = cached->render(a, source, status, 2);
+    view::ViewState b = a;
+    const headless::Image without = direct->render(b, source, status, 2);
+    ASSERT_EQ(with_cache.rgba.size(), without.rgba.size());
+    // Only where a moving line crosses a cached one is the order (so the blend) different.
+    long differ = 0;
+    for (std::size_t k = 0; k < without.rgba.size(); k += 4)
+      differ += std::abs(with_cache.rgba[k] - without.rgba[k]) > 8 ||
+                std::abs(with_cache.rgba[k + 1] - without.rgba[k + 1]) > 8 ||
+                std::abs(with_cache.rgba[k + 2] - without.rgba[k + 2]) > 8;
+    EXPECT_LT(differ, static_cast<long>(without.rgba.size() / 4 / 1000)) << "show " << i;
+  }
+  EXPECT_EQ(cached->renderer().static_field()->redraws(), before + 1);  // the players moved, the zones did not
 }
 
 }  // namespace
