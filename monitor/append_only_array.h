@@ -2,36 +2,24 @@
 // An array one writer appends to while readers index it without locks: elements live in
 // fixed-size chunks that are never moved or reallocated; the size is published with
 // release/acquire, so a reader sees every element below size() fully written.
-// kZeroPages (for records whose value-initialised state is all zero bytes): chunks are pages
-// mapped and faulted in by one mmap call instead of a zero-filled new[], since faulting them
-// page by page was a large part of a first log load (9 MB of shows for game1: ~2,300 faults).
-#include <sys/mman.h>
-
 #include <array>
 #include <atomic>
 #include <cstddef>
 #include <memory>
-#include <type_traits>
 
 namespace monitor::detail {
 
-template <class T, int kChunkBits, std::size_t kMaxChunks, bool kZeroPages = false>
+template <class T, int kChunkBits, std::size_t kMaxChunks>
 class AppendOnlyArray {
  public:
   static constexpr std::size_t kChunkSize = std::size_t{1} << kChunkBits;
   static constexpr std::size_t kCapacity = kChunkSize * kMaxChunks;
-  static_assert(!kZeroPages || (std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>));
 
   AppendOnlyArray() = default;
   AppendOnlyArray(const AppendOnlyArray&) = delete;
   AppendOnlyArray& operator=(const AppendOnlyArray&) = delete;
   ~AppendOnlyArray() {
-    for (auto& c : chunks_) {
-      T* chunk = c.load(std::memory_order_relaxed);
-      if (chunk == nullptr) continue;
-      if constexpr (kZeroPages) munmap(chunk, kChunkSize * sizeof(T));
-      else delete[] chunk;
-    }
+    for (auto& c : chunks_) delete[] c.load(std::memory_order_relaxed);
   }
 
   std::size_t size() const { return size_.load(std::memory_order_acquire); }
@@ -46,8 +34,7 @@ class AppendOnlyArray {
     if (c >= kMaxChunks) return false;
     T* chunk = chunks_[c].load(std::memory_order_relaxed);
     if (chunk == nullptr) {
-      chunk = new_chunk();
-      if (chunk == nullptr) return false;
+      chunk = new T[kChunkSize]();
       chunks_[c].store(chunk, std::memory_order_release);
       ++allocated_;
     }
@@ -60,16 +47,6 @@ class AppendOnlyArray {
   }
 
  private:
-  static T* new_chunk() {
-    if constexpr (kZeroPages) {
-      void* pages = mmap(nullptr, kChunkSize * sizeof(T), PROT_READ | PROT_WRITE,
-                         MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
-      return pages == MAP_FAILED ? nullptr : static_cast<T*>(pages);
-    } else {
-      return new T[kChunkSize]();
-    }
-  }
-
   std::array<std::atomic<T*>, kMaxChunks> chunks_{};
   std::atomic<std::size_t> size_{0};
   std::atomic<std::size_t> allocated_{0};

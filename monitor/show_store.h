@@ -27,7 +27,7 @@ struct ForeignIndex {
 };
 
 struct ShowStore {
-  AppendOnlyArray<PackedShow, 8, 8192, true> shows;           // up to 2M shows
+  AppendOnlyArray<PackedShow, 8, 8192> shows;                 // up to 2M shows
   AppendOnlyArray<CounterBase, 4, 4096> counter_bases;        // uint16 index
   AppendOnlyArray<PlayerAttrs, 10, 64> attrs;                 // uint16 index
   AppendOnlyArray<std::array<model::Team, 2>, 6, 1024> teams;  // uint16 index
