@@ -1,11 +1,11 @@
 #include "monitor/gzip_whole.h"
 
 #include <libdeflate.h>
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <new>
 
 namespace monitor {
 namespace {
@@ -34,13 +34,10 @@ struct Decompressor {
   }
 };
 
-// `text` grown to `wanted` bytes, keeping its first `used`. The pages are faulted in by
-// the one mmap call (MAP_POPULATE): page by page, game1's 31 MB took ~7,500 faults of
-// ~10 us each on the 2-core VM, more than the inflate itself.
+// `text` grown to at least `capacity`, keeping its first `used` bytes.
 bool grow(InflatedText& text, std::size_t& capacity, std::size_t wanted, std::size_t used) {
-  void* pages = mmap(nullptr, wanted, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
-  if (pages == MAP_FAILED) return false;
-  std::unique_ptr<char, UnmapPages> bigger(static_cast<char*>(pages), UnmapPages{wanted});
+  std::unique_ptr<char[]> bigger(new (std::nothrow) char[wanted]);
+  if (!bigger) return false;
   if (used > 0) std::memcpy(bigger.get(), text.bytes.get(), used);
   text.bytes = std::move(bigger);
   capacity = wanted;
@@ -48,10 +45,6 @@ bool grow(InflatedText& text, std::size_t& capacity, std::size_t wanted, std::si
 }
 
 }  // namespace
-
-void UnmapPages::operator()(char* pages) const {
-  if (pages != nullptr) munmap(pages, length);
-}
 
 std::optional<InflatedText> inflate_gzip_whole(std::string_view packed) {
   if (!starts_gzip_member(packed)) return std::nullopt;

@@ -11,14 +11,8 @@
 
 namespace monitor {
 
-// Pages mapped for the text, given back whole.
-struct UnmapPages {
-  std::size_t length = 0;
-  void operator()(char* pages) const;
-};
-
 struct InflatedText {
-  std::unique_ptr<char, UnmapPages> bytes;
+  std::unique_ptr<char[]> bytes;  // not zero-filled first: inflate writes every byte used
   std::size_t size = 0;
   std::string_view view() const { return {bytes.get(), size}; }
 };
