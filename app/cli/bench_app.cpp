@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <stdexcept>
@@ -115,6 +117,54 @@ double decision_series() {
   });
   std::fprintf(stderr, "decision_series: %zu shows, %.2f us a show\n", source->size(), ms * 1000 / source->size());
   return ms;
+}
+
+// The window's frames while playing the sample at 1x, headless: one show a frame, the
+// decision strip on, the static field cache off, each frame drawn over the last only where
+// it changed (what the window presents with GLX_MESA_copy_sub_buffer). Prints the process
+// CPU and the pixels redrawn a frame; 300 frames after 5.
+double frame_playing_partial() {
+  std::string error;
+  auto renderer = headless::HeadlessRenderer::create(1280, 800, error);
+  if (!renderer) throw std::runtime_error("no headless OpenGL: " + error);
+  renderer->renderer().use_static_field_cache(false);
+  renderer->set_partial_redraw(true);
+  const monitor::LoadResult sample = view::load_sample();
+  const auto source = std::make_shared<view::TimelineSource>(sample.timeline);
+  const auto formations = render::formations_for(view::ViewState{});
+  if (!formations) throw std::runtime_error("no embedded formation");
+  view::SeriesConfig config{*formations, {}};
+  const view::DecisionSeries decisions(source, std::move(config));
+  if (!decisions.wait_for(source->size(), 60000)) throw std::runtime_error("the decision series did not finish");
+  view::ViewState view;
+  view.playing = true;
+  render::FrameStatus status;
+  status.source_label = "sample";
+  status.decisions = &decisions;
+  const auto next = [&] {
+    view.current = (view.current + 1) % source->size();
+    renderer->frame(view, *source, status, 0.1f);
+  };
+  for (int i = 0; i < 5; ++i) next();
+  constexpr int kFrames = 300;
+  long pixels = 0;
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  timespec t0{}, t1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  const double median = median_ms(kFrames - 1, [&] {
+    next();
+    renderer->finish();
+    for (const render::PixelRect& r : renderer->last_drawn_rects()) pixels += r.area();
+  });
+  getrusage(RUSAGE_SELF, &after);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+  const double main_ms = ((t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) * 1e-6) / kFrames;
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+  const double cpu = seconds(after.ru_utime) - seconds(before.ru_utime) + seconds(after.ru_stime) - seconds(before.ru_stime);
+  std::fprintf(stderr, "  process CPU %.2f ms a frame (this thread %.2f ms), %ld pixels redrawn a frame (%d frames)\n",
+               cpu * 1000.0 / kFrames, main_ms, pixels / kFrames, kFrames);
+  return median;
 }
 
 double frame() { return frames_median({}, Motion::StepOneShow); }

@@ -1,6 +1,7 @@
 #include "app/render/dirty_region.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -13,6 +14,10 @@ namespace {
 constexpr int kJoinDistance = 8;
 
 bool same_vertex(const ImDrawVert& a, const ImDrawVert& b) { return std::memcmp(&a, &b, sizeof(ImDrawVert)) == 0; }
+
+// The pixels an edge between `a` and `b` can touch (anti-aliasing aside: rectangles have none).
+int floor_px(float v) { return static_cast<int>(std::max(-1e6f, std::floor(v))) - 1; }
+int ceil_px(float v) { return static_cast<int>(std::min(1e6f, std::ceil(v))) + 1; }
 
 struct Triangles {  // one command's triangles in one snapshot
   const DrawListCopy& list;
@@ -34,11 +39,21 @@ struct Triangles {  // one command's triangles in one snapshot
       const ImVec2 p = vertex(triangle, c).pos;
       x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
     }
-    const auto lo = [](float v) { return static_cast<int>(std::max(-1e6f, std::floor(v))) - 1; };
-    const auto hi = [](float v) { return static_cast<int>(std::min(1e6f, std::ceil(v))) + 1; };
-    return intersection({lo(x0), lo(y0), hi(x1), hi(y1)}, clip);
+    return intersection({floor_px(x0), floor_px(y0), ceil_px(x1), ceil_px(y1)}, clip);
   }
 };
+
+// Triangles `t` and `t + 1` as ImGui's PrimRect writes an axis-aligned rectangle of one colour
+// and uv: corners a b c and a c d, a top-left, c bottom-right.
+std::optional<std::array<float, 4>> plain_rect(const Triangles& q, unsigned t) {
+  if (t + 1 >= q.count()) return std::nullopt;
+  const ImDrawVert &a = q.vertex(t, 0), &b = q.vertex(t, 1), &c = q.vertex(t, 2), &d = q.vertex(t + 1, 2);
+  if (!same_vertex(a, q.vertex(t + 1, 0)) || !same_vertex(c, q.vertex(t + 1, 1))) return std::nullopt;
+  if (a.pos.y != b.pos.y || b.pos.x != c.pos.x || c.pos.y != d.pos.y || d.pos.x != a.pos.x) return std::nullopt;
+  for (const ImDrawVert* v : {&b, &c, &d})
+    if (v->col != a.col || v->uv.x != a.uv.x || v->uv.y != a.uv.y) return std::nullopt;
+  return std::array<float, 4>{a.pos.x, a.pos.y, c.pos.x, c.pos.y};
+}
 
 bool same_triangle(const Triangles& a, unsigned i, const Triangles& b, unsigned j) {
   return same_vertex(a.vertex(i, 0), b.vertex(j, 0)) && same_vertex(a.vertex(i, 1), b.vertex(j, 1)) &&
@@ -70,6 +85,37 @@ class RunCollector {
   std::vector<PixelRect>& out_;
   PixelRect run_;
 };
+
+// A rectangle of the same colour that only moved some of its edges along one axis (a progress
+// bar that grew): only the pixels between each edge's old and new place can change, not the
+// boxes of its two triangles. Appends those bands, or returns false for any other change.
+bool add_moved_edges(const Triangles& o, const Triangles& n, unsigned t, const PixelRect& clip,
+                     std::vector<PixelRect>& out) {
+  const auto a = plain_rect(o, t), b = plain_rect(n, t);
+  if (!a || !b || o.vertex(t, 0).col != n.vertex(t, 0).col) return false;
+  const ImVec2 uv_a = o.vertex(t, 0).uv, uv_b = n.vertex(t, 0).uv;
+  if (uv_a.x != uv_b.x || uv_a.y != uv_b.y) return false;
+  const auto& [ax0, ay0, ax1, ay1] = *a;
+  const auto& [bx0, by0, bx1, by1] = *b;
+  const auto band = [](float from, float to) { return std::pair{floor_px(std::min(from, to)), ceil_px(std::max(from, to))}; };
+  if (ay0 == by0 && ay1 == by1) {  // left and/or right edge moved
+    for (const auto& [from, to] : {std::pair{ax0, bx0}, std::pair{ax1, bx1}}) {
+      if (from == to) continue;
+      const auto [x0, x1] = band(from, to);
+      out.push_back(intersection({x0, floor_px(ay0), x1, ceil_px(ay1)}, clip));
+    }
+    return true;
+  }
+  if (ax0 == bx0 && ax1 == bx1) {  // top and/or bottom edge moved
+    for (const auto& [from, to] : {std::pair{ay0, by0}, std::pair{ay1, by1}}) {
+      if (from == to) continue;
+      const auto [y0, y1] = band(from, to);
+      out.push_back(intersection({floor_px(ax0), y0, ceil_px(ax1), y1}, clip));
+    }
+    return true;
+  }
+  return false;
+}
 
 bool same_clip(const ImVec4& a, const ImVec4& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
 
@@ -164,6 +210,10 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
       if (o.count() == n.count()) {  // same shapes, some moved or recoloured
         for (unsigned t = prefix; t < common; ++t) {
           if (same_triangle(o, t, n, t)) continue;
+          if (add_moved_edges(o, n, t, new_clip, rects)) {
+            ++t;  // both triangles of the rectangle
+            continue;
+          }
           old_runs.add(o.box(t, old_clip));
           new_runs.add(n.box(t, new_clip));
         }

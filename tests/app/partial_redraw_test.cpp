@@ -4,6 +4,8 @@
 
 #include "app/headless/headless_renderer.h"
 #include "app/render/dirty_region.h"
+#include "app/render/field_layers.h"
+#include "app/view/decision_series.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
 
@@ -72,6 +74,35 @@ TEST(DirtyRegion, AGrownTextDamagesOnlyBetweenTheSamePrefixAndSuffix) {
   EXPECT_TRUE(render::intersection(damage->front(), {10, 10, 20, 20}).empty());
 }
 
+// ImGui's PrimRect: corners a b c and a c d of an axis-aligned rectangle.
+std::vector<std::array<ImVec2, 3>> rect(float x0, float y0, float x1, float y1) {
+  const ImVec2 a(x0, y0), b(x1, y0), c(x1, y1), d(x0, y1);
+  return {{a, b, c}, {a, c, d}};
+}
+
+TEST(DirtyRegion, AGrownBarDamagesOnlyBetweenItsOldAndNewEdge) {
+  auto before = rect(10, 40, 100.5f, 44);
+  auto after = rect(10, 40, 106.5f, 44);
+  before.push_back(at(150, 20));
+  after.push_back(at(150, 20));
+  const auto damage = render::damage_between(frame(before), frame(after), font());
+  ASSERT_TRUE(damage);
+  ASSERT_EQ(damage->size(), 1u);
+  EXPECT_TRUE(covers(*damage, {100, 40, 107, 44}));
+  EXPECT_LE(damage->front().area(), 10 * 6) << "the bar's unchanged part is not redrawn";
+
+  // A bar that moved down as a whole is both of its boxes; one that changed colour too.
+  const auto moved = render::damage_between(frame(rect(10, 40, 100, 44)), frame(rect(10, 60, 100, 64)), font());
+  ASSERT_TRUE(moved);
+  EXPECT_TRUE(covers(*moved, {10, 40, 100, 44}));
+  EXPECT_TRUE(covers(*moved, {10, 60, 100, 64}));
+  auto recoloured = frame(rect(10, 40, 106.5f, 44));
+  recoloured.lists[0].vertices[0].col = recoloured.lists[0].vertices[3].col = 0xff0000ff;
+  const auto both = render::damage_between(frame(rect(10, 40, 100.5f, 44)), recoloured, font());
+  ASSERT_TRUE(both);
+  EXPECT_TRUE(covers(*both, {10, 40, 106, 44}));
+}
+
 TEST(DirtyRegion, WhatTheDrawDataDoesNotDescribeAsksForAFullRedraw) {
   const auto base = frame({at(10, 10)});
   auto resized = base;
@@ -116,7 +147,8 @@ TEST(DirtyRegion, ScissorBoxIsWhatTheOpenGl3BackendCuts) {
 }
 
 // The window's case: the sample played show by show (players, ball, scoreboard, timeline
-// cursor move), a zoom, a selection; each frame drawn over the last only where it changed.
+// cursor and bar, the decision strip's cursor move), a zoom, a selection; each frame drawn
+// over the last only where it changed.
 TEST(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
   std::string error;
   auto whole = headless::HeadlessRenderer::create(640, 400, error);
@@ -128,9 +160,15 @@ TEST(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
   partial->set_partial_redraw(true);
   const monitor::LoadResult sample = view::load_sample();
   ASSERT_GT(sample.timeline->size(), 30u);
-  const view::TimelineSource source(sample.timeline);
+  const auto shared_source = std::make_shared<view::TimelineSource>(sample.timeline);
+  const view::TimelineSource& source = *shared_source;
   render::FrameStatus status;
   status.source_label = "sample";
+  const auto formations = render::formations_for(view::ViewState{});
+  ASSERT_TRUE(formations);
+  const view::DecisionSeries decisions(shared_source, view::SeriesConfig{*formations, {}});
+  ASSERT_TRUE(decisions.wait_for(source.size(), 30000));
+  status.decisions = &decisions;
   view::ViewState a, b;
   a.show_stamina = b.show_stamina = true;
   whole->render(a, source, status, 2);
