@@ -13,19 +13,9 @@ rounds=$1
 log=$2
 shift 2
 
-work=$(mktemp -d)
-export XDG_CONFIG_HOME="$work/config"
-xvfb_pid=""
-cleanup() {
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null && wait "$xvfb_pid" 2>/dev/null
-  rm -rf "$work"
-}
-trap cleanup EXIT
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
-xvfb_pid=$!
-for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.05; done
-[ -s "$work/display" ] || { echo "compare_launch: Xvfb did not start:" >&2; cat "$work/xvfb.log" >&2; exit 1; }
-export DISPLAY=":$(head -n1 "$work/display")"
+# shellcheck source=own_xvfb.sh
+source scripts/own_xvfb.sh
+start_own_xvfb compare_launch
 
 for _ in $(seq "$rounds"); do
   for entry in "$@"; do

@@ -16,20 +16,9 @@ runs=${3:-5}
 bin="$build/app/fieldlens"
 [ -x "$bin" ] || { echo "measure_gui: no $bin (build it first)" >&2; exit 2; }
 
-work=$(mktemp -d)
-export XDG_CONFIG_HOME="$work/config"
-xvfb_pid=""
-cleanup() {
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null && wait "$xvfb_pid" 2>/dev/null
-  rm -rf "$work"
-}
-trap cleanup EXIT
-
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
-xvfb_pid=$!
-for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.05; done
-[ -s "$work/display" ] || { echo "measure_gui: Xvfb did not start:" >&2; cat "$work/xvfb.log" >&2; exit 1; }
-export DISPLAY=":$(head -n1 "$work/display")"
+# shellcheck source=own_xvfb.sh
+source scripts/own_xvfb.sh
+start_own_xvfb measure_gui
 echo "== Xvfb on $DISPLAY; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 echo "== launch to loaded $log ($runs runs)"

@@ -1,0 +1,19 @@
+# Sourced by the GUI measuring scripts: an Xvfb of their own on a free display (-displayfd),
+# killed on exit with the script's scratch folder. Sets $work, $xvfb_pid and DISPLAY.
+#   start_own_xvfb SCRIPT_NAME
+start_own_xvfb() {
+  work=$(mktemp -d)
+  export XDG_CONFIG_HOME="$work/config"
+  xvfb_pid=""
+  trap 'stop_own_xvfb' EXIT
+  Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+  xvfb_pid=$!
+  for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.05; done
+  [ -s "$work/display" ] || { echo "$1: Xvfb did not start:" >&2; cat "$work/xvfb.log" >&2; exit 1; }
+  export DISPLAY=":$(head -n1 "$work/display")"
+}
+
+stop_own_xvfb() {
+  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null && wait "$xvfb_pid" 2>/dev/null
+  rm -rf "$work"
+}
