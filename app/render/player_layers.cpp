@@ -48,8 +48,8 @@ class PlayersLayer final : public FieldLayer {
       const ImVec2 s = to_im(c.transform.to_screen(p.position));
       const bool selected = c.view.selected && *c.view.selected == p.ref();
       if (c.view.show_view_cones) draw_view_cone(c, p, s);
-      c.draw.AddCircleFilled(s, r, team_colour(p.side, p.is_goalie()), 24);
-      c.draw.AddCircle(s, r, p.is_goalie() ? IM_COL32(255, 255, 255, 255) : IM_COL32(0, 0, 0, 255), 24,
+      c.draw.AddCircleFilled(s, r, team_colour(p.side, p.is_goalie()));
+      c.draw.AddCircle(s, r, p.is_goalie() ? IM_COL32(255, 255, 255, 255) : IM_COL32(0, 0, 0, 255), 0,
                        p.is_goalie() ? 2.0f : 1.0f);
       if (const auto ring = state_ring(p)) c.draw.AddCircle(s, r + 1.5f, *ring, 24, 2.0f);
       if (selected) c.draw.AddCircle(s, r + 3.0f, IM_COL32(255, 255, 255, 255), 24, 2.0f);
