@@ -1,19 +1,9 @@
 #include "monitor/binary_log_reader.h"
 
-#include <arpa/inet.h>
-
-#include <cstring>
-
 #include "monitor/binary_monitor.h"
 
 namespace monitor {
 namespace {
-
-std::int16_t be16(std::string_view bytes, std::size_t at) {
-  std::uint16_t v = 0;
-  std::memcpy(&v, bytes.data() + at, sizeof v);
-  return static_cast<std::int16_t>(ntohs(v));
-}
 
 // mode + board + len + the longest message
 constexpr std::size_t kLongestRecord = 2 + 4 + 2048;
@@ -94,7 +84,7 @@ std::optional<std::size_t> BinaryLogReader::v1_record(std::string_view bytes) {
 
 std::optional<std::size_t> BinaryLogReader::record(std::string_view bytes) {
   if (bytes.size() < 2) return 0;
-  const int mode = be16(bytes, 0);
+  const int mode = big_endian_i16(bytes, 0);
   const std::string_view body = bytes.substr(2);
   auto sized = [&](std::size_t payload) -> std::optional<std::size_t> {
     return body.size() < payload ? std::optional<std::size_t>(0) : std::nullopt;
@@ -143,7 +133,7 @@ std::optional<std::size_t> BinaryLogReader::record(std::string_view bytes) {
     }
     case DispMode::Msg: {
       if (body.size() < 4) return 0;
-      const int board = be16(body, 0), len = be16(body, 2);
+      const int board = big_endian_i16(body, 0), len = big_endian_i16(body, 2);
       if (len < 0 || len > 2048)
         return bad(DecodeError{2, "message length " + std::to_string(len) + " (at most 2048)"}, "msg");
       if (auto wait = sized(4 + static_cast<std::size_t>(len))) return wait;
@@ -202,7 +192,7 @@ bool BinaryLogReader::finish() {
   }
   flush_pending();
   if (!pending_.empty()) {
-    const int mode = pending_.size() >= 2 ? be16(pending_, 0) : -1;
+    const int mode = pending_.size() >= 2 ? big_endian_i16(pending_, 0) : -1;
     fail(offset_, "cut: " + std::to_string(pending_.size()) + " bytes of a record" +
                       (mode >= 0 ? " of mode " + std::to_string(mode) : std::string()) + " at the end of the log");
     return false;

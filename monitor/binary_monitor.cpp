@@ -9,16 +9,19 @@
 #include "monitor/show_decoder.h"
 
 namespace monitor {
+
+std::int16_t big_endian_i16(std::string_view bytes, std::size_t at) {
+  std::uint16_t v = 0;
+  std::memcpy(&v, bytes.data() + at, sizeof v);
+  return static_cast<std::int16_t>(ntohs(v));
+}
+
 namespace {
 
 // Big-endian reads at checked offsets. Callers check the size once per struct (need()).
 struct BigEndian {
   std::string_view bytes;
-  std::int16_t i16(std::size_t at) const {
-    std::uint16_t v = 0;
-    std::memcpy(&v, bytes.data() + at, sizeof v);
-    return static_cast<std::int16_t>(ntohs(v));
-  }
+  std::int16_t i16(std::size_t at) const { return big_endian_i16(bytes, at); }
   std::uint16_t u16(std::size_t at) const { return static_cast<std::uint16_t>(i16(at)); }
   std::int32_t i32(std::size_t at) const {
     std::uint32_t v = 0;

@@ -9,6 +9,7 @@
 // The struct pieces are also what the binary v3 game log holds (binary_log_reader.h).
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -59,6 +60,10 @@ DecodeOutcome apply_binary_datagram(std::string_view datagram, Timeline& timelin
 std::optional<DispMode> binary_mode_of(std::string_view datagram);
 // The text of a whole binary msg datagram (MSG_MODE), up to its NUL; nullopt otherwise.
 std::optional<std::string_view> binary_msg_text(std::string_view datagram);
+
+// The big-endian int16 at byte `at` of `bytes` (the caller checks at + 2 <= size), read with
+// memcpy so a misaligned offset is fine.
+std::int16_t big_endian_i16(std::string_view bytes, std::size_t at);
 
 // ---- struct pieces; `bytes` starts at the struct, offsets in errors are relative to it ----
 // showinfo_t (v1): play mode, teams, ball, 22 players, time.
