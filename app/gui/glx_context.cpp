@@ -1,18 +1,10 @@
 #include "app/gui/glx_context.h"
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
-#include <GL/glx.h>
 #include <X11/Xlib.h>
 
 #include <cstring>
 
-// glfw3native.h's own declarations (GLFW 3.3), which that header only gives together with
-// <X11/extensions/Xrandr.h>, not installed here.
-extern "C" {
-GLFWAPI Display* glfwGetX11Display(void);
-GLFWAPI Window glfwGetX11Window(GLFWwindow* window);
-}
+#include "app/gui/glfw_x11.h"
 
 namespace fieldlens::gui {
 namespace {
