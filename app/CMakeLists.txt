@@ -90,6 +90,8 @@ add_library(fieldlens_gui STATIC
   gui/sub_buffer_present.cpp
   gui/glx_context.cpp
   gui/huge_pages.cpp
+  gui/window_input.cpp
+  gui/glfw_input.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)

@@ -20,6 +20,7 @@
 #include "backends/imgui_impl_opengl3.h"
 
 #include "app/gui/game_session.h"
+#include "app/gui/glfw_input.h"
 #include "app/gui/glx_context.h"
 #include "app/gui/scene_requests.h"
 #include "app/gui/server_apply.h"
@@ -216,12 +217,8 @@ int run_window(const WindowOptions& options) {
     g_exposed = true;
     mark_dirty(w);
   });
-  glfwSetWindowSizeCallback(window, [](GLFWwindow* w, int, int) {
-    g_exposed = true;
-    mark_dirty(w);
-  });
-  glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) { mark_dirty(w); });
-  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int, int, int) { mark_dirty(w); });
+  // Size, focus, cursor and mouse buttons: kept by GlfwInput for the frames (no X round trips).
+  auto input = std::make_unique<GlfwInput>(window, mark_dirty, [](GLFWwindow*) { g_exposed = true; });
   glfwSetScrollCallback(window, [](GLFWwindow* w, double, double) { mark_dirty(w); });
   glfwSetKeyCallback(window, [](GLFWwindow* w, int, int, int, int) { mark_dirty(w); });
   glfwSetCharCallback(window, [](GLFWwindow* w, unsigned) { mark_dirty(w); });
@@ -275,13 +272,13 @@ int run_window(const WindowOptions& options) {
       const bool strip_filling = decisions && decisions->size() < session.source().size();
       if (session.live() || session.loading() || strip_filling || (probe && !probe->done()))
         timeout = std::min(timeout, 0.05);
-      if (settle_frames > 0 || options.exit_after_frames > 0) timeout = 0;
+      if (settle_frames > 0 || options.exit_after_frames > 0 || input->wants_frame()) timeout = 0;
       glfwWaitEventsTimeout(timeout);
 
       const auto now = std::chrono::steady_clock::now();
       const double dt = std::chrono::duration<double>(now - last).count();
       last = now;
-      bool redraw = g_dirty || settle_frames > 0 || options.exit_after_frames > 0;
+      bool redraw = g_dirty || settle_frames > 0 || options.exit_after_frames > 0 || input->wants_frame();
       if (view::advance_playback(view, dt, session.source().size())) redraw = true;
       if (session.source().revision() != seen_revision) {
         seen_revision = session.source().revision();
@@ -333,14 +330,14 @@ int run_window(const WindowOptions& options) {
 
       ImGui_ImplOpenGL3_NewFrame();
       if (frames == 0) trace(options.trace_startup, "ImGui shaders and font atlas");
-      ImGui_ImplGlfw_NewFrame();
+      input->new_frame();  // in place of ImGui_ImplGlfw_NewFrame()
       ImGui::NewFrame();
       const render::UiRequests requests = renderer.draw(view, session.source(), status);
       ImGui::Render();
       if (frames == 0) trace(options.trace_startup, "first frame built");
-      // What ImGui_ImplGlfw_NewFrame just asked X for (each glfwGetFramebufferSize is a round trip)
-      const int fb_w = static_cast<int>(std::lround(io.DisplaySize.x * io.DisplayFramebufferScale.x));
-      const int fb_h = static_cast<int>(std::lround(io.DisplaySize.y * io.DisplayFramebufferScale.y));
+      // The framebuffer size as GLFW's callbacks last reported it (no X round trip)
+      const int fb_w = input->state().framebuffer_width;
+      const int fb_h = input->state().framebuffer_height;
       glViewport(0, 0, fb_w, fb_h);
       const std::vector<render::PixelRect>& drawn =
           partial.draw(*ImGui::GetDrawData(), renderer, fb_w, fb_h, g_exposed || frames == 0);
@@ -449,6 +446,7 @@ int run_window(const WindowOptions& options) {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+  input.reset();
   glx.reset();
   glfwDestroyWindow(window);
   waker->arm(false);
