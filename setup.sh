@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   zlib1g-dev libdeflate-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth
+  libxtst-dev
 )
 
 missing=()

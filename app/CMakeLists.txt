@@ -92,6 +92,7 @@ add_library(fieldlens_gui STATIC
   gui/huge_pages.cpp
   gui/window_input.cpp
   gui/glfw_input.cpp
+  gui/view_trace.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)

@@ -77,6 +77,7 @@ int run_gui(const GuiOptions& options) {
   window.autoplay = std::getenv("FIELDLENS_AUTOPLAY") != nullptr;
   window.trace_startup = std::getenv("FIELDLENS_TRACE_STARTUP") != nullptr;
   window.exit_when_loaded = std::getenv("FIELDLENS_EXIT_WHEN_LOADED") != nullptr;
+  window.trace_view = std::getenv("FIELDLENS_TRACE_VIEW") != nullptr;
   const int rc = gui::run_window(window);
   if (rc != 0) std::fprintf(stderr, "fieldlens: could not open a window; try `fieldlens render --sample --cycle 1100 --out f.png`\n");
   return rc == 0 ? kExitOk : kExitFailure;

@@ -26,6 +26,7 @@
 #include "app/gui/server_apply.h"
 #include "app/gui/settings.h"
 #include "app/gui/sub_buffer_present.h"
+#include "app/gui/view_trace.h"
 #include "app/headless/image.h"
 #include "app/render/frame_renderer.h"
 #include "app/render/partial_frame.h"
@@ -255,6 +256,7 @@ int run_window(const WindowOptions& options) {
     view.show_model_panel = settings.show_model_panel;
     view.playing = options.autoplay;
     bool traced_first = false, traced_loaded = false;
+    ViewTrace view_trace(options.trace_view);
     render::FrameStatus status;
     std::size_t seen_revision = static_cast<std::size_t>(-1);
     // The decision strip's series: one per timeline and d_unit, grown by its own thread.
@@ -334,6 +336,7 @@ int run_window(const WindowOptions& options) {
       ImGui::NewFrame();
       const render::UiRequests requests = renderer.draw(view, session.source(), status);
       ImGui::Render();
+      view_trace.after_frame(view, renderer.field_viewport());
       if (frames == 0) trace(options.trace_startup, "first frame built");
       // The framebuffer size as GLFW's callbacks last reported it (no X round trip)
       const int fb_w = input->state().framebuffer_width;

@@ -15,6 +15,7 @@ struct WindowOptions {
   bool autoplay = false;           // start playing (CPU measurements)
   bool trace_startup = false;      // print when the first frame and the full log are on screen
   bool exit_when_loaded = false;   // quit after the first frame that shows the whole log (launch benchmark)
+  bool trace_view = false;         // print the field's place, selection and play/pause changes (tests)
 };
 
 // 0 on a normal close; 1 when no window could be made (message printed).

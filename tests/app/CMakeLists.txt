@@ -78,3 +78,16 @@ target_link_libraries(app_server_apply_tests PRIVATE fieldlens_gui fieldlens_loo
                       fieldlens_warnings)
 gtest_discover_tests(app_server_apply_tests DISCOVERY_MODE PRE_TEST)
 
+# The real window under its own Xvfb, driven by XTest (a click on a player, Space).
+pkg_check_modules(XTST IMPORTED_TARGET xtst)
+if(XTST_FOUND)
+  add_executable(app_window_x_tests window_x_input_test.cpp)
+  target_link_libraries(app_window_x_tests PRIVATE fieldlens_view PkgConfig::XTST X11::X11 GTest::gtest_main
+                        fieldlens_warnings)
+  add_dependencies(app_window_x_tests fieldlens)
+  target_compile_definitions(app_window_x_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
+                             FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  gtest_discover_tests(app_window_x_tests DISCOVERY_MODE PRE_TEST)
+else()
+  message(STATUS "xtst not found (Debian: libxtst-dev): the window's X input test is not built")
+endif()

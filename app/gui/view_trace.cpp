@@ -1,0 +1,25 @@
+#include "app/gui/view_trace.h"
+
+#include <cstdio>
+
+namespace fieldlens::gui {
+
+void ViewTrace::after_frame(const view::ViewState& view, const view::Viewport& field) {
+  if (!on_) return;
+  if (first_ || field.origin != field_.origin || field.size != field_.size)
+    std::fprintf(stderr, "view: field viewport %.0f %.0f %.0f %.0f\n", field.origin.x(), field.origin.y(), field.size.x(),
+                 field.size.y());
+  if (first_ || view.selected != selected_) {
+    if (view.selected)
+      std::fprintf(stderr, "view: selected %c%d\n", view.selected->side == model::Side::Left ? 'l' : 'r', view.selected->unum);
+    else
+      std::fprintf(stderr, "view: selected none\n");
+  }
+  if (first_ || view.playing != playing_) std::fprintf(stderr, "view: %s\n", view.playing ? "playing" : "paused");
+  first_ = false;
+  field_ = field;
+  selected_ = view.selected;
+  playing_ = view.playing;
+}
+
+}  // namespace fieldlens::gui

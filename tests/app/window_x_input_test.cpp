@@ -1,0 +1,242 @@
+// The real window under its own Xvfb, driven by X input (XTest): the pointer moves onto a
+// player and clicks it, then Space is pressed; the window's FIELDLENS_TRACE_VIEW lines on
+// stderr say what it selected and whether it plays. Skips when Xvfb or XTest is missing.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "app/view/field_transform.h"
+#include "app/view/game_loading.h"
+#include "app/view/timeline_source.h"
+
+// After Eigen (through the views): X.h defines Success, which Eigen's headers refuse.
+#include <X11/Xlib.h>
+#include <X11/extensions/XTest.h>
+#include <X11/keysym.h>
+
+namespace fieldlens {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::optional<std::string> find_in_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string candidate = dirs.substr(start, end - start) + "/" + name;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = end + 1;
+  }
+  return std::nullopt;
+}
+
+// A child process with its stderr (or the fd given) read line by line with a deadline.
+class Child {
+ public:
+  Child() = default;
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  ~Child() { stop(); }
+
+  // argv[0] is the program's path; `read_fd` is the child's fd whose output we read (2: stderr,
+  // or another one for Xvfb -displayfd); `env` is added to ours.
+  bool start(const std::vector<std::string>& argv, int read_fd, const std::vector<std::string>& env) {
+    int fds[2];
+    if (pipe2(fds, O_CLOEXEC) != 0) return false;
+    pid_ = fork();
+    if (pid_ < 0) return false;
+    if (pid_ == 0) {
+      if (fds[1] == read_fd) fcntl(read_fd, F_SETFD, 0);  // dup2 onto itself would keep O_CLOEXEC
+      else dup2(fds[1], read_fd);
+      if (read_fd != 2) {
+        const int null = open("/dev/null", O_WRONLY);
+        dup2(null, 2);
+      }
+      const int null_out = open("/dev/null", O_WRONLY);
+      dup2(null_out, 1);
+      for (const std::string& e : env) putenv(const_cast<char*>(e.c_str()));
+      std::vector<char*> args;
+      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      _exit(127);
+    }
+    close(fds[1]);
+    fd_ = fds[0];
+    return true;
+  }
+  // The next line, or nullopt at the deadline or the end of output.
+  std::optional<std::string> line(Clock::time_point deadline) {
+    while (true) {
+      if (const std::size_t nl = buffer_.find('\n'); nl != std::string::npos) {
+        std::string l = buffer_.substr(0, nl);
+        buffer_.erase(0, nl + 1);
+        return l;
+      }
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+      if (left <= 0 || fd_ < 0) return std::nullopt;
+      pollfd p{fd_, POLLIN, 0};
+      if (poll(&p, 1, static_cast<int>(left)) <= 0) continue;
+      char chunk[512];
+      const ssize_t n = read(fd_, chunk, sizeof chunk);
+      if (n <= 0) return std::nullopt;
+      buffer_.append(chunk, static_cast<std::size_t>(n));
+    }
+  }
+  // Reads lines until one starts with `prefix`; all lines read go to `seen`.
+  std::optional<std::string> wait_for(const std::string& prefix, double seconds, std::string& seen) {
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    while (auto l = line(deadline)) {
+      seen += *l + "\n";
+      if (l->rfind(prefix, 0) == 0) return l;
+    }
+    return std::nullopt;
+  }
+  void stop() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, nullptr, 0);
+      pid_ = -1;
+    }
+    if (fd_ >= 0) close(fd_);
+    fd_ = -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int fd_ = -1;
+  std::string buffer_;
+};
+
+// The sample's first show: the player farthest from every other player and the ball (so the
+// click cannot pick another), as a point on the window's field viewport.
+struct Target {
+  model::PlayerRef player;
+  model::Vec2 screen;
+};
+std::optional<Target> lonely_player(const view::Viewport& viewport) {
+  const monitor::LoadResult sample = view::load_sample();
+  const view::TimelineSource source(sample.timeline);
+  if (source.size() == 0) return std::nullopt;
+  const model::WorldState world = source.world(0);
+  const view::FieldTransform t(viewport, source.geometry(), view::FieldCamera{});
+  std::optional<Target> best;
+  double best_gap = 0;
+  for (const model::Player& p : world.players) {
+    if (p.unum == 0 || !p.on_pitch()) continue;
+    double gap = (p.position - world.ball.position).norm();
+    for (const model::Player& q : world.players)
+      if (q.unum != 0 && !(q.ref() == p.ref())) gap = std::min(gap, (p.position - q.position).norm());
+    const model::Vec2 s = t.to_screen(p.position);
+    // Inside the field viewport, clear of its edges (panels overlap them).
+    const bool inside = s.x() > viewport.origin.x() + 80 && s.x() < viewport.origin.x() + viewport.size.x() - 340 &&
+                        s.y() > viewport.origin.y() + 40 && s.y() < viewport.origin.y() + viewport.size.y() - 40;
+    if (inside && gap > best_gap) {
+      best_gap = gap;
+      best = Target{p.ref(), s};
+    }
+  }
+  return best;
+}
+
+std::string name_of(const model::PlayerRef& p) {
+  char name[8];
+  std::snprintf(name, sizeof name, "%c%d", p.side == model::Side::Left ? 'l' : 'r', p.unum);
+  return name;
+}
+
+TEST(WindowXInput, AClickSelectsAPlayerAndSpacePlays) {
+  const auto xvfb_path = find_in_path("Xvfb");
+  if (!xvfb_path) GTEST_SKIP() << "no Xvfb in PATH: the window's X input is not tested";
+  const std::filesystem::path config = std::filesystem::path(FIELDLENS_TEST_OUTPUT_DIR) / "window_x_input_config";
+  std::filesystem::remove_all(config);
+  std::filesystem::create_directories(config);
+
+  Child xvfb;
+  ASSERT_TRUE(xvfb.start({*xvfb_path, "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, 3, {}));
+  const auto display_number = xvfb.line(Clock::now() + std::chrono::seconds(10));
+  ASSERT_TRUE(display_number) << "Xvfb did not say its display";
+  const std::string display_name = ":" + *display_number;
+  Display* display = XOpenDisplay(display_name.c_str());
+  ASSERT_NE(display, nullptr) << "cannot open " << display_name;
+  int event_base = 0, error_base = 0, major = 0, minor = 0;
+  if (!XTestQueryExtension(display, &event_base, &error_base, &major, &minor)) {
+    XCloseDisplay(display);
+    GTEST_SKIP() << "Xvfb has no XTest extension";
+  }
+
+  Child window;
+  ASSERT_TRUE(window.start({FIELDLENS_BINARY}, 2,
+                           {"DISPLAY=" + display_name, "XDG_CONFIG_HOME=" + config.string(), "FIELDLENS_TRACE_VIEW=1"}));
+  std::string said;
+  const auto viewport_line = window.wait_for("view: field viewport", 20, said);
+  ASSERT_TRUE(viewport_line) << "the window did not draw a frame; it said:\n" << said;
+  view::Viewport viewport;
+  double x = 0, y = 0, w = 0, h = 0;
+  ASSERT_EQ(std::sscanf(viewport_line->c_str(), "view: field viewport %lf %lf %lf %lf", &x, &y, &w, &h), 4);
+  viewport.origin = {x, y};
+  viewport.size = {w, h};
+  ASSERT_TRUE(window.wait_for("view: paused", 5, said)) << said;
+
+  const auto target = lonely_player(viewport);
+  ASSERT_TRUE(target) << "no player of the sample's first show inside the field";
+  // The window's place on the root window (no window manager here: normally 0, 0).
+  Window root = DefaultRootWindow(display), parent = 0, *children = nullptr;
+  unsigned count = 0;
+  int window_x = 0, window_y = 0;
+  if (XQueryTree(display, root, &root, &parent, &children, &count)) {
+    for (unsigned i = 0; i < count; ++i) {
+      XWindowAttributes a{};
+      Window child = 0;
+      if (XGetWindowAttributes(display, children[i], &a) && a.map_state == IsViewable)
+        XTranslateCoordinates(display, children[i], root, 0, 0, &window_x, &window_y, &child);
+    }
+    XFree(children);
+  }
+
+  const int px = window_x + static_cast<int>(std::lround(target->screen.x()));
+  const int py = window_y + static_cast<int>(std::lround(target->screen.y()));
+  XTestFakeMotionEvent(display, -1, px, py, CurrentTime);
+  XFlush(display);
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // a frame with the cursor there
+  XTestFakeButtonEvent(display, 1, True, CurrentTime);
+  XTestFakeButtonEvent(display, 1, False, CurrentTime);
+  XFlush(display);
+  const auto selected = window.wait_for("view: selected ", 5, said);
+  ASSERT_TRUE(selected) << "no selection after the click at " << px << "," << py << "; the window said:\n" << said;
+  EXPECT_EQ(*selected, "view: selected " + name_of(target->player));
+
+  const KeyCode space = XKeysymToKeycode(display, XK_space);
+  // Held for a while as a finger does: ImGui 1.86 keeps keys as up/down state, so a press
+  // and release handled before one frame would not be seen at all (mouse buttons would).
+  XTestFakeKeyEvent(display, space, True, CurrentTime);
+  XFlush(display);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  XTestFakeKeyEvent(display, space, False, CurrentTime);
+  XFlush(display);
+  EXPECT_TRUE(window.wait_for("view: playing", 5, said)) << "Space did not start playing; the window said:\n" << said;
+
+  window.stop();
+  XCloseDisplay(display);
+  xvfb.stop();
+  std::filesystem::remove_all(config);
+}
+
+}  // namespace
+}  // namespace fieldlens
