@@ -72,6 +72,9 @@ struct FieldBackground {
   unsigned heatmap_framebuffer = 0;
   int heatmap_width = 0, heatmap_height = 0;
   int heatmap_generation = 0;  // HeatmapRenderer::compose_count: the composite's contents changed
+  // The pitch rectangle cleared to transparent black instead (the static field cache's
+  // texture while the heatmap plays: HeatmapRenderer::compose_under lays it under the lines).
+  bool pitch_transparent = false;
 };
 struct ScreenRect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels, top-left origin

@@ -212,6 +212,8 @@ void FrameRenderer::draw_background(int framebuffer_width, int framebuffer_heigh
   if (!static_field_) static_field_ = std::make_unique<StaticFieldCache>();
   static_field_->draw(background_, *pitch_lines_, ImGui::GetIO().DisplaySize, framebuffer_width, framebuffer_height,
                       scale);
+  if (heatmap_under_cache_)
+    heatmap_->compose_under(background_, heatmap_pitch_, heatmap_swapped_, framebuffer_height, scale);
 }
 
 UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& source, const FrameStatus& status) {
@@ -260,7 +262,22 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
 
   const view::FieldTransform transform(field_viewport_, field, view.camera);
   background_ = field_background(transform, field);
-  if (heatmap_inputs_) {
+  // The pitch lines and the overlays drawn before the players (heatmap legend and contours,
+  // zones, arcs, gradient, trust) go to a list of their own that the static field cache
+  // draws under everything (draw_background). While the world is still, all of that list is
+  // cached, so a paused frame with every overlay on costs about what one without them does;
+  // while playing, what moves with the world (LayerContext::moving: contours, the shooter's
+  // arc, trust links) is drawn over the cached rest (lines, zones, the goal's arcs, the
+  // gradient grid) each frame. The heatmap, which lies under the cached rest and changes
+  // every show while playing, is then blended under the cache's pixels in one pass over the
+  // pitch (HeatmapRenderer::compose_under) instead of those triangles being drawn again.
+  pitch_cached_ = static_field_wanted_;
+  heatmap_under_cache_ = pitch_cached_ && heatmap_inputs_ && view.playing;
+  if (heatmap_under_cache_) {
+    background_.pitch_transparent = true;
+    heatmap_pitch_ = pitch_rect(transform, field);
+    heatmap_swapped_ = view.camera.swapped;
+  } else if (heatmap_inputs_) {
     heatmap_->compose(background_, pitch_rect(transform, field), view.camera.swapped);
     background_.heatmap_framebuffer = heatmap_->composite_framebuffer();
     background_.heatmap_width = heatmap_->composite_width();
@@ -274,15 +291,6 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
                              heatmap_inputs_ ? heatmap_.get() : nullptr,
                              heatmap_inputs_ ? &*heatmap_inputs_ : nullptr, &recorded_,
                              heatmap_inputs_ ? contours_.get() : nullptr};
-  // The pitch lines and the overlays drawn before the players (heatmap legend and contours,
-  // zones, arcs, gradient, trust) go to a list of their own that the static field cache
-  // draws under everything (draw_background), unless the heatmap, which lies under them,
-  // changes every frame (playing). While the world is still, all of that list is cached, so
-  // a paused frame with every overlay on costs about what one without them does; while
-  // playing, what moves with the world (LayerContext::moving: contours, the shooter's arc,
-  // trust links) is drawn over the cached rest (lines, zones, the goal's arcs, the gradient
-  // grid) each frame.
-  pitch_cached_ = static_field_wanted_ && !(heatmap_inputs_ && view.playing);
   const bool overlays_cached = pitch_cached_ && !view.playing;
   const auto cached = [&](std::string_view name) {
     return pitch_cached_ && (name == "pitch-lines" || name == "heatmap" || name == "zones" || name == "arcs" ||

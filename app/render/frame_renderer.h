@@ -119,6 +119,9 @@ class FrameRenderer {
   std::unique_ptr<ImDrawList> pitch_lines_;  // this frame's pitch lines when pitch_cached_
   std::unique_ptr<StaticFieldCache> static_field_;
   bool pitch_cached_ = false;
+  bool heatmap_under_cache_ = false;  // playing: the heatmap is laid under the cache's pixels
+  ScreenRect heatmap_pitch_;           // the whole pitch on screen, for compose_under
+  bool heatmap_swapped_ = false;
   bool static_field_wanted_ = true;
   bool dragging_field_ = false;
   bool press_moved_ = false;  // the left button moved since it went down

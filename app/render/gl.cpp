@@ -71,6 +71,14 @@ void clear_field_background(const FieldBackground& bg, int framebuffer_height, f
   const int x0 = static_cast<int>(std::lround(bg.x0 * scale)), x1 = static_cast<int>(std::lround(bg.x1 * scale));
   const int y0 = static_cast<int>(std::lround(bg.y0 * scale)), y1 = static_cast<int>(std::lround(bg.y1 * scale));
   if (x1 <= x0 || y1 <= y0) return;
+  if (bg.pitch_transparent) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0, framebuffer_height - y1, x1 - x0, y1 - y0);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    return;
+  }
   if (bg.heatmap_framebuffer && bg.heatmap_width > 0 && bg.heatmap_height > 0) {
     // Same size in the usual case (scale 1): llvmpipe turns this blit into a copy.
     GLint previous = 0;

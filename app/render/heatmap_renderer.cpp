@@ -55,6 +55,21 @@ GLuint make_composite_program() {
   return program;
 }
 
+// The composite's uniforms: the target's top-left corner in screen pixels, its height and
+// pixels per screen pixel, the pitch's screen rectangle.
+void set_composite_uniforms(GLuint p, float origin_x, float origin_y, float height, float scale,
+                            const ScreenRect& pitch, bool swapped) {
+  glUniform1i(glGetUniformLocation(p, "u_colours"), 0);
+  glUniform2f(glGetUniformLocation(p, "u_origin"), origin_x, origin_y);
+  glUniform1f(glGetUniformLocation(p, "u_height"), height);
+  glUniform1f(glGetUniformLocation(p, "u_scale"), scale);
+  glUniform2f(glGetUniformLocation(p, "u_pitch_min"), pitch.x0, pitch.y0);
+  glUniform2f(glGetUniformLocation(p, "u_pitch_size"), std::max(1.0f, pitch.x1 - pitch.x0),
+              std::max(1.0f, pitch.y1 - pitch.y0));
+  glUniform1i(glGetUniformLocation(p, "u_swapped"), swapped ? 1 : 0);
+  glUniform3f(glGetUniformLocation(p, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
+}
+
 GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int w, int h) {
   GLuint texture = 0;
   glGenTextures(1, &texture);
@@ -197,19 +212,38 @@ void HeatmapRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch
   glBindVertexArray(vao_);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, colour_texture_);
-  const GLuint p = composite_program_;
-  glUniform1i(glGetUniformLocation(p, "u_colours"), 0);
-  glUniform2f(glGetUniformLocation(p, "u_origin"), static_cast<float>(x0), static_cast<float>(y0));
-  glUniform1f(glGetUniformLocation(p, "u_height"), static_cast<float>(h));
-  glUniform2f(glGetUniformLocation(p, "u_pitch_min"), pitch.x0, pitch.y0);
-  glUniform2f(glGetUniformLocation(p, "u_pitch_size"), std::max(1.0f, pitch.x1 - pitch.x0),
-              std::max(1.0f, pitch.y1 - pitch.y0));
-  glUniform1i(glGetUniformLocation(p, "u_swapped"), swapped ? 1 : 0);
-  glUniform3f(glGetUniformLocation(p, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
+  set_composite_uniforms(composite_program_, static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(h),
+                         1.0f, pitch, swapped);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   composed_for_ = key;
   composed_render_ = render_count_;
   ++compose_count_;
+}
+
+void HeatmapRenderer::compose_under(const FieldBackground& bg, const ScreenRect& pitch, bool swapped, int fb_height,
+                                    float scale) {
+  const int x0 = static_cast<int>(std::lround(bg.x0 * scale)), x1 = static_cast<int>(std::lround(bg.x1 * scale));
+  const int y0 = static_cast<int>(std::lround(bg.y0 * scale)), y1 = static_cast<int>(std::lround(bg.y1 * scale));
+  if (x1 <= x0 || y1 <= y0 || render_count_ == 0) return;
+  GlStateGuard guard;
+  // Under what is there: the cache drew its layers with ImGui's blending onto a transparent
+  // pitch, so its pixels are premultiplied and their alpha is what they cover; "destination
+  // over" gives the pixels of those layers drawn over the heatmap. The blend reads the
+  // framebuffer, dearer than nothing but cheaper on llvmpipe than a second texture read.
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+  glDisable(GL_SCISSOR_TEST);
+  // The viewport is the pitch rectangle, so the one triangle shades only its pixels; the
+  // shader works from gl_FragCoord, which counts from the framebuffer's corner whatever the viewport.
+  glViewport(x0, fb_height - y1, x1 - x0, y1 - y0);
+  glUseProgram(composite_program_);
+  glBindVertexArray(vao_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, colour_texture_);
+  set_composite_uniforms(composite_program_, 0.0f, 0.0f, static_cast<float>(fb_height), scale, pitch, swapped);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBlendFunc(GL_ONE, GL_ZERO);  // GL's default; the guard restores only whether blending is on
 }
 
 std::vector<float> HeatmapRenderer::read_values() const {

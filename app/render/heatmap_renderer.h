@@ -35,6 +35,14 @@ class HeatmapRenderer {
   int composite_width() const { return composite_width_; }
   int composite_height() const { return composite_height_; }
   int compose_count() const { return compose_count_; }
+  // While playing (the values change every show, so a kept composite would be remade every
+  // frame anyway): the same picture drawn straight into the bound framebuffer (fb_height
+  // pixels high, `scale` pixels per screen pixel) over the pitch rectangle `background` only,
+  // under what is there: the static field cache's copy, its pitch left transparent
+  // (FieldBackground::pitch_transparent). One pass instead of a composite, its copy and the
+  // cached layers' triangles drawn again over it.
+  void compose_under(const FieldBackground& background, const ScreenRect& pitch, bool swapped, int fb_height,
+                     float scale);
   int width() const { return width_; }
   int height() const { return height_; }
   int render_count() const { return render_count_; }

@@ -11,7 +11,8 @@ namespace {
 
 bool same_rect(const FieldBackground& a, const FieldBackground& b) {
   return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1 &&
-         a.heatmap_framebuffer == b.heatmap_framebuffer && a.heatmap_generation == b.heatmap_generation;
+         a.heatmap_framebuffer == b.heatmap_framebuffer && a.heatmap_generation == b.heatmap_generation &&
+         a.pitch_transparent == b.pitch_transparent;
 }
 
 template <typename T>

@@ -6,6 +6,8 @@
 #include <cstdlib>
 
 #include "app/headless/headless_renderer.h"
+#include "app/headless/image.h"
+#include "app/render/heatmap_inputs.h"
 #include "app/render/static_field_cache.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
@@ -56,16 +58,56 @@ TEST(StaticFieldCache, SamePixelsAsDrawingThePitchEachFrameAndRedrawnOnlyWhenThe
   EXPECT_EQ(cached->renderer().static_field()->redraws(), 2);
 
   // Paused, the heatmap (under the pitch lines) and the overlays drawn before the players
-  // join the cache, with the same pixels; playing, the heatmap changes every show: no cache.
+  // join the cache, with the same pixels.
   for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) a.overlays.on[i] = true;
   a.selected = model::PlayerRef{model::Side::Left, 9};
   b.overlays = a.overlays;
   b.selected = a.selected;
   EXPECT_TRUE(cached->render(a, source, status, 2).rgba == direct->render(b, source, status, 2).rgba);
   EXPECT_NE(cached->renderer().static_field(), nullptr);
-  a.playing = true;
+}
+
+// Playing with the heatmap, whose values change every show, the heatmap is laid under the
+// cache's pixels (pitch lines, zones, the goal's arcs, gradient, legend, drawn once onto a
+// transparent pitch) in one pass: the frames look like those that draw every triangle over the
+// heatmap of each show, and the cache holds still while the shows go by (but for the gradient
+// grid, which turns to the other side when the ball changes hands).
+TEST(StaticFieldCache, PlayingTheHeatmapLaysItUnderTheCachedOverlays) {
+  std::string error;
+  auto cached = make(true, error);
+  if (!cached) GTEST_SKIP() << "no headless EGL here: " << error;
+  auto direct = make(false, error);
+  ASSERT_TRUE(direct) << error;
+  const monitor::LoadResult sample = view::load_sample();
+  ASSERT_GT(sample.timeline->size(), 60u);
+  const view::TimelineSource source(sample.timeline);
+  render::FrameStatus status;
+  view::ViewState a;
+  for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) a.overlays.on[i] = true;
+  a.selected = model::PlayerRef{model::Side::Left, 9};
+  a.playing = true;  // the renderer does not advance playback itself: the shows are set below
+  a.current = 20;
   cached->render(a, source, status, 2);
-  EXPECT_EQ(cached->renderer().static_field(), nullptr);
+  ASSERT_NE(cached->renderer().static_field(), nullptr);
+  const int before = cached->renderer().static_field()->redraws();
+  int defender_changes = 0;
+  model::Side defending = render::defending_side(cached->renderer().world(), a.selected);
+  for (std::size_t i = 33; i < 60; i += 13) {
+    a.current = i;
+    const model::Side now = render::defending_side(source.world(i), a.selected);
+    defender_changes += now != defending;
+    defending = now;
+    const headless::Image with_cache = cached->render(a, source, status, 2);
+    view::ViewState b = a;
+    const headless::Image without = direct->render(b, source, status, 2);
+    ASSERT_EQ(with_cache.rgba.size(), without.rgba.size());
+    // The premultiplied cache rounds to 8 bits once more than the direct blend; only where a
+    // moving line crosses a cached one is the order (so the blend) different.
+    const headless::ImageDiff diff = headless::compare_images(without, with_cache, 8);
+    EXPECT_LT(diff.differing, static_cast<long>(without.rgba.size() / 4 / 1000)) << "show " << i;
+  }
+  EXPECT_LT(defender_changes, 3);
+  EXPECT_EQ(cached->renderer().static_field()->redraws(), before + defender_changes);
 }
 
 // Playing without the heatmap, what does not move with the world (here the zones of the
