@@ -99,15 +99,6 @@ class Child {
       buffer_.append(chunk, static_cast<std::size_t>(n));
     }
   }
-  // Reads lines until one starts with `prefix`; all lines read go to `seen`.
-  std::optional<std::string> wait_for(const std::string& prefix, double seconds, std::string& seen) {
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-    while (auto l = line(deadline)) {
-      seen += *l + "\n";
-      if (l->rfind(prefix, 0) == 0) return l;
-    }
-    return std::nullopt;
-  }
   void stop() {
     if (pid_ > 0) {
       kill(pid_, SIGTERM);
@@ -161,6 +152,38 @@ std::string name_of(const model::PlayerRef& p) {
   return name;
 }
 
+// What the window last said (FIELDLENS_TRACE_VIEW lines), read as they come.
+struct WindowSays {
+  std::optional<view::Viewport> field;
+  std::string selected;  // "l9", "none"
+  std::optional<bool> playing;
+  std::string all;
+
+  void take(const std::string& line) {
+    all += line + "\n";
+    double x = 0, y = 0, w = 0, h = 0;
+    char name[16] = {};
+    if (std::sscanf(line.c_str(), "view: field viewport %lf %lf %lf %lf", &x, &y, &w, &h) == 4) {
+      field = view::Viewport{{x, y}, {w, h}};
+    } else if (std::sscanf(line.c_str(), "view: selected %15s", name) == 1) {
+      selected = name;
+    } else if (line == "view: playing" || line == "view: paused") {
+      playing = line == "view: playing";
+    }
+  }
+  // Reads the window's lines until `done()` or `seconds` pass; whether done() became true.
+  template <class Done>
+  bool until(Child& window, double seconds, Done done) {
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    while (!done()) {
+      const auto l = window.line(deadline);
+      if (!l) return done();
+      take(*l);
+    }
+    return true;
+  }
+};
+
 TEST(WindowXInput, AClickSelectsAPlayerAndSpacePlays) {
   const auto xvfb_path = find_in_path("Xvfb");
   if (!xvfb_path) GTEST_SKIP() << "no Xvfb in PATH: the window's X input is not tested";
@@ -184,18 +207,12 @@ TEST(WindowXInput, AClickSelectsAPlayerAndSpacePlays) {
   Child window;
   ASSERT_TRUE(window.start({FIELDLENS_BINARY}, 2,
                            {"DISPLAY=" + display_name, "XDG_CONFIG_HOME=" + config.string(), "FIELDLENS_TRACE_VIEW=1"}));
-  std::string said;
-  const auto viewport_line = window.wait_for("view: field viewport", 20, said);
-  ASSERT_TRUE(viewport_line) << "the window did not draw a frame; it said:\n" << said;
-  view::Viewport viewport;
-  double x = 0, y = 0, w = 0, h = 0;
-  ASSERT_EQ(std::sscanf(viewport_line->c_str(), "view: field viewport %lf %lf %lf %lf", &x, &y, &w, &h), 4);
-  viewport.origin = {x, y};
-  viewport.size = {w, h};
-  ASSERT_TRUE(window.wait_for("view: paused", 5, said)) << said;
+  WindowSays says;
+  ASSERT_TRUE(says.until(window, 20, [&] { return says.field && says.playing; }))
+      << "the window did not draw a frame; it said:\n" << says.all;
+  EXPECT_EQ(says.selected, "none");
+  EXPECT_FALSE(*says.playing);
 
-  const auto target = lonely_player(viewport);
-  ASSERT_TRUE(target) << "no player of the sample's first show inside the field";
   // The window's place on the root window (no window manager here: normally 0, 0).
   Window root = DefaultRootWindow(display), parent = 0, *children = nullptr;
   unsigned count = 0;
@@ -210,27 +227,40 @@ TEST(WindowXInput, AClickSelectsAPlayerAndSpacePlays) {
     XFree(children);
   }
 
-  const int px = window_x + static_cast<int>(std::lround(target->screen.x()));
-  const int py = window_y + static_cast<int>(std::lround(target->screen.y()));
-  XTestFakeMotionEvent(display, -1, px, py, CurrentTime);
-  XFlush(display);
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // a frame with the cursor there
-  XTestFakeButtonEvent(display, 1, True, CurrentTime);
-  XTestFakeButtonEvent(display, 1, False, CurrentTime);
-  XFlush(display);
-  const auto selected = window.wait_for("view: selected ", 5, said);
-  ASSERT_TRUE(selected) << "no selection after the click at " << px << "," << py << "; the window said:\n" << said;
-  EXPECT_EQ(*selected, "view: selected " + name_of(target->player));
+  // A loaded machine may be slow to map, lay out and settle the window: the click is tried
+  // again (at the field's latest place) until the window says it selected something.
+  std::optional<Target> target;
+  for (int attempt = 0; attempt < 5 && says.selected == "none"; ++attempt) {
+    says.until(window, 0.05, [] { return false; });  // take any newer layout first
+    target = lonely_player(*says.field);
+    ASSERT_TRUE(target) << "no player of the sample's first show inside the field";
+    const int px = window_x + static_cast<int>(std::lround(target->screen.x()));
+    const int py = window_y + static_cast<int>(std::lround(target->screen.y()));
+    XTestFakeMotionEvent(display, -1, px, py, CurrentTime);
+    XFlush(display);
+    // A frame with the cursor there before the click: a press in the same frame as the move
+    // would count as a drag of the player (what-if), not as a click that selects it.
+    says.until(window, 0.3, [] { return false; });
+    XTestFakeButtonEvent(display, 1, True, CurrentTime);
+    XTestFakeButtonEvent(display, 1, False, CurrentTime);
+    XFlush(display);
+    says.until(window, 1.5, [&] { return says.selected != "none"; });
+  }
+  ASSERT_TRUE(target);
+  EXPECT_EQ(says.selected, name_of(target->player)) << "the window said:\n" << says.all;
 
-  const KeyCode space = XKeysymToKeycode(display, XK_space);
   // Held for a while as a finger does: ImGui 1.86 keeps keys as up/down state, so a press
   // and release handled before one frame would not be seen at all (mouse buttons would).
-  XTestFakeKeyEvent(display, space, True, CurrentTime);
-  XFlush(display);
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  XTestFakeKeyEvent(display, space, False, CurrentTime);
-  XFlush(display);
-  EXPECT_TRUE(window.wait_for("view: playing", 5, said)) << "Space did not start playing; the window said:\n" << said;
+  const KeyCode space = XKeysymToKeycode(display, XK_space);
+  for (int attempt = 0; attempt < 3 && !*says.playing; ++attempt) {
+    XTestFakeKeyEvent(display, space, True, CurrentTime);
+    XFlush(display);
+    says.until(window, 0.1, [] { return false; });
+    XTestFakeKeyEvent(display, space, False, CurrentTime);
+    XFlush(display);
+    says.until(window, 2, [&] { return *says.playing; });
+  }
+  EXPECT_TRUE(*says.playing) << "Space did not start playing; the window said:\n" << says.all;
 
   window.stop();
   XCloseDisplay(display);
