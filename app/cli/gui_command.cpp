@@ -2,7 +2,8 @@
 // Measurement hooks (environment): FIELDLENS_EXIT_AFTER_FRAMES=N, FIELDLENS_SCREENSHOT_AT_EXIT=PNG,
 // FIELDLENS_AUTOPLAY=1, FIELDLENS_TRACE_STARTUP=1,
 // FIELDLENS_EXIT_WHEN_LOADED=1 (see BENCHMARKS.md "App: frames"), FIELDLENS_GLFW_CONTEXT=1
-// (GLFW's own GLX context instead of app/gui/glx_context's, BENCHMARKS.md "App: launch").
+// (GLFW's own GLX context instead of app/gui/glx_context's, BENCHMARKS.md "App: launch"),
+// FIELDLENS_NO_DRIVER_PRELOAD=1 (Mesa loads inside the first glX call, app/gui/driver_preload.h).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>

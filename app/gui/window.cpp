@@ -19,6 +19,7 @@
 #include "backends/imgui_impl_glfw.h"
 #include "backends/imgui_impl_opengl3.h"
 
+#include "app/gui/driver_preload.h"
 #include "app/gui/game_session.h"
 #include "app/gui/glfw_input.h"
 #include "app/gui/glx_context.h"
@@ -141,6 +142,7 @@ headless::Image read_back_buffer(int w, int h) {
 int run_window(const WindowOptions& options) {
   glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "fieldlens: GLFW 0x%x: %s\n", code, text); });
   trace(options.trace_startup, "run_window");
+  DriverPreload driver_preload;  // Mesa and LLVM load on their own thread (app/gui/driver_preload.h)
   std::string warning;
   const auto settings_file = settings_path();
   Settings settings = load_settings(settings_file, &warning);
@@ -171,6 +173,7 @@ int run_window(const WindowOptions& options) {
   }
   trace(options.trace_startup, "log loader started");
   if (!glfwInit()) return 1;
+  driver_preload.glfw_ready();
   waker->arm(true);
   trace(options.trace_startup, "glfwInit");
   std::optional<ServerProbe> probe;
@@ -184,6 +187,9 @@ int run_window(const WindowOptions& options) {
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     window = glfwCreateWindow(settings.window_width, settings.window_height, "fieldlens", nullptr, nullptr);
     glfwDefaultWindowHints();
+    trace(options.trace_startup, "glfwCreateWindow");
+    driver_preload.wait();
+    trace(options.trace_startup, "Mesa driver loaded");
     if (window) glx = GlxContext::create(window, error);
     if (window && !glx) {
       if (options.trace_startup) std::fprintf(stderr, "startup: %s; GLFW makes the context\n", error.c_str());
@@ -192,13 +198,14 @@ int run_window(const WindowOptions& options) {
     }
   }
   if (!glx) {
+    driver_preload.wait();
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
     window = glfwCreateWindow(settings.window_width, settings.window_height, "fieldlens", nullptr, nullptr);
   }
-  trace(options.trace_startup, glx ? "glfwCreateWindow and GLX context" : "glfwCreateWindow");
+  trace(options.trace_startup, glx ? "GLX context" : "glfwCreateWindow with its context");
   if (!window) {
     waker->arm(false);
     glfwTerminate();
