@@ -1,8 +1,9 @@
 #include "monitor/packed_show_decoder.h"
 
-#include <bit>
 #include <cstdint>
 #include <cstring>
+
+#include "monitor/show_number_scan.h"
 
 namespace monitor {
 namespace {
@@ -11,96 +12,108 @@ using detail::PackedShow;
 using detail::PlayerAttrs;
 using detail::kCounters;
 using detail::kSlots;
+using show_number::Decimal;
 
 constexpr std::uint64_t kPow10i[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
 constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
 constexpr std::int64_t kMax24 = (1 << 23) - 1;  // compact_show.cpp's fixed-point range
 constexpr std::int64_t kMax21 = (1 << 20) - 1;  // and its 24-bit decimal's mantissa
 
-// 0x80 in each byte of `w` that is not '0'..'9' (no carries between bytes).
-inline std::uint64_t non_digits(std::uint64_t w) {
-  const std::uint64_t t = w ^ 0x3030303030303030ull;
-  return (((t & 0x7F7F7F7F7F7F7F7Full) + 0x7676767676767676ull) | t) & 0x8080808080808080ull;
-}
+// How far one step of the decoder (the header with the ball, or one player) can read from
+// where it starts, whatever the text: it takes at most ~45 tokens, each at most 17 bytes
+// (7 digits a part), and looks at most 16 bytes ahead: under 800. With more than this left
+// in the line a step reads in place; the rest of a line is first copied, zero-padded, so
+// the number readers never need a bounds check.
+constexpr std::ptrdiff_t kStepReach = 1024;
+constexpr std::size_t kPadding = 64;
 
-// The value of the first n (1..7) digit characters of `w` (first character lowest).
-inline std::uint64_t digits_value(std::uint64_t w, int n) {
-  std::uint64_t v = (w ^ 0x3030303030303030ull) << (8 * (8 - n));  // leading zeros below
-  v = v * 10 + (v >> 8);
-  return (((v & 0x000000FF000000FFull) * (100 + (1000000ull << 32))) +
-          (((v >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >> 32;
-}
-
-// A decimal as written: [-]digits[.digits], value (mantissa / 10^frac), negated if neg.
-struct Decimal {
-  std::uint64_t mantissa = 0;
-  int frac = 0;
-  bool neg = false;
+// An 8-byte pattern: the bytes of `s` and which of them count.
+struct Pattern {
+  std::uint64_t bytes = 0, mask = 0;
+  int length = 0;
 };
+constexpr Pattern pattern_of(const char* s, int length) {
+  Pattern p;
+  for (int i = 0; i < length; ++i) {
+    p.bytes |= std::uint64_t{static_cast<unsigned char>(s[i])} << (8 * i);
+    p.mask |= std::uint64_t{0xFF} << (8 * i);
+  }
+  p.length = length;
+  return p;
+}
+
+// " ((l 1)" .. " ((r 11)": each player's opening, one compare.
+struct PlayerOpenings {
+  Pattern slot[kSlots];
+  constexpr PlayerOpenings() {
+    for (int s = 0; s < kSlots; ++s) {
+      const int unum = s % model::kMaxPlayersPerSide + 1;
+      char text[8] = {' ', '(', '(', s < model::kMaxPlayersPerSide ? 'l' : 'r', ' ', 0, 0, 0};
+      int n = 5;
+      if (unum >= 10) text[n++] = static_cast<char>('0' + unum / 10);
+      text[n++] = static_cast<char>('0' + unum % 10);
+      text[n++] = ')';
+      slot[s] = pattern_of(text, n);
+    }
+  }
+};
+constexpr PlayerOpenings kOpenings{};
 
 struct Cursor {
   const char* p;
-  const char* limit;  // one past the line's last byte: nothing at or after it is read
+  const char* limit;  // one past the line's last byte
+  bool in_tail = false;
+  char tail[kStepReach + kPadding];
 
-  std::uint64_t load8(const char* q) const {
-    std::uint64_t w = 0;
-    if (limit - q >= 8) [[likely]]
-      std::memcpy(&w, q, 8);
-    else if (q < limit)
-      std::memcpy(&w, q, static_cast<std::size_t>(limit - q));
-    return w;  // zero bytes past the limit: not digits
+  explicit Cursor(std::string_view line) : p(line.data()), limit(line.data() + line.size()) {}
+
+  // Before each step: near the end, go on in a zero-padded copy of the rest.
+  void make_room() {
+    if (in_tail || limit - p >= kStepReach) return;
+    const auto n = static_cast<std::size_t>(limit - p);
+    if (n > 0) std::memcpy(tail, p, n);
+    std::memset(tail + n, 0, kPadding);
+    p = tail;
+    limit = tail + n;
+    in_tail = true;
   }
-  bool lit(char c) {
-    if (p < limit && *p == c) {
-      ++p;
-      return true;
-    }
-    return false;
-  }
-  template <std::size_t N>
-  bool lit(const char (&s)[N]) {
-    if (limit - p < static_cast<std::ptrdiff_t>(N - 1) || std::memcmp(p, s, N - 1) != 0) return false;
-    p += N - 1;
+
+  [[gnu::always_inline]] bool lit(char c) {
+    if (*p != c) return false;
+    ++p;
     return true;
   }
-  bool at_end_of_atom() const { return p < limit && (*p == ' ' || *p == ')'); }
-
-  // Up to 7 digits, then a ' ' or ')'.
+  [[gnu::always_inline]] bool lit(const Pattern& want) {
+    if ((show_number::load8(p) & want.mask) != want.bytes) return false;
+    p += want.length;
+    return true;
+  }
+  template <std::size_t N>
+  [[gnu::always_inline]] bool lit(const char (&s)[N]) {
+    static_assert(N - 1 <= 8);
+    return lit(pattern_of(s, N - 1));
+  }
   [[gnu::always_inline]] bool natural(std::uint64_t& v) {
-    const std::uint64_t w = load8(p);
-    const std::uint64_t m = non_digits(w);
-    const int n = std::countr_zero(m) >> 3;  // m == 0 gives 8: too long
-    if (n == 0 || n == 8) return false;
-    v = digits_value(w, n);
+    const int n = show_number::natural(p, v);
     p += n;
-    return at_end_of_atom();
+    return n > 0;
   }
-  // [-]I[.F] with 1..7 digits each, then a ' ' or ')'.
   [[gnu::always_inline]] bool decimal(Decimal& d) {
-    d.neg = p < limit && *p == '-';
-    p += d.neg;
-    const std::uint64_t w = load8(p);
-    const int n = std::countr_zero(non_digits(w)) >> 3;
-    if (n == 0 || n == 8) return false;
-    d.mantissa = digits_value(w, n);
+    const int n = show_number::decimal(p, d);
     p += n;
-    d.frac = 0;
-    if (p < limit && *p == '.') {
-      const std::uint64_t f = load8(++p);
-      const int k = std::countr_zero(non_digits(f)) >> 3;
-      if (k == 0 || k == 8) return false;
-      d.mantissa = d.mantissa * kPow10i[k] + digits_value(f, k);
-      d.frac = k;
-      p += k;
-    }
-    return at_end_of_atom();
+    return n > 0;
   }
-  [[gnu::always_inline]] bool space_decimal(Decimal& d) { return lit(' ') && decimal(d); }
+  [[gnu::always_inline]] bool space_decimal(Decimal& d) {
+    if (*p != ' ') return false;
+    const int n = show_number::decimal(p + 1, d);
+    p += n + 1;
+    return n > 0;
+  }
 };
 
 // encode_fixed's integer (value * 10^digits), read off the text: same result, since the
 // text's value is exactly m / 10^digits and the general path parses it correctly rounded.
-bool fixed(const Decimal& d, int digits, std::uint8_t* dst) {
+[[gnu::always_inline]] inline bool fixed(const Decimal& d, int digits, std::uint8_t* dst) {
   if (d.frac > digits) return false;
   const auto m = static_cast<std::int64_t>(d.mantissa * kPow10i[digits - d.frac]);
   if (m > kMax24) return false;
@@ -134,7 +147,7 @@ bool state_word(Cursor& c, std::uint8_t* dst) {
   if (!c.lit("0x")) return false;
   std::uint32_t v = 0;
   int n = 0;
-  for (; n < 7 && c.p < c.limit; ++n, ++c.p) {
+  for (; n < 7; ++n, ++c.p) {  // a zero byte (the padding) ends it
     const unsigned ch = static_cast<unsigned char>(*c.p);
     unsigned digit = 0;
     if (ch - '0' < 10u) digit = ch - '0';
@@ -144,7 +157,7 @@ bool state_word(Cursor& c, std::uint8_t* dst) {
   }
   if (n == 0 || n == 7 || v > 0xFFFFFFu) return false;
   detail::put24(dst, static_cast<std::int32_t>(v));
-  return c.p < c.limit && *c.p == ' ';
+  return *c.p == ' ';
 }
 
 // One player after "((l 1)" / "((r 1)": everything up to and with its closing ')'.
@@ -215,19 +228,22 @@ bool read_player(Cursor& c, detail::PackedPlayer& q, PlayerAttrs& a, std::int32_
   return c.lit("))");
 }
 
+// Every counter within 0..255 above its base (no early exit: the loop vectorises). The
+// counters are 0..9999999 and a base any int32, so their difference taken unsigned is at
+// most 255 exactly when it is 0..255.
 bool counters_fit(const detail::CounterBase& counters, const detail::CounterBase& base) {
+  std::uint32_t out_of_range = 0;
   for (int s = 0; s < kSlots; ++s)
-    for (int c = 0; c < kCounters; ++c) {
-      const std::int64_t d = std::int64_t{counters[s][c]} - base[s][c];
-      if (d < 0 || d > 255) return false;
-    }
-  return true;
+    for (int c = 0; c < kCounters; ++c)
+      out_of_range |= (static_cast<std::uint32_t>(counters[s][c]) - static_cast<std::uint32_t>(base[s][c])) > 255u;
+  return out_of_range == 0;
 }
 
 }  // namespace
 
 bool decode_log_show_packed(std::string_view line, detail::ShowStore& store, PackedShow& out) {
-  Cursor c{line.data(), line.data() + line.size()};
+  Cursor c(line);
+  c.make_room();
   std::uint64_t cycle = 0;
   if (!c.lit("(show ") || !c.natural(cycle)) return false;
   out.cycle = static_cast<std::int32_t>(cycle);
@@ -239,12 +255,8 @@ bool decode_log_show_packed(std::string_view line, detail::ShowStore& store, Pac
   PlayerAttrs attrs[kSlots];
   detail::CounterBase counters;
   for (int s = 0; s < kSlots; ++s) {
-    const int unum = s % model::kMaxPlayersPerSide + 1;
-    std::uint64_t got = 0;
-    if (!c.lit(s < model::kMaxPlayersPerSide ? " ((l " : " ((r ") || !c.natural(got) ||
-        got != static_cast<std::uint64_t>(unum) || !c.lit(')') ||
-        !read_player(c, out.players[s], attrs[s], counters[s].data()))
-      return false;
+    c.make_room();
+    if (!c.lit(kOpenings.slot[s]) || !read_player(c, out.players[s], attrs[s], counters[s].data())) return false;
   }
   if (!c.lit(')')) return false;
   while (c.p < c.limit && (*c.p == ' ' || *c.p == '\t' || *c.p == '\r' || *c.p == '\n' || *c.p == '\0')) ++c.p;
