@@ -56,6 +56,7 @@ add_library(fieldlens_render STATIC
   render/heatmap_inputs.cpp
   render/heatmap_renderer.cpp
   render/heatmap_contours.cpp
+  render/heatmap_contour_paths.cpp
   render/heatmap_layer.cpp
   render/arcs_layer.cpp
   render/model_layers.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "model/shooting_grid.h"
 
@@ -41,8 +42,11 @@ bool HeatmapContours::update(const HeatmapInputs& in, const std::vector<double>&
   }
   const Eigen::ArrayXXf& values = in.defensive ? grid.defensive() : grid.shooting();
   lines_.clear();
-  for (const auto& [level, is_threshold] : wanted)
-    lines_.push_back({level, is_threshold, model::contour_segments(values, grid.spec(), level)});
+  for (const auto& [level, is_threshold] : wanted) {
+    ContourLine line{level, is_threshold, model::contour_segments(values, grid.spec(), level), {}};
+    line.paths = join_contour_segments(line.segments);
+    lines_.push_back(std::move(line));
+  }
   last_inputs_ = in;
   last_levels_ = levels;
   last_threshold_ = threshold;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/render/heatmap_contour_paths.h"
 #include "app/render/heatmap_inputs.h"
 #include "model/contour_lines.h"
 
@@ -14,6 +15,7 @@ struct ContourLine {
   double level = 0;
   bool shoot_threshold = false;  // the model's shoot threshold (S only): always drawn
   std::vector<model::ContourSegment> segments;
+  std::vector<ContourPath> paths;  // the same segments joined end to end (join_contour_segments)
 };
 
 class HeatmapContours {
@@ -36,6 +38,10 @@ class HeatmapContours {
 // kContourCellPlaying then, refined with the texture as soon as it is paused.
 inline constexpr double kContourCellMin = 0.25;
 inline constexpr double kContourCellPlaying = 0.8;
+// While playing the layer draws the joined paths, each thinned to within this many screen
+// pixels of its points (simplify_contour_path) and drawn as one polyline: a fraction of the
+// segments' triangles. Paused, the segments themselves (the cached frame's exact lines).
+inline constexpr double kContourThinningPlayingPx = 0.5;
 // The grid the contours of `inputs` are marched on.
 double contour_cell(const HeatmapInputs& inputs);
 

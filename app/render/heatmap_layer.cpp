@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <vector>
 
 #include "app/render/field_layers.h"
 #include "app/render/heatmap_contours.h"
@@ -28,12 +29,29 @@ class HeatmapLayer final : public FieldLayer {
       if (line.segments.empty()) continue;
       const ImU32 colour = line.shoot_threshold ? IM_COL32(255, 150, 40, 255) : IM_COL32(255, 255, 255, 170);
       const float width = line.shoot_threshold ? 2.0f : 1.0f;
-      for (const model::ContourSegment& s : line.segments)
-        c.moving.AddLine(to_im(c.transform.to_screen(s.a)), to_im(c.transform.to_screen(s.b)), colour, width);
+      if (c.view.playing) draw_paths(c, line, colour, width);
+      else
+        for (const model::ContourSegment& s : line.segments)
+          c.moving.AddLine(to_im(c.transform.to_screen(s.a)), to_im(c.transform.to_screen(s.b)), colour, width);
       char label[32];
       std::snprintf(label, sizeof label, line.shoot_threshold ? "shoot %.3g" : "%.3g", line.level);
       const model::ContourSegment& s = line.segments[line.segments.size() / 2];
       c.moving.AddText(to_im(c.transform.to_screen(s.a)), colour, label);
+    }
+  }
+
+  // Each joined path thinned on screen and drawn as one polyline (heatmap_contours.h).
+  static void draw_paths(const LayerContext& c, const ContourLine& line, ImU32 colour, float width) {
+    std::vector<ImVec2> points;
+    for (const ContourPath& path : line.paths) {
+      ContourPath on_screen{{}, path.closed};
+      on_screen.points.reserve(path.points.size());
+      for (const model::Vec2& p : path.points) on_screen.points.push_back(c.transform.to_screen(p));
+      const ContourPath thin = simplify_contour_path(on_screen, kContourThinningPlayingPx);
+      points.clear();
+      for (const model::Vec2& p : thin.points) points.push_back(to_im(p));
+      c.moving.AddPolyline(points.data(), static_cast<int>(points.size()), colour,
+                           thin.closed ? ImDrawFlags_Closed : ImDrawFlags_None, width);
     }
   }
 
