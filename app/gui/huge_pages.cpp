@@ -28,6 +28,14 @@ void restart_with_huge_pages(char** argv) {
   }
   const std::optional<std::string> tunables = tunables_with_huge_pages(std::getenv("GLIBC_TUNABLES"), mode);
   if (!tunables || setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) return;
+  // The file's own path where it can be read: the kernel names the process after the file it
+  // runs, and "exe" (from /proc/self/exe) is what ps, top and pgrep would show.
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n > 0) {
+    self[n] = '\0';
+    execv(self, argv);
+  }
   execv("/proc/self/exe", argv);
   // The exec failed (no /proc): go on as we are, without looping.
 }

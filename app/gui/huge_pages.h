@@ -17,8 +17,9 @@ namespace fieldlens::gui {
 // is "never" or unknown. `current` is GLIBC_TUNABLES now (nullptr when unset).
 std::optional<std::string> tunables_with_huge_pages(const char* current, std::string_view thp_mode);
 
-// Starts this executable again (same pid, arguments and start time; /proc/self/exe) with
-// tunables_with_huge_pages(); returns only when that is not needed or the exec failed.
+// Starts this executable again (same pid, arguments and start time; its path from
+// /proc/self/exe) with tunables_with_huge_pages(); returns only when that is not needed or
+// the exec failed.
 void restart_with_huge_pages(char** argv);
 
 }  // namespace fieldlens::gui
