@@ -6,7 +6,12 @@ start_own_xvfb() {
   export XDG_CONFIG_HOME="$work/config"
   xvfb_pid=""
   trap 'stop_own_xvfb' EXIT
-  Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+  # -noreset, as a desktop's X server with its other clients: otherwise this Xvfb resets
+  # whenever its last client quits (xkbcomp again, 50-70 ms of CPU), just as the next run
+  # starts and waits to connect (BENCHMARKS.md "App: launch"). OWN_XVFB_RESET=1: as before.
+  local reset=-noreset
+  [ "${OWN_XVFB_RESET:-0}" = 1 ] && reset=""
+  Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp $reset 3>"$work/display" >"$work/xvfb.log" 2>&1 &
   xvfb_pid=$!
   for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.05; done
   [ -s "$work/display" ] || { echo "$1: Xvfb did not start:" >&2; cat "$work/xvfb.log" >&2; exit 1; }
