@@ -57,6 +57,7 @@ add_library(fieldlens_render STATIC
   render/heatmap_renderer.cpp
   render/heatmap_contours.cpp
   render/heatmap_contour_paths.cpp
+  render/cached_layers_inputs.cpp
   render/heatmap_layer.cpp
   render/arcs_layer.cpp
   render/model_layers.cpp

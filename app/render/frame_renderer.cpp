@@ -7,6 +7,7 @@
 
 #include "imgui.h"
 
+#include "app/render/cached_layers_inputs.h"
 #include "app/render/heatmap_contours.h"
 #include "app/render/heatmap_renderer.h"
 #include "app/render/static_field_cache.h"
@@ -216,6 +217,28 @@ void FrameRenderer::draw_background(int framebuffer_width, int framebuffer_heigh
     heatmap_->compose_under(background_, heatmap_pitch_, heatmap_swapped_, framebuffer_height, scale);
 }
 
+CachedLayersInputs FrameRenderer::cached_layers_inputs(const view::ViewState& view, const model::FieldGeometry& field,
+                                                       const model::PlayerTypes& types, const ImDrawList& draw) const {
+  CachedLayersInputs in;
+  in.world = world_;
+  in.field = field;
+  in.types = types;
+  in.camera = view.camera;
+  in.viewport_origin = field_viewport_.origin;
+  in.viewport_size = field_viewport_.size;
+  in.selected = view.selected;
+  in.overlays = view.overlays;
+  in.overlay_options = view.overlay_options;
+  in.params = view::model_params(view);
+  if (const auto* formations = formations_for(view)) in.formations = *formations;
+  in.heatmap = heatmap_inputs_;
+  in.draw_flags = draw.Flags;
+  in.font = ImGui::GetIO().Fonts->TexID;
+  in.display_width = ImGui::GetIO().DisplaySize.x;
+  in.display_height = ImGui::GetIO().DisplaySize.y;
+  return in;
+}
+
 UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& source, const FrameStatus& status) {
   const view::ViewState before = view;
   UiRequests requests;
@@ -296,7 +319,14 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
     return pitch_cached_ && (name == "pitch-lines" || name == "heatmap" || name == "zones" || name == "arcs" ||
                              name == "gradient" || name == "trust");
   };
-  if (pitch_cached_) {
+  // Paused, with the same inputs as the last frame the cached layers would draw the same list
+  // again: keep it (a static frame with every overlay on then costs what one without does).
+  std::optional<CachedLayersInputs> inputs;
+  if (overlays_cached) inputs = cached_layers_inputs(view, field, types, draw);
+  const bool keep_list = inputs && kept_inputs_ && *inputs == *kept_inputs_;
+  kept_inputs_ = std::move(inputs);
+  if (!keep_list && pitch_cached_) ++cached_layers_drawn_;
+  if (pitch_cached_ && !keep_list) {
     if (!pitch_lines_) pitch_lines_ = std::make_unique<ImDrawList>(ImGui::GetDrawListSharedData());
     pitch_lines_->_ResetForNewFrame();
     pitch_lines_->Flags = draw.Flags;  // the same anti-aliasing as ImGui's own lists
@@ -308,9 +338,12 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
   const LayerContext pitch_context{world_, field, types, transform, view, under_players,
                                    overlays_cached ? under_players : draw, status.live_status, context.heatmap, context.heatmap_inputs, &recorded_,
                                    context.contours};
-  for (const auto& layer : layers_) layer->draw(cached(layer->name()) ? pitch_context : context);
+  for (const auto& layer : layers_) {
+    if (!cached(layer->name())) layer->draw(context);
+    else if (!keep_list) layer->draw(pitch_context);
+  }
   draw.PopClipRect();
-  if (pitch_cached_) pitch_lines_->PopClipRect();
+  if (pitch_cached_ && !keep_list) pitch_lines_->PopClipRect();
 
   scrubber_rect_ = {};
   decision_strip_rect_ = {};

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/render/cached_layers_inputs.h"
 #include "app/render/field_layers.h"
 #include "app/render/heatmap_inputs.h"
 #include "app/view/show_source.h"
@@ -93,6 +94,8 @@ class FrameRenderer {
   void use_static_field_cache(bool on) { static_field_wanted_ = on; }
   // The cache, when the last frame used it (tests).
   const StaticFieldCache* static_field() const { return pitch_cached_ ? static_field_.get() : nullptr; }
+  // How many frames drew the layers the cache holds, rather than keeping the last list (tests).
+  int cached_layers_drawn() const { return cached_layers_drawn_; }
 
  private:
   void handle_shortcuts(view::ViewState& view, const view::ShowSource& source, UiRequests& requests);
@@ -100,6 +103,8 @@ class FrameRenderer {
   const model::WorldState& fetch_world(const view::ShowSource& source, std::size_t index);
   void apply_what_if(const view::ViewState& view);
   void handle_what_if_keys(view::ViewState& view);
+  CachedLayersInputs cached_layers_inputs(const view::ViewState& view, const model::FieldGeometry& field,
+                                          const model::PlayerTypes& types, const ImDrawList& draw) const;
 
   std::vector<std::unique_ptr<FieldLayer>> layers_;
   std::unique_ptr<HeatmapRenderer> heatmap_;
@@ -119,6 +124,8 @@ class FrameRenderer {
   std::unique_ptr<ImDrawList> pitch_lines_;  // this frame's pitch lines when pitch_cached_
   std::unique_ptr<StaticFieldCache> static_field_;
   bool pitch_cached_ = false;
+  std::optional<CachedLayersInputs> kept_inputs_;  // what the kept list was drawn from (paused)
+  int cached_layers_drawn_ = 0;
   bool heatmap_under_cache_ = false;  // playing: the heatmap is laid under the cache's pixels
   ScreenRect heatmap_pitch_;           // the whole pitch on screen, for compose_under
   bool heatmap_swapped_ = false;

@@ -152,5 +152,57 @@ TEST(StaticFieldCache, PlayingKeepsTheOverlaysThatDoNotMoveCached) {
   EXPECT_EQ(cached->renderer().static_field()->redraws(), before + 1);  // the players moved, the zones did not
 }
 
+// Paused with every overlay on, a frame whose world and view are the last frame's keeps the
+// list of the layers the cache holds instead of drawing it again; anything those layers read
+// that changes (the show, a what-if edit, the selection, the camera, a parameter, the
+// contour levels, an overlay) draws it again, and every frame has the pixels of a renderer
+// that draws everything each frame.
+TEST(StaticFieldCache, AStillFrameKeepsTheCachedLayersAndAnyChangeRedrawsThem) {
+  std::string error;
+  auto cached = make(true, error);
+  if (!cached) GTEST_SKIP() << "no headless EGL here: " << error;
+  auto direct = make(false, error);
+  ASSERT_TRUE(direct) << error;
+  const monitor::LoadResult sample = view::load_sample();
+  const view::TimelineSource source(sample.timeline);
+  render::FrameStatus status;
+  view::ViewState a;
+  for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) a.overlays.on[i] = true;
+  a.selected = model::PlayerRef{model::Side::Left, 9};
+  a.current = 30;
+  const auto expect_same_pixels = [&](const char* step) {
+    view::ViewState b = a;
+    const headless::Image with_cache = cached->render(a, source, status, 1);
+    EXPECT_TRUE(with_cache.rgba == direct->render(b, source, status, 1).rgba) << step;
+  };
+  expect_same_pixels("first");
+  const int drawn = cached->renderer().cached_layers_drawn();
+  expect_same_pixels("the same again");
+  cached->render(a, source, status, 3);
+  EXPECT_EQ(cached->renderer().cached_layers_drawn(), drawn);  // nothing changed: kept
+
+  int changes = 0;
+  const auto change = [&](const char* step, const auto& edit) {
+    edit();
+    expect_same_pixels(step);
+    ++changes;
+    EXPECT_EQ(cached->renderer().cached_layers_drawn(), drawn + changes) << step;
+  };
+  change("another show", [&] { a.current = 31; });
+  change("a what-if edit", [&] {
+    const model::Vec2 at = source.world(31).player(model::Side::Right, 4).position;
+    a.what_if.begin_drag(model::ObjectRef::of(model::PlayerRef{model::Side::Right, 4}), at, source.world(31));
+    a.what_if.drag_to(at + model::Vec2(3.0, -2.0));
+    a.what_if.end_drag();
+  });
+  change("another player selected", [&] { a.selected = model::PlayerRef{model::Side::Left, 7}; });
+  change("zoomed", [&] {
+    a.camera = view::zoom_about(a.camera, cached->renderer().field_viewport(), source.geometry(), {300, 200}, 1.3);
+  });
+  change("another shoot threshold", [&] { a.params.shoot_threshold = 0.4; });
+  change("other contour levels", [&] { a.overlay_options.contour_levels = {0.05}; });
+  change("zones off", [&] { a.overlays.set(view::Overlay::Zones, false); });
+}
+
 }  // namespace
 }  // namespace fieldlens
