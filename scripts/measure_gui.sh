@@ -3,8 +3,8 @@
 #   scripts/measure_gui.sh [BUILD_DIR] [LOG] [RUNS]
 # 1. launch: FIELDLENS_TRACE_STARTUP prints when the window, the first frame with shows and
 #    the whole log are on screen, measured from the process's own start time (/proc/self/stat).
-# 2. CPU %: utime+stime of the fieldlens process (/proc/PID/stat fields 14+15, all threads)
-#    over 5 s after 3 s of settling, paused (idle window) and playing the sample at 1x
+# 2. CPU %: time on a core of all of fieldlens's threads (the first field of
+#    /proc/PID/task/*/schedstat, nanoseconds) over 5 s after 3 s of settling, paused (idle window) and playing the sample at 1x
 #    (FIELDLENS_AUTOPLAY=1).
 # One Xvfb of our own on a free display (-displayfd), and fieldlens started directly with
 # DISPLAY set, so `$!` is fieldlens's own pid (no xvfb-run in between to search under).
@@ -32,19 +32,21 @@ for _ in $(seq "$runs"); do
   echo
 done
 
+run_ns() {  # run_ns PID: nanoseconds on a core of all its threads (first field of schedstat)
+  cat /proc/"$1"/task/*/schedstat 2>/dev/null | awk '{s += $1} END {printf "%d", s}'
+}
 cpu_of() {  # cpu_of NAME ENV...: CPU % of fieldlens over 5 s, after 3 s of settling
   local name=$1; shift
   env "$@" "$bin" >"$work/cpu.log" 2>&1 &
   local pid=$!
   sleep 3
-  local hz; hz=$(getconf CLK_TCK)
   local a b xa xb
-  a=$(awk '{print $14+$15}' "/proc/$pid/stat")
-  xa=$(awk '{print $14+$15}' "/proc/$xvfb_pid/stat")
+  a=$(run_ns "$pid")
+  xa=$(run_ns "$xvfb_pid")
   sleep 5
-  b=$(awk '{print $14+$15}' "/proc/$pid/stat")
-  xb=$(awk '{print $14+$15}' "/proc/$xvfb_pid/stat")
-  echo "$name: $(awk -v a="$a" -v b="$b" -v hz="$hz" 'BEGIN{printf "%.1f", (b-a)/hz/5*100}') % CPU ($((b - a)) ticks of $hz Hz in 5 s, pid $pid; Xvfb meanwhile $((xb - xa)) ticks)"
+  b=$(run_ns "$pid")
+  xb=$(run_ns "$xvfb_pid")
+  echo "$name: $(awk -v a="$a" -v b="$b" 'BEGIN{printf "%.2f", (b-a)/5e7}') % CPU (all threads, schedstat, 5 s, pid $pid; Xvfb meanwhile $(awk -v a="$xa" -v b="$xb" 'BEGIN{printf "%.2f", (b-a)/5e7}') %)"
   kill "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
 }
