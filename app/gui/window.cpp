@@ -172,6 +172,11 @@ int run_window(const WindowOptions& options) {
     session.open_sample();
   }
   trace(options.trace_startup, "log loader started");
+  // llvmpipe rasterises on this thread instead of handing each frame to its worker threads
+  // (read when the GL context is made; a user's own LP_NUM_THREADS wins): the window's
+  // playing frames are small, and the hand-offs cost more CPU than they share out
+  // (BENCHMARKS.md "App: window CPU, ImGui's X round trips and llvmpipe's threads").
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   if (!glfwInit()) return 1;
   driver_preload.glfw_ready();
   waker->arm(true);
