@@ -47,27 +47,19 @@ GLuint make_heatmap_program() {
   return program;
 }
 
+GLuint make_under_program() {
+  std::string error;
+  const GLuint program = link_program(shader_source("pitch_quad.vert"), shader_source("heatmap_under.frag"), error);
+  if (!program) throw std::runtime_error("shaders/pitch_quad.vert + heatmap_under.frag: " + error);
+  return program;
+}
+
 GLuint make_composite_program() {
   std::string error;
   const GLuint program =
       link_program(shader_source("fullscreen.vert"), shader_source("heatmap_composite.frag"), error);
   if (!program) throw std::runtime_error("shaders/heatmap_composite.frag: " + error);
   return program;
-}
-
-// The composite's uniforms: the target's top-left corner in screen pixels, its height and
-// pixels per screen pixel, the pitch's screen rectangle.
-void set_composite_uniforms(GLuint p, float origin_x, float origin_y, float height, float scale,
-                            const ScreenRect& pitch, bool swapped) {
-  glUniform1i(glGetUniformLocation(p, "u_colours"), 0);
-  glUniform2f(glGetUniformLocation(p, "u_origin"), origin_x, origin_y);
-  glUniform1f(glGetUniformLocation(p, "u_height"), height);
-  glUniform1f(glGetUniformLocation(p, "u_scale"), scale);
-  glUniform2f(glGetUniformLocation(p, "u_pitch_min"), pitch.x0, pitch.y0);
-  glUniform2f(glGetUniformLocation(p, "u_pitch_size"), std::max(1.0f, pitch.x1 - pitch.x0),
-              std::max(1.0f, pitch.y1 - pitch.y0));
-  glUniform1i(glGetUniformLocation(p, "u_swapped"), swapped ? 1 : 0);
-  glUniform3f(glGetUniformLocation(p, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
 }
 
 GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int w, int h) {
@@ -92,6 +84,7 @@ HeatmapRenderer::HeatmapRenderer() {
                            "u_opponent_count", "u_opponents", "u_log_scale", "u_log_min", "u_opacity"})
     uniforms_.push_back(glGetUniformLocation(program_, name));
   composite_program_ = make_composite_program();
+  under_program_ = make_under_program();
   glGenVertexArrays(1, &vao_);
 }
 
@@ -104,6 +97,7 @@ HeatmapRenderer::~HeatmapRenderer() {
   glDeleteFramebuffers(1, &composite_fbo_);
   glDeleteTextures(1, &composite_texture_);
   glDeleteProgram(composite_program_);
+  glDeleteProgram(under_program_);
 }
 
 void HeatmapRenderer::resize(int width, int height) {
@@ -212,8 +206,15 @@ void HeatmapRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch
   glBindVertexArray(vao_);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, colour_texture_);
-  set_composite_uniforms(composite_program_, static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(h),
-                         1.0f, pitch, swapped);
+  const GLuint p = composite_program_;
+  glUniform1i(glGetUniformLocation(p, "u_colours"), 0);
+  glUniform2f(glGetUniformLocation(p, "u_origin"), static_cast<float>(x0), static_cast<float>(y0));
+  glUniform1f(glGetUniformLocation(p, "u_height"), static_cast<float>(h));
+  glUniform2f(glGetUniformLocation(p, "u_pitch_min"), pitch.x0, pitch.y0);
+  glUniform2f(glGetUniformLocation(p, "u_pitch_size"), std::max(1.0f, pitch.x1 - pitch.x0),
+              std::max(1.0f, pitch.y1 - pitch.y0));
+  glUniform1i(glGetUniformLocation(p, "u_swapped"), swapped ? 1 : 0);
+  glUniform3f(glGetUniformLocation(p, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   composed_for_ = key;
   composed_render_ = render_count_;
@@ -234,14 +235,27 @@ void HeatmapRenderer::compose_under(const FieldBackground& bg, const ScreenRect&
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
   glDisable(GL_SCISSOR_TEST);
-  // The viewport is the pitch rectangle, so the one triangle shades only its pixels; the
-  // shader works from gl_FragCoord, which counts from the framebuffer's corner whatever the viewport.
+  // The viewport is the pitch rectangle (clipped to the view), so the one triangle shades only
+  // its pixels; the texture coordinates of its corners, where the composite's shader finds
+  // them per fragment (a third of this pass's CPU on llvmpipe).
   glViewport(x0, fb_height - y1, x1 - x0, y1 - y0);
-  glUseProgram(composite_program_);
+  const float w = std::max(1.0f, pitch.x1 - pitch.x0), h = std::max(1.0f, pitch.y1 - pitch.y0);
+  float u0 = (static_cast<float>(x0) / scale - pitch.x0) / w, u1 = (static_cast<float>(x1) / scale - pitch.x0) / w;
+  float v0 = (static_cast<float>(y1) / scale - pitch.y0) / h, v1 = (static_cast<float>(y0) / scale - pitch.y0) / h;
+  if (swapped) {  // the camera turns the picture round
+    u0 = 1 - u0;
+    u1 = 1 - u1;
+    v0 = 1 - v0;
+    v1 = 1 - v1;
+  }
+  glUseProgram(under_program_);
   glBindVertexArray(vao_);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, colour_texture_);
-  set_composite_uniforms(composite_program_, 0.0f, 0.0f, static_cast<float>(fb_height), scale, pitch, swapped);
+  glUniform1i(glGetUniformLocation(under_program_, "u_colours"), 0);
+  glUniform2f(glGetUniformLocation(under_program_, "u_uv_min"), u0, v0);
+  glUniform2f(glGetUniformLocation(under_program_, "u_uv_max"), u1, v1);
+  glUniform3f(glGetUniformLocation(under_program_, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBlendFunc(GL_ONE, GL_ZERO);  // GL's default; the guard restores only whether blending is on
 }

@@ -39,8 +39,8 @@ class HeatmapRenderer {
   // frame anyway): the same picture drawn straight into the bound framebuffer (fb_height
   // pixels high, `scale` pixels per screen pixel) over the pitch rectangle `background` only,
   // under what is there: the static field cache's copy, its pitch left transparent
-  // (FieldBackground::pitch_transparent). One pass instead of a composite, its copy and the
-  // cached layers' triangles drawn again over it.
+  // (FieldBackground::pitch_transparent). One pass (shaders/heatmap_under.frag) instead of a
+  // composite, its copy and the cached layers' triangles drawn again over it.
   void compose_under(const FieldBackground& background, const ScreenRect& pitch, bool swapped, int fb_height,
                      float scale);
   int width() const { return width_; }
@@ -64,6 +64,7 @@ class HeatmapRenderer {
   GLuint colour_texture_ = 0;  // attachment 1: its colour
   GLuint fbo_ = 0;
   GLuint composite_program_ = 0;
+  GLuint under_program_ = 0;  // compose_under's: pitch_quad.vert + heatmap_under.frag
   GLuint composite_texture_ = 0;
   GLuint composite_fbo_ = 0;
   int composite_width_ = 0, composite_height_ = 0;

@@ -108,6 +108,16 @@ TEST(StaticFieldCache, PlayingTheHeatmapLaysItUnderTheCachedOverlays) {
   }
   EXPECT_LT(defender_changes, 3);
   EXPECT_EQ(cached->renderer().static_field()->redraws(), before + defender_changes);
+  // Turned round, and zoomed in so that the pitch is cut by the view's edges.
+  a.camera = view::swap_sides(a.camera);
+  for (const double zoom : {1.0, 2.5}) {
+    a.camera = view::zoom_about(a.camera, cached->renderer().field_viewport(), source.geometry(), {400, 150}, zoom);
+    view::ViewState b = a;
+    const headless::Image with_cache = cached->render(a, source, status, 2);
+    const headless::Image without = direct->render(b, source, status, 2);
+    const headless::ImageDiff diff = headless::compare_images(without, with_cache, 8);
+    EXPECT_LT(diff.differing, static_cast<long>(without.rgba.size() / 4 / 1000)) << "zoom " << zoom;
+  }
 }
 
 // Playing without the heatmap, what does not move with the world (here the zones of the
