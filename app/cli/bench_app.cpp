@@ -32,6 +32,8 @@ double frames_median(const view::OverlaySet& overlays, Motion motion) {
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(1280, 800, error);
   if (!renderer) throw std::runtime_error("no headless OpenGL: " + error);
+  // As the window draws: without the static field cache (its blits are shader passes there).
+  if (std::getenv("FIELDLENS_BENCH_NO_FIELD_CACHE")) renderer->renderer().use_static_field_cache(false);
   const monitor::LoadResult sample = view::load_sample();
   const view::TimelineSource source(sample.timeline);
   view::ViewState view;

@@ -47,18 +47,11 @@ GLuint make_heatmap_program() {
   return program;
 }
 
-GLuint make_under_program() {
-  std::string error;
-  const GLuint program = link_program(shader_source("pitch_quad.vert"), shader_source("heatmap_under.frag"), error);
-  if (!program) throw std::runtime_error("shaders/pitch_quad.vert + heatmap_under.frag: " + error);
-  return program;
-}
-
 GLuint make_composite_program() {
   std::string error;
   const GLuint program =
-      link_program(shader_source("fullscreen.vert"), shader_source("heatmap_composite.frag"), error);
-  if (!program) throw std::runtime_error("shaders/heatmap_composite.frag: " + error);
+      link_program(shader_source("pitch_quad.vert"), shader_source("heatmap_composite.frag"), error);
+  if (!program) throw std::runtime_error("shaders/pitch_quad.vert + heatmap_composite.frag: " + error);
   return program;
 }
 
@@ -84,7 +77,6 @@ HeatmapRenderer::HeatmapRenderer() {
                            "u_opponent_count", "u_opponents", "u_log_scale", "u_log_min", "u_opacity"})
     uniforms_.push_back(glGetUniformLocation(program_, name));
   composite_program_ = make_composite_program();
-  under_program_ = make_under_program();
   glGenVertexArrays(1, &vao_);
 }
 
@@ -97,7 +89,6 @@ HeatmapRenderer::~HeatmapRenderer() {
   glDeleteFramebuffers(1, &composite_fbo_);
   glDeleteTextures(1, &composite_texture_);
   glDeleteProgram(composite_program_);
-  glDeleteProgram(under_program_);
 }
 
 void HeatmapRenderer::resize(int width, int height) {
@@ -202,20 +193,8 @@ void HeatmapRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_FRAMEBUFFER, composite_fbo_);
   glViewport(0, 0, w, h);
-  glUseProgram(composite_program_);
-  glBindVertexArray(vao_);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, colour_texture_);
-  const GLuint p = composite_program_;
-  glUniform1i(glGetUniformLocation(p, "u_colours"), 0);
-  glUniform2f(glGetUniformLocation(p, "u_origin"), static_cast<float>(x0), static_cast<float>(y0));
-  glUniform1f(glGetUniformLocation(p, "u_height"), static_cast<float>(h));
-  glUniform2f(glGetUniformLocation(p, "u_pitch_min"), pitch.x0, pitch.y0);
-  glUniform2f(glGetUniformLocation(p, "u_pitch_size"), std::max(1.0f, pitch.x1 - pitch.x0),
-              std::max(1.0f, pitch.y1 - pitch.y0));
-  glUniform1i(glGetUniformLocation(p, "u_swapped"), swapped ? 1 : 0);
-  glUniform3f(glGetUniformLocation(p, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  draw_over_pitch(static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(x0 + w),
+                  static_cast<float>(y0 + h), pitch, swapped);
   composed_for_ = key;
   composed_render_ = render_count_;
   ++compose_count_;
@@ -235,29 +214,36 @@ void HeatmapRenderer::compose_under(const FieldBackground& bg, const ScreenRect&
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
   glDisable(GL_SCISSOR_TEST);
-  // The viewport is the pitch rectangle (clipped to the view), so the one triangle shades only
-  // its pixels; the texture coordinates of its corners, where the composite's shader finds
-  // them per fragment (a third of this pass's CPU on llvmpipe).
+  // The viewport is the pitch rectangle (clipped to the view), so the one triangle shades only its pixels.
   glViewport(x0, fb_height - y1, x1 - x0, y1 - y0);
+  draw_over_pitch(static_cast<float>(x0) / scale, static_cast<float>(y0) / scale, static_cast<float>(x1) / scale,
+                  static_cast<float>(y1) / scale, pitch, swapped);
+  glBlendFunc(GL_ONE, GL_ZERO);  // GL's default; the guard restores only whether blending is on
+}
+
+void HeatmapRenderer::draw_over_pitch(float left, float top, float right, float bottom, const ScreenRect& pitch,
+                                      bool swapped) const {
+  // The texture coordinates of the viewport's corners (bottom-left, top-right): where the
+  // screen point lies in the whole pitch, which the camera may have turned round.
   const float w = std::max(1.0f, pitch.x1 - pitch.x0), h = std::max(1.0f, pitch.y1 - pitch.y0);
-  float u0 = (static_cast<float>(x0) / scale - pitch.x0) / w, u1 = (static_cast<float>(x1) / scale - pitch.x0) / w;
-  float v0 = (static_cast<float>(y1) / scale - pitch.y0) / h, v1 = (static_cast<float>(y0) / scale - pitch.y0) / h;
-  if (swapped) {  // the camera turns the picture round
+  float u0 = (left - pitch.x0) / w, u1 = (right - pitch.x0) / w;
+  float v0 = (bottom - pitch.y0) / h, v1 = (top - pitch.y0) / h;
+  if (swapped) {
     u0 = 1 - u0;
     u1 = 1 - u1;
     v0 = 1 - v0;
     v1 = 1 - v1;
   }
-  glUseProgram(under_program_);
+  const GLuint p = composite_program_;
+  glUseProgram(p);
   glBindVertexArray(vao_);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, colour_texture_);
-  glUniform1i(glGetUniformLocation(under_program_, "u_colours"), 0);
-  glUniform2f(glGetUniformLocation(under_program_, "u_uv_min"), u0, v0);
-  glUniform2f(glGetUniformLocation(under_program_, "u_uv_max"), u1, v1);
-  glUniform3f(glGetUniformLocation(under_program_, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
+  glUniform1i(glGetUniformLocation(p, "u_colours"), 0);
+  glUniform2f(glGetUniformLocation(p, "u_uv_min"), u0, v0);
+  glUniform2f(glGetUniformLocation(p, "u_uv_max"), u1, v1);
+  glUniform3f(glGetUniformLocation(p, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBlendFunc(GL_ONE, GL_ZERO);  // GL's default; the guard restores only whether blending is on
 }
 
 std::vector<float> HeatmapRenderer::read_values() const {

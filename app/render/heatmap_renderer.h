@@ -39,7 +39,7 @@ class HeatmapRenderer {
   // frame anyway): the same picture drawn straight into the bound framebuffer (fb_height
   // pixels high, `scale` pixels per screen pixel) over the pitch rectangle `background` only,
   // under what is there: the static field cache's copy, its pitch left transparent
-  // (FieldBackground::pitch_transparent). One pass (shaders/heatmap_under.frag) instead of a
+  // (FieldBackground::pitch_transparent). One pass instead of a
   // composite, its copy and the cached layers' triangles drawn again over it.
   void compose_under(const FieldBackground& background, const ScreenRect& pitch, bool swapped, int fb_height,
                      float scale);
@@ -51,6 +51,9 @@ class HeatmapRenderer {
 
  private:
   void resize(int width, int height);
+  // The colours over the grass into the bound viewport, which shows the screen rectangle
+  // (left, top)-(right, bottom) of a pitch drawn over `pitch` (screen pixels).
+  void draw_over_pitch(float left, float top, float right, float bottom, const ScreenRect& pitch, bool swapped) const;
 
   // Uniform locations, looked up once, in the order of the constructor's list.
   enum class Uniform {
@@ -64,7 +67,6 @@ class HeatmapRenderer {
   GLuint colour_texture_ = 0;  // attachment 1: its colour
   GLuint fbo_ = 0;
   GLuint composite_program_ = 0;
-  GLuint under_program_ = 0;  // compose_under's: pitch_quad.vert + heatmap_under.frag
   GLuint composite_texture_ = 0;
   GLuint composite_fbo_ = 0;
   int composite_width_ = 0, composite_height_ = 0;
