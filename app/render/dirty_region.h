@@ -54,9 +54,11 @@ void take_snapshot(const ImDrawData& data, const FieldBackground& background, in
 
 // The rectangles to redraw to turn `before`'s picture into `after`'s (empty: nothing changed),
 // at most `max_rects` of them, or none at all when only a full redraw is safe. `font` is the
-// one texture whose content is known not to change between frames.
+// one texture whose content is known not to change between frames. 16: with llvmpipe on one
+// thread the pixels cost more than the triangles drawn again in a second rectangle (playing
+// at 1x: 8 rectangles 86 k pixels, 16 rectangles 43 k; BENCHMARKS.md "App: window CPU").
 std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before, const FrameSnapshot& after,
-                                                     ImTextureID font, std::size_t max_rects = 8);
+                                                     ImTextureID font, std::size_t max_rects = 16);
 
 // Joins rectangles that overlap or nearly touch, then the pairs whose union adds the least
 // area, until at most `max_rects` are left.
