@@ -15,16 +15,20 @@ void scissor_to(const PixelRect& r, int framebuffer_height) {
   glScissor(r.x0, framebuffer_height - r.y1, r.x1 - r.x0, r.y1 - r.y0);
 }
 
-// clear_field_background's two clears, inside `rect` only.
+// clear_field_background's two clears, inside `rect` only; a rectangle on the pitch needs
+// only the grass one (each scissored clear is a draw of its own in Mesa, with its own state,
+// on the window's thread).
 void clear_background_in(const FieldBackground& bg, const PixelRect& rect, int framebuffer_height) {
   glEnable(GL_SCISSOR_TEST);
-  scissor_to(rect, framebuffer_height);
-  glClearColor(kFieldMargin[0], kFieldMargin[1], kFieldMargin[2], 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
   const PixelRect grass = intersection(
       {static_cast<int>(std::lround(bg.x0)), static_cast<int>(std::lround(bg.y0)), static_cast<int>(std::lround(bg.x1)),
        static_cast<int>(std::lround(bg.y1))},
       rect);
+  if (grass != rect) {
+    scissor_to(rect, framebuffer_height);
+    glClearColor(kFieldMargin[0], kFieldMargin[1], kFieldMargin[2], 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
   if (!grass.empty()) {
     scissor_to(grass, framebuffer_height);
     glClearColor(kFieldGrass[0], kFieldGrass[1], kFieldGrass[2], 1.0f);
