@@ -1,5 +1,6 @@
 #include "monitor/packed_show_decoder.h"
 
+#include <array>
 #include <cstdint>
 #include <cstring>
 
@@ -114,11 +115,12 @@ struct Cursor {
 // encode_fixed's integer (value * 10^digits), read off the text: same result, since the
 // text's value is exactly m / 10^digits and the general path parses it correctly rounded.
 [[gnu::always_inline]] inline bool fixed(const Decimal& d, int digits, std::uint8_t* dst) {
-  if (d.frac > digits) return false;
-  const auto m = static_cast<std::int64_t>(d.mantissa * kPow10i[digits - d.frac]);
-  if (m > kMax24) return false;
-  detail::put24(dst, d.neg ? (m == 0 ? detail::kNegativeZero : static_cast<std::int32_t>(-m))
-                           : static_cast<std::int32_t>(m));
+  const auto m = static_cast<std::int64_t>(d.mantissa * kPow10i[(digits - d.frac) & 7]);
+  if ((d.frac > digits) | (m > kMax24)) return false;
+  // -m if negative, and -0 as its own code; selects, not branches (the sign is random).
+  const auto neg = static_cast<std::int32_t>(d.neg);
+  const std::int32_t v = (static_cast<std::int32_t>(m) ^ -neg) + neg;
+  detail::put24(dst, (neg & (m == 0)) ? detail::kNegativeZero : v);
   return true;
 }
 
@@ -228,14 +230,24 @@ bool read_player(Cursor& c, detail::PackedPlayer& q, PlayerAttrs& a, std::int32_
   return c.lit("))");
 }
 
-// Every counter within 0..255 above its base (no early exit: the loop vectorises). The
-// counters are 0..9999999 and a base any int32, so their difference taken unsigned is at
-// most 255 exactly when it is 0..255.
-bool counters_fit(const detail::CounterBase& counters, const detail::CounterBase& base) {
+// Every show's counters, all players' in a row, and their offsets from a base.
+constexpr int kAllCounters = kSlots * kCounters;
+using FlatCounters = std::array<std::int32_t, kAllCounters>;
+static_assert(sizeof(FlatCounters) == sizeof(detail::CounterBase));
+
+// The offsets of `counters` from `base` as bytes; true when each is within 0..255. One pass
+// with no early exit, so it vectorises: the counters are 0..9999999 and a base any int32,
+// so a difference taken unsigned is at most 255 exactly when it is 0..255.
+bool counter_offsets(const FlatCounters& counters, const detail::CounterBase& base_rows,
+                     std::uint8_t (&offsets)[kAllCounters]) {
+  FlatCounters base;
+  std::memcpy(base.data(), &base_rows, sizeof(base));
   std::uint32_t out_of_range = 0;
-  for (int s = 0; s < kSlots; ++s)
-    for (int c = 0; c < kCounters; ++c)
-      out_of_range |= (static_cast<std::uint32_t>(counters[s][c]) - static_cast<std::uint32_t>(base[s][c])) > 255u;
+  for (int i = 0; i < kAllCounters; ++i) {
+    const std::uint32_t d = static_cast<std::uint32_t>(counters[i]) - static_cast<std::uint32_t>(base[i]);
+    out_of_range |= d > 255u;
+    offsets[i] = static_cast<std::uint8_t>(d);
+  }
   return out_of_range == 0;
 }
 
@@ -253,10 +265,11 @@ bool decode_log_show_packed(std::string_view line, detail::ShowStore& store, Pac
       !c.space_decimal(d) || !fixed(d, 4, out.ball + 9) || !c.lit(')'))
     return false;
   PlayerAttrs attrs[kSlots];
-  detail::CounterBase counters;
+  FlatCounters counters;
   for (int s = 0; s < kSlots; ++s) {
     c.make_room();
-    if (!c.lit(kOpenings.slot[s]) || !read_player(c, out.players[s], attrs[s], counters[s].data())) return false;
+    if (!c.lit(kOpenings.slot[s]) || !read_player(c, out.players[s], attrs[s], counters.data() + s * kCounters))
+      return false;
   }
   if (!c.lit(')')) return false;
   while (c.p < c.limit && (*c.p == ' ' || *c.p == '\t' || *c.p == '\r' || *c.p == '\n' || *c.p == '\0')) ++c.p;
@@ -269,16 +282,17 @@ bool decode_log_show_packed(std::string_view line, detail::ShowStore& store, Pac
     out.players[s].attrs[1] = static_cast<std::uint8_t>(index >> 8);
   }
   const std::size_t n = store.counter_bases.size();
-  if (n > 0 && counters_fit(counters, store.counter_bases[n - 1])) {
+  std::uint8_t offsets[kAllCounters];
+  if (n > 0 && counter_offsets(counters, store.counter_bases[n - 1], offsets)) {
     out.counter_base = static_cast<std::uint16_t>(n - 1);
   } else {
-    if (n >= 65535 || !store.counter_bases.push_back(counters)) return false;
+    detail::CounterBase base;
+    std::memcpy(&base, counters.data(), sizeof(base));
+    if (n >= 65535 || !store.counter_bases.push_back(base)) return false;
     out.counter_base = static_cast<std::uint16_t>(n);
+    counter_offsets(counters, store.counter_bases[n], offsets);  // all zero
   }
-  const detail::CounterBase& base = store.counter_bases[out.counter_base];
-  for (int s = 0; s < kSlots; ++s)
-    for (int k = 0; k < kCounters; ++k)
-      out.players[s].counters[k] = static_cast<std::uint8_t>(counters[s][k] - base[s][k]);
+  for (int s = 0; s < kSlots; ++s) std::memcpy(out.players[s].counters, offsets + s * kCounters, kCounters);
   return true;
 }
 

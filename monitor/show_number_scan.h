@@ -1,8 +1,9 @@
 #pragma once
 // The numbers of a show line in the server's log layout, read straight off the text as the
 // packed show decoder needs them: naturals (1..7 digits) and decimals [-]I[.F] (1..7 digits
-// each), each ended by ' ' or ')'. The caller guarantees 16 readable bytes at every `p`
-// (the decoder pads the end of its line), so nothing here checks bounds.
+// each), each ended by ' ' or ')'. The caller guarantees 32 readable bytes at every `p`
+// (the decoder pads the end of its line), so nothing here checks bounds. Whether a number
+// has a sign or a fraction is data, not control flow: no branch on either mispredicts.
 //
 // Decimals have a SIMD form (SSE4.1: one 16-byte load, the digits gathered by one shuffle,
 // summed by multiply-adds) chosen at compile time, and a scalar form (8 bytes at a time,
@@ -47,13 +48,13 @@ inline std::uint64_t digits_value(std::uint64_t w, int n) {
           (((v >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >> 32;
 }
 
-inline bool ends_atom(char c) { return c == ' ' || c == ')'; }
+inline bool ends_atom(char c) { return (c == ' ') | (c == ')'); }
 
 // 1..7 digits then ' ' or ')': their count (0: not so), the value in v.
 [[gnu::always_inline]] inline int natural(const char* p, std::uint64_t& v) {
   const std::uint64_t w = load8(p);
   const int n = std::countr_zero(non_digits(w)) >> 3;  // no non-digit gives 8: too long
-  if (n == 0 || n == 8 || !ends_atom(p[n])) return 0;
+  if ((n == 0) | (n == 8) | !ends_atom(p[n])) return 0;
   v = digits_value(w, n);
   return n;
 }
@@ -112,15 +113,12 @@ inline constexpr GatherTable kGather{};
   const __m128i is_digit = _mm_cmpeq_epi8(_mm_min_epu8(values, _mm_set1_epi8(9)), values);
   const unsigned digits = static_cast<unsigned>(_mm_movemask_epi8(is_digit));
   const int n = std::countr_zero(~digits);  // digits has 16 bits: n <= 16
-  if (n == 0 || n >= 8) return 0;
-  int frac = 0;
-  int taken = n;
-  if (q[n] == '.') {
-    frac = std::countr_zero(~(digits >> (n + 1)));
-    if (frac == 0 || frac >= 8) return 0;
-    taken += frac + 1;
-  }
-  if (!ends_atom(q[taken])) return 0;
+  // With a '.', the digits after it; the token's length either way.
+  const bool has_dot = q[n] == '.';
+  const int after_dot = std::countr_zero(~(digits >> (n + 1)));
+  const int frac = has_dot ? after_dot : 0;
+  const int taken = has_dot ? n + 1 + after_dot : n;
+  if ((n == 0) | (n >= 8) | (has_dot & ((after_dot == 0) | (after_dot >= 8))) | !ends_atom(q[taken])) return 0;
   // Right-aligned digits, then pairs, quads, eights: two 8-digit halves.
   const __m128i gathered = _mm_shuffle_epi8(
       values, _mm_load_si128(reinterpret_cast<const __m128i*>(detail::kGather.lanes[n * 8 + frac])));
