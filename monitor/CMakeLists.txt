@@ -17,6 +17,7 @@ add_library(fieldlens_monitor STATIC
   binary_monitor.cpp
   binary_log_reader.cpp
   packed_show_decoder.cpp
+  show_line_tokens.cpp
 )
 # --- monitor live: append the live client's sources below with target_sources ---
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "monitor/show_line_tokens.h"
 #include "monitor/show_number_scan.h"
 
 namespace monitor {
@@ -20,14 +21,6 @@ constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
 constexpr std::int64_t kMax24 = (1 << 23) - 1;  // compact_show.cpp's fixed-point range
 constexpr std::int64_t kMax21 = (1 << 20) - 1;  // and its 24-bit decimal's mantissa
 
-// How far one step of the decoder (the header with the ball, or one player) can read from
-// where it starts, whatever the text: it takes at most ~45 tokens, each at most 17 bytes
-// (7 digits a part), and looks at most 16 bytes ahead: under 800. With more than this left
-// in the line a step reads in place; the rest of a line is first copied, zero-padded, so
-// the number readers never need a bounds check.
-constexpr std::ptrdiff_t kStepReach = 1024;
-constexpr std::size_t kPadding = 64;
-
 // An 8-byte pattern: the bytes of `s` and which of them count.
 struct Pattern {
   std::uint64_t bytes = 0, mask = 0;
@@ -42,74 +35,51 @@ constexpr Pattern pattern_of(const char* s, int length) {
   p.length = length;
   return p;
 }
+template <std::size_t N>
+constexpr Pattern pattern_of(const char (&s)[N]) {
+  static_assert(N - 1 <= 8);
+  return pattern_of(s, N - 1);
+}
 
-// " ((l 1)" .. " ((r 11)": each player's opening, one compare.
-struct PlayerOpenings {
-  Pattern slot[kSlots];
-  constexpr PlayerOpenings() {
-    for (int s = 0; s < kSlots; ++s) {
-      const int unum = s % model::kMaxPlayersPerSide + 1;
-      char text[8] = {' ', '(', '(', s < model::kMaxPlayersPerSide ? 'l' : 'r', ' ', 0, 0, 0};
-      int n = 5;
-      if (unum >= 10) text[n++] = static_cast<char>('0' + unum / 10);
-      text[n++] = static_cast<char>('0' + unum % 10);
-      text[n++] = ')';
-      slot[s] = pattern_of(text, n);
+// "1" .. "11": each player's unum as written.
+struct UnumTexts {
+  Pattern unum[model::kMaxPlayersPerSide + 1];
+  constexpr UnumTexts() {
+    for (int u = 1; u <= model::kMaxPlayersPerSide; ++u) {
+      const char text[2] = {static_cast<char>(u >= 10 ? '0' + u / 10 : '0' + u), static_cast<char>('0' + u % 10)};
+      unum[u] = u >= 10 ? pattern_of(text, 2) : pattern_of(text, 1);
     }
   }
 };
-constexpr PlayerOpenings kOpenings{};
+constexpr UnumTexts kUnums{};
 
-struct Cursor {
-  const char* p;
-  const char* limit;  // one past the line's last byte
-  bool in_tail = false;
-  char tail[kStepReach + kPadding];
+// The tokens of one line, read by index: the token and the separators before it.
+struct Walk {
+  const ShowLineTokens& tokens;
+  const char* text = tokens.text();
 
-  explicit Cursor(std::string_view line) : p(line.data()), limit(line.data() + line.size()) {}
-
-  // Before each step: near the end, go on in a zero-padded copy of the rest.
-  void make_room() {
-    if (in_tail || limit - p >= kStepReach) return;
-    const auto n = static_cast<std::size_t>(limit - p);
-    if (n > 0) std::memcpy(tail, p, n);
-    std::memset(tail + n, 0, kPadding);
-    p = tail;
-    limit = tail + n;
-    in_tail = true;
+  int length(int t) const { return tokens.end(t) - tokens.begin(t); }
+  const char* at(int t) const { return text + tokens.begin(t); }
+  // The separators between token t - 1 and token t are exactly `want`.
+  [[gnu::always_inline]] bool before(int t, const Pattern& want) const {
+    const int from = tokens.end(t - 1);
+    return tokens.begin(t) - from == want.length && (show_number::load8(text + from) & want.mask) == want.bytes;
   }
-
-  [[gnu::always_inline]] bool lit(char c) {
-    if (*p != c) return false;
-    ++p;
-    return true;
+  [[gnu::always_inline]] bool space_before(int t) const {
+    const int from = tokens.end(t - 1);
+    return tokens.begin(t) - from == 1 && text[from] == ' ';
   }
-  [[gnu::always_inline]] bool lit(const Pattern& want) {
-    if ((show_number::load8(p) & want.mask) != want.bytes) return false;
-    p += want.length;
-    return true;
+  [[gnu::always_inline]] bool is(int t, const Pattern& want) const {
+    return length(t) == want.length && (show_number::load8(at(t)) & want.mask) == want.bytes;
   }
-  template <std::size_t N>
-  [[gnu::always_inline]] bool lit(const char (&s)[N]) {
-    static_assert(N - 1 <= 8);
-    return lit(pattern_of(s, N - 1));
+  [[gnu::always_inline]] bool natural(int t, std::uint64_t& v) const {
+    return show_number::natural(at(t), length(t), v);
   }
-  [[gnu::always_inline]] bool natural(std::uint64_t& v) {
-    const int n = show_number::natural(p, v);
-    p += n;
-    return n > 0;
+  [[gnu::always_inline]] bool decimal(int t, Decimal& d) const {
+    return show_number::decimal(at(t), length(t), d);
   }
-  [[gnu::always_inline]] bool decimal(Decimal& d) {
-    const int n = show_number::decimal(p, d);
-    p += n;
-    return n > 0;
-  }
-  [[gnu::always_inline]] bool space_decimal(Decimal& d) {
-    if (*p != ' ') return false;
-    const int n = show_number::decimal(p + 1, d);
-    p += n + 1;
-    return n > 0;
-  }
+  // " number" as token t.
+  [[gnu::always_inline]] bool space_decimal(int t, Decimal& d) const { return space_before(t) && decimal(t, d); }
 };
 
 // encode_fixed's integer (value * 10^digits), read off the text: same result, since the
@@ -144,90 +114,108 @@ double to_double(const Decimal& d) {
   return d.neg ? -x : x;
 }
 
-// 0x + 1..6 hex digits, then ' ' (parse_state_word's value, small enough to pack).
-bool state_word(Cursor& c, std::uint8_t* dst) {
-  if (!c.lit("0x")) return false;
+// 0x + 1..6 hex digits (parse_state_word's value, small enough to pack).
+bool state_word(const Walk& w, int t, std::uint8_t* dst) {
+  const int n = w.length(t) - 2;
+  const char* p = w.at(t);
+  if (n < 1 || n > 6 || p[0] != '0' || p[1] != 'x') return false;
   std::uint32_t v = 0;
-  int n = 0;
-  for (; n < 7; ++n, ++c.p) {  // a zero byte (the padding) ends it
-    const unsigned ch = static_cast<unsigned char>(*c.p);
+  for (int i = 2; i < n + 2; ++i) {
+    const unsigned ch = static_cast<unsigned char>(p[i]);
     unsigned digit = 0;
     if (ch - '0' < 10u) digit = ch - '0';
     else if ((ch | 0x20u) - 'a' < 6u) digit = (ch | 0x20u) - 'a' + 10;
-    else break;
+    else return false;
     v = v * 16 + digit;
   }
-  if (n == 0 || n == 7 || v > 0xFFFFFFu) return false;
   detail::put24(dst, static_cast<std::int32_t>(v));
-  return *c.p == ' ';
+  return true;
 }
 
-// One player after "((l 1)" / "((r 1)": everything up to and with its closing ')'.
-bool read_player(Cursor& c, detail::PackedPlayer& q, PlayerAttrs& a, std::int32_t* counters) {
+constexpr Pattern kLeft = pattern_of("l"), kRight = pattern_of("r");
+constexpr Pattern kFirstOpening = pattern_of(") (("), kOpening = pattern_of(")) (("), kCloseOpen = pattern_of(") (");
+
+// Player slot s from its token t (the side's "l" / "r") to its last counter; t is left at
+// the token after it. Past the line's tokens every token reads as empty, so nothing matches.
+bool read_player(const Walk& w, int& t, int s, detail::PackedPlayer& q, PlayerAttrs& a, std::int32_t* counters) {
+  const bool right = s >= model::kMaxPlayersPerSide;
   std::uint64_t type = 0;
-  if (!c.lit(' ') || !c.natural(type) || type > 1000000) return false;
-  a.type_id = static_cast<std::int32_t>(type);
-  if (!c.lit(' ') || !state_word(c, q.state)) return false;
-  Decimal d;
-  if (!c.space_decimal(d) || !fixed(d, 4, q.pos) || !c.space_decimal(d) || !fixed(d, 4, q.pos + 3) ||
-      !c.space_decimal(d) || !fixed(d, 4, q.vel) || !c.space_decimal(d) || !fixed(d, 4, q.vel + 3) ||
-      !c.space_decimal(d) || !fixed(d, 3, q.body) || !c.space_decimal(d) || !fixed(d, 3, q.neck))
+  if (!w.before(t, s == 0 ? kFirstOpening : kOpening) || !w.is(t, right ? kRight : kLeft) || !w.space_before(t + 1) ||
+      !w.is(t + 1, kUnums.unum[s % model::kMaxPlayersPerSide + 1]) || !w.before(t + 2, pattern_of(") ")) ||
+      !w.natural(t + 2, type) || type > 1000000 || !w.space_before(t + 3) || !state_word(w, t + 3, q.state))
     return false;
-  if (!c.lit(" (")) {  // the pointing target
-    Decimal x, y;
-    if (!c.space_decimal(x) || !c.space_decimal(y) || !c.lit(" (")) return false;
+  a.type_id = static_cast<std::int32_t>(type);
+  Decimal x, y, vx, vy, body, neck;
+  if (!w.space_decimal(t + 4, x) || !w.space_decimal(t + 5, y) || !w.space_decimal(t + 6, vx) ||
+      !w.space_decimal(t + 7, vy) || !w.space_decimal(t + 8, body) || !w.space_decimal(t + 9, neck) ||
+      !fixed(x, 4, q.pos) || !fixed(y, 4, q.pos + 3) || !fixed(vx, 4, q.vel) || !fixed(vy, 4, q.vel + 3) ||
+      !fixed(body, 3, q.body) || !fixed(neck, 3, q.neck))
+    return false;
+  t += 10;
+  if (w.space_before(t)) {  // the pointing target
+    Decimal px, py;
+    if (!w.decimal(t, px) || !w.space_decimal(t + 1, py)) return false;
     a.has_point = true;
-    a.point_x = to_double(x);
-    a.point_y = to_double(y);
+    a.point_x = to_double(px);
+    a.point_y = to_double(py);
+    t += 2;
   }
   // (v h 90)
-  if (!c.lit("v ")) return false;
-  if (c.lit('h')) a.view_high = true;
-  else if (c.lit('l')) a.view_high = false;
+  Decimal width;
+  if (!w.before(t, pattern_of(" (")) || !w.is(t, pattern_of("v")) || !w.space_before(t + 1)) return false;
+  if (w.is(t + 1, pattern_of("h"))) a.view_high = true;
+  else if (w.is(t + 1, pattern_of("l"))) a.view_high = false;
   else return false;
-  if (!c.space_decimal(d) || !c.lit(") (")) return false;
-  a.view_width_deg = to_double(d);
+  if (!w.space_decimal(t + 2, width) || !w.before(t + 3, kCloseOpen)) return false;
+  a.view_width_deg = to_double(width);
+  t += 3;
   // [(fp d dir)]
-  if (c.lit("fp")) {
+  if (w.is(t, pattern_of("fp"))) {
     Decimal dist, dir;
-    if (!c.space_decimal(dist) || !c.space_decimal(dir) || !c.lit(") (")) return false;
+    if (!w.space_decimal(t + 1, dist) || !w.space_decimal(t + 2, dir) || !w.before(t + 3, kCloseOpen)) return false;
     a.focus_dist = to_double(dist);
     a.focus_dir_deg = to_double(dir);
+    t += 3;
   }
   // (s stamina effort recovery [capacity])
-  Decimal effort, recovery;
-  if (!c.lit('s') || !c.space_decimal(d) || !decimal24(d, q.stamina) || !c.space_decimal(effort) ||
-      !c.space_decimal(recovery))
+  Decimal stamina, effort, recovery;
+  if (!w.is(t, pattern_of("s")) || !w.space_decimal(t + 1, stamina) || !w.space_decimal(t + 2, effort) ||
+      !w.space_decimal(t + 3, recovery) || !decimal24(stamina, q.stamina))
     return false;
   a.effort = to_double(effort);
   a.recovery = to_double(recovery);
-  if (c.lit(' ')) {
-    if (!c.decimal(d) || !decimal24(d, q.capacity)) return false;
+  t += 4;
+  if (w.space_before(t)) {
+    Decimal capacity;
+    if (!w.decimal(t, capacity) || !decimal24(capacity, q.capacity)) return false;
+    ++t;
   } else {
     detail::put24(q.capacity, static_cast<std::int32_t>(static_cast<std::uint32_t>(-1) << 3));
   }
-  if (!c.lit(") (")) return false;
+  if (!w.before(t, kCloseOpen)) return false;
   // [(f side unum)]
   q.attention = 0;
-  if (c.lit("f ")) {
-    const bool right = c.lit('r');
-    if (!right && !c.lit('l')) return false;
+  if (w.is(t, pattern_of("f"))) {
+    const bool to_right = w.is(t + 1, kRight);
     std::uint64_t unum = 0;
-    if (!c.lit(' ') || !c.natural(unum) || unum < 1 || unum > model::kMaxPlayersPerSide || !c.lit(") ("))
+    if (!w.space_before(t + 1) || (!to_right && !w.is(t + 1, kLeft)) || !w.space_before(t + 2) ||
+        !w.natural(t + 2, unum) || unum < 1 || unum > model::kMaxPlayersPerSide || !w.before(t + 3, kCloseOpen))
       return false;
-    q.attention = static_cast<std::uint8_t>(unum | (right ? 0x80 : 0));
+    q.attention = static_cast<std::uint8_t>(unum | (to_right ? 0x80 : 0));
+    t += 3;
   }
   // (c k d t ...): 11 or 12 counters
-  if (!c.lit('c')) return false;
+  if (!w.is(t, pattern_of("c"))) return false;
   int k = 0;
-  while (c.lit(' ')) {
+  for (; k < kCounters && w.space_before(t + 1 + k); ++k) {
     std::uint64_t v = 0;
-    if (k == kCounters || !c.natural(v)) return false;
-    counters[k++] = static_cast<std::int32_t>(v);
+    if (!w.natural(t + 1 + k, v)) return false;
+    counters[k] = static_cast<std::int32_t>(v);
   }
   if (k < 11) return false;
+  t += 1 + k;
   for (; k < kCounters; ++k) counters[k] = 0;
-  return c.lit("))");
+  return true;
 }
 
 // Every show's counters, all players' in a row, and their offsets from a base.
@@ -254,26 +242,33 @@ bool counter_offsets(const FlatCounters& counters, const detail::CounterBase& ba
 }  // namespace
 
 bool decode_log_show_packed(std::string_view line, detail::ShowStore& store, PackedShow& out) {
-  Cursor c(line);
-  c.make_room();
+  while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r' ||
+                           line.back() == '\n' || line.back() == '\0'))
+    line.remove_suffix(1);
+  if (!line.starts_with("(show ")) return false;
+  ShowLineTokens tokens;
+  if (!tokens.cut(line)) return false;
+  const Walk w{tokens};
+  // (show N ((b) x y vx vy): tokens 0 .. 6
   std::uint64_t cycle = 0;
-  if (!c.lit("(show ") || !c.natural(cycle)) return false;
-  out.cycle = static_cast<std::int32_t>(cycle);
-  Decimal d;
-  if (!c.lit(" ((b)") || !c.space_decimal(d) || !fixed(d, 4, out.ball) || !c.space_decimal(d) ||
-      !fixed(d, 4, out.ball + 3) || !c.space_decimal(d) || !fixed(d, 4, out.ball + 6) ||
-      !c.space_decimal(d) || !fixed(d, 4, out.ball + 9) || !c.lit(')'))
+  Decimal bx, by, bvx, bvy;
+  if (tokens.count() < 7 || tokens.begin(1) != 6 || !w.natural(1, cycle) || !w.before(2, pattern_of(" ((")) ||
+      !w.is(2, pattern_of("b")) || !w.before(3, pattern_of(") ")) || !w.decimal(3, bx) ||
+      !w.space_decimal(4, by) || !w.space_decimal(5, bvx) || !w.space_decimal(6, bvy) || !fixed(bx, 4, out.ball) ||
+      !fixed(by, 4, out.ball + 3) || !fixed(bvx, 4, out.ball + 6) || !fixed(bvy, 4, out.ball + 9))
     return false;
+  out.cycle = static_cast<std::int32_t>(cycle);
   PlayerAttrs attrs[kSlots];
   FlatCounters counters;
+  int t = 7;
   for (int s = 0; s < kSlots; ++s) {
-    c.make_room();
-    if (!c.lit(kOpenings.slot[s]) || !read_player(c, out.players[s], attrs[s], counters.data() + s * kCounters))
-      return false;
+    // A player takes at most ~45 tokens: within the slack past the last one.
+    if (t > tokens.count() || !read_player(w, t, s, out.players[s], attrs[s], counters.data() + s * kCounters)) return false;
   }
-  if (!c.lit(')')) return false;
-  while (c.p < c.limit && (*c.p == ' ' || *c.p == '\t' || *c.p == '\r' || *c.p == '\n' || *c.p == '\0')) ++c.p;
-  if (c.p != c.limit) return false;
+  // ... (last counter))) and nothing after it.
+  const int tail = tokens.end(t - 1);
+  if (t != tokens.count() || tokens.size() - tail != 3 || std::memcmp(tokens.text() + tail, ")))", 3) != 0)
+    return false;
   // Only now the dictionaries: a line that does not parse leaves them as they were.
   for (int s = 0; s < kSlots; ++s) {
     std::uint16_t index = 0;

@@ -1,9 +1,10 @@
 #pragma once
 // The numbers of a show line in the server's log layout, read straight off the text as the
 // packed show decoder needs them: naturals (1..7 digits) and decimals [-]I[.F] (1..7 digits
-// each), each ended by ' ' or ')'. The caller guarantees 32 readable bytes at every `p`
-// (the decoder pads the end of its line), so nothing here checks bounds. Whether a number
-// has a sign or a fraction is data, not control flow: no branch on either mispredicts.
+// each). The token's length is known beforehand (show_line_tokens.h found it), so reading one
+// number does not wait for the previous one. The caller guarantees 16 readable bytes at `p`
+// (the tokens' text is a padded copy), so nothing here checks bounds, and that the byte
+// after the token is a separator (not a digit, '-' or '.').
 //
 // Decimals have a SIMD form (SSE4.1: one 16-byte load, the digits gathered by one shuffle,
 // summed by multiply-adds) chosen at compile time, and a scalar form (8 bytes at a time,
@@ -48,40 +49,36 @@ inline std::uint64_t digits_value(std::uint64_t w, int n) {
           (((v >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >> 32;
 }
 
-inline bool ends_atom(char c) { return (c == ' ') | (c == ')'); }
-
-// 1..7 digits then ' ' or ')': their count (0: not so), the value in v.
-[[gnu::always_inline]] inline int natural(const char* p, std::uint64_t& v) {
+// The `length` bytes at p are 1..7 digits: true, their value in v.
+[[gnu::always_inline]] inline bool natural(const char* p, int length, std::uint64_t& v) {
   const std::uint64_t w = load8(p);
-  const int n = std::countr_zero(non_digits(w)) >> 3;  // no non-digit gives 8: too long
-  if ((n == 0) | (n == 8) | !ends_atom(p[n])) return 0;
+  const int n = std::countr_zero(non_digits(w)) >> 3;  // 8: no non-digit in the 8 bytes
+  if ((length < 1) | (length > 7) | (n != length)) return false;
   v = digits_value(w, n);
-  return n;
+  return true;
 }
 
-// [-]I[.F] then ' ' or ')': the bytes it takes (0: not so).
-[[gnu::always_inline]] inline int decimal_scalar(const char* p, Decimal& d) {
+// The `length` bytes at p are [-]I[.F]: true, the number in d.
+[[gnu::always_inline]] inline bool decimal_scalar(const char* p, int length, Decimal& d) {
   const bool neg = *p == '-';
   const char* q = p + neg;
   const std::uint64_t w = load8(q);
   const int n = std::countr_zero(non_digits(w)) >> 3;
-  if (n == 0 || n == 8) return 0;
+  if (n == 0 || n == 8) return false;
   std::uint64_t mantissa = digits_value(w, n);
-  q += n;
   int frac = 0;
-  if (*q == '.') {
-    const std::uint64_t f = load8(++q);
+  if (q[n] == '.') {
+    const std::uint64_t f = load8(q + n + 1);
     frac = std::countr_zero(non_digits(f)) >> 3;
-    if (frac == 0 || frac == 8) return 0;
+    if (frac == 0 || frac == 8) return false;
     constexpr std::uint64_t kPow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
     mantissa = mantissa * kPow10[frac] + digits_value(f, frac);
-    q += frac;
   }
-  if (!ends_atom(*q)) return 0;
+  if (neg + n + (frac > 0) + frac != length) return false;
   d.mantissa = mantissa;
   d.frac = frac;
   d.neg = neg;
-  return static_cast<int>(q - p);
+  return true;
 }
 
 #ifdef FIELDLENS_SHOW_NUMBER_SIMD
@@ -105,40 +102,42 @@ struct GatherTable {
 inline constexpr GatherTable kGather{};
 }  // namespace detail
 
-[[gnu::always_inline]] inline int decimal_simd(const char* p, Decimal& d) {
+[[gnu::always_inline]] inline bool decimal_simd(const char* p, int length, Decimal& d) {
   const bool neg = *p == '-';
   const char* q = p + neg;
+  const int rest = length - neg;  // I, or I.F
   const __m128i text = _mm_loadu_si128(reinterpret_cast<const __m128i*>(q));
   const __m128i values = _mm_sub_epi8(text, _mm_set1_epi8('0'));
   const __m128i is_digit = _mm_cmpeq_epi8(_mm_min_epu8(values, _mm_set1_epi8(9)), values);
-  const unsigned digits = static_cast<unsigned>(_mm_movemask_epi8(is_digit));
+  const auto digits = static_cast<unsigned>(_mm_movemask_epi8(is_digit));
   const int n = std::countr_zero(~digits);  // digits has 16 bits: n <= 16
-  // With a '.', the digits after it; the token's length either way.
-  const bool has_dot = q[n] == '.';
-  const int after_dot = std::countr_zero(~(digits >> (n + 1)));
-  const int frac = has_dot ? after_dot : 0;
-  const int taken = has_dot ? n + 1 + after_dot : n;
-  if ((n == 0) | (n >= 8) | (has_dot & ((after_dot == 0) | (after_dot >= 8))) | !ends_atom(q[taken])) return 0;
+  // Without a '.', the token is I; with one, I '.' F and F all digits.
+  const bool has_dot = n < rest;
+  const int frac = has_dot ? rest - n - 1 : 0;
+  // One test of them all (the forms are data: no branch on them to mispredict).
+  if ((rest > 15) | (n == 0) | (n > 7) | (n > rest) | (frac > 7) | (has_dot & ((frac == 0) | (q[n] != '.'))) |
+      (((~digits >> (n + 1)) & ((1u << (frac & 15)) - 1)) != 0))
+    return false;
   // Right-aligned digits, then pairs, quads, eights: two 8-digit halves.
   const __m128i gathered = _mm_shuffle_epi8(
       values, _mm_load_si128(reinterpret_cast<const __m128i*>(detail::kGather.lanes[n * 8 + frac])));
-  const __m128i pairs = _mm_maddubs_epi16(gathered, _mm_set1_epi16(0x010A));      // 10a + b
-  const __m128i quads = _mm_madd_epi16(pairs, _mm_set1_epi32(0x00010064));        // 100ab + cd
+  const __m128i pairs = _mm_maddubs_epi16(gathered, _mm_set1_epi16(0x010A));  // 10a + b
+  const __m128i quads = _mm_madd_epi16(pairs, _mm_set1_epi32(0x00010064));    // 100ab + cd
   const __m128i packed = _mm_packus_epi32(quads, quads);
-  const __m128i eights = _mm_madd_epi16(packed, _mm_set1_epi32(0x00012710));      // 10000abcd + efgh
+  const __m128i eights = _mm_madd_epi16(packed, _mm_set1_epi32(0x00012710));  // 10000abcd + efgh
   const auto halves = static_cast<std::uint64_t>(_mm_cvtsi128_si64(eights));
   d.mantissa = (halves & 0xFFFFFFFFu) * 100000000u + (halves >> 32);
   d.frac = frac;
   d.neg = neg;
-  return taken + neg;
+  return true;
 }
 #endif
 
-[[gnu::always_inline]] inline int decimal(const char* p, Decimal& d) {
+[[gnu::always_inline]] inline bool decimal(const char* p, int length, Decimal& d) {
 #ifdef FIELDLENS_SHOW_NUMBER_SIMD
-  return decimal_simd(p, d);
+  return decimal_simd(p, length, d);
 #else
-  return decimal_scalar(p, d);
+  return decimal_scalar(p, length, d);
 #endif
 }
 

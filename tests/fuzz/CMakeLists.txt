@@ -9,7 +9,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   set(M ${PROJECT_SOURCE_DIR}/monitor)
   target_sources(fuzz_sexpr_show PRIVATE ${M}/sexpr.cpp ${M}/show_decoder.cpp ${M}/binary_monitor.cpp
                  ${M}/message_decoder.cpp ${M}/fast_show.cpp ${M}/compact_show.cpp ${M}/timeline.cpp
-                 ${M}/show_store.cpp ${M}/packed_show_decoder.cpp)
+                 ${M}/show_store.cpp ${M}/packed_show_decoder.cpp
+                 ${M}/show_line_tokens.cpp)
   target_include_directories(fuzz_sexpr_show PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(fuzz_sexpr_show PRIVATE fieldlens_model Threads::Threads)
   target_compile_options(fuzz_sexpr_show PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -35,7 +36,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   set(M ${PROJECT_SOURCE_DIR}/monitor)
   target_sources(fuzz_binary_monitor PRIVATE ${M}/binary_monitor.cpp ${M}/binary_log_reader.cpp
                  ${M}/sexpr.cpp ${M}/show_decoder.cpp ${M}/message_decoder.cpp ${M}/fast_show.cpp
-                 ${M}/compact_show.cpp ${M}/timeline.cpp ${M}/show_store.cpp ${M}/packed_show_decoder.cpp)
+                 ${M}/compact_show.cpp ${M}/timeline.cpp ${M}/show_store.cpp ${M}/packed_show_decoder.cpp
+                 ${M}/show_line_tokens.cpp)
   target_include_directories(fuzz_binary_monitor PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(fuzz_binary_monitor PRIVATE fieldlens_model Threads::Threads)
   target_compile_options(fuzz_binary_monitor PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -19,6 +19,7 @@ fieldlens_monitor_logs_test(test_gzip_whole test_gzip_whole.cpp)
 fieldlens_monitor_logs_test(test_binary_monitor test_binary_monitor.cpp)
 fieldlens_monitor_logs_test(test_packed_show_decoder test_packed_show_decoder.cpp)
 fieldlens_monitor_logs_test(test_show_number_scan test_show_number_scan.cpp)
+fieldlens_monitor_logs_test(test_show_line_tokens test_show_line_tokens.cpp)
 
 # ---- live monitor client (monitor live helper) ----
 add_library(fieldlens_loopback_server STATIC loopback_server.cpp)
