@@ -171,6 +171,10 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
   const FieldBackground& a = before.background;
   const FieldBackground& b = after.background;
   if (a.x0 != b.x0 || a.y0 != b.y0 || a.x1 != b.x1 || a.y1 != b.y1) return std::nullopt;
+  // The heatmap under the pitch changed (another show, camera, parameter): all of it again.
+  if (a.heatmap_framebuffer != b.heatmap_framebuffer || a.heatmap_generation != b.heatmap_generation ||
+      a.heatmap_width != b.heatmap_width || a.heatmap_height != b.heatmap_height)
+    return std::nullopt;
   if (before.lists.size() != after.lists.size()) return std::nullopt;
   for (const FrameSnapshot* s : {&before, &after})
     for (const DrawListCopy& list : s->lists)

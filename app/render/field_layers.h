@@ -85,6 +85,9 @@ ScreenRect pitch_rect(const view::FieldTransform& transform, const model::FieldG
 // ImGui pixel) map the rectangle to GL's bottom-left origin.
 FieldBackground field_background(const view::FieldTransform& transform, const model::FieldGeometry& field);
 void clear_field_background(const FieldBackground& background, int framebuffer_height, float scale = 1.0f);
+// The heatmap's composite, when the background has one, copied over the pitch rectangle (within
+// the scissor box when the scissor test is on); false when there is none.
+bool copy_heatmap_composite(const FieldBackground& background, int framebuffer_height, float scale = 1.0f);
 // The viridis-like colour the heatmap uses, t in [0, 1] (same polynomial as colormap.frag).
 ImU32 viridis(double t);
 // The gradient overlay's grid: at the centre of each `spacing`-metre cell of the pitch, the

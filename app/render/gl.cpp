@@ -64,6 +64,22 @@ std::string_view shader_source(std::string_view name) {
   throw std::runtime_error("embedded shader not found: shaders/" + std::string(name));
 }
 
+bool copy_heatmap_composite(const FieldBackground& bg, int framebuffer_height, float scale) {
+  if (!bg.heatmap_framebuffer || bg.heatmap_width <= 0 || bg.heatmap_height <= 0) return false;
+  const int x0 = static_cast<int>(std::lround(bg.x0 * scale)), x1 = static_cast<int>(std::lround(bg.x1 * scale));
+  const int y0 = static_cast<int>(std::lround(bg.y0 * scale)), y1 = static_cast<int>(std::lround(bg.y1 * scale));
+  if (x1 <= x0 || y1 <= y0) return false;
+  // Same size in the usual case (scale 1): llvmpipe turns this blit into a copy.
+  GLint previous = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, bg.heatmap_framebuffer);
+  const bool same_size = bg.heatmap_width == x1 - x0 && bg.heatmap_height == y1 - y0;
+  glBlitFramebuffer(0, 0, bg.heatmap_width, bg.heatmap_height, x0, framebuffer_height - y1, x1,
+                    framebuffer_height - y0, GL_COLOR_BUFFER_BIT, same_size ? GL_NEAREST : GL_LINEAR);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));
+  return true;
+}
+
 void clear_field_background(const FieldBackground& bg, int framebuffer_height, float scale) {
   glDisable(GL_SCISSOR_TEST);
   glClearColor(kFieldMargin[0], kFieldMargin[1], kFieldMargin[2], 1.0f);
@@ -79,17 +95,7 @@ void clear_field_background(const FieldBackground& bg, int framebuffer_height, f
     glDisable(GL_SCISSOR_TEST);
     return;
   }
-  if (bg.heatmap_framebuffer && bg.heatmap_width > 0 && bg.heatmap_height > 0) {
-    // Same size in the usual case (scale 1): llvmpipe turns this blit into a copy.
-    GLint previous = 0;
-    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, bg.heatmap_framebuffer);
-    const bool same_size = bg.heatmap_width == x1 - x0 && bg.heatmap_height == y1 - y0;
-    glBlitFramebuffer(0, 0, bg.heatmap_width, bg.heatmap_height, x0, framebuffer_height - y1, x1,
-                      framebuffer_height - y0, GL_COLOR_BUFFER_BIT, same_size ? GL_NEAREST : GL_LINEAR);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));
-    return;
-  }
+  if (copy_heatmap_composite(bg, framebuffer_height, scale)) return;
   glEnable(GL_SCISSOR_TEST);
   glScissor(x0, framebuffer_height - y1, x1 - x0, y1 - y0);
   glClearColor(kFieldGrass[0], kFieldGrass[1], kFieldGrass[2], 1.0f);

@@ -15,9 +15,9 @@ void scissor_to(const PixelRect& r, int framebuffer_height) {
   glScissor(r.x0, framebuffer_height - r.y1, r.x1 - r.x0, r.y1 - r.y0);
 }
 
-// clear_field_background's two clears, inside `rect` only; a rectangle on the pitch needs
-// only the grass one (each scissored clear is a draw of its own in Mesa, with its own state,
-// on the window's thread).
+// clear_field_background's clears (or the heatmap's copy), inside `rect` only; a rectangle on
+// the pitch needs only the grass one (each scissored clear is a draw of its own in Mesa, with its
+// own state, on the window's thread).
 void clear_background_in(const FieldBackground& bg, const PixelRect& rect, int framebuffer_height) {
   glEnable(GL_SCISSOR_TEST);
   const PixelRect grass = intersection(
@@ -31,8 +31,10 @@ void clear_background_in(const FieldBackground& bg, const PixelRect& rect, int f
   }
   if (!grass.empty()) {
     scissor_to(grass, framebuffer_height);
-    glClearColor(kFieldGrass[0], kFieldGrass[1], kFieldGrass[2], 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+    if (!copy_heatmap_composite(bg, framebuffer_height)) {  // the heatmap lies where the grass would
+      glClearColor(kFieldGrass[0], kFieldGrass[1], kFieldGrass[2], 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
   }
   glDisable(GL_SCISSOR_TEST);
 }

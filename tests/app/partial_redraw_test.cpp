@@ -197,5 +197,40 @@ TEST(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
   EXPECT_TRUE(partial->last_drawn_rects().empty());
 }
 
+// With the heatmap on (the window's path: no static field cache), a show's step changes the
+// heatmap under the whole pitch, so it is redrawn whole; a change over an unchanged heatmap (the
+// stamina bars) redraws only its rectangles, over the heatmap's copy, not the grass.
+TEST(PartialRedraw, WithTheHeatmapOnTheFramesAreTheWholeRedrawsPixels) {
+  std::string error;
+  auto whole = headless::HeadlessRenderer::create(640, 400, error);
+  if (!whole) GTEST_SKIP() << "no headless EGL here: " << error;
+  auto partial = headless::HeadlessRenderer::create(640, 400, error);
+  ASSERT_TRUE(partial) << error;
+  whole->renderer().use_static_field_cache(false);
+  partial->renderer().use_static_field_cache(false);
+  partial->set_partial_redraw(true);
+  const monitor::LoadResult sample = view::load_sample();
+  const view::TimelineSource source(sample.timeline);
+  render::FrameStatus status;
+  view::ViewState a;
+  a.overlays.set(view::Overlay::Heatmap, true);
+  a.selected = model::PlayerRef{model::Side::Left, 9};
+  view::ViewState b = a;
+  whole->render(a, source, status, 2);
+  partial->render(b, source, status, 2);
+  const long frame_area = 640L * 400L;
+  for (int step = 1; step <= 4; ++step) {
+    if (step <= 2) a.current = b.current = static_cast<std::size_t>(step);  // the heatmap changes
+    else a.show_stamina = b.show_stamina = step == 3;                       // only the bars do
+    whole->frame(a, source, status);
+    partial->frame(b, source, status);
+    long drawn = 0;
+    for (const PixelRect& r : partial->last_drawn_rects()) drawn += r.area();
+    if (step <= 2) EXPECT_EQ(drawn, frame_area) << "step " << step;
+    else EXPECT_LT(drawn, frame_area / 4) << "step " << step;
+    ASSERT_TRUE(whole->read_pixels().rgba == partial->read_pixels().rgba) << "step " << step << " differs";
+  }
+}
+
 }  // namespace
 }  // namespace fieldlens
