@@ -146,18 +146,25 @@ TEST(DirtyRegion, ScissorBoxIsWhatTheOpenGl3BackendCuts) {
   EXPECT_TRUE(render::scissor_box(ImVec4(10, 10, 10, 50), 100).empty());
 }
 
+// Drawn as the window draws: no static field cache, and with `partial`, each frame only
+// where it changed.
+std::unique_ptr<headless::HeadlessRenderer> window_like_renderer(bool partial, std::string& error) {
+  auto r = headless::HeadlessRenderer::create(640, 400, error);
+  if (!r) return r;
+  r->renderer().use_static_field_cache(false);
+  r->set_partial_redraw(partial);
+  return r;
+}
+
 // The window's case: the sample played show by show (players, ball, scoreboard, timeline
 // cursor and bar, the decision strip's cursor move), a zoom, a selection; each frame drawn
 // over the last only where it changed.
 TEST(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
   std::string error;
-  auto whole = headless::HeadlessRenderer::create(640, 400, error);
+  auto whole = window_like_renderer(false, error);
   if (!whole) GTEST_SKIP() << "no headless EGL here: " << error;
-  auto partial = headless::HeadlessRenderer::create(640, 400, error);
+  auto partial = window_like_renderer(true, error);
   ASSERT_TRUE(partial) << error;
-  whole->renderer().use_static_field_cache(false);
-  partial->renderer().use_static_field_cache(false);
-  partial->set_partial_redraw(true);
   const monitor::LoadResult sample = view::load_sample();
   ASSERT_GT(sample.timeline->size(), 30u);
   const auto shared_source = std::make_shared<view::TimelineSource>(sample.timeline);
@@ -202,13 +209,10 @@ TEST(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
 // stamina bars) redraws only its rectangles, over the heatmap's copy, not the grass.
 TEST(PartialRedraw, WithTheHeatmapOnTheFramesAreTheWholeRedrawsPixels) {
   std::string error;
-  auto whole = headless::HeadlessRenderer::create(640, 400, error);
+  auto whole = window_like_renderer(false, error);
   if (!whole) GTEST_SKIP() << "no headless EGL here: " << error;
-  auto partial = headless::HeadlessRenderer::create(640, 400, error);
+  auto partial = window_like_renderer(true, error);
   ASSERT_TRUE(partial) << error;
-  whole->renderer().use_static_field_cache(false);
-  partial->renderer().use_static_field_cache(false);
-  partial->set_partial_redraw(true);
   const monitor::LoadResult sample = view::load_sample();
   const view::TimelineSource source(sample.timeline);
   render::FrameStatus status;

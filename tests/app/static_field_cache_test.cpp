@@ -3,7 +3,6 @@
 // would look different (here: a zoom), not when only the players move.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 
 #include "app/headless/headless_renderer.h"
 #include "app/headless/image.h"
@@ -15,28 +14,31 @@
 namespace fieldlens {
 namespace {
 
-struct Frames {
-  std::unique_ptr<headless::HeadlessRenderer> renderer;
-  view::ViewState view;
-  render::FrameStatus status;
-};
-
 std::unique_ptr<headless::HeadlessRenderer> make(bool cached, std::string& error) {
   auto r = headless::HeadlessRenderer::create(640, 400, error);
   if (r) r->renderer().use_static_field_cache(cached);
   return r;
 }
 
-TEST(StaticFieldCache, SamePixelsAsDrawingThePitchEachFrameAndRedrawnOnlyWhenThePitchChanges) {
-  std::string error;
-  auto cached = make(true, error);
-  if (!cached) GTEST_SKIP() << "no headless EGL here: " << error;
-  auto direct = make(false, error);
-  ASSERT_TRUE(direct) << error;
+// Two renderers of the bundled sample, one with the cache and one without, to compare.
+class StaticFieldCache : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    cached = make(true, error);
+    if (!cached) GTEST_SKIP() << "no headless EGL here: " << error;
+    direct = make(false, error);
+    ASSERT_TRUE(direct) << error;
+    ASSERT_GT(sample.timeline->size(), 60u);
+  }
+
+  std::unique_ptr<headless::HeadlessRenderer> cached, direct;
   const monitor::LoadResult sample = view::load_sample();
-  ASSERT_GT(sample.timeline->size(), 40u);
-  const view::TimelineSource source(sample.timeline);
+  const view::TimelineSource source{sample.timeline};
   render::FrameStatus status;
+};
+
+TEST_F(StaticFieldCache, SamePixelsAsDrawingThePitchEachFrameAndRedrawnOnlyWhenThePitchChanges) {
   status.source_label = "sample";
   view::ViewState a, b;
   a.show_stamina = b.show_stamina = true;
@@ -72,16 +74,7 @@ TEST(StaticFieldCache, SamePixelsAsDrawingThePitchEachFrameAndRedrawnOnlyWhenThe
 // transparent pitch) in one pass: the frames look like those that draw every triangle over the
 // heatmap of each show, and the cache holds still while the shows go by (but for the gradient
 // grid, which turns to the other side when the ball changes hands).
-TEST(StaticFieldCache, PlayingTheHeatmapLaysItUnderTheCachedOverlays) {
-  std::string error;
-  auto cached = make(true, error);
-  if (!cached) GTEST_SKIP() << "no headless EGL here: " << error;
-  auto direct = make(false, error);
-  ASSERT_TRUE(direct) << error;
-  const monitor::LoadResult sample = view::load_sample();
-  ASSERT_GT(sample.timeline->size(), 60u);
-  const view::TimelineSource source(sample.timeline);
-  render::FrameStatus status;
+TEST_F(StaticFieldCache, PlayingTheHeatmapLaysItUnderTheCachedOverlays) {
   view::ViewState a;
   for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) a.overlays.on[i] = true;
   a.selected = model::PlayerRef{model::Side::Left, 9};
@@ -124,16 +117,7 @@ TEST(StaticFieldCache, PlayingTheHeatmapLaysItUnderTheCachedOverlays) {
 // selected player's formation) stays in the cache while the players, the shooter's arc and the
 // trust links are drawn over it: the cache takes the zones in once, then holds still as the
 // shows go by, and the frames look like the uncached ones.
-TEST(StaticFieldCache, PlayingKeepsTheOverlaysThatDoNotMoveCached) {
-  std::string error;
-  auto cached = make(true, error);
-  if (!cached) GTEST_SKIP() << "no headless EGL here: " << error;
-  auto direct = make(false, error);
-  ASSERT_TRUE(direct) << error;
-  const monitor::LoadResult sample = view::load_sample();
-  ASSERT_GT(sample.timeline->size(), 40u);
-  const view::TimelineSource source(sample.timeline);
-  render::FrameStatus status;
+TEST_F(StaticFieldCache, PlayingKeepsTheOverlaysThatDoNotMoveCached) {
   view::ViewState a;
   a.playing = true;  // the renderer does not advance playback itself: the shows are set below
   a.selected = model::PlayerRef{model::Side::Left, 9};
@@ -152,12 +136,8 @@ TEST(StaticFieldCache, PlayingKeepsTheOverlaysThatDoNotMoveCached) {
     const headless::Image without = direct->render(b, source, status, 2);
     ASSERT_EQ(with_cache.rgba.size(), without.rgba.size());
     // Only where a moving line crosses a cached one is the order (so the blend) different.
-    long differ = 0;
-    for (std::size_t k = 0; k < without.rgba.size(); k += 4)
-      differ += std::abs(with_cache.rgba[k] - without.rgba[k]) > 8 ||
-                std::abs(with_cache.rgba[k + 1] - without.rgba[k + 1]) > 8 ||
-                std::abs(with_cache.rgba[k + 2] - without.rgba[k + 2]) > 8;
-    EXPECT_LT(differ, static_cast<long>(without.rgba.size() / 4 / 1000)) << "show " << i;
+    const headless::ImageDiff diff = headless::compare_images(without, with_cache, 8);
+    EXPECT_LT(diff.differing, static_cast<long>(without.rgba.size() / 4 / 1000)) << "show " << i;
   }
   EXPECT_EQ(cached->renderer().static_field()->redraws(), before + 1);  // the players moved, the zones did not
 }
@@ -167,15 +147,7 @@ TEST(StaticFieldCache, PlayingKeepsTheOverlaysThatDoNotMoveCached) {
 // that changes (the show, a what-if edit, the selection, the camera, a parameter, the
 // contour levels, an overlay) draws it again, and every frame has the pixels of a renderer
 // that draws everything each frame.
-TEST(StaticFieldCache, AStillFrameKeepsTheCachedLayersAndAnyChangeRedrawsThem) {
-  std::string error;
-  auto cached = make(true, error);
-  if (!cached) GTEST_SKIP() << "no headless EGL here: " << error;
-  auto direct = make(false, error);
-  ASSERT_TRUE(direct) << error;
-  const monitor::LoadResult sample = view::load_sample();
-  const view::TimelineSource source(sample.timeline);
-  render::FrameStatus status;
+TEST_F(StaticFieldCache, AStillFrameKeepsTheCachedLayersAndAnyChangeRedrawsThem) {
   view::ViewState a;
   for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) a.overlays.on[i] = true;
   a.selected = model::PlayerRef{model::Side::Left, 9};
