@@ -115,19 +115,20 @@ bool ShowLineTokens::cut(std::string_view line) {
   if (size_ > 0) std::memcpy(bytes_, line.data(), line.size());
   // Zeros to the end of the last block and kPadding beyond.
   std::memset(bytes_ + size_, 0, kPadding);
+  int ends = 0;
   std::uint64_t carry = 0;  // 1: the previous block ended inside a token
-  int block = 0;
-  for (int base = 0; base < size_; base += 64, ++block) {
+  for (int base = 0; base < size_; base += 64) {
     if (count_ > kMaxTokens) return false;
     std::uint64_t in_token = ~separator_mask(bytes_ + base);
     if (size_ - base < 64) in_token &= (std::uint64_t{1} << (size_ - base)) - 1;
-    separators_[block] = ~in_token;
-    append_positions(in_token & ~(in_token << 1 | carry), base, begin_, count_);
+    const std::uint64_t before = in_token << 1 | carry;  // bit i: byte i - 1 is in a token
+    append_positions(in_token & ~before, base, begin_, count_);
+    append_positions(~in_token & before, base, end_, ends);
     carry = in_token >> 63;
   }
-  separators_[block] = ~std::uint64_t{0};  // past the end: all separators
+  if (carry) end_[ends++] = static_cast<std::uint16_t>(size_);  // a token up to a 64-byte boundary
   if (count_ > kMaxTokens) return false;
-  for (int t = count_; t < count_ + kSlack; ++t) begin_[t] = static_cast<std::uint16_t>(size_);
+  for (int t = count_; t < count_ + kSlack; ++t) begin_[t] = end_[t] = static_cast<std::uint16_t>(size_);
   return true;
 }
 

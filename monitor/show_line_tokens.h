@@ -2,12 +2,10 @@
 // A show line cut into tokens at its separators (' ', '(', ')') in one pass over 64-byte
 // blocks: each block's separators as a bit mask (AVX-512BW, AVX2 or SSE2 compares, chosen at
 // compile time; a byte loop on other targets), the tokens' starts read off the masks (16 at a
-// time by AVX-512's compress where built) and each end from the mask at its start.
+// time by AVX-512's compress where built), and so are their ends.
 // The packed show decoder then reads each token at a known place, so its many small numbers
 // are decoded side by side instead of each waiting for the previous one's length.
-#include <bit>
 #include <cstdint>
-#include <cstring>
 #include <string_view>
 
 namespace monitor {
@@ -32,21 +30,14 @@ class ShowLineTokens {
   int size() const { return size_; }           // of the line, in bytes
   const char* text() const { return bytes_; }  // the copy: kPadding zero bytes follow it
   // Token t is text()[begin(t)] .. text()[end(t) - 1]; for t in [count, count + kSlack):
-  // begin == end == size(). The end is read off the separator mask at the token's start (no
-  // token this decoder takes is longer than 56 bytes; a longer one reads as 57 or more).
+  // begin == end == size().
   int begin(int t) const { return begin_[t]; }
-  int end(int t) const {
-    const int b = begin_[t];
-    static_assert(std::endian::native == std::endian::little);  // bit i of the mask is in byte i / 8
-    std::uint64_t bits;
-    std::memcpy(&bits, reinterpret_cast<const char*>(separators_) + (b >> 3), 8);
-    return b + std::countr_zero(bits >> (b & 7));
-  }
+  int end(int t) const { return end_[t]; }
 
  private:
   alignas(64) char bytes_[kMaxBytes + kPadding];
-  std::uint64_t separators_[kMaxBytes / 64 + 2];   // bit i: byte i is a separator or past the end
   std::uint16_t begin_[kMaxTokens + kSlack + 64];  // + 64: a block's positions are written in bulk
+  std::uint16_t end_[kMaxTokens + kSlack + 64];
   int count_ = 0, size_ = 0;
 };
 

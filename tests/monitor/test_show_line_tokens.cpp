@@ -49,12 +49,7 @@ void expect_same_tokens(const std::string& text, ShowLineTokens& tokens) {
   ASSERT_EQ(tokens.count(), static_cast<int>(want.size())) << text.size() << " bytes";
   for (int t = 0; t < tokens.count(); ++t) {
     ASSERT_EQ(tokens.begin(t), want[static_cast<std::size_t>(t)].first) << "token " << t;
-    const auto [begin, end] = want[static_cast<std::size_t>(t)];
-    if (end - begin < 57) {
-      ASSERT_EQ(tokens.end(t), end) << "token " << t;
-    } else {  // as documented: a long token reads as 57 bytes or more
-      ASSERT_GE(tokens.end(t) - tokens.begin(t), 57) << "token " << t;
-    }
+    ASSERT_EQ(tokens.end(t), want[static_cast<std::size_t>(t)].second) << "token " << t;
   }
   // Past the last token: empty tokens at the end of the line, and zero bytes after it.
   for (int t = tokens.count(); t < tokens.count() + ShowLineTokens::kSlack; ++t) {
