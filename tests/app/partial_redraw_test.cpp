@@ -156,20 +156,29 @@ std::unique_ptr<headless::HeadlessRenderer> window_like_renderer(bool partial, s
   return r;
 }
 
+// A renderer drawing whole frames and one drawing only what changed, over the bundled sample.
+class PartialRedraw : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    whole = window_like_renderer(false, error);
+    if (!whole) GTEST_SKIP() << "no headless EGL here: " << error;
+    partial = window_like_renderer(true, error);
+    ASSERT_TRUE(partial) << error;
+    ASSERT_GT(sample.timeline->size(), 30u);
+  }
+
+  std::unique_ptr<headless::HeadlessRenderer> whole, partial;
+  const monitor::LoadResult sample = view::load_sample();
+  const std::shared_ptr<view::TimelineSource> shared_source = std::make_shared<view::TimelineSource>(sample.timeline);
+  const view::TimelineSource& source = *shared_source;
+  render::FrameStatus status;
+};
+
 // The window's case: the sample played show by show (players, ball, scoreboard, timeline
 // cursor and bar, the decision strip's cursor move), a zoom, a selection; each frame drawn
 // over the last only where it changed.
-TEST(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
-  std::string error;
-  auto whole = window_like_renderer(false, error);
-  if (!whole) GTEST_SKIP() << "no headless EGL here: " << error;
-  auto partial = window_like_renderer(true, error);
-  ASSERT_TRUE(partial) << error;
-  const monitor::LoadResult sample = view::load_sample();
-  ASSERT_GT(sample.timeline->size(), 30u);
-  const auto shared_source = std::make_shared<view::TimelineSource>(sample.timeline);
-  const view::TimelineSource& source = *shared_source;
-  render::FrameStatus status;
+TEST_F(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
   status.source_label = "sample";
   const auto formations = render::formations_for(view::ViewState{});
   ASSERT_TRUE(formations);
@@ -207,15 +216,7 @@ TEST(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
 // With the heatmap on (the window's path: no static field cache), a show's step changes the
 // heatmap under the whole pitch, so it is redrawn whole; a change over an unchanged heatmap (the
 // stamina bars) redraws only its rectangles, over the heatmap's copy, not the grass.
-TEST(PartialRedraw, WithTheHeatmapOnTheFramesAreTheWholeRedrawsPixels) {
-  std::string error;
-  auto whole = window_like_renderer(false, error);
-  if (!whole) GTEST_SKIP() << "no headless EGL here: " << error;
-  auto partial = window_like_renderer(true, error);
-  ASSERT_TRUE(partial) << error;
-  const monitor::LoadResult sample = view::load_sample();
-  const view::TimelineSource source(sample.timeline);
-  render::FrameStatus status;
+TEST_F(PartialRedraw, WithTheHeatmapOnTheFramesAreTheWholeRedrawsPixels) {
   view::ViewState a;
   a.overlays.set(view::Overlay::Heatmap, true);
   a.selected = model::PlayerRef{model::Side::Left, 9};

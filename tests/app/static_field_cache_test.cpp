@@ -32,6 +32,15 @@ class StaticFieldCache : public ::testing::Test {
     ASSERT_GT(sample.timeline->size(), 60u);
   }
 
+  // How many pixels of the cached frame of `view` are more than 8 off the uncached frame's.
+  long pixels_off_uncached(view::ViewState& view) {
+    view::ViewState same = view;
+    const headless::Image with_cache = cached->render(view, source, status, 2);
+    const headless::Image without = direct->render(same, source, status, 2);
+    return headless::compare_images(without, with_cache, 8).differing;
+  }
+  static constexpr long kFramePixels = 640 * 400;
+
   std::unique_ptr<headless::HeadlessRenderer> cached, direct;
   const monitor::LoadResult sample = view::load_sample();
   const view::TimelineSource source{sample.timeline};
@@ -90,14 +99,9 @@ TEST_F(StaticFieldCache, PlayingTheHeatmapLaysItUnderTheCachedOverlays) {
     const model::Side now = render::defending_side(source.world(i), a.selected);
     defender_changes += now != defending;
     defending = now;
-    const headless::Image with_cache = cached->render(a, source, status, 2);
-    view::ViewState b = a;
-    const headless::Image without = direct->render(b, source, status, 2);
-    ASSERT_EQ(with_cache.rgba.size(), without.rgba.size());
     // The premultiplied cache rounds to 8 bits once more than the direct blend; only where a
     // moving line crosses a cached one is the order (so the blend) different.
-    const headless::ImageDiff diff = headless::compare_images(without, with_cache, 8);
-    EXPECT_LT(diff.differing, static_cast<long>(without.rgba.size() / 4 / 1000)) << "show " << i;
+    EXPECT_LT(pixels_off_uncached(a), kFramePixels / 1000) << "show " << i;
   }
   EXPECT_LT(defender_changes, 3);
   EXPECT_EQ(cached->renderer().static_field()->redraws(), before + defender_changes);
@@ -105,11 +109,7 @@ TEST_F(StaticFieldCache, PlayingTheHeatmapLaysItUnderTheCachedOverlays) {
   a.camera = view::swap_sides(a.camera);
   for (const double zoom : {1.0, 2.5}) {
     a.camera = view::zoom_about(a.camera, cached->renderer().field_viewport(), source.geometry(), {400, 150}, zoom);
-    view::ViewState b = a;
-    const headless::Image with_cache = cached->render(a, source, status, 2);
-    const headless::Image without = direct->render(b, source, status, 2);
-    const headless::ImageDiff diff = headless::compare_images(without, with_cache, 8);
-    EXPECT_LT(diff.differing, static_cast<long>(without.rgba.size() / 4 / 1000)) << "zoom " << zoom;
+    EXPECT_LT(pixels_off_uncached(a), kFramePixels / 1000) << "zoom " << zoom;
   }
 }
 
@@ -131,13 +131,8 @@ TEST_F(StaticFieldCache, PlayingKeepsTheOverlaysThatDoNotMoveCached) {
   EXPECT_EQ(cached->renderer().static_field()->redraws(), before + 1);  // the zones joined it
   for (std::size_t i = 13; i < 40; i += 13) {
     a.current = i;
-    const headless::Image with_cache = cached->render(a, source, status, 2);
-    view::ViewState b = a;
-    const headless::Image without = direct->render(b, source, status, 2);
-    ASSERT_EQ(with_cache.rgba.size(), without.rgba.size());
     // Only where a moving line crosses a cached one is the order (so the blend) different.
-    const headless::ImageDiff diff = headless::compare_images(without, with_cache, 8);
-    EXPECT_LT(diff.differing, static_cast<long>(without.rgba.size() / 4 / 1000)) << "show " << i;
+    EXPECT_LT(pixels_off_uncached(a), kFramePixels / 1000) << "show " << i;
   }
   EXPECT_EQ(cached->renderer().static_field()->redraws(), before + 1);  // the players moved, the zones did not
 }
