@@ -77,6 +77,12 @@ HeatmapRenderer::HeatmapRenderer() {
                            "u_opponent_count", "u_opponents", "u_log_scale", "u_log_min", "u_opacity"})
     uniforms_.push_back(glGetUniformLocation(program_, name));
   composite_program_ = make_composite_program();
+  composite_uv_min_ = glGetUniformLocation(composite_program_, "u_uv_min");
+  composite_uv_max_ = glGetUniformLocation(composite_program_, "u_uv_max");
+  // What never changes is set once: a program keeps its uniforms.
+  glUseProgram(composite_program_);
+  glUniform1i(glGetUniformLocation(composite_program_, "u_colours"), 0);
+  glUniform3f(glGetUniformLocation(composite_program_, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
   glGenVertexArrays(1, &vao_);
 }
 
@@ -234,15 +240,12 @@ void HeatmapRenderer::draw_over_pitch(float left, float top, float right, float 
     v0 = 1 - v0;
     v1 = 1 - v1;
   }
-  const GLuint p = composite_program_;
-  glUseProgram(p);
+  glUseProgram(composite_program_);
   glBindVertexArray(vao_);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, colour_texture_);
-  glUniform1i(glGetUniformLocation(p, "u_colours"), 0);
-  glUniform2f(glGetUniformLocation(p, "u_uv_min"), u0, v0);
-  glUniform2f(glGetUniformLocation(p, "u_uv_max"), u1, v1);
-  glUniform3f(glGetUniformLocation(p, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
+  glUniform2f(composite_uv_min_, u0, v0);
+  glUniform2f(composite_uv_max_, u1, v1);
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 

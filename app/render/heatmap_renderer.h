@@ -67,6 +67,7 @@ class HeatmapRenderer {
   GLuint colour_texture_ = 0;  // attachment 1: its colour
   GLuint fbo_ = 0;
   GLuint composite_program_ = 0;
+  GLint composite_uv_min_ = -1, composite_uv_max_ = -1;
   GLuint composite_texture_ = 0;
   GLuint composite_fbo_ = 0;
   int composite_width_ = 0, composite_height_ = 0;
