@@ -16,13 +16,6 @@
 
 namespace fieldlens::render {
 
-// Framebuffer pixels, top-left origin, half-open: [x0, x1) x [y0, y1).
-struct PixelRect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-  long area() const { return empty() ? 0 : static_cast<long>(x1 - x0) * (y1 - y0); }
-  bool operator==(const PixelRect&) const = default;
-};
 PixelRect bounding(const PixelRect& a, const PixelRect& b);
 PixelRect intersection(const PixelRect& a, const PixelRect& b);
 

@@ -79,6 +79,15 @@ struct FieldBackground {
 struct ScreenRect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels, top-left origin
 };
+// Framebuffer pixels, top-left origin, half-open: [x0, x1) x [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  long area() const { return empty() ? 0 : static_cast<long>(x1 - x0) * (y1 - y0); }
+  bool operator==(const PixelRect&) const = default;
+};
+// The background's pitch rectangle in framebuffer pixels (`scale` of them per ImGui pixel).
+PixelRect pitch_pixels(const FieldBackground& background, float scale = 1.0f);
 // The whole pitch on screen (not clipped to the view).
 ScreenRect pitch_rect(const view::FieldTransform& transform, const model::FieldGeometry& field);
 // Needs the current GL context; `framebuffer_height` and `scale` (framebuffer pixels per

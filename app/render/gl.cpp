@@ -66,8 +66,7 @@ std::string_view shader_source(std::string_view name) {
 
 bool copy_heatmap_composite(const FieldBackground& bg, int framebuffer_height, float scale) {
   if (!bg.heatmap_framebuffer || bg.heatmap_width <= 0 || bg.heatmap_height <= 0) return false;
-  const int x0 = static_cast<int>(std::lround(bg.x0 * scale)), x1 = static_cast<int>(std::lround(bg.x1 * scale));
-  const int y0 = static_cast<int>(std::lround(bg.y0 * scale)), y1 = static_cast<int>(std::lround(bg.y1 * scale));
+  const auto [x0, y0, x1, y1] = pitch_pixels(bg, scale);
   if (x1 <= x0 || y1 <= y0) return false;
   // Same size in the usual case (scale 1): llvmpipe turns this blit into a copy.
   GLint previous = 0;
@@ -84,8 +83,7 @@ void clear_field_background(const FieldBackground& bg, int framebuffer_height, f
   glDisable(GL_SCISSOR_TEST);
   glClearColor(kFieldMargin[0], kFieldMargin[1], kFieldMargin[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  const int x0 = static_cast<int>(std::lround(bg.x0 * scale)), x1 = static_cast<int>(std::lround(bg.x1 * scale));
-  const int y0 = static_cast<int>(std::lround(bg.y0 * scale)), y1 = static_cast<int>(std::lround(bg.y1 * scale));
+  const auto [x0, y0, x1, y1] = pitch_pixels(bg, scale);
   if (x1 <= x0 || y1 <= y0) return;
   if (bg.pitch_transparent) {
     glEnable(GL_SCISSOR_TEST);

@@ -171,8 +171,8 @@ bool HeatmapRenderer::update(const HeatmapInputs& in) {
 }
 
 void HeatmapRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch, bool swapped) {
-  const long x0 = std::lround(bg.x0), x1 = std::lround(bg.x1), y0 = std::lround(bg.y0), y1 = std::lround(bg.y1);
-  const int w = static_cast<int>(std::clamp(x1 - x0, 0L, 8192L)), h = static_cast<int>(std::clamp(y1 - y0, 0L, 8192L));
+  const auto [x0, y0, x1, y1] = pitch_pixels(bg);
+  const int w = std::clamp(x1 - x0, 0, 8192), h = std::clamp(y1 - y0, 0, 8192);
   if (w == 0 || h == 0 || render_count_ == 0) {
     composite_width_ = composite_height_ = 0;
     return;
@@ -208,8 +208,7 @@ void HeatmapRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch
 
 void HeatmapRenderer::compose_under(const FieldBackground& bg, const ScreenRect& pitch, bool swapped, int fb_height,
                                     float scale) {
-  const int x0 = static_cast<int>(std::lround(bg.x0 * scale)), x1 = static_cast<int>(std::lround(bg.x1 * scale));
-  const int y0 = static_cast<int>(std::lround(bg.y0 * scale)), y1 = static_cast<int>(std::lround(bg.y1 * scale));
+  const auto [x0, y0, x1, y1] = pitch_pixels(bg, scale);
   if (x1 <= x0 || y1 <= y0 || render_count_ == 0) return;
   GlStateGuard guard;
   // Under what is there: the cache drew its layers with ImGui's blending onto a transparent

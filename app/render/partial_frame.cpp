@@ -1,7 +1,6 @@
 #include "app/render/partial_frame.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "backends/imgui_impl_opengl3.h"
 
@@ -20,10 +19,7 @@ void scissor_to(const PixelRect& r, int framebuffer_height) {
 // own state, on the window's thread).
 void clear_background_in(const FieldBackground& bg, const PixelRect& rect, int framebuffer_height) {
   glEnable(GL_SCISSOR_TEST);
-  const PixelRect grass = intersection(
-      {static_cast<int>(std::lround(bg.x0)), static_cast<int>(std::lround(bg.y0)), static_cast<int>(std::lround(bg.x1)),
-       static_cast<int>(std::lround(bg.y1))},
-      rect);
+  const PixelRect grass = intersection(pitch_pixels(bg), rect);
   if (grass != rect) {
     scissor_to(rect, framebuffer_height);
     glClearColor(kFieldMargin[0], kFieldMargin[1], kFieldMargin[2], 1.0f);

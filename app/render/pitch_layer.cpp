@@ -92,6 +92,11 @@ FieldBackground field_background(const view::FieldTransform& t, const model::Fie
                          static_cast<float>(hi.y())};
 }
 
+PixelRect pitch_pixels(const FieldBackground& bg, float scale) {
+  const auto px = [scale](float v) { return static_cast<int>(std::lround(v * scale)); };
+  return {px(bg.x0), px(bg.y0), px(bg.x1), px(bg.y1)};
+}
+
 ScreenRect pitch_rect(const view::FieldTransform& t, const model::FieldGeometry& f) {
   const model::Vec2 a = t.to_screen({-f.pitch_length / 2, -f.pitch_width / 2});
   const model::Vec2 b = t.to_screen({f.pitch_length / 2, f.pitch_width / 2});
