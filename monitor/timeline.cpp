@@ -10,6 +10,21 @@ namespace monitor {
 
 using detail::PackedShow;
 
+namespace {
+
+// The sub-step of a show at `cycle` appended after the store's last one (stoppages repeat a
+// cycle: 0, 1, 2, ...); also notes in the store when its cycles stop being in order.
+std::uint16_t next_sub_step(detail::ShowStore& st, int cycle) {
+  const std::size_t n = st.shows.size();
+  if (n == 0) return 0;
+  const PackedShow& prev = st.shows[n - 1];
+  if (cycle < prev.cycle) st.keys_sorted = false;
+  if (prev.cycle != cycle) return 0;
+  return static_cast<std::uint16_t>(prev.sub_step == 0xFFFF ? 0xFFFF : prev.sub_step + 1);
+}
+
+}  // namespace
+
 Timeline::Timeline() : store_(std::make_unique<detail::ShowStore>()) {}
 Timeline::~Timeline() = default;
 
@@ -56,13 +71,7 @@ void Timeline::append_show(const model::WorldState& world) {
   if (index >= decltype(st.shows)::kCapacity) return;  // full: drop (2M shows)
   PackedShow rec{};
   rec.cycle = world.cycle;
-  if (index > 0) {
-    const PackedShow& prev = st.shows[index - 1];
-    if (prev.cycle == world.cycle) {
-      rec.sub_step = static_cast<std::uint16_t>(prev.sub_step == 0xFFFF ? 0xFFFF : prev.sub_step + 1);
-    }
-    if (world.cycle < prev.cycle) st.keys_sorted = false;
-  }
+  rec.sub_step = next_sub_step(st, world.cycle);
   if (!st.pack(world, rec)) {
     rec.flags |= PackedShow::kWhole;
     std::lock_guard lock(st.whole_mutex);
@@ -90,14 +99,7 @@ bool Timeline::append_packed(const detail::PackedShow& show, const detail::ShowS
   PackedShow rec;
   if (!st.import(show, from, map, rec)) return false;
   rec.flags = 0;
-  rec.sub_step = 0;
-  if (index > 0) {
-    const PackedShow& prev = st.shows[index - 1];
-    if (prev.cycle == rec.cycle) {
-      rec.sub_step = static_cast<std::uint16_t>(prev.sub_step == 0xFFFF ? 0xFFFF : prev.sub_step + 1);
-    }
-    if (rec.cycle < prev.cycle) st.keys_sorted = false;
-  }
+  rec.sub_step = next_sub_step(st, rec.cycle);
   // Play mode and teams as the serial decoder would have set them.
   const model::PlayMode mode = own_play_mode ? static_cast<model::PlayMode>(show.play_mode) : current_mode_;
   const std::array<model::Team, 2>& teams = own_teams ? from.teams[show.teams] : current_teams_;
@@ -129,13 +131,7 @@ bool Timeline::append_show_line(std::string_view line) {
   // A log show carries no play mode or teams: the current ones, so no change to note.
   if (!st.teams_of(current_teams_, rec.teams)) return false;
   rec.play_mode = static_cast<std::uint8_t>(mode);
-  if (index > 0) {
-    const PackedShow& prev = st.shows[index - 1];
-    if (prev.cycle == rec.cycle) {
-      rec.sub_step = static_cast<std::uint16_t>(prev.sub_step == 0xFFFF ? 0xFFFF : prev.sub_step + 1);
-    }
-    if (rec.cycle < prev.cycle) st.keys_sorted = false;
-  }
+  rec.sub_step = next_sub_step(st, rec.cycle);
   st.shows.push_back(rec);
   return true;
 }
