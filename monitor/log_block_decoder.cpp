@@ -22,20 +22,21 @@ void LogBlockDecoder::decode(std::string_view block) {
     line.begin = static_cast<std::uint32_t>(at);
     line.length = static_cast<std::uint32_t>(end - at);
     const std::string_view text(base + at, line.length);
-    bool had_pm = false, had_tm = false;
-    detail::PackedShow direct{};
-    if (text.starts_with("(show ") && decode_log_show_packed(text, dictionaries_, direct)) {
-      line.show = static_cast<std::int32_t>(shows_.size());  // no (pm ..) / (tm ..) in this form
-      shows_.push_back(direct);
-    } else if (text.starts_with("(show ") &&
-               fast_decode_show(text, world_, model::PlayMode::Null, no_teams, had_pm, had_tm)) {
+    if (text.starts_with("(show ")) {
+      bool had_pm = false, had_tm = false;
       detail::PackedShow rec{};
-      rec.cycle = world_.cycle;
-      if (dictionaries_.pack(world_, rec)) {
-        line.show = static_cast<std::int32_t>(shows_.size());
-        line.own_play_mode = had_pm;
-        line.own_teams = had_tm;
+      if (decode_log_show_packed(text, dictionaries_, rec)) {
+        line.show = static_cast<std::int32_t>(shows_.size());  // no (pm ..) / (tm ..) in this form
         shows_.push_back(rec);
+      } else if (fast_decode_show(text, world_, model::PlayMode::Null, no_teams, had_pm, had_tm)) {
+        rec = detail::PackedShow{};  // the packed decoder may have filled some of it
+        rec.cycle = world_.cycle;
+        if (dictionaries_.pack(world_, rec)) {
+          line.show = static_cast<std::int32_t>(shows_.size());
+          line.own_play_mode = had_pm;
+          line.own_teams = had_tm;
+          shows_.push_back(rec);
+        }
       }
     }
     lines_.push_back(line);
