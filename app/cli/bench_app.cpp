@@ -8,8 +8,6 @@
 #include <string_view>
 #include <stdexcept>
 
-#include <sys/resource.h>
-
 #include "app/cli/bench_registry.h"
 #include "app/headless/headless_renderer.h"
 #include "app/render/field_layers.h"
@@ -64,18 +62,14 @@ double frames_median(const view::OverlaySet& overlays, Motion motion) {
     next();
     renderer->frame(view, source, status);
   }
-  rusage before{}, after{};
-  getrusage(RUSAGE_SELF, &before);
+  const double cpu0 = process_cpu_ms();
   const double median = median_ms(200, [&] {
     next();
     renderer->frame(view, source, status);
     renderer->finish();
   });
-  getrusage(RUSAGE_SELF, &after);
   // The process's CPU (llvmpipe rasterises on its own threads): steadier than wall on a loaded machine.
-  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
-  const double cpu = seconds(after.ru_utime) - seconds(before.ru_utime) + seconds(after.ru_stime) - seconds(before.ru_stime);
-  std::fprintf(stderr, "  process CPU %.2f ms a frame (201 frames)\n", cpu * 1000.0 / 201);
+  std::fprintf(stderr, "  process CPU %.2f ms a frame (201 frames)\n", (process_cpu_ms() - cpu0) / 201);
   return median;
 }
 
@@ -150,8 +144,7 @@ double frame_playing_partial() {
   for (int i = 0; i < 5; ++i) next();
   constexpr int kFrames = 300;
   long pixels = 0;
-  rusage before{}, after{};
-  getrusage(RUSAGE_SELF, &before);
+  const double cpu0 = process_cpu_ms();
   timespec t0{}, t1{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
   const double median = median_ms(kFrames - 1, [&] {
@@ -159,13 +152,11 @@ double frame_playing_partial() {
     renderer->finish();
     for (const render::PixelRect& r : renderer->last_drawn_rects()) pixels += r.area();
   });
-  getrusage(RUSAGE_SELF, &after);
+  const double cpu_ms = process_cpu_ms() - cpu0;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
   const double main_ms = ((t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) * 1e-6) / kFrames;
-  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
-  const double cpu = seconds(after.ru_utime) - seconds(before.ru_utime) + seconds(after.ru_stime) - seconds(before.ru_stime);
   std::fprintf(stderr, "  process CPU %.2f ms a frame (this thread %.2f ms), %ld pixels redrawn a frame (%d frames)\n",
-               cpu * 1000.0 / kFrames, main_ms, pixels / kFrames, kFrames);
+               cpu_ms / kFrames, main_ms, pixels / kFrames, kFrames);
   return median;
 }
 

@@ -62,12 +62,6 @@ unsigned load_threads() {
   return n >= 1 && n <= static_cast<long>(monitor::kMaxLoadThreads) ? static_cast<unsigned>(n) : 0;
 }
 
-double process_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
-
 struct Timing {
   double wall_ms = 0, cpu_ms = 0;  // medians over the runs; cpu: the whole process (all threads)
 };

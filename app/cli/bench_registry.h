@@ -18,5 +18,7 @@ const std::vector<BenchCase>& bench_cases();
 
 // The median wall time of `repetitions` calls of `body` (after one warm-up call), in ms.
 double median_ms(int repetitions, const std::function<void()>& body);
+// CPU time of the whole process (all threads: llvmpipe's and the loader's too) so far, in ms.
+double process_cpu_ms();
 
 }  // namespace fieldlens::cli
