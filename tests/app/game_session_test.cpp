@@ -9,6 +9,7 @@
 #include "monitor/capture_file.h"
 #include "monitor/rcg_reader.h"
 #include "tests/monitor/loopback_server.h"
+#include "tests/monitor/test_client_support.h"
 
 namespace fieldlens::gui {
 namespace {
@@ -106,9 +107,7 @@ TEST(GameSession, ConnectsWithTheMonitorVersionAskedFor) {
   std::string error;
   ASSERT_TRUE(session.connect("127.0.0.1:" + std::to_string(server.init_endpoint().port), error, 2)) << error;
   EXPECT_TRUE(session.live());
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (session.timeline().size() < 410 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  monitor::testing::wait_until([&] { return session.timeline().size() >= 410; }, std::chrono::seconds(20));
   EXPECT_EQ(session.timeline().size(), 410u);
   EXPECT_EQ(session.timeline().params().player_types.size(), 18u);
   const auto received = server.received();
