@@ -13,6 +13,7 @@ add_library(fieldlens_monitor STATIC
   log_summary.cpp
   fast_show.cpp
   log_block_decoder.cpp
+  piece_crew.cpp
   gzip_whole.cpp
   binary_monitor.cpp
   binary_log_reader.cpp

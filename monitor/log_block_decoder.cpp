@@ -8,9 +8,8 @@
 
 namespace monitor {
 
-void LogBlockDecoder::decode(std::string_view block) {
-  lines_.clear();
-  shows_.clear();
+LogBlockDecoder::Range LogBlockDecoder::decode_more(std::string_view block) {
+  const std::size_t first = lines_.size();
   // Placeholders: a show without (pm ..) / (tm ..) takes the timeline's at append time.
   const std::array<model::Team, 2> no_teams{};
   const char* const base = block.data();
@@ -42,6 +41,7 @@ void LogBlockDecoder::decode(std::string_view block) {
     lines_.push_back(line);
     at = end + 1;
   }
+  return {first, lines_.size()};
 }
 
 }  // namespace monitor

@@ -19,13 +19,16 @@
 #include "monitor/binary_log_reader.h"
 #include "monitor/log_block_decoder.h"
 #include "monitor/message_decoder.h"
+#include "monitor/piece_crew.h"
 
 namespace monitor {
 namespace {
 
 constexpr std::size_t kInflateChunk = 1 << 20;
-// Below this a part is not worth a thread.
+// Below this a piece is not worth sharing.
 constexpr std::size_t kMinPartBytes = 64 << 10;
+// A load on one thread reports progress this often.
+constexpr std::size_t kProgressStep = 1 << 20;
 
 // Cuts the unpacked text into lines and applies each; stops at the first fault.
 class LineFeeder {
@@ -60,34 +63,38 @@ class LineFeeder {
     return true;
   }
 
-  // Lines each ending in '\n': split into parts at line starts, the first read here while
-  // helper threads decode the others, which are then appended in order.
+  // Lines each ending in '\n', cut into pieces at line starts and shared with the helper
+  // threads (piece_crew.h): this thread parses pieces from the front, the helpers decode
+  // pieces from the back; then the helpers' pieces are appended in order.
   bool whole_lines(std::string_view block) {
-    const std::size_t parts = std::min<std::size_t>(threads_, block.size() / kMinPartBytes);
-    if (parts < 2) return serial_lines(block);
-    while (decoders_.size() < parts - 1) decoders_.push_back(std::make_unique<LogBlockDecoder>());
-    // The first part is this thread's, which also appends the others afterwards: give it
-    // 0.9 of an even share (balances two threads on game1, by instruction counts).
-    const std::size_t first = block.size() * 9 / (10 * parts);
-    std::vector<std::string_view> views;
-    std::size_t at = 0;
-    for (std::size_t k = 1; k <= parts; ++k) {
-      std::size_t end = block.size();
-      if (k < parts)
-        end = block.find('\n', std::max(at, first + (block.size() - first) * (k - 1) / (parts - 1))) + 1;
-      views.push_back(block.substr(at, end - at));
-      at = end;
+    if (threads_ < 2 || block.size() < 2 * kMinPartBytes) {
+      while (!block.empty()) {  // in steps, for the progress
+        const std::size_t end =
+            block.size() <= kProgressStep ? block.size() : block.find('\n', kProgressStep) + 1;
+        if (!serial_lines(block.substr(0, end))) return false;
+        block.remove_prefix(end);
+        report_progress();
+      }
+      return true;
     }
-    std::vector<std::thread> helpers;
-    for (std::size_t k = 1; k < parts; ++k)
-      helpers.emplace_back([this, k, &views] { decoders_[k - 1]->decode(views[k]); });
-    const bool ok = serial_lines(views[0]);
-    for (auto& h : helpers) h.join();
-    if (!ok) return false;
-    for (std::size_t k = 1; k < parts; ++k)
-      if (!append_decoded(*decoders_[k - 1], views[k])) return false;
-    return true;
+    if (!crew_) crew_ = std::make_unique<PieceCrew>(threads_ - 1);
+    crew_->start(cut_into_pieces(block, threads_));
+    bool ok = true;
+    for (std::size_t index = 0; ok && crew_->take_front(index);) {
+      ok = serial_lines(crew_->pieces()[index]);
+      report_progress();
+    }
+    const std::size_t first_helper = crew_->wait_for_helpers();
+    for (std::size_t index = first_helper; ok && index < crew_->pieces().size(); ++index) {
+      const PieceCrew::Decoded& d = crew_->decoded(index);
+      ok = append_decoded(*d.decoder, d.lines, crew_->pieces()[index]);
+      report_progress();
+    }
+    return ok;
   }
+
+  // Called with the text bytes done as whole-text loads advance.
+  void on_progress(std::function<void(std::uint64_t)> report) { report_ = std::move(report); }
 
   // The end of input: a last line without newline is still a line.
   bool finish() {
@@ -144,10 +151,15 @@ class LineFeeder {
     return true;
   }
 
-  // A part decoded on a helper thread: packed shows go straight in, the rest as text.
-  bool append_decoded(LogBlockDecoder& decoder, std::string_view part) {
+  void report_progress() {
+    if (report_) report_(offset_);
+  }
+
+  // A piece decoded on a helper thread: packed shows go straight in, the rest as text.
+  bool append_decoded(LogBlockDecoder& decoder, LogBlockDecoder::Range lines, std::string_view part) {
     const auto& shows = decoder.shows();
-    for (const LogBlockDecoder::Line& line : decoder.lines()) {
+    for (std::size_t k = lines.first; k < lines.end; ++k) {
+      const LogBlockDecoder::Line& line = decoder.lines()[k];
       if (line.show >= 0 && timeline_.append_packed(shows[static_cast<std::size_t>(line.show)],
                                                     decoder.dictionaries(), decoder.index_in_timeline(),
                                                     line.own_play_mode, line.own_teams)) {
@@ -196,7 +208,8 @@ class LineFeeder {
   Timeline& timeline_;
   LoadResult& result_;
   unsigned threads_;
-  std::vector<std::unique_ptr<LogBlockDecoder>> decoders_;  // one per helper thread, kept across blocks
+  std::unique_ptr<PieceCrew> crew_;  // the helper threads, started with the first big block
+  std::function<void(std::uint64_t)> report_;
   std::unique_ptr<BinaryLogReader> binary_;  // set once the first bytes say binary (v1, ULG2, ULG3)
   std::string pending_;
   std::uint64_t offset_ = 0;
@@ -428,24 +441,20 @@ unsigned threads_to_use(unsigned asked) {
 // time on two cores: libdeflate ~32 ms CPU for game1, the parse ~120 ms CPU over two threads).
 constexpr double kInflateShare = 0.35;
 
-// The text of a .gz inflated whole, parsed in pieces (each on the threads) with progress.
-void parse_inflated(std::string_view text, std::uint64_t packed_total, LoadResult& result,
-                    unsigned threads, const Progress& progress) {
-  const auto inflated = static_cast<std::uint64_t>(kInflateShare * static_cast<double>(packed_total));
-  if (progress) progress(inflated, packed_total);
+// Text that is all in memory (plain, or a .gz inflated whole) is fed in one go, so the
+// threads share it out once; progress is reported as the loading thread advances, mapped
+// from text bytes into `stored_total` with the first `stored_before` already done.
+void parse_whole_text(std::string_view text, std::uint64_t stored_before, std::uint64_t stored_total,
+                      LoadResult& result, unsigned threads, const Progress& progress) {
   LineFeeder feeder(*result.timeline, result, threads);
-  bool ok = true;
-  for (std::size_t at = 0; ok && at < text.size();) {
-    const std::string_view piece = text.substr(at, kReadStep);
-    at += piece.size();
-    ok = feeder.feed(piece);
-    if (progress && at < text.size())
-      progress(inflated + (packed_total - inflated) * at / text.size(), packed_total);
-  }
-  if (ok) feeder.finish();
-  if (progress) progress(packed_total, packed_total);
+  if (progress && !text.empty())
+    feeder.on_progress([&](std::uint64_t done) {
+      const double share = static_cast<double>(std::min<std::uint64_t>(done, text.size())) / text.size();
+      progress(stored_before + static_cast<std::uint64_t>(share * (stored_total - stored_before)), stored_total);
+    });
+  if (feeder.feed(text)) feeder.finish();
+  if (progress) progress(stored_total, stored_total);
   result.text_bytes = feeder.offset();
-  result.gzip = true;
 }
 
 }  // namespace
@@ -458,10 +467,17 @@ LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline>
   if (is_gzip(bytes)) {
     // Nothing is appended before the inflate succeeds, so a fault can still go the streaming way.
     if (const std::optional<InflatedText> text = inflate_gzip_whole(bytes)) {
-      parse_inflated(text->view(), bytes.size(), result, threads_to_use(threads), progress);
+      const auto inflated = static_cast<std::uint64_t>(kInflateShare * static_cast<double>(bytes.size()));
+      if (progress) progress(inflated, bytes.size());
+      parse_whole_text(text->view(), inflated, bytes.size(), result, threads_to_use(threads), progress);
+      result.gzip = true;
       result.seconds = seconds_since(t0);
       return result;
     }
+  } else {
+    parse_whole_text(bytes, 0, bytes.size(), result, threads_to_use(threads), progress);
+    result.seconds = seconds_since(t0);
+    return result;
   }
   StreamLoader loader(result, threads_to_use(threads));
   const std::uint64_t total = bytes.size();

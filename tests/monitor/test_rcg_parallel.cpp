@@ -3,10 +3,12 @@
 // every fixture log and on cut and corrupted copies of it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "monitor/piece_crew.h"
 #include "monitor/rcg_reader.h"
 #include "test_rcg_util.h"
 
@@ -117,6 +119,60 @@ TEST(RcgParallel, AFaultInAHelpersPartKeepsEveryShowBeforeIt) {
   EXPECT_EQ(parallel.error->byte_offset, line);
   EXPECT_EQ(parallel.timeline->key(parallel.timeline->size() - 1).cycle, 149);
   expect_same_load(serial, parallel, "show 150 broken");
+}
+
+// The text in memory is cut once into pieces shared between the threads: a show broken on
+// the first show line of a piece (mostly the piece's first line), or on the last one before
+// it, faults where the serial load does, whichever thread (front or back) took that piece.
+TEST(RcgParallel, AFaultRightAtOrBeforeACutBetweenPiecesIsFoundTheSame) {
+  FIELDLENS_REQUIRE_FIXTURE("game4_short_v6.rcg.gz");
+  const std::string plain = test::gunzip_file(fixture_path("game4_short_v6.rcg.gz"));
+  int exactly_at_a_cut = 0;
+  for (unsigned threads : {2u, 3u}) {
+    // The cut the loader makes: the whole text up to its last newline.
+    const std::vector<std::string_view> pieces =
+        cut_into_pieces(std::string_view(plain).substr(0, plain.rfind('\n') + 1), threads);
+    ASSERT_GE(pieces.size(), 4u);
+    for (std::size_t k = 1; k < pieces.size(); ++k) {
+      const std::size_t cut = static_cast<std::size_t>(pieces[k].data() - plain.data());
+      const std::size_t first = plain.find("\n(show ", cut - 1) + 1;
+      const std::size_t before = plain.rfind("\n(show ", cut - 2) + 1;
+      ASSERT_LT(first, cut + pieces[k].size());
+      exactly_at_a_cut += first == cut;
+      for (const std::size_t line : {first, before}) {
+        std::string bytes = plain;
+        bytes[bytes.find("((", line) + 2] = 'x';  // "((x) ...": no such object
+        const LoadResult serial = load_rcg_bytes(bytes, {}, 1);
+        ASSERT_TRUE(serial.error);
+        EXPECT_EQ(serial.error->byte_offset, line);
+        expect_same_load(serial, load_rcg_bytes(bytes, {}, threads),
+                         std::to_string(threads) + " threads, piece " + std::to_string(k) +
+                             ", show at byte " + std::to_string(line));
+      }
+    }
+  }
+  EXPECT_GT(exactly_at_a_cut, 0);
+}
+
+// A big text in memory is shared out once, yet progress still advances while it loads.
+TEST(RcgParallel, ProgressAdvancesDuringAWholeTextLoad) {
+  FIELDLENS_REQUIRE_FIXTURE("game1_v6.rcg.gz");
+  const std::string plain = test::gunzip_file(fixture_path("game1_v6.rcg.gz"));
+  for (unsigned threads : {1u, 2u}) {
+    std::vector<std::uint64_t> done;
+    const LoadResult r = load_rcg_bytes(plain, [&](std::uint64_t d, std::uint64_t total) {
+      EXPECT_EQ(total, plain.size());
+      done.push_back(d);
+    }, threads);
+    ASSERT_FALSE(r.error) << r.error->message;
+    ASSERT_FALSE(done.empty());
+    EXPECT_TRUE(std::is_sorted(done.begin(), done.end())) << threads << " threads";
+    EXPECT_EQ(done.back(), plain.size());
+    const auto between = std::count_if(done.begin(), done.end(), [&](std::uint64_t d) {
+      return d > plain.size() / 10 && d < plain.size() * 9 / 10;
+    });
+    EXPECT_GE(between, 10) << threads << " threads";  // steps of at most ~1 MB through 30 MB
+  }
 }
 
 }  // namespace
