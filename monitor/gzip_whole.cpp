@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <new>
+#include <cstdlib>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace monitor {
 namespace {
@@ -34,9 +38,23 @@ struct Decompressor {
   }
 };
 
+// A text of several MB goes into 2 MB-aligned memory marked for transparent huge pages:
+// otherwise each 4 KB page of it is a page fault as inflate first writes it (~7,500 for
+// game1, about half of a cold `fieldlens info` of its .gz, measured with perf stat).
+char* allocate_text(std::size_t size) {
+  constexpr std::size_t kHugePage = 2 << 20;
+  if (size < 2 * kHugePage) return static_cast<char*>(std::malloc(size));
+  const std::size_t rounded = (size + kHugePage - 1) / kHugePage * kHugePage;
+  void* p = std::aligned_alloc(kHugePage, rounded);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (p != nullptr) madvise(p, rounded, MADV_HUGEPAGE);  // only advice: fine if refused
+#endif
+  return static_cast<char*>(p);
+}
+
 // `text` grown to at least `capacity`, keeping its first `used` bytes.
 bool grow(InflatedText& text, std::size_t& capacity, std::size_t wanted, std::size_t used) {
-  std::unique_ptr<char[]> bigger(new (std::nothrow) char[wanted]);
+  std::unique_ptr<char[], InflatedText::Free> bigger(allocate_text(wanted));
   if (!bigger) return false;
   if (used > 0) std::memcpy(bigger.get(), text.bytes.get(), used);
   text.bytes = std::move(bigger);
@@ -45,6 +63,8 @@ bool grow(InflatedText& text, std::size_t& capacity, std::size_t wanted, std::si
 }
 
 }  // namespace
+
+void InflatedText::Free::operator()(char* p) const { std::free(p); }
 
 std::optional<InflatedText> inflate_gzip_whole(std::string_view packed) {
   if (!starts_gzip_member(packed)) return std::nullopt;

@@ -12,7 +12,10 @@
 namespace monitor {
 
 struct InflatedText {
-  std::unique_ptr<char[]> bytes;  // not zero-filled first: inflate writes every byte used
+  struct Free {
+    void operator()(char* p) const;
+  };
+  std::unique_ptr<char[], Free> bytes;  // not zero-filled first: inflate writes every byte used
   std::size_t size = 0;
   std::string_view view() const { return {bytes.get(), size}; }
 };
