@@ -75,10 +75,11 @@ double ms_since_process_start() {
   return (static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9 - static_cast<double>(start_ticks) / hz) * 1000.0;
 }
 
-// One line of the launch trace: wall ms since exec and this thread's CPU ms so far.
+// One line of the launch trace: wall ms since exec and this thread's CPU ms so far (`thread`
+// names the calling thread).
 // Also how long this thread was ready to run but had no core (the 2nd field of
 // /proc/thread-self/schedstat): wall minus CPU minus that is time spent blocked (X replies).
-void trace(bool on, const char* what) {
+void trace(bool on, const char* what, const char* thread = "main thread") {
   if (!on) return;
   timespec cpu{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
@@ -87,8 +88,8 @@ void trace(bool on, const char* what) {
     if (std::fscanf(f, "%llu %llu", &run_ns, &wait_ns) != 2) wait_ns = 0;
     std::fclose(f);
   }
-  std::fprintf(stderr, "startup: %s at %.0f ms (main thread CPU %.0f ms, waiting for a core %.0f ms)\n", what,
-               ms_since_process_start(), static_cast<double>(cpu.tv_sec) * 1000.0 + cpu.tv_nsec * 1e-6,
+  std::fprintf(stderr, "startup: %s at %.0f ms (%s CPU %.0f ms, waiting for a core %.0f ms)\n", what,
+               ms_since_process_start(), thread, static_cast<double>(cpu.tv_sec) * 1000.0 + cpu.tv_nsec * 1e-6,
                static_cast<double>(wait_ns) * 1e-6);
 }
 
@@ -152,7 +153,10 @@ int run_window(const WindowOptions& options) {
   // (together ~250 ms of this thread's CPU: libGL/LLVM loading, the GLX context, shaders).
   GameSession session;
   const auto waker = std::make_shared<LoopWaker>();
-  session.on_loaded([waker] { waker->wake(); });
+  session.on_loaded([waker, trace_startup = options.trace_startup] {
+    trace(trace_startup, "log loaded", "loader thread");
+    waker->wake();
+  });
   std::string error;
   if (!options.connect_host.empty()) {
     if (!session.connect(options.connect_host, error, options.monitor_version)) {
