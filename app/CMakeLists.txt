@@ -96,6 +96,7 @@ add_library(fieldlens_gui STATIC
   gui/glfw_input.cpp
   gui/view_trace.cpp
   gui/driver_preload.cpp
+  gui/compose_cache.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)

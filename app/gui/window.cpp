@@ -19,6 +19,7 @@
 #include "backends/imgui_impl_glfw.h"
 #include "backends/imgui_impl_opengl3.h"
 
+#include "app/gui/compose_cache.h"
 #include "app/gui/driver_preload.h"
 #include "app/gui/game_session.h"
 #include "app/gui/glfw_input.h"
@@ -181,6 +182,7 @@ int run_window(const WindowOptions& options) {
   // playing frames are small, and the hand-offs cost more CPU than they share out
   // (BENCHMARKS.md "App: window CPU, ImGui's X round trips and llvmpipe's threads").
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+  use_compose_cache();  // glfwInit's X input method reads the compiled Compose table from it
   if (!glfwInit()) return 1;
   driver_preload.glfw_ready();
   waker->arm(true);
