@@ -1,6 +1,8 @@
 // The real window under its own Xvfb, driven by X input (XTest): the pointer moves onto a
 // player and clicks it, then Space is pressed; the window's FIELDLENS_TRACE_VIEW lines on
-// stderr say what it selected and whether it plays. Skips when Xvfb or XTest is missing.
+// stderr say what it selected and whether it plays. And File > Open's path box takes typed
+// UTF-8 text, a dead key's Compose sequence included (X's input method, which glfwInit opens).
+// Skips when Xvfb or XTest is missing.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -261,6 +263,103 @@ TEST(WindowXInput, AClickSelectsAPlayerAndSpacePlays) {
     says.until(window, 2, [&] { return *says.playing; });
   }
   EXPECT_TRUE(*says.playing) << "Space did not start playing; the window said:\n" << says.all;
+
+  window.stop();
+  XCloseDisplay(display);
+  xvfb.stop();
+  std::filesystem::remove_all(config);
+}
+
+// A keycode with no key symbol in `display`'s map, above `after`: somewhere to put a key
+// the default (us) layout does not have.
+std::optional<KeyCode> unused_keycode(Display* display, int after) {
+  int min_code = 0, max_code = 0;
+  XDisplayKeycodes(display, &min_code, &max_code);
+  int per_code = 0;
+  KeySym* map = XGetKeyboardMapping(display, static_cast<KeyCode>(min_code), max_code - min_code + 1, &per_code);
+  if (!map) return std::nullopt;
+  std::optional<KeyCode> found;
+  for (int code = std::max(min_code, after + 1); code <= max_code && !found; ++code) {
+    bool empty = true;
+    for (int i = 0; i < per_code; ++i) empty = empty && map[(code - min_code) * per_code + i] == NoSymbol;
+    if (empty) found = static_cast<KeyCode>(code);
+  }
+  XFree(map);
+  return found;
+}
+
+// Press and release; `hold` seconds down (ImGui 1.86 sees keys as up/down state per frame,
+// so Enter and shortcuts must stay down over a frame; typed characters are queued).
+void tap(Display* display, KeyCode code, Child& window, WindowSays& says, double hold) {
+  XTestFakeKeyEvent(display, code, True, CurrentTime);
+  XFlush(display);
+  if (hold > 0) says.until(window, hold, [] { return false; });
+  XTestFakeKeyEvent(display, code, False, CurrentTime);
+  XFlush(display);
+}
+
+TEST(WindowXInput, TheOpenBoxTakesTypedUtf8TextAndADeadKey) {
+  const auto xvfb_path = find_in_path("Xvfb");
+  if (!xvfb_path) GTEST_SKIP() << "no Xvfb in PATH: the window's X input is not tested";
+  const std::filesystem::path config = std::filesystem::path(FIELDLENS_TEST_OUTPUT_DIR) / "window_x_text_config";
+  std::filesystem::remove_all(config);
+  std::filesystem::create_directories(config);
+
+  Child xvfb;
+  ASSERT_TRUE(xvfb.start({*xvfb_path, "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, 3, {}));
+  const auto display_number = xvfb.line(Clock::now() + std::chrono::seconds(10));
+  ASSERT_TRUE(display_number) << "Xvfb did not say its display";
+  const std::string display_name = ":" + *display_number;
+  Display* display = XOpenDisplay(display_name.c_str());
+  ASSERT_NE(display, nullptr) << "cannot open " << display_name;
+  int event_base = 0, error_base = 0, major = 0, minor = 0;
+  if (!XTestQueryExtension(display, &event_base, &error_base, &major, &minor)) {
+    XCloseDisplay(display);
+    GTEST_SKIP() << "Xvfb has no XTest extension";
+  }
+  // Two keys the us layout lacks, mapped before the window reads the map: u with diaeresis
+  // (plain UTF-8) and a dead acute (text only through the input method's Compose table).
+  const std::optional<KeyCode> u_umlaut = unused_keycode(display, 8);
+  ASSERT_TRUE(u_umlaut) << "no free keycode in Xvfb's map";
+  const std::optional<KeyCode> dead_acute = unused_keycode(display, *u_umlaut);
+  ASSERT_TRUE(dead_acute) << "no second free keycode in Xvfb's map";
+  KeySym u_sym = XK_udiaeresis, dead_sym = XK_dead_acute;
+  XChangeKeyboardMapping(display, *u_umlaut, 1, &u_sym, 1);
+  XChangeKeyboardMapping(display, *dead_acute, 1, &dead_sym, 1);
+  XSync(display, False);
+
+  Child window;
+  ASSERT_TRUE(window.start({FIELDLENS_BINARY}, 2,
+                           {"DISPLAY=" + display_name, "XDG_CONFIG_HOME=" + config.string(), "FIELDLENS_TRACE_VIEW=1",
+                            "LANG=C.UTF-8", "LC_ALL=C.UTF-8"}));
+  WindowSays says;
+  ASSERT_TRUE(says.until(window, 20, [&] { return says.field && says.playing; }))
+      << "the window did not draw a frame; it said:\n" << says.all;
+  // Keyboard focus follows the pointer here (no window manager): put it on the window.
+  XTestFakeMotionEvent(display, -1, 640, 400, CurrentTime);
+  XFlush(display);
+  says.until(window, 0.2, [] { return false; });
+
+  const auto key = [&](KeySym sym) { return XKeysymToKeycode(display, sym); };
+  // Ctrl+O opens the box, which takes the keyboard focus as it appears.
+  XTestFakeKeyEvent(display, key(XK_Control_L), True, CurrentTime);
+  tap(display, key(XK_o), window, says, 0.15);
+  XTestFakeKeyEvent(display, key(XK_Control_L), False, CurrentTime);
+  XFlush(display);
+  says.until(window, 0.4, [] { return false; });
+  // "/nonexist-ü-é.rcg": é from the dead acute and e.
+  const std::vector<KeyCode> typed = {key(XK_slash), key(XK_n), key(XK_o), key(XK_n), key(XK_e),    key(XK_x),
+                                      key(XK_i),     key(XK_s), key(XK_t), key(XK_minus), *u_umlaut, key(XK_minus),
+                                      *dead_acute,   key(XK_e), key(XK_period), key(XK_r), key(XK_c), key(XK_g)};
+  for (const KeyCode code : typed) tap(display, code, window, says, 0);
+  says.until(window, 0.2, [] { return false; });
+  tap(display, key(XK_Return), window, says, 0.15);
+
+  // The window tries to open what was typed and says it cannot, naming the path.
+  const std::string path = "/nonexist-\xC3\xBC-\xC3\xA9.rcg";
+  const auto named = [&] { return says.all.find("cannot open") != std::string::npos; };
+  says.until(window, 5, named);
+  EXPECT_NE(says.all.find("cannot open " + path), std::string::npos) << "the window said:\n" << says.all;
 
   window.stop();
   XCloseDisplay(display);
