@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "imgui.h"
+
 namespace fieldlens::gui {
 
 void ViewTrace::after_frame(const view::ViewState& view, const view::Viewport& field) {
@@ -16,6 +18,9 @@ void ViewTrace::after_frame(const view::ViewState& view, const view::Viewport& f
       std::fprintf(stderr, "view: selected none\n");
   }
   if (first_ || view.playing != playing_) std::fprintf(stderr, "view: %s\n", view.playing ? "playing" : "paused");
+  const bool text_input = ImGui::GetIO().WantTextInput;
+  if (text_input != text_input_) std::fprintf(stderr, "view: text input %s\n", text_input ? "on" : "off");
+  text_input_ = text_input;
   first_ = false;
   field_ = field;
   selected_ = view.selected;

@@ -159,6 +159,7 @@ struct WindowSays {
   std::optional<view::Viewport> field;
   std::string selected;  // "l9", "none"
   std::optional<bool> playing;
+  bool text_input = false;  // a text box has the keyboard
   std::string all;
 
   void take(const std::string& line) {
@@ -171,6 +172,8 @@ struct WindowSays {
       selected = name;
     } else if (line == "view: playing" || line == "view: paused") {
       playing = line == "view: playing";
+    } else if (line == "view: text input on" || line == "view: text input off") {
+      text_input = line == "view: text input on";
     }
   }
   // Reads the window's lines until `done()` or `seconds` pass; whether done() became true.
@@ -288,12 +291,10 @@ std::optional<KeyCode> unused_keycode(Display* display, int after) {
   return found;
 }
 
-// Press and release; `hold` seconds down (ImGui 1.86 sees keys as up/down state per frame,
-// so Enter and shortcuts must stay down over a frame; typed characters are queued).
-void tap(Display* display, KeyCode code, Child& window, WindowSays& says, double hold) {
+// A typed character: press and release (ImGui queues characters, so no frame needs to see
+// the key down, unlike Enter and shortcuts, which ImGui 1.86 reads as up/down state).
+void type_key(Display* display, KeyCode code) {
   XTestFakeKeyEvent(display, code, True, CurrentTime);
-  XFlush(display);
-  if (hold > 0) says.until(window, hold, [] { return false; });
   XTestFakeKeyEvent(display, code, False, CurrentTime);
   XFlush(display);
 }
@@ -341,24 +342,30 @@ TEST(WindowXInput, TheOpenBoxTakesTypedUtf8TextAndADeadKey) {
   says.until(window, 0.2, [] { return false; });
 
   const auto key = [&](KeySym sym) { return XKeysymToKeycode(display, sym); };
-  // Ctrl+O opens the box, which takes the keyboard focus as it appears.
+  // Ctrl+O opens the box, which takes the keyboard as it appears: held until the window says
+  // so (a loaded machine may be slow to draw the frames that see the keys down).
   XTestFakeKeyEvent(display, key(XK_Control_L), True, CurrentTime);
-  tap(display, key(XK_o), window, says, 0.15);
+  XTestFakeKeyEvent(display, key(XK_o), True, CurrentTime);
+  XFlush(display);
+  says.until(window, 10, [&] { return says.text_input; });
+  XTestFakeKeyEvent(display, key(XK_o), False, CurrentTime);
   XTestFakeKeyEvent(display, key(XK_Control_L), False, CurrentTime);
   XFlush(display);
-  says.until(window, 0.4, [] { return false; });
+  ASSERT_TRUE(says.text_input) << "Ctrl+O gave no text box the keyboard; the window said:\n" << says.all;
   // "/nonexist-ü-é.rcg": é from the dead acute and e.
   const std::vector<KeyCode> typed = {key(XK_slash), key(XK_n), key(XK_o), key(XK_n), key(XK_e),    key(XK_x),
                                       key(XK_i),     key(XK_s), key(XK_t), key(XK_minus), *u_umlaut, key(XK_minus),
                                       *dead_acute,   key(XK_e), key(XK_period), key(XK_r), key(XK_c), key(XK_g)};
-  for (const KeyCode code : typed) tap(display, code, window, says, 0);
-  says.until(window, 0.2, [] { return false; });
-  tap(display, key(XK_Return), window, says, 0.15);
-
-  // The window tries to open what was typed and says it cannot, naming the path.
+  for (const KeyCode code : typed) type_key(display, code);
+  // Enter, held until the box lets go of the keyboard: the window then tries to open what
+  // was typed and says it cannot, naming the path.
+  XTestFakeKeyEvent(display, key(XK_Return), True, CurrentTime);
+  XFlush(display);
+  says.until(window, 10, [&] { return !says.text_input; });
+  XTestFakeKeyEvent(display, key(XK_Return), False, CurrentTime);
+  XFlush(display);
   const std::string path = "/nonexist-\xC3\xBC-\xC3\xA9.rcg";
-  const auto named = [&] { return says.all.find("cannot open") != std::string::npos; };
-  says.until(window, 5, named);
+  says.until(window, 5, [&] { return says.all.find("cannot open") != std::string::npos; });
   EXPECT_NE(says.all.find("cannot open " + path), std::string::npos) << "the window said:\n" << says.all;
 
   window.stop();
