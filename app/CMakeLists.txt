@@ -51,6 +51,7 @@ target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fi
 add_library(fieldlens_render STATIC
   render/gl.cpp
   render/frame_renderer.cpp
+  render/keep_freed_memory.cpp
   render/dirty_region.cpp
   render/partial_frame.cpp
   render/heatmap_inputs.cpp

@@ -33,6 +33,7 @@
 #include "app/render/frame_renderer.h"
 #include "app/render/partial_frame.h"
 #include "app/render/field_layers.h"
+#include "app/render/keep_freed_memory.h"
 #include "app/render/gl.h"
 #include "app/view/decision_series.h"
 #include "app/view/playback.h"
@@ -144,6 +145,9 @@ headless::Image read_back_buffer(int w, int h) {
 int run_window(const WindowOptions& options) {
   glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "fieldlens: GLFW 0x%x: %s\n", code, text); });
   trace(options.trace_startup, "run_window");
+  // Before any thread starts: the loader's timeline chunks and Mesa's buffers come from the
+  // heaps (app/render/keep_freed_memory.h), ~3,000 page faults fewer at launch.
+  render::keep_freed_memory();
   DriverPreload driver_preload;  // Mesa and LLVM load on their own thread (app/gui/driver_preload.h)
   std::string warning;
   const auto settings_file = settings_path();

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <malloc.h>
 
 #include "imgui.h"
 
 #include "app/render/cached_layers_inputs.h"
 #include "app/render/heatmap_contours.h"
 #include "app/render/heatmap_renderer.h"
+#include "app/render/keep_freed_memory.h"
 #include "app/render/static_field_cache.h"
 #include "app/ui/panels.h"
 #include "app/view/keys.h"
@@ -23,22 +23,9 @@ model::Vec2 to_vec(ImVec2 v) { return {v.x, v.y}; }
 
 bool pressed(int key) { return ImGui::IsKeyPressed(key, true); }
 
-// Mesa (llvmpipe) and ImGui allocate and free the same large buffers every frame; glibc's
-// default thresholds hand them back to the kernel each time, and the page faults of getting
-// them back cost several ms a frame. Keep freed memory in the process instead.
-void keep_frame_memory() {
-  static const bool once = [] {
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
-    mallopt(M_TOP_PAD, 16 << 20);
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
-    return true;
-  }();
-  (void)once;
-}
-
 }  // namespace
 
-FrameRenderer::FrameRenderer() : layers_(default_layers()) { keep_frame_memory(); }
+FrameRenderer::FrameRenderer() : layers_(default_layers()) { keep_freed_memory(); }
 FrameRenderer::~FrameRenderer() = default;
 
 const model::WorldState& FrameRenderer::fetch_world(const view::ShowSource& source, std::size_t index) {

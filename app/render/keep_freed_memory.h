@@ -1,0 +1,14 @@
+#pragma once
+// glibc's malloc keeps what is freed in the process and serves blocks up to 32 MiB from its
+// heaps instead of one mmap each. Mesa (llvmpipe) and ImGui allocate and free the same large
+// buffers every frame, and with glibc's defaults each went back to the kernel and its pages
+// were faulted in again (several ms a frame). At launch the log loader's timeline chunks
+// (~240 KB each) were one mmap each, faulted 4 KB at a time (~2,000 faults for game1);
+// from the heap they share its (huge) pages (BENCHMARKS.md "App: launch, 2026-12-15
+// 13:00-14:50"). Process-wide and idempotent: the frame renderer calls it, and the window
+// before its loader thread starts.
+namespace fieldlens::render {
+
+void keep_freed_memory();
+
+}  // namespace fieldlens::render
