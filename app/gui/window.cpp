@@ -194,6 +194,20 @@ int run_window(const WindowOptions& options) {
   std::optional<ServerProbe> probe;
   if (options.probe_server && options.connect_host.empty()) probe.emplace();
 
+  // ImGui's own state and its font atlas need neither X nor GL: made while Mesa still loads on
+  // its thread (this thread would only wait for it), the backends bind to them afterwards.
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // our own settings file holds what matters
+  ImGui::StyleColorsDark();
+  {
+    unsigned char* pixels = nullptr;
+    int width = 0, height = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);  // baked here, uploaded by the GL backend
+  }
+  trace(options.trace_startup, "ImGui context and font atlas");
+
   // The GL context: our own GLX one on a window made without (app/gui/glx_context.h: 50-80 ms
   // less of this thread's CPU), else GLFW's. FIELDLENS_GLFW_CONTEXT=1 asks for GLFW's.
   std::unique_ptr<GlxContext> glx;
@@ -222,6 +236,7 @@ int run_window(const WindowOptions& options) {
   }
   trace(options.trace_startup, glx ? "GLX context" : "glfwCreateWindow with its context");
   if (!window) {
+    ImGui::DestroyContext();
     waker->arm(false);
     glfwTerminate();
     return 1;
@@ -246,11 +261,6 @@ int run_window(const WindowOptions& options) {
   glfwSetKeyCallback(window, [](GLFWwindow* w, int, int, int, int) { mark_dirty(w); });
   glfwSetCharCallback(window, [](GLFWwindow* w, unsigned) { mark_dirty(w); });
 
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // our own settings file holds what matters
-  ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   trace(options.trace_startup, "ImGui init");
