@@ -98,6 +98,7 @@ add_library(fieldlens_gui STATIC
   gui/view_trace.cpp
   gui/driver_preload.cpp
   gui/compose_cache.cpp
+  gui/shared_buffer_prefault.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)

@@ -3,7 +3,8 @@
 // FIELDLENS_AUTOPLAY=1, FIELDLENS_TRACE_STARTUP=1,
 // FIELDLENS_EXIT_WHEN_LOADED=1 (see BENCHMARKS.md "App: frames"), FIELDLENS_GLFW_CONTEXT=1
 // (GLFW's own GLX context instead of app/gui/glx_context's, BENCHMARKS.md "App: launch"),
-// FIELDLENS_NO_DRIVER_PRELOAD=1 (Mesa loads inside the first glX call, app/gui/driver_preload.h).
+// FIELDLENS_NO_DRIVER_PRELOAD=1 (Mesa loads inside the first glX call, app/gui/driver_preload.h),
+// FIELDLENS_NO_SHM_PREFAULT=1 (the first frame faults its back buffer in, app/gui/shared_buffer_prefault.h).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>

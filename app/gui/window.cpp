@@ -27,6 +27,7 @@
 #include "app/gui/scene_requests.h"
 #include "app/gui/server_apply.h"
 #include "app/gui/settings.h"
+#include "app/gui/shared_buffer_prefault.h"
 #include "app/gui/sub_buffer_present.h"
 #include "app/gui/view_trace.h"
 #include "app/headless/image.h"
@@ -249,6 +250,8 @@ int run_window(const WindowOptions& options) {
     glfwSwapInterval(1);
   }
   trace(options.trace_startup, "context made current");
+  std::optional<SharedBufferPrefault> prefault;
+  if (glx && !std::getenv("FIELDLENS_NO_SHM_PREFAULT")) prefault.emplace();  // the back buffer's pages, meanwhile
   if (options.trace_startup) std::fprintf(stderr, "startup: window and GL context at %.0f ms\n", ms_since_process_start());
   // Ours first: the ImGui backend chains to them.
   glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) {
