@@ -209,6 +209,27 @@ int run_window(const WindowOptions& options) {
   }
   trace(options.trace_startup, "ImGui context and font atlas");
 
+  // The window's input: our callbacks first (the ImGui backend chains to them); size, focus,
+  // cursor and mouse buttons kept by GlfwInput for the frames (no X round trips). Bound before
+  // the GL context where the window is made without one (ImGui's GLFW backend loads its
+  // cursors meanwhile), and again if GLFW has to make another window with its own context.
+  std::unique_ptr<GlfwInput> input;
+  const auto bind_input = [&input](GLFWwindow* target) {
+    glfwSetWindowRefreshCallback(target, [](GLFWwindow* w) {
+      g_exposed = true;
+      mark_dirty(w);
+    });
+    input = std::make_unique<GlfwInput>(target, mark_dirty, [](GLFWwindow*) { g_exposed = true; });
+    glfwSetScrollCallback(target, [](GLFWwindow* w, double, double) { mark_dirty(w); });
+    glfwSetKeyCallback(target, [](GLFWwindow* w, int, int, int, int) { mark_dirty(w); });
+    glfwSetCharCallback(target, [](GLFWwindow* w, unsigned) { mark_dirty(w); });
+    ImGui_ImplGlfw_InitForOpenGL(target, true);
+  };
+  const auto unbind_input = [&input] {
+    ImGui_ImplGlfw_Shutdown();
+    input.reset();
+  };
+
   // The GL context: our own GLX one on a window made without (app/gui/glx_context.h: 50-80 ms
   // less of this thread's CPU), else GLFW's. FIELDLENS_GLFW_CONTEXT=1 asks for GLFW's.
   std::unique_ptr<GlxContext> glx;
@@ -217,12 +238,14 @@ int run_window(const WindowOptions& options) {
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     window = glfwCreateWindow(settings.window_width, settings.window_height, "fieldlens", nullptr, nullptr);
     glfwDefaultWindowHints();
-    trace(options.trace_startup, "glfwCreateWindow");
+    if (window) bind_input(window);
+    trace(options.trace_startup, "glfwCreateWindow and its input");
     driver_preload.wait();
     trace(options.trace_startup, "Mesa driver loaded");
     if (window) glx = GlxContext::create(window, error);
     if (window && !glx) {
       if (options.trace_startup) std::fprintf(stderr, "startup: %s; GLFW makes the context\n", error.c_str());
+      unbind_input();
       glfwDestroyWindow(window);
       window = nullptr;
     }
@@ -234,6 +257,7 @@ int run_window(const WindowOptions& options) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
     window = glfwCreateWindow(settings.window_width, settings.window_height, "fieldlens", nullptr, nullptr);
+    if (window) bind_input(window);
   }
   trace(options.trace_startup, glx ? "GLX context" : "glfwCreateWindow with its context");
   if (!window) {
@@ -253,18 +277,6 @@ int run_window(const WindowOptions& options) {
   std::optional<SharedBufferPrefault> prefault;
   if (glx && !std::getenv("FIELDLENS_NO_SHM_PREFAULT")) prefault.emplace();  // the back buffer's pages, meanwhile
   if (options.trace_startup) std::fprintf(stderr, "startup: window and GL context at %.0f ms\n", ms_since_process_start());
-  // Ours first: the ImGui backend chains to them.
-  glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) {
-    g_exposed = true;
-    mark_dirty(w);
-  });
-  // Size, focus, cursor and mouse buttons: kept by GlfwInput for the frames (no X round trips).
-  auto input = std::make_unique<GlfwInput>(window, mark_dirty, [](GLFWwindow*) { g_exposed = true; });
-  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double) { mark_dirty(w); });
-  glfwSetKeyCallback(window, [](GLFWwindow* w, int, int, int, int) { mark_dirty(w); });
-  glfwSetCharCallback(window, [](GLFWwindow* w, unsigned) { mark_dirty(w); });
-
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   trace(options.trace_startup, "ImGui init");
 
