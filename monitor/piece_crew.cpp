@@ -34,7 +34,9 @@ std::uint32_t wait_change(const std::atomic<std::uint32_t>& value, std::uint32_t
 }  // namespace
 
 std::vector<std::string_view> cut_into_pieces(std::string_view block, unsigned threads) {
-  const std::size_t count = std::max<std::size_t>(2 * std::size_t{threads}, block.size() / kPieceBytes);
+  constexpr std::size_t kMaxPieces = 1 << 20;  // the claims word has 24 bits for a piece index
+  const std::size_t count =
+      std::min(kMaxPieces, std::max<std::size_t>(2 * std::size_t{threads}, block.size() / kPieceBytes));
   std::vector<std::string_view> pieces;
   std::size_t at = 0;
   for (std::size_t k = 1; k <= count && at < block.size(); ++k) {
