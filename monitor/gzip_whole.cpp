@@ -38,18 +38,19 @@ struct Decompressor {
   }
 };
 
-// A text of several MB goes into 2 MB-aligned memory marked for transparent huge pages:
+// A text of several MB is advised for transparent huge pages (its 2 MB-aligned interior):
 // otherwise each 4 KB page of it is a page fault as inflate first writes it (~7,500 for
-// game1, about half of a cold `fieldlens info` of its .gz, measured with perf stat).
+// game1, about half of a cold `fieldlens info` of its .gz, measured with perf stat). The
+// memory stays malloc's, so a warm process still reuses what malloc kept (no new faults).
 char* allocate_text(std::size_t size) {
-  constexpr std::size_t kHugePage = 2 << 20;
-  if (size < 2 * kHugePage) return static_cast<char*>(std::malloc(size));
-  const std::size_t rounded = (size + kHugePage - 1) / kHugePage * kHugePage;
-  void* p = std::aligned_alloc(kHugePage, rounded);
+  char* p = static_cast<char*>(std::malloc(size));
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (p != nullptr) madvise(p, rounded, MADV_HUGEPAGE);  // only advice: fine if refused
+  constexpr std::uintptr_t kHugePage = 2 << 20;
+  const auto from = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) & ~(kHugePage - 1);
+  const auto to = (reinterpret_cast<std::uintptr_t>(p) + size) & ~(kHugePage - 1);
+  if (p != nullptr && to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE);  // advice
 #endif
-  return static_cast<char*>(p);
+  return p;
 }
 
 // `text` grown to at least `capacity`, keeping its first `used` bytes.
