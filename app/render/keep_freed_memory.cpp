@@ -7,7 +7,7 @@ namespace fieldlens::render {
 void keep_freed_memory() {
   static const bool once = [] {
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
-    mallopt(M_TOP_PAD, 16 << 20);
+    mallopt(M_TOP_PAD, 64 << 20);
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     return true;
   }();
