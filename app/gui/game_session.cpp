@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include <malloc.h>
+
 #include "app/view/game_loading.h"
 #include "monitor/rcg_reader.h"
 
@@ -62,6 +64,9 @@ bool GameSession::open_log(const std::string& path, std::string& error, unsigned
       *pending = path + ": " + r.error->message;
     loading_ = false;
     if (loaded) loaded();
+    // The inflated text (~30 MB for game1) went back to malloc, which keeps what is freed
+    // (app/render/keep_freed_memory.h): hand it to the kernel now that the log is in.
+    malloc_trim(0);
   });
   return true;
 }
