@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 
@@ -13,7 +14,17 @@ namespace {
 // triangles are consecutive, so a moved player becomes one or two rectangles, not hundreds.
 constexpr int kJoinDistance = 8;
 
-bool same_vertex(const ImDrawVert& a, const ImDrawVert& b) { return std::memcmp(&a, &b, sizeof(ImDrawVert)) == 0; }
+// Bitwise, as memcmp would, but inline: this runs for every triangle of every frame.
+bool same_vertex(const ImDrawVert& a, const ImDrawVert& b) {
+  static_assert(sizeof(ImDrawVert) == 20, "pos, uv, col");
+  std::uint64_t a0, a1, b0, b1;
+  std::uint32_t a2, b2;
+  std::memcpy(&a0, &a, 8), std::memcpy(&a1, reinterpret_cast<const char*>(&a) + 8, 8);
+  std::memcpy(&a2, reinterpret_cast<const char*>(&a) + 16, 4);
+  std::memcpy(&b0, &b, 8), std::memcpy(&b1, reinterpret_cast<const char*>(&b) + 8, 8);
+  std::memcpy(&b2, reinterpret_cast<const char*>(&b) + 16, 4);
+  return ((a0 ^ b0) | (a1 ^ b1) | (a2 ^ b2)) == 0;
+}
 
 // The pixels an edge between `a` and `b` can touch (anti-aliasing aside: rectangles have none).
 int floor_px(float v) { return static_cast<int>(std::max(-1e6f, std::floor(v))) - 1; }
@@ -28,9 +39,9 @@ struct Triangles {  // one command's triangles in one snapshot
   unsigned count() const { return command.elem_count / 3; }
   bool in_bounds() const {
     if (command.idx_offset + command.elem_count > list.indices.size()) return false;
-    for (unsigned i = 0; i < command.elem_count; ++i)
-      if (command.vtx_offset + list.indices[command.idx_offset + i] >= list.vertices.size()) return false;
-    return true;
+    if (command.elem_count == 0) return true;
+    const auto begin = list.indices.begin() + command.idx_offset;
+    return command.vtx_offset + *std::max_element(begin, begin + command.elem_count) < list.vertices.size();
   }
   // The pixels the triangle can touch (its anti-aliasing fringe is geometry too), clipped.
   PixelRect box(unsigned triangle, const PixelRect& clip) const {
@@ -85,6 +96,55 @@ class RunCollector {
   std::vector<PixelRect>& out_;
   PixelRect run_;
 };
+
+// A long thin triangle (a line across the pitch: the ball's way to its rest point) has a box
+// far larger than its pixels. One that big is cut along its longer side into slabs kSlab
+// pixels long, each only as wide as the triangle (with its anti-aliasing pixel) inside it.
+constexpr long kLargeBox = 48 * 48;
+constexpr int kSlab = 24;
+
+// The extent along the other axis of the triangle's part with `along` in [from, to].
+std::pair<float, float> extent_within(const std::array<ImVec2, 3>& p, bool along_x, float from, float to) {
+  float lo = std::numeric_limits<float>::max(), hi = -lo;
+  const auto a = [&](const ImVec2& v) { return along_x ? v.x : v.y; };
+  const auto b = [&](const ImVec2& v) { return along_x ? v.y : v.x; };
+  for (int i = 0; i < 3; ++i) {
+    const ImVec2 &u = p[i], &v = p[(i + 1) % 3];
+    if (a(u) >= from && a(u) <= to) lo = std::min(lo, b(u)), hi = std::max(hi, b(u));
+    for (const float cut : {from, to})  // where the edge u-v crosses the slab's sides
+      if ((a(u) - cut) * (a(v) - cut) < 0) {
+        const float at = b(u) + (b(v) - b(u)) * (cut - a(u)) / (a(v) - a(u));
+        lo = std::min(lo, at), hi = std::max(hi, at);
+      }
+  }
+  return {lo, hi};
+}
+
+// The changed triangle's pixels: its box, or for a large one its slabs (straight into `rects`,
+// not through `runs`, which would join them into the box again).
+void add_triangle_damage(const Triangles& q, unsigned t, const PixelRect& clip, RunCollector& runs,
+                         std::vector<PixelRect>& rects) {
+  const PixelRect box = q.box(t, clip);
+  if (box.area() <= kLargeBox) {
+    runs.add(box);
+    return;
+  }
+  const std::array<ImVec2, 3> p{q.vertex(t, 0).pos, q.vertex(t, 1).pos, q.vertex(t, 2).pos};
+  const bool along_x = box.x1 - box.x0 >= box.y1 - box.y0;
+  const int start = along_x ? box.x0 : box.y0, end = along_x ? box.x1 : box.y1;
+  runs.flush();
+  // Slabs on a grid fixed to the screen: the slabs of a line's several triangles (and of its
+  // old and new place) then coincide and join, instead of overlapping their neighbours.
+  const int first = start >= 0 ? start / kSlab * kSlab : -((-start + kSlab - 1) / kSlab) * kSlab;
+  for (int grid = first; grid < end; grid += kSlab) {
+    const int s0 = std::max(start, grid), s1 = std::min(end, grid + kSlab);
+    // The pixels [s0, s1) can be touched by the triangle's part up to one pixel outside them.
+    const auto [lo, hi] = extent_within(p, along_x, static_cast<float>(s0 - 1), static_cast<float>(s1 + 1));
+    if (lo > hi) continue;
+    const int b0 = floor_px(lo), b1 = ceil_px(hi);
+    rects.push_back(intersection(along_x ? PixelRect{s0, b0, s1, b1} : PixelRect{b0, s0, b1, s1}, box));
+  }
+}
 
 // A rectangle of the same colour that only moved some of its edges along one axis (a progress
 // bar that grew): only the pixels between each edge's old and new place can change, not the
@@ -218,8 +278,8 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
             ++t;  // both triangles of the rectangle
             continue;
           }
-          old_runs.add(o.box(t, old_clip));
-          new_runs.add(n.box(t, new_clip));
+          add_triangle_damage(o, t, old_clip, old_runs, rects);
+          add_triangle_damage(n, t, new_clip, new_runs, rects);
         }
         continue;
       }
@@ -227,8 +287,8 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
       // shifted in the buffer, so compare from the end too.
       unsigned suffix = 0;
       while (suffix < common - prefix && same_triangle(o, o.count() - 1 - suffix, n, n.count() - 1 - suffix)) ++suffix;
-      for (unsigned t = prefix; t < o.count() - suffix; ++t) old_runs.add(o.box(t, old_clip));
-      for (unsigned t = prefix; t < n.count() - suffix; ++t) new_runs.add(n.box(t, new_clip));
+      for (unsigned t = prefix; t < o.count() - suffix; ++t) add_triangle_damage(o, t, old_clip, old_runs, rects);
+      for (unsigned t = prefix; t < n.count() - suffix; ++t) add_triangle_damage(n, t, new_clip, new_runs, rects);
     }
   }
   rects.erase(std::remove_if(rects.begin(), rects.end(), [](const PixelRect& r) { return r.empty(); }), rects.end());
@@ -237,36 +297,62 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
 
 std::vector<PixelRect> merge_rects(std::vector<PixelRect> rects, std::size_t max_rects) {
   max_rects = std::max<std::size_t>(1, max_rects);
-  if (rects.size() > 256) {  // scattered changes all over: the pairwise merging below is quadratic
+  if (rects.size() > 256) {  // scattered changes all over: one box
     PixelRect all;
     for (const PixelRect& r : rects) all = bounding(all, r);
     return {all};
   }
-  for (bool merged = true; merged;) {  // overlapping or touching: one rectangle
+  // Overlapping: one rectangle (again until none overlap: a union may reach others).
+  // Rectangles that only touch stay apart (a line's slabs): their pixels are disjoint, and
+  // their box could be far larger.
+  for (bool merged = true; merged;) {
     merged = false;
-    for (std::size_t i = 0; i < rects.size() && !merged; ++i)
-      for (std::size_t j = i + 1; j < rects.size(); ++j) {
-        const PixelRect& r = rects[i];
-        const PixelRect near{r.x0 - 1, r.y0 - 1, r.x1 + 1, r.y1 + 1};
-        if (intersection(near, rects[j]).empty()) continue;
+    for (std::size_t i = 0; i < rects.size(); ++i)
+      for (std::size_t j = i + 1; j < rects.size();) {
+        if (intersection(rects[i], rects[j]).empty()) {
+          ++j;
+          continue;
+        }
         rects[i] = bounding(rects[i], rects[j]);
         rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(j));
         merged = true;
-        break;
       }
   }
-  while (rects.size() > max_rects) {  // the pair whose union wastes the fewest pixels
-    std::size_t best_i = 0, best_j = 1;
-    long best = std::numeric_limits<long>::max();
-    for (std::size_t i = 0; i < rects.size(); ++i)
-      for (std::size_t j = i + 1; j < rects.size(); ++j) {
-        const long waste = bounding(rects[i], rects[j]).area() - rects[i].area() - rects[j].area();
-        if (waste < best) best = waste, best_i = i, best_j = j;
-      }
-    rects[best_i] = bounding(rects[best_i], rects[best_j]);
-    rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(best_j));
+  if (rects.size() <= max_rects) return rects;
+  // Then the pair whose union wastes the fewest pixels, until max_rects are left. Each
+  // rectangle keeps its best partner, so a join updates one row, not all pairs again.
+  const std::size_t n = rects.size();
+  std::vector<bool> alive(n, true);
+  std::vector<long> best(n);
+  std::vector<std::size_t> partner(n);
+  const auto waste = [&](std::size_t i, std::size_t j) {
+    return bounding(rects[i], rects[j]).area() - rects[i].area() - rects[j].area();
+  };
+  const auto refresh = [&](std::size_t i) {
+    best[i] = std::numeric_limits<long>::max();
+    for (std::size_t j = 0; j < n; ++j)
+      if (alive[j] && j != i && waste(i, j) < best[i]) best[i] = waste(i, j), partner[i] = j;
+  };
+  for (std::size_t i = 0; i < n; ++i) refresh(i);
+  for (std::size_t left = n; left > max_rects; --left) {
+    std::size_t i = n;
+    for (std::size_t k = 0; k < n; ++k)
+      if (alive[k] && (i == n || best[k] < best[i])) i = k;
+    const std::size_t j = partner[i];
+    rects[i] = bounding(rects[i], rects[j]);
+    alive[j] = false;
+    refresh(i);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!alive[k] || k == i) continue;
+      if (partner[k] == i || partner[k] == j) refresh(k);
+      else if (waste(k, i) < best[k]) best[k] = waste(k, i), partner[k] = i;
+    }
   }
-  return rects;
+  std::vector<PixelRect> out;
+  out.reserve(max_rects);
+  for (std::size_t k = 0; k < n; ++k)
+    if (alive[k]) out.push_back(rects[k]);
+  return out;
 }
 
 }  // namespace fieldlens::render

@@ -52,6 +52,11 @@ class FieldLayer {
 std::vector<std::unique_ptr<FieldLayer>> default_layers();
 
 ImVec2 to_im(const model::Vec2& v);
+// Ends the shape just drawn with its own draw command (when it drew anything). The window's
+// damage diff compares a frame's commands one by one, so a shape whose triangle count changes
+// (a flashing kick ring, the ball's velocity line) then shifts only its own command's triangles,
+// not those of every shape drawn after it in the same command.
+void end_shape(ImDrawList& draw);
 // The formation both sides get in the decisions overlay and the inspector: the first
 // embedded one (assets/formations/); none when no embedded file parses (no decisions then).
 const std::optional<model::Formation>& default_formation();

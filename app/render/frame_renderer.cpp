@@ -326,8 +326,12 @@ UiRequests FrameRenderer::draw(view::ViewState& view, const view::ShowSource& so
                                    overlays_cached ? under_players : draw, status.live_status, context.heatmap, context.heatmap_inputs, &recorded_,
                                    context.contours};
   for (const auto& layer : layers_) {
-    if (!cached(layer->name())) layer->draw(context);
-    else if (!keep_list) layer->draw(pitch_context);
+    if (!cached(layer->name())) {
+      layer->draw(context);
+      end_shape(draw);
+    } else if (!keep_list) {
+      layer->draw(pitch_context);
+    }
   }
   draw.PopClipRect();
   if (pitch_cached_ && !keep_list) pitch_lines_->PopClipRect();

@@ -35,17 +35,33 @@ void clear_background_in(const FieldBackground& bg, const PixelRect& rect, int f
   glDisable(GL_SCISSOR_TEST);
 }
 
-// Per triangle of `list`: the box of its corners, 1 px wider.
-void triangle_boxes(const ImDrawList& list, std::vector<ImVec4>& boxes) {
-  boxes.resize(static_cast<std::size_t>(list.IdxBuffer.Size / 3));
+// Per triangle of `list`: the box of its corners, 1 px wider; and per run of kChunk
+// consecutive triangles (one shape's, mostly) the box of theirs, so that a rectangle skips a
+// run far from it with one test instead of kChunk.
+constexpr unsigned kChunk = 32;
+struct TriangleBoxes {
+  std::vector<ImVec4> triangles, chunks;
+};
+
+bool misses(const ImVec4& box, const ImVec4& clip) {
+  return box.z < clip.x || box.x > clip.z || box.w < clip.y || box.y > clip.w;
+}
+
+void triangle_boxes(const ImDrawList& list, TriangleBoxes& boxes) {
+  const auto count = static_cast<std::size_t>(list.IdxBuffer.Size / 3);
+  boxes.triangles.resize(count);
+  boxes.chunks.assign((count + kChunk - 1) / kChunk, ImVec4(1e30f, 1e30f, -1e30f, -1e30f));
   for (const ImDrawCmd& cmd : list.CmdBuffer)
     for (unsigned i = 0; i + 2 < cmd.ElemCount; i += 3) {
       const unsigned at = cmd.IdxOffset + i;
       const ImVec2 a = list.VtxBuffer[static_cast<int>(cmd.VtxOffset + list.IdxBuffer[static_cast<int>(at)])].pos;
       const ImVec2 b = list.VtxBuffer[static_cast<int>(cmd.VtxOffset + list.IdxBuffer[static_cast<int>(at + 1)])].pos;
       const ImVec2 c = list.VtxBuffer[static_cast<int>(cmd.VtxOffset + list.IdxBuffer[static_cast<int>(at + 2)])].pos;
-      boxes[at / 3] = ImVec4(std::min({a.x, b.x, c.x}) - 1, std::min({a.y, b.y, c.y}) - 1,
-                             std::max({a.x, b.x, c.x}) + 1, std::max({a.y, b.y, c.y}) + 1);
+      const ImVec4 box(std::min({a.x, b.x, c.x}) - 1, std::min({a.y, b.y, c.y}) - 1, std::max({a.x, b.x, c.x}) + 1,
+                       std::max({a.y, b.y, c.y}) + 1);
+      boxes.triangles[at / 3] = box;
+      ImVec4& chunk = boxes.chunks[at / 3 / kChunk];
+      chunk = ImVec4(std::min(chunk.x, box.x), std::min(chunk.y, box.y), std::max(chunk.z, box.z), std::max(chunk.w, box.w));
     }
 }
 
@@ -62,21 +78,27 @@ struct VertexTags {
 // Appends the triangles of `cmd` (over `vertices` / `indices`) whose boxes reach `clip`, in their
 // order, each vertex once per `batch`; indices are relative to `base`, the batch's first vertex.
 void append_triangles_in(const ImVector<ImDrawVert>& vertices, const ImVector<ImDrawIdx>& indices,
-                         const ImDrawCmd& cmd, const std::vector<ImVec4>& boxes, const ImVec4& clip,
+                         const ImDrawCmd& cmd, const TriangleBoxes& boxes, const ImVec4& clip,
                          unsigned batch, unsigned base, VertexTags& tags, ImVector<ImDrawVert>& out_vertices,
                          ImVector<ImDrawIdx>& out_indices) {
-  for (unsigned i = 0; i + 2 < cmd.ElemCount; i += 3) {
-    const unsigned at = cmd.IdxOffset + i;
-    const ImVec4& t = boxes[at / 3];
-    if (t.z < clip.x || t.x > clip.z || t.w < clip.y || t.y > clip.w) continue;
-    for (unsigned k = 0; k < 3; ++k) {
-      const unsigned v = cmd.VtxOffset + indices[static_cast<int>(at + k)];
-      if (tags.batch_of[v] != batch) {
-        tags.batch_of[v] = batch;
-        tags.moved_to[v] = static_cast<ImDrawIdx>(static_cast<unsigned>(out_vertices.Size) - base);
-        out_vertices.push_back(vertices[static_cast<int>(v)]);
+  const unsigned first = cmd.IdxOffset / 3, end = first + cmd.ElemCount / 3;
+  for (unsigned t = first; t < end;) {
+    const unsigned chunk_end = std::min(end, (t / kChunk + 1) * kChunk);
+    if (misses(boxes.chunks[t / kChunk], clip)) {
+      t = chunk_end;
+      continue;
+    }
+    for (; t < chunk_end; ++t) {
+      if (misses(boxes.triangles[t], clip)) continue;
+      for (unsigned k = 0; k < 3; ++k) {
+        const unsigned v = cmd.VtxOffset + indices[static_cast<int>(3 * t + k)];
+        if (tags.batch_of[v] != batch) {
+          tags.batch_of[v] = batch;
+          tags.moved_to[v] = static_cast<ImDrawIdx>(static_cast<unsigned>(out_vertices.Size) - base);
+          out_vertices.push_back(vertices[static_cast<int>(v)]);
+        }
+        out_indices.push_back(tags.moved_to[v]);
       }
-      out_indices.push_back(tags.moved_to[v]);
     }
   }
 }
@@ -93,6 +115,58 @@ void clear_callback(const ImDrawList*, const ImDrawCmd* cmd) {
   glEnable(GL_SCISSOR_TEST);  // the backend set it up so for its commands
 }
 
+// Commands go out as few as possible: each glDrawElements costs llvmpipe more than the few
+// triangles of most of them, so a command continues the last one while the scissor and texture
+// are the same (one rectangle's shapes, each a command of its own in ImGui's list: end_shape)
+// and its indices still fit from the last one's base vertex.
+class CommandWriter {
+ public:
+  explicit CommandWriter(ImDrawList& out) : out_(out) {}
+  // The command to append up to `max_vertices` vertices to, with this clip and texture; its
+  // number tells VertexTags which vertices it already holds.
+  const ImDrawCmd& command_for(const ImVec4& clip, ImTextureID texture, unsigned max_vertices, unsigned& number) {
+    const bool fits = static_cast<unsigned>(out_.VtxBuffer.Size) - open_base_ + max_vertices <= kMaxIndex;
+    if (!open_ || !fits || !same(out_.CmdBuffer.back().ClipRect, clip) || out_.CmdBuffer.back().TextureId != texture) {
+      close();
+      ImDrawCmd cmd;
+      cmd.ClipRect = clip;
+      cmd.TextureId = texture;
+      cmd.VtxOffset = static_cast<unsigned>(out_.VtxBuffer.Size);
+      cmd.IdxOffset = static_cast<unsigned>(out_.IdxBuffer.Size);
+      out_.CmdBuffer.push_back(cmd);
+      open_ = true;
+      open_base_ = cmd.VtxOffset;
+      ++number_;
+    }
+    number = number_;
+    return out_.CmdBuffer.back();
+  }
+  // Ends the open command (its element count from the indices appended meanwhile); one that
+  // got none is dropped.
+  void close() {
+    if (!open_) return;
+    ImDrawCmd& cmd = out_.CmdBuffer.back();
+    cmd.ElemCount = static_cast<unsigned>(out_.IdxBuffer.Size) - cmd.IdxOffset;
+    if (cmd.ElemCount == 0) out_.CmdBuffer.pop_back();
+    open_ = false;
+  }
+  void callback(ImDrawCallback function, void* data) {
+    close();
+    ImDrawCmd cmd;
+    cmd.UserCallback = function;
+    cmd.UserCallbackData = data;
+    out_.CmdBuffer.push_back(cmd);
+  }
+
+ private:
+  static constexpr unsigned kMaxIndex = (1u << (8 * sizeof(ImDrawIdx))) - 1;
+  static bool same(const ImVec4& a, const ImVec4& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
+  ImDrawList& out_;
+  bool open_ = false;
+  unsigned open_base_ = 0;
+  unsigned number_ = 0;
+};
+
 // All rectangles in one ImGui_ImplOpenGL3_RenderDrawData call: one list holding, per
 // rectangle, a callback that clears it and the triangles that reach it (each command with its
 // own base vertex). One upload: llvmpipe flushes its whole scene whenever a buffer the scene
@@ -100,7 +174,7 @@ void clear_callback(const ImDrawList*, const ImDrawCmd* cmd) {
 void draw_in_one_call(ImDrawData& data, const FieldBackground& background, int framebuffer_width,
                       int framebuffer_height, const std::vector<PixelRect>& rects) {
   struct Source {
-    std::vector<ImVec4> boxes;
+    TriangleBoxes boxes;
     VertexTags tags;  // a batch is one output command
   };
   std::vector<Source> sources(static_cast<std::size_t>(data.CmdListsCount));
@@ -110,39 +184,31 @@ void draw_in_one_call(ImDrawData& data, const FieldBackground& background, int f
     s.tags.reset(static_cast<std::size_t>(data.CmdLists[l]->VtxBuffer.Size));
   }
   ImDrawList out(nullptr);  // only its buffers are used
+  CommandWriter writer(out);
   std::vector<ClearJob> jobs;
   jobs.reserve(rects.size());  // the callbacks point into it
   const PixelRect screen{0, 0, framebuffer_width, framebuffer_height};
-  unsigned command_number = 0;
   for (const PixelRect& wanted : rects) {
     const PixelRect rect = intersection(wanted, screen);
     if (rect.empty()) continue;
     jobs.push_back({&background, rect, framebuffer_height});
-    ImDrawCmd clear;
-    clear.UserCallback = clear_callback;
-    clear.UserCallbackData = &jobs.back();
-    out.CmdBuffer.push_back(clear);
+    writer.callback(clear_callback, &jobs.back());
     for (int l = 0; l < data.CmdListsCount; ++l) {
       const ImDrawList& list = *data.CmdLists[l];
       Source& s = sources[static_cast<std::size_t>(l)];
       for (const ImDrawCmd& original : list.CmdBuffer) {
         const PixelRect box = intersection(scissor_box(original.ClipRect, framebuffer_height), rect);
         if (box.empty() || original.UserCallback) continue;
-        const float x0 = static_cast<float>(box.x0), y0 = static_cast<float>(box.y0);
-        const float x1 = static_cast<float>(box.x1), y1 = static_cast<float>(box.y1);
-        ImDrawCmd cmd;
-        cmd.ClipRect = ImVec4(x0, y0, x1, y1);
-        cmd.TextureId = original.TextureId;
-        cmd.VtxOffset = static_cast<unsigned>(out.VtxBuffer.Size);
-        cmd.IdxOffset = static_cast<unsigned>(out.IdxBuffer.Size);
-        ++command_number;
-        append_triangles_in(list.VtxBuffer, list.IdxBuffer, original, s.boxes, cmd.ClipRect, command_number,
-                            cmd.VtxOffset, s.tags, out.VtxBuffer, out.IdxBuffer);
-        cmd.ElemCount = static_cast<unsigned>(out.IdxBuffer.Size) - cmd.IdxOffset;
-        if (cmd.ElemCount > 0) out.CmdBuffer.push_back(cmd);
+        const ImVec4 clip(static_cast<float>(box.x0), static_cast<float>(box.y0), static_cast<float>(box.x1),
+                          static_cast<float>(box.y1));
+        unsigned number = 0;
+        const ImDrawCmd& cmd = writer.command_for(clip, original.TextureId, original.ElemCount, number);
+        append_triangles_in(list.VtxBuffer, list.IdxBuffer, original, s.boxes, clip, number, cmd.VtxOffset, s.tags,
+                            out.VtxBuffer, out.IdxBuffer);
       }
     }
   }
+  writer.close();
   if (jobs.empty()) return;
   ImDrawList* lists[] = {&out};
   ImDrawData pass = data;
@@ -172,7 +238,7 @@ void draw_frame_in_rects(ImDrawData& data, const FieldBackground& background, in
     ImVector<ImDrawVert> vertices;
     ImVector<ImDrawIdx> indices;
     ImVector<ImDrawCmd> commands;
-    std::vector<ImVec4> boxes;
+    TriangleBoxes boxes;
     VertexTags tags;  // a batch is one rectangle's pass
   };
   std::vector<Saved> saved(static_cast<std::size_t>(data.CmdListsCount));

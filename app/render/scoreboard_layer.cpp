@@ -79,4 +79,8 @@ std::vector<std::unique_ptr<FieldLayer>> default_layers() {
 
 ImVec2 to_im(const model::Vec2& v) { return ImVec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
 
+void end_shape(ImDrawList& draw) {
+  if (!draw.CmdBuffer.empty() && draw.CmdBuffer.back().ElemCount > 0) draw.AddDrawCmd();
+}
+
 }  // namespace fieldlens::render
