@@ -26,6 +26,17 @@ std::optional<ImU32> state_ring(const model::Player& p) {
   return std::nullopt;
 }
 
+// A disc's fill whose edge an outline of 1 px or more is drawn over next: its anti-aliasing
+// fringe would lie under the outline, so it is left out (the fringe is 2 of every 3 triangles
+// of an anti-aliased fill; llvmpipe pays per triangle, and players are most of what a playing
+// frame redraws).
+void add_outlined_disc_fill(ImDrawList& draw, ImVec2 centre, float radius, ImU32 colour, int segments) {
+  const ImDrawListFlags flags = draw.Flags;
+  draw.Flags &= ~ImDrawListFlags_AntiAliasedFill;
+  draw.AddCircleFilled(centre, radius, colour, segments);
+  draw.Flags = flags;
+}
+
 void draw_view_cone(const LayerContext& c, const model::Player& p, ImVec2 s) {
   const double face = p.face_deg();
   const double half = p.view_width_deg / 2;
@@ -48,7 +59,7 @@ class PlayersLayer final : public FieldLayer {
       const ImVec2 s = to_im(c.transform.to_screen(p.position));
       const bool selected = c.view.selected && *c.view.selected == p.ref();
       if (c.view.show_view_cones) draw_view_cone(c, p, s);
-      c.draw.AddCircleFilled(s, r, team_colour(p.side, p.is_goalie()));
+      add_outlined_disc_fill(c.draw, s, r, team_colour(p.side, p.is_goalie()), 0);
       c.draw.AddCircle(s, r, p.is_goalie() ? IM_COL32(255, 255, 255, 255) : IM_COL32(0, 0, 0, 255), 0,
                        p.is_goalie() ? 2.0f : 1.0f);
       if (const auto ring = state_ring(p)) c.draw.AddCircle(s, r + 1.5f, *ring, 24, 2.0f);
@@ -88,7 +99,7 @@ class BallLayer final : public FieldLayer {
     if (b.velocity.squaredNorm() > 1e-8)
       c.draw.AddLine(s, to_im(c.transform.to_screen(rest)), IM_COL32(255, 255, 255, 160), 1.5f);
     const float r = static_cast<float>(std::max(3.5, c.transform.to_screen_length(c.field.ball_size * 3)));
-    c.draw.AddCircleFilled(s, r, IM_COL32(255, 255, 255, 255), 16);
+    add_outlined_disc_fill(c.draw, s, r, IM_COL32(255, 255, 255, 255), 16);
     c.draw.AddCircle(s, r, IM_COL32(0, 0, 0, 255), 16, 1.0f);
   }
 };
