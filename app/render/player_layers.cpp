@@ -84,6 +84,7 @@ class PlayersLayer final : public FieldLayer {
                            : frac > 0.25f ? IM_COL32(240, 200, 40, 255) : IM_COL32(230, 50, 40, 255);
         c.draw.AddRectFilled(b0, ImVec2(b0.x + (b1.x - b0.x) * frac, b1.y), fill);
       }
+      end_shape(c.draw);  // a ring flashing on this player shifts only this player's triangles
     }
   }
 };
