@@ -43,6 +43,35 @@ struct Triangles {  // one command's triangles in one snapshot
     const auto begin = list.indices.begin() + command.idx_offset;
     return command.vtx_offset + *std::max_element(begin, begin + command.elem_count) < list.vertices.size();
   }
+  // The same index values as `other`'s command (the same shapes, vertex for vertex).
+  bool same_indices(const Triangles& other) const {
+    return command.elem_count == other.command.elem_count &&
+           std::memcmp(&list.indices[command.idx_offset], &other.list.indices[other.command.idx_offset],
+                       command.elem_count * sizeof(ImDrawIdx)) == 0;
+  }
+  // The indices' range [lo, hi) (after in_bounds()).
+  std::pair<unsigned, unsigned> vertex_range() const {
+    if (command.elem_count == 0) return {0, 0};
+    const auto begin = list.indices.begin() + command.idx_offset;
+    const auto [lo, hi] = std::minmax_element(begin, begin + command.elem_count);
+    return {*lo, *hi + 1u};
+  }
+  // changed[v - lo] = 1 where vertex v (an index value) differs from `other`'s, for v in
+  // [lo, hi) of both commands; runs of equal vertices are skipped by memcmp.
+  void mark_changed_vertices(const Triangles& other, unsigned lo, unsigned hi, std::vector<unsigned char>& changed) const {
+    constexpr unsigned kRun = 32;
+    const ImDrawVert* a = &list.vertices[command.vtx_offset];
+    const ImDrawVert* b = &other.list.vertices[other.command.vtx_offset];
+    for (unsigned v = lo; v < hi; v += kRun) {
+      const unsigned end = std::min(hi, v + kRun);
+      if (std::memcmp(a + v, b + v, (end - v) * sizeof(ImDrawVert)) == 0) continue;
+      for (unsigned k = v; k < end; ++k) changed[k - lo] = !same_vertex(a[k], b[k]);
+    }
+  }
+  bool uses_changed_vertex(unsigned triangle, unsigned lo, const std::vector<unsigned char>& changed) const {
+    const ImDrawIdx* i = &list.indices[command.idx_offset + triangle * 3];
+    return changed[i[0] - lo] | changed[i[1] - lo] | changed[i[2] - lo];
+  }
   // The pixels the triangle can touch (its anti-aliasing fringe is geometry too), clipped.
   PixelRect box(unsigned triangle, const PixelRect& clip) const {
     float x0 = std::numeric_limits<float>::max(), y0 = x0, x1 = -x0, y1 = -x0;
@@ -246,6 +275,7 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
   const PixelRect screen{0, 0, after.width, after.height};
   const int height = after.height;
   std::vector<PixelRect> rects;
+  std::vector<unsigned char> changed;  // per vertex of a command: differs from the last frame's
   for (std::size_t l = 0; l < after.lists.size(); ++l) {
     const DrawListCopy& old_list = before.lists[l];
     const DrawListCopy& new_list = after.lists[l];
@@ -266,12 +296,29 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
         continue;
       }
       const Triangles o{old_list, oc}, n{new_list, nc};
+      if (o.count() == n.count() && o.same_indices(n)) {  // same shapes, some moved or recoloured
+        // Each vertex compared once (not once per triangle that uses it, through the indices).
+        const auto [lo, hi] = n.vertex_range();
+        changed.assign(hi - lo, 0);
+        o.mark_changed_vertices(n, lo, hi, changed);
+        RunCollector old_runs(rects), new_runs(rects);
+        for (unsigned t = 0; t < n.count(); ++t) {
+          if (!n.uses_changed_vertex(t, lo, changed)) continue;
+          if (add_moved_edges(o, n, t, new_clip, rects)) {
+            ++t;  // both triangles of the rectangle
+            continue;
+          }
+          add_triangle_damage(o, t, old_clip, old_runs, rects);
+          add_triangle_damage(n, t, new_clip, new_runs, rects);
+        }
+        continue;
+      }
       const unsigned common = std::min(o.count(), n.count());
       unsigned prefix = 0;
       while (prefix < common && same_triangle(o, prefix, n, prefix)) ++prefix;
       if (prefix == o.count() && prefix == n.count()) continue;
       RunCollector old_runs(rects), new_runs(rects);
-      if (o.count() == n.count()) {  // same shapes, some moved or recoloured
+      if (o.count() == n.count()) {  // same shapes in another order
         for (unsigned t = prefix; t < common; ++t) {
           if (same_triangle(o, t, n, t)) continue;
           if (add_moved_edges(o, n, t, new_clip, rects)) {
