@@ -208,6 +208,25 @@ bool add_moved_edges(const Triangles& o, const Triangles& n, unsigned t, const P
 
 bool same_clip(const ImVec4& a, const ImVec4& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
 
+// Overlapping rectangles become one (again until none overlap: a union may reach others).
+// Rectangles that only touch stay apart (a line's slabs): their pixels are disjoint, and their
+// box could be far larger.
+void join_overlapping(std::vector<PixelRect>& rects) {
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < rects.size(); ++i)
+      for (std::size_t j = i + 1; j < rects.size();) {
+        if (intersection(rects[i], rects[j]).empty()) {
+          ++j;
+          continue;
+        }
+        rects[i] = bounding(rects[i], rects[j]);
+        rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(j));
+        merged = true;
+      }
+  }
+}
+
 }  // namespace
 
 PixelRect bounding(const PixelRect& a, const PixelRect& b) {
@@ -349,22 +368,7 @@ std::vector<PixelRect> merge_rects(std::vector<PixelRect> rects, std::size_t max
     for (const PixelRect& r : rects) all = bounding(all, r);
     return {all};
   }
-  // Overlapping: one rectangle (again until none overlap: a union may reach others).
-  // Rectangles that only touch stay apart (a line's slabs): their pixels are disjoint, and
-  // their box could be far larger.
-  for (bool merged = true; merged;) {
-    merged = false;
-    for (std::size_t i = 0; i < rects.size(); ++i)
-      for (std::size_t j = i + 1; j < rects.size();) {
-        if (intersection(rects[i], rects[j]).empty()) {
-          ++j;
-          continue;
-        }
-        rects[i] = bounding(rects[i], rects[j]);
-        rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(j));
-        merged = true;
-      }
-  }
+  join_overlapping(rects);
   if (rects.size() <= max_rects) return rects;
   // Then the pair whose union wastes the fewest pixels, until max_rects are left. Each
   // rectangle keeps its best partner, so a join updates one row, not all pairs again.
@@ -399,6 +403,7 @@ std::vector<PixelRect> merge_rects(std::vector<PixelRect> rects, std::size_t max
   out.reserve(max_rects);
   for (std::size_t k = 0; k < n; ++k)
     if (alive[k]) out.push_back(rects[k]);
+  join_overlapping(out);  // a join's box may reach a third rectangle
   return out;
 }
 

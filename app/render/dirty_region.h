@@ -53,8 +53,9 @@ void take_snapshot(const ImDrawData& data, const FieldBackground& background, in
 std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before, const FrameSnapshot& after,
                                                      ImTextureID font, std::size_t max_rects = 16);
 
-// Joins rectangles that overlap or nearly touch, then the pairs whose union adds the least
-// area, until at most `max_rects` are left.
+// Joins rectangles that overlap, then the pairs whose union adds the least area, until at most
+// `max_rects` are left; the result never overlaps (the partial redraw clears every rectangle
+// before it draws into any).
 std::vector<PixelRect> merge_rects(std::vector<PixelRect> rects, std::size_t max_rects);
 
 }  // namespace fieldlens::render

@@ -103,15 +103,39 @@ void append_triangles_in(const ImVector<ImDrawVert>& vertices, const ImVector<Im
   }
 }
 
+// Whether every triangle of `cmd` that reaches `clip` lies inside it (its box, fringe
+// included), so that drawing it unscissored paints only pixels inside `clip`.
+bool all_inside(const TriangleBoxes& boxes, const ImDrawCmd& cmd, const ImVec4& clip) {
+  const unsigned first = cmd.IdxOffset / 3, end = first + cmd.ElemCount / 3;
+  for (unsigned t = first; t < end;) {
+    const unsigned chunk_end = std::min(end, (t / kChunk + 1) * kChunk);
+    if (misses(boxes.chunks[t / kChunk], clip)) {
+      t = chunk_end;
+      continue;
+    }
+    for (; t < chunk_end; ++t) {
+      const ImVec4& b = boxes.triangles[t];
+      if (misses(b, clip)) continue;
+      if (b.x < clip.x || b.y < clip.y || b.z > clip.z || b.w > clip.w) return false;
+    }
+  }
+  return true;
+}
+
+// Every rectangle's background, cleared before any of them is drawn: Mesa does a scissored
+// clear as a draw of its own that saves and restores the whole pipeline state, so a clear
+// between two draws makes the second one validate all of it again (~0.1 M instructions a
+// draw in llvmpipe). The rectangles are disjoint (merge_rects), so the order is the same
+// picture.
 struct ClearJob {
   const FieldBackground* background;
-  PixelRect rect;
+  const std::vector<PixelRect>* rects;
   int framebuffer_height;
 };
 
 void clear_callback(const ImDrawList*, const ImDrawCmd* cmd) {
   const auto& job = *static_cast<const ClearJob*>(cmd->UserCallbackData);
-  clear_background_in(*job.background, job.rect, job.framebuffer_height);
+  for (const PixelRect& rect : *job.rects) clear_background_in(*job.background, rect, job.framebuffer_height);
   glEnable(GL_SCISSOR_TEST);  // the backend set it up so for its commands
 }
 
@@ -185,31 +209,50 @@ void draw_in_one_call(ImDrawData& data, const FieldBackground& background, int f
   }
   ImDrawList out(nullptr);  // only its buffers are used
   CommandWriter writer(out);
-  std::vector<ClearJob> jobs;
-  jobs.reserve(rects.size());  // the callbacks point into it
+  std::vector<PixelRect> on_screen;
   const PixelRect screen{0, 0, framebuffer_width, framebuffer_height};
-  for (const PixelRect& wanted : rects) {
-    const PixelRect rect = intersection(wanted, screen);
-    if (rect.empty()) continue;
-    jobs.push_back({&background, rect, framebuffer_height});
-    writer.callback(clear_callback, &jobs.back());
-    for (int l = 0; l < data.CmdListsCount; ++l) {
-      const ImDrawList& list = *data.CmdLists[l];
-      Source& s = sources[static_cast<std::size_t>(l)];
-      for (const ImDrawCmd& original : list.CmdBuffer) {
+  for (const PixelRect& wanted : rects)
+    if (const PixelRect rect = intersection(wanted, screen); !rect.empty()) on_screen.push_back(rect);
+  if (on_screen.empty()) return;
+  ClearJob clears{&background, &on_screen, framebuffer_height};
+  writer.callback(clear_callback, &clears);
+  // A rectangle whose triangles all lie inside it needs no scissor: those rectangles' triangles
+  // go out first, as one command over the whole framebuffer (the rectangles are disjoint and
+  // cleared already, so their order does not matter); each of the others, with a triangle
+  // reaching out of it (a pitch line), is drawn cut to itself.
+  const auto each_command_in = [&](const PixelRect& rect, const auto& visit) {
+    for (int l = 0; l < data.CmdListsCount; ++l)
+      for (const ImDrawCmd& original : data.CmdLists[l]->CmdBuffer) {
         const PixelRect box = intersection(scissor_box(original.ClipRect, framebuffer_height), rect);
         if (box.empty() || original.UserCallback) continue;
-        const ImVec4 clip(static_cast<float>(box.x0), static_cast<float>(box.y0), static_cast<float>(box.x1),
-                          static_cast<float>(box.y1));
-        unsigned number = 0;
-        const ImDrawCmd& cmd = writer.command_for(clip, original.TextureId, original.ElemCount, number);
-        append_triangles_in(list.VtxBuffer, list.IdxBuffer, original, s.boxes, clip, number, cmd.VtxOffset, s.tags,
-                            out.VtxBuffer, out.IdxBuffer);
+        visit(l, original, ImVec4(static_cast<float>(box.x0), static_cast<float>(box.y0), static_cast<float>(box.x1),
+                                  static_cast<float>(box.y1)));
       }
-    }
-  }
+  };
+  const auto append = [&](int l, const ImDrawCmd& original, const ImVec4& clip, const ImVec4& command_clip) {
+    Source& s = sources[static_cast<std::size_t>(l)];
+    unsigned number = 0;
+    const ImDrawCmd& cmd = writer.command_for(command_clip, original.TextureId, original.ElemCount, number);
+    append_triangles_in(data.CmdLists[l]->VtxBuffer, data.CmdLists[l]->IdxBuffer, original, s.boxes, clip, number,
+                        cmd.VtxOffset, s.tags, out.VtxBuffer, out.IdxBuffer);
+  };
+  std::vector<bool> contained(on_screen.size(), true);
+  for (std::size_t r = 0; r < on_screen.size(); ++r)
+    each_command_in(on_screen[r], [&](int l, const ImDrawCmd& original, const ImVec4& clip) {
+      if (contained[r]) contained[r] = all_inside(sources[static_cast<std::size_t>(l)].boxes, original, clip);
+    });
+  const ImVec4 whole(0, 0, static_cast<float>(framebuffer_width), static_cast<float>(framebuffer_height));
+  for (std::size_t r = 0; r < on_screen.size(); ++r)
+    if (contained[r])
+      each_command_in(on_screen[r], [&](int l, const ImDrawCmd& original, const ImVec4& clip) {
+        append(l, original, clip, whole);
+      });
+  for (std::size_t r = 0; r < on_screen.size(); ++r)
+    if (!contained[r])
+      each_command_in(on_screen[r], [&](int l, const ImDrawCmd& original, const ImVec4& clip) {
+        append(l, original, clip, clip);
+      });
   writer.close();
-  if (jobs.empty()) return;
   ImDrawList* lists[] = {&out};
   ImDrawData pass = data;
   pass.CmdLists = lists;

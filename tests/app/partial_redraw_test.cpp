@@ -2,6 +2,9 @@
 // data), and frames drawn over the last one only there are the pixels of whole redraws.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+
 #include "app/headless/headless_renderer.h"
 #include "app/render/dirty_region.h"
 #include "app/render/field_layers.h"
@@ -118,6 +121,33 @@ TEST(DirtyRegion, WhatTheDrawDataDoesNotDescribeAsksForAFullRedraw) {
   auto bad = base;  // an index past the vertices
   bad.lists[0].indices[1] = 99;
   EXPECT_FALSE(render::damage_between(base, bad, font()));
+}
+
+// The partial redraw clears every rectangle before drawing into any, so the rectangles must
+// not overlap, also where joining a pair made a box that reaches a third.
+TEST(DirtyRegion, MergedRectanglesNeverOverlap) {
+  // A and B join first (least waste); their box crosses C, which must then join too.
+  const auto joined = render::merge_rects({{0, 0, 10, 10}, {30, 0, 40, 10}, {15, 5, 25, 40}}, 2);
+  ASSERT_EQ(joined.size(), 1u);
+  EXPECT_EQ(joined[0], (PixelRect{0, 0, 40, 40}));
+  std::uint32_t seed = 12345;
+  const auto next = [&](int n) { return static_cast<int>((seed = seed * 1664525u + 1013904223u) >> 8) % n; };
+  for (int round = 0; round < 200; ++round) {
+    std::vector<PixelRect> rects;
+    for (int i = 0, n = 2 + next(40); i < n; ++i) {
+      const int x = next(600), y = next(400);
+      rects.push_back({x, y, x + 1 + next(60), y + 1 + next(60)});
+    }
+    const std::size_t limit = 1 + static_cast<std::size_t>(next(16));
+    const auto merged = render::merge_rects(rects, limit);
+    ASSERT_LE(merged.size(), limit);
+    for (const PixelRect& r : rects) EXPECT_TRUE(std::any_of(merged.begin(), merged.end(), [&](const PixelRect& m) {
+      return render::intersection(m, r) == r;
+    })) << "round " << round << ": a rectangle's pixels are not all in one merged rectangle";
+    for (std::size_t i = 0; i < merged.size(); ++i)
+      for (std::size_t j = i + 1; j < merged.size(); ++j)
+        ASSERT_TRUE(render::intersection(merged[i], merged[j]).empty()) << "round " << round;
+  }
 }
 
 TEST(DirtyRegion, ChangedClipRectangleDamagesBothClips) {
