@@ -289,17 +289,17 @@ void MonitorClient::run() {
     }
     if (from.port == server.port) {
       // The init port answers only init errors (bare, uncompressed).
-      if (auto reply = parse_server_reply(raw)) {
-        ++st.datagrams;
-        st.bytes += raw.size();
+      if (auto reply = parse_server_reply(raw)) {  // a reply, not part of the stream
         st.last_error = "server init port: " + reply->text;
         if (reply->text == "(error illegal_client_version)") {
           refused = true;
           awaiting_reply = false;
           st.state = ConnectionState::Disconnected;
-        } else if (reply->text == "(error only_init_allowed_on_init_port)") {
+        } else if (reply->text == "(error only_init_allowed_on_init_port)" && st.dedicated) {
           awaiting_reply = false;  // the server still knows us: keep the dedicated port
         }
+        // Without a dedicated port yet, this error answers a re-sent dispinit that crossed
+        // the reply to an earlier one: that reply is still on its way, keep waiting for it.
         new_replies.push_back(std::move(*reply));
         return;  // nothing for the timeline in an init error
       }

@@ -43,7 +43,7 @@ struct ClientStatus {
   ConnectionState state = ConnectionState::Disconnected;
   UdpEndpoint server;                   // init address
   std::optional<UdpEndpoint> dedicated;  // learned from the first reply
-  std::uint64_t datagrams = 0;          // accepted from the server
+  std::uint64_t datagrams = 0;          // accepted from the server's stream (to the sink)
   std::uint64_t bytes = 0;              // their size on the wire
   std::uint64_t ignored = 0;            // from any other address or port
   std::uint64_t sink_errors = 0;        // datagrams the sink (decoder) rejected

@@ -93,7 +93,7 @@ TEST(ClientTransport, HandshakeCommandsToTheDedicatedPortAndByeOnStop) {
 TEST(ClientTransport, DatagramsFromAnotherPortAreIgnoredAndCounted) {
   REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
   const std::size_t total = records->size();
-  const std::string real_show = (*records)[25].bytes;
+  const std::string real_show = (*records)[21].bytes;  // a show still to come (25 is a msg)
   LoopbackServer server(std::move(*records));
   server.pause_at(20);
   ASSERT_TRUE(server.start());
@@ -301,6 +301,42 @@ TEST(ClientTransport, IllegalVersionIsSurfacedAndStopsRetrying) {
   EXPECT_EQ(st.state, ConnectionState::Disconnected);
   EXPECT_NE(st.last_error.find("illegal_client_version"), std::string::npos);
   EXPECT_FALSE(st.dedicated);
+}
+
+// A slow server: the client re-sends its dispinit before the first reply, and the bare
+// error answering the second dispinit arrives before the dedicated port's first datagram.
+// The client still adopts that port, and the error is a reply, not a stream datagram.
+TEST(ClientTransport, RetriedDispinitWhoseErrorOvertakesTheReplyStillConnects) {
+  auto init = UdpSocket::bind(UdpEndpoint{kLoopbackIp, 0});
+  auto dedicated = UdpSocket::bind(UdpEndpoint{kLoopbackIp, 0});
+  ASSERT_TRUE(init && dedicated);
+  CollectingSink sink;
+  MonitorClient client(testing::options_for(init->local_endpoint()), sink.sink());
+  ASSERT_TRUE(client.start());
+  char buffer[256];
+  std::optional<ReceivedDatagram> d;
+  for (int i = 0; i < 2; ++i) {  // the first dispinit and its retry (50 ms later)
+    d = init->receive(buffer, sizeof buffer, 5000ms);
+    ASSERT_TRUE(d) << "dispinit " << i;
+    EXPECT_EQ(std::string(buffer, d->size), kDispinit);
+  }
+  init->send_to(d->from, std::string("(error only_init_allowed_on_init_port)\0", 39));
+  const std::string show("(show 0 ((b) 0 0 0 0))\0", 23);
+  dedicated->send_to(d->from, show);
+  ASSERT_TRUE(wait_until([&] {  // the show was handled, adopted or ignored
+    const auto st = client.status();
+    return st.datagrams + st.ignored >= 1;
+  }));
+  const auto st = client.status();
+  EXPECT_EQ(st.state, ConnectionState::Connected);
+  ASSERT_TRUE(st.dedicated);
+  EXPECT_EQ(st.dedicated->port, dedicated->local_endpoint().port);
+  EXPECT_EQ(st.datagrams, 1u);
+  EXPECT_EQ(st.ignored, 0u);
+  EXPECT_EQ(sink.snapshot(), std::vector<std::string>{show});
+  const auto replies = client.take_replies();
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(replies[0].text, "(error only_init_allowed_on_init_port)");
 }
 
 TEST(ClientTransport, NoServerKeepsRetryingTheInitPort) {
