@@ -3,8 +3,10 @@
 // where a game log of the same match exists, the two agree on every position.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
+#include <iterator>
 #include <memory>
 
 #include "monitor/capture_file.h"
@@ -158,9 +160,13 @@ TEST(BinaryCapturePlaybackReplies, ABinaryMsgReplyIsSurfaced) {
   records->push_back(reply);
   const LiveRun run = play_live(*records, 1);
   EXPECT_EQ(run.status.sink_errors, 0u) << run.status.last_error;
-  ASSERT_EQ(run.replies.size(), 1u);
-  EXPECT_EQ(run.replies[0].kind, ServerReply::Kind::Error);
-  EXPECT_EQ(run.replies[0].text, text);
+  // Besides the init port's bare error for a dispinit re-sent to a slow server, if any.
+  std::vector<ServerReply> replies;
+  std::copy_if(run.replies.begin(), run.replies.end(), std::back_inserter(replies),
+               [](auto& r) { return r.text != "(error only_init_allowed_on_init_port)"; });
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(replies[0].kind, ServerReply::Kind::Error);
+  EXPECT_EQ(replies[0].text, text);
   EXPECT_EQ(run.timeline->messages().size(), 1u);
 }
 

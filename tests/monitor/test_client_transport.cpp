@@ -48,6 +48,14 @@ std::optional<std::string> first_difference(const std::vector<std::string>& got,
   return std::nullopt;
 }
 
+// The dispinits the server got on its init port: one, or more when a slow server answered
+// after the client's first re-send (50 ms back-off in these tests).
+std::size_t dispinits_received(const std::vector<ReceivedCommand>& got) {
+  return static_cast<std::size_t>(std::count_if(got.begin(), got.end(), [](auto& c) {
+    return c.on_init_port && c.text == kDispinit;
+  }));
+}
+
 TEST(ClientTransport, HandshakeCommandsToTheDedicatedPortAndByeOnStop) {
   REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
   const std::size_t total = records->size();
@@ -71,20 +79,25 @@ TEST(ClientTransport, HandshakeCommandsToTheDedicatedPortAndByeOnStop) {
   ASSERT_TRUE(client.send(format_dispstart()));
   ASSERT_TRUE(client.send(*format_move_player(model::Side::Left, 1, 10, 10, 45)));
   ASSERT_TRUE(server.wait_for_received(
-      [](auto& got) { return got.size() >= 3; }, 5s));
+      [](auto& got) { return got.size() >= dispinits_received(got) + 2; }, 5s));
   client.stop();
-  ASSERT_TRUE(server.wait_for_received([](auto& got) { return got.size() >= 4; }, 5s));
+  ASSERT_TRUE(server.wait_for_received(
+      [](auto& got) { return got.size() >= dispinits_received(got) + 3; }, 5s));
 
   const auto got = server.received();
-  ASSERT_EQ(got.size(), 4u);
-  EXPECT_EQ(got[0].text, kDispinit);  // with its NUL, on the init port
-  EXPECT_TRUE(got[0].on_init_port);
-  EXPECT_EQ(got[1].text, std::string("(dispstart)\0", 12));
-  EXPECT_FALSE(got[1].on_init_port);
-  EXPECT_EQ(got[2].text, std::string("(dispplayer 1 1 160 160 45)\0", 28));
-  EXPECT_FALSE(got[2].on_init_port);
-  EXPECT_EQ(got[3].text, kDispbye);
-  EXPECT_FALSE(got[3].on_init_port);
+  const std::size_t k = dispinits_received(got);  // all before the commands
+  ASSERT_GE(k, 1u);
+  ASSERT_EQ(got.size(), k + 3);
+  for (std::size_t i = 0; i < k; ++i) {
+    EXPECT_EQ(got[i].text, kDispinit);  // with its NUL, on the init port
+    EXPECT_TRUE(got[i].on_init_port);
+  }
+  EXPECT_EQ(got[k].text, std::string("(dispstart)\0", 12));
+  EXPECT_FALSE(got[k].on_init_port);
+  EXPECT_EQ(got[k + 1].text, std::string("(dispplayer 1 1 160 160 45)\0", 28));
+  EXPECT_FALSE(got[k + 1].on_init_port);
+  EXPECT_EQ(got[k + 2].text, kDispbye);
+  EXPECT_FALSE(got[k + 2].on_init_port);
   for (const auto& c : got) EXPECT_EQ(c.from, got[0].from);  // one socket throughout
   EXPECT_EQ(client.status().state, ConnectionState::Disconnected);
   EXPECT_FALSE(client.send(format_dispstart()));  // stopped: refused, not queued
@@ -196,7 +209,8 @@ TEST(ClientTransport, CompressedDatagramsAreInflatedAndCommandsCompressedBack) {
   CollectingSink sink;
   MonitorClient client(testing::options_for(server.init_endpoint()), sink.sink());
   ASSERT_TRUE(client.start());
-  ASSERT_TRUE(wait_until([&] { return sink.size() == all.size(); }));
+  // (status() is published after the sink got a turn's datagrams, with their replies.)
+  ASSERT_TRUE(wait_until([&] { return client.status().datagrams == all.size(); }));
   EXPECT_EQ(client.status().sink_errors, 0u);
   EXPECT_TRUE(client.status().compression);
 
@@ -213,22 +227,35 @@ TEST(ClientTransport, CompressedDatagramsAreInflatedAndCommandsCompressedBack) {
   }
   EXPECT_EQ(inflated, 11u);
 
-  // Every reply in the capture was surfaced: 7 msg-wrapped and the bare one.
-  const auto replies = client.take_replies();
-  ASSERT_EQ(replies.size(), 8u);
-  EXPECT_EQ(std::count_if(replies.begin(), replies.end(), [](auto& r) { return r.bare(); }), 1);
-  EXPECT_EQ(replies.back().text, "(ok compression 3)");
+  // Every reply in the capture was surfaced: 7 msg-wrapped and the bare one, plus the
+  // init port's bare error for each re-sent dispinit (none unless the server was slow).
+  std::vector<ServerReply> replies;
+  std::size_t extra_errors = 0;
+  ASSERT_TRUE(wait_until([&] {
+    for (auto& r : client.take_replies()) replies.push_back(r);
+    extra_errors = dispinits_received(server.received()) - 1;
+    return replies.size() >= 8 + extra_errors;
+  }));
+  ASSERT_EQ(replies.size(), 8u + extra_errors);
+  EXPECT_EQ(std::count_if(replies.begin(), replies.end(), [](auto& r) { return r.bare(); }),
+            static_cast<std::ptrdiff_t>(1 + extra_errors));
+  const auto last_wrapped =
+      std::find_if(replies.rbegin(), replies.rend(), [](auto& r) { return !r.bare(); });
+  ASSERT_NE(last_wrapped, replies.rend());
+  EXPECT_EQ(last_wrapped->text, "(ok compression 3)");
 
   // After (ok compression 3) the server only understands compressed commands.
   ASSERT_TRUE(client.send(format_dispstart()));
   client.stop();
-  ASSERT_TRUE(server.wait_for_received([](auto& got) { return got.size() >= 3; }, 5s));
+  ASSERT_TRUE(server.wait_for_received(
+      [](auto& got) { return got.size() >= dispinits_received(got) + 2; }, 5s));
   const auto sent = server.received();
-  EXPECT_FALSE(sent[0].compressed);
-  EXPECT_EQ(sent[1].text, std::string("(dispstart)\0", 12));
-  EXPECT_TRUE(sent[1].compressed);
-  EXPECT_EQ(sent[2].text, kDispbye);
-  EXPECT_TRUE(sent[2].compressed);
+  const std::size_t k = dispinits_received(sent);
+  for (std::size_t i = 0; i < k; ++i) EXPECT_FALSE(sent[i].compressed);
+  EXPECT_EQ(sent[k].text, std::string("(dispstart)\0", 12));
+  EXPECT_TRUE(sent[k].compressed);
+  EXPECT_EQ(sent[k + 1].text, kDispbye);
+  EXPECT_TRUE(sent[k + 1].compressed);
 }
 
 // A pause while compression is on: the re-sent dispinit goes to the init port as plain
