@@ -206,6 +206,18 @@ bool add_moved_edges(const Triangles& o, const Triangles& n, unsigned t, const P
   return false;
 }
 
+// The damage of triangle `t`, which differs between `o` and `n` (the same shapes): its
+// rectangle's moved edges, or its old and new boxes. Returns how many triangles after `t` that
+// took too (1: the rectangle's second triangle).
+unsigned add_changed_triangle(const Triangles& o, const Triangles& n, unsigned t, const PixelRect& old_clip,
+                              const PixelRect& new_clip, RunCollector& old_runs, RunCollector& new_runs,
+                              std::vector<PixelRect>& rects) {
+  if (add_moved_edges(o, n, t, new_clip, rects)) return 1;
+  add_triangle_damage(o, t, old_clip, old_runs, rects);
+  add_triangle_damage(n, t, new_clip, new_runs, rects);
+  return 0;
+}
+
 bool same_clip(const ImVec4& a, const ImVec4& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
 
 // Overlapping rectangles become one (again until none overlap: a union may reach others).
@@ -321,15 +333,8 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
         changed.assign(hi - lo, 0);
         o.mark_changed_vertices(n, lo, hi, changed);
         RunCollector old_runs(rects), new_runs(rects);
-        for (unsigned t = 0; t < n.count(); ++t) {
-          if (!n.uses_changed_vertex(t, lo, changed)) continue;
-          if (add_moved_edges(o, n, t, new_clip, rects)) {
-            ++t;  // both triangles of the rectangle
-            continue;
-          }
-          add_triangle_damage(o, t, old_clip, old_runs, rects);
-          add_triangle_damage(n, t, new_clip, new_runs, rects);
-        }
+        for (unsigned t = 0; t < n.count(); ++t)
+          if (n.uses_changed_vertex(t, lo, changed)) t += add_changed_triangle(o, n, t, old_clip, new_clip, old_runs, new_runs, rects);
         continue;
       }
       const unsigned common = std::min(o.count(), n.count());
@@ -338,15 +343,8 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
       if (prefix == o.count() && prefix == n.count()) continue;
       RunCollector old_runs(rects), new_runs(rects);
       if (o.count() == n.count()) {  // same shapes in another order
-        for (unsigned t = prefix; t < common; ++t) {
-          if (same_triangle(o, t, n, t)) continue;
-          if (add_moved_edges(o, n, t, new_clip, rects)) {
-            ++t;  // both triangles of the rectangle
-            continue;
-          }
-          add_triangle_damage(o, t, old_clip, old_runs, rects);
-          add_triangle_damage(n, t, new_clip, new_runs, rects);
-        }
+        for (unsigned t = prefix; t < common; ++t)
+          if (!same_triangle(o, t, n, t)) t += add_changed_triangle(o, n, t, old_clip, new_clip, old_runs, new_runs, rects);
         continue;
       }
       // A text grew or shrank (a counter's digits): the triangles after it are the same ones

@@ -75,51 +75,50 @@ struct VertexTags {
   }
 };
 
+// Calls visit(t) for each triangle t of `cmd` whose box reaches `clip`, in order, skipping the
+// runs whose box does not; stops early when visit returns false (and then returns false).
+template <typename Visit>
+bool each_triangle_reaching(const TriangleBoxes& boxes, const ImDrawCmd& cmd, const ImVec4& clip, Visit&& visit) {
+  const unsigned first = cmd.IdxOffset / 3, end = first + cmd.ElemCount / 3;
+  for (unsigned t = first; t < end;) {
+    const unsigned chunk_end = std::min(end, (t / kChunk + 1) * kChunk);
+    if (misses(boxes.chunks[t / kChunk], clip)) {
+      t = chunk_end;
+      continue;
+    }
+    for (; t < chunk_end; ++t)
+      if (!misses(boxes.triangles[t], clip) && !visit(t)) return false;
+  }
+  return true;
+}
+
 // Appends the triangles of `cmd` (over `vertices` / `indices`) whose boxes reach `clip`, in their
 // order, each vertex once per `batch`; indices are relative to `base`, the batch's first vertex.
 void append_triangles_in(const ImVector<ImDrawVert>& vertices, const ImVector<ImDrawIdx>& indices,
                          const ImDrawCmd& cmd, const TriangleBoxes& boxes, const ImVec4& clip,
                          unsigned batch, unsigned base, VertexTags& tags, ImVector<ImDrawVert>& out_vertices,
                          ImVector<ImDrawIdx>& out_indices) {
-  const unsigned first = cmd.IdxOffset / 3, end = first + cmd.ElemCount / 3;
-  for (unsigned t = first; t < end;) {
-    const unsigned chunk_end = std::min(end, (t / kChunk + 1) * kChunk);
-    if (misses(boxes.chunks[t / kChunk], clip)) {
-      t = chunk_end;
-      continue;
-    }
-    for (; t < chunk_end; ++t) {
-      if (misses(boxes.triangles[t], clip)) continue;
-      for (unsigned k = 0; k < 3; ++k) {
-        const unsigned v = cmd.VtxOffset + indices[static_cast<int>(3 * t + k)];
-        if (tags.batch_of[v] != batch) {
-          tags.batch_of[v] = batch;
-          tags.moved_to[v] = static_cast<ImDrawIdx>(static_cast<unsigned>(out_vertices.Size) - base);
-          out_vertices.push_back(vertices[static_cast<int>(v)]);
-        }
-        out_indices.push_back(tags.moved_to[v]);
+  each_triangle_reaching(boxes, cmd, clip, [&](unsigned t) {
+    for (unsigned k = 0; k < 3; ++k) {
+      const unsigned v = cmd.VtxOffset + indices[static_cast<int>(3 * t + k)];
+      if (tags.batch_of[v] != batch) {
+        tags.batch_of[v] = batch;
+        tags.moved_to[v] = static_cast<ImDrawIdx>(static_cast<unsigned>(out_vertices.Size) - base);
+        out_vertices.push_back(vertices[static_cast<int>(v)]);
       }
+      out_indices.push_back(tags.moved_to[v]);
     }
-  }
+    return true;
+  });
 }
 
 // Whether every triangle of `cmd` that reaches `clip` lies inside it (its box, fringe
 // included), so that drawing it unscissored paints only pixels inside `clip`.
 bool all_inside(const TriangleBoxes& boxes, const ImDrawCmd& cmd, const ImVec4& clip) {
-  const unsigned first = cmd.IdxOffset / 3, end = first + cmd.ElemCount / 3;
-  for (unsigned t = first; t < end;) {
-    const unsigned chunk_end = std::min(end, (t / kChunk + 1) * kChunk);
-    if (misses(boxes.chunks[t / kChunk], clip)) {
-      t = chunk_end;
-      continue;
-    }
-    for (; t < chunk_end; ++t) {
-      const ImVec4& b = boxes.triangles[t];
-      if (misses(b, clip)) continue;
-      if (b.x < clip.x || b.y < clip.y || b.z > clip.z || b.w > clip.w) return false;
-    }
-  }
-  return true;
+  return each_triangle_reaching(boxes, cmd, clip, [&](unsigned t) {
+    const ImVec4& b = boxes.triangles[t];
+    return b.x >= clip.x && b.y >= clip.y && b.z <= clip.z && b.w <= clip.w;
+  });
 }
 
 // Every rectangle's background, cleared before any of them is drawn: Mesa does a scissored

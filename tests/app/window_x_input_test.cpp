@@ -189,25 +189,41 @@ struct WindowSays {
   }
 };
 
-TEST(WindowXInput, AClickSelectsAPlayerAndSpacePlays) {
-  const auto xvfb_path = find_in_path("Xvfb");
-  if (!xvfb_path) GTEST_SKIP() << "no Xvfb in PATH: the window's X input is not tested";
-  const std::filesystem::path config = std::filesystem::path(FIELDLENS_TEST_OUTPUT_DIR) / "window_x_input_config";
-  std::filesystem::remove_all(config);
-  std::filesystem::create_directories(config);
-
-  Child xvfb;
-  ASSERT_TRUE(xvfb.start({*xvfb_path, "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, 3, {}));
-  const auto display_number = xvfb.line(Clock::now() + std::chrono::seconds(10));
-  ASSERT_TRUE(display_number) << "Xvfb did not say its display";
-  const std::string display_name = ":" + *display_number;
-  Display* display = XOpenDisplay(display_name.c_str());
-  ASSERT_NE(display, nullptr) << "cannot open " << display_name;
-  int event_base = 0, error_base = 0, major = 0, minor = 0;
-  if (!XTestQueryExtension(display, &event_base, &error_base, &major, &minor)) {
-    XCloseDisplay(display);
-    GTEST_SKIP() << "Xvfb has no XTest extension";
+// Each test's own Xvfb (with XTest) and an empty config folder; closed and removed after it.
+class WindowXInput : public ::testing::Test {
+ protected:
+  // Skips when Xvfb or XTest is missing.
+  void start_display(const std::string& config_name) {
+    const auto xvfb_path = find_in_path("Xvfb");
+    if (!xvfb_path) GTEST_SKIP() << "no Xvfb in PATH: the window's X input is not tested";
+    config = std::filesystem::path(FIELDLENS_TEST_OUTPUT_DIR) / config_name;
+    std::filesystem::remove_all(config);
+    std::filesystem::create_directories(config);
+    ASSERT_TRUE(xvfb.start({*xvfb_path, "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, 3, {}));
+    const auto display_number = xvfb.line(Clock::now() + std::chrono::seconds(10));
+    ASSERT_TRUE(display_number) << "Xvfb did not say its display";
+    display_name = ":" + *display_number;
+    display = XOpenDisplay(display_name.c_str());
+    ASSERT_NE(display, nullptr) << "cannot open " << display_name;
+    int event_base = 0, error_base = 0, major = 0, minor = 0;
+    if (!XTestQueryExtension(display, &event_base, &error_base, &major, &minor))
+      GTEST_SKIP() << "Xvfb has no XTest extension";
   }
+  void TearDown() override {
+    if (display) XCloseDisplay(display);
+    xvfb.stop();
+    if (!config.empty()) std::filesystem::remove_all(config);
+  }
+
+  std::filesystem::path config;
+  Child xvfb;
+  std::string display_name;
+  Display* display = nullptr;
+};
+
+TEST_F(WindowXInput, AClickSelectsAPlayerAndSpacePlays) {
+  start_display("window_x_input_config");
+  if (IsSkipped() || HasFatalFailure()) return;
 
   Child window;
   ASSERT_TRUE(window.start({FIELDLENS_BINARY}, 2,
@@ -268,9 +284,6 @@ TEST(WindowXInput, AClickSelectsAPlayerAndSpacePlays) {
   EXPECT_TRUE(*says.playing) << "Space did not start playing; the window said:\n" << says.all;
 
   window.stop();
-  XCloseDisplay(display);
-  xvfb.stop();
-  std::filesystem::remove_all(config);
 }
 
 // A keycode with no key symbol in `display`'s map, above `after`: somewhere to put a key
@@ -299,25 +312,9 @@ void type_key(Display* display, KeyCode code) {
   XFlush(display);
 }
 
-TEST(WindowXInput, TheOpenBoxTakesTypedUtf8TextAndADeadKey) {
-  const auto xvfb_path = find_in_path("Xvfb");
-  if (!xvfb_path) GTEST_SKIP() << "no Xvfb in PATH: the window's X input is not tested";
-  const std::filesystem::path config = std::filesystem::path(FIELDLENS_TEST_OUTPUT_DIR) / "window_x_text_config";
-  std::filesystem::remove_all(config);
-  std::filesystem::create_directories(config);
-
-  Child xvfb;
-  ASSERT_TRUE(xvfb.start({*xvfb_path, "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, 3, {}));
-  const auto display_number = xvfb.line(Clock::now() + std::chrono::seconds(10));
-  ASSERT_TRUE(display_number) << "Xvfb did not say its display";
-  const std::string display_name = ":" + *display_number;
-  Display* display = XOpenDisplay(display_name.c_str());
-  ASSERT_NE(display, nullptr) << "cannot open " << display_name;
-  int event_base = 0, error_base = 0, major = 0, minor = 0;
-  if (!XTestQueryExtension(display, &event_base, &error_base, &major, &minor)) {
-    XCloseDisplay(display);
-    GTEST_SKIP() << "Xvfb has no XTest extension";
-  }
+TEST_F(WindowXInput, TheOpenBoxTakesTypedUtf8TextAndADeadKey) {
+  start_display("window_x_text_config");
+  if (IsSkipped() || HasFatalFailure()) return;
   // Two keys the us layout lacks, mapped before the window reads the map: u with diaeresis
   // (plain UTF-8) and a dead acute (text only through the input method's Compose table).
   const std::optional<KeyCode> u_umlaut = unused_keycode(display, 8);
@@ -369,9 +366,6 @@ TEST(WindowXInput, TheOpenBoxTakesTypedUtf8TextAndADeadKey) {
   EXPECT_NE(says.all.find("cannot open " + path), std::string::npos) << "the window said:\n" << says.all;
 
   window.stop();
-  XCloseDisplay(display);
-  xvfb.stop();
-  std::filesystem::remove_all(config);
 }
 
 }  // namespace
