@@ -379,8 +379,10 @@ std::vector<PixelRect> merge_rects(std::vector<PixelRect> rects, std::size_t max
   };
   const auto refresh = [&](std::size_t i) {
     best[i] = std::numeric_limits<long>::max();
-    for (std::size_t j = 0; j < n; ++j)
-      if (alive[j] && j != i && waste(i, j) < best[i]) best[i] = waste(i, j), partner[i] = j;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!alive[j] || j == i) continue;
+      if (const long w = waste(i, j); w < best[i]) best[i] = w, partner[i] = j;
+    }
   };
   for (std::size_t i = 0; i < n; ++i) refresh(i);
   for (std::size_t left = n; left > max_rects; --left) {
@@ -394,7 +396,7 @@ std::vector<PixelRect> merge_rects(std::vector<PixelRect> rects, std::size_t max
     for (std::size_t k = 0; k < n; ++k) {
       if (!alive[k] || k == i) continue;
       if (partner[k] == i || partner[k] == j) refresh(k);
-      else if (waste(k, i) < best[k]) best[k] = waste(k, i), partner[k] = i;
+      else if (const long w = waste(k, i); w < best[k]) best[k] = w, partner[k] = i;
     }
   }
   std::vector<PixelRect> out;

@@ -121,11 +121,9 @@ bool all_inside(const TriangleBoxes& boxes, const ImDrawCmd& cmd, const ImVec4& 
   });
 }
 
-// Every rectangle's background, cleared before any of them is drawn: Mesa does a scissored
-// clear as a draw of its own that saves and restores the whole pipeline state, so a clear
-// between two draws makes the second one validate all of it again (~0.1 M instructions a
-// draw in llvmpipe). The rectangles are disjoint (merge_rects), so the order is the same
-// picture.
+// Every rectangle's background, cleared before any of them is drawn, so that the rectangles
+// whose triangles all lie inside them can go out as one draw after it (draw_in_one_call). The
+// rectangles are disjoint (merge_rects), so the order is the same picture.
 struct ClearJob {
   const FieldBackground* background;
   const std::vector<PixelRect>* rects;
@@ -138,10 +136,10 @@ void clear_callback(const ImDrawList*, const ImDrawCmd* cmd) {
   glEnable(GL_SCISSOR_TEST);  // the backend set it up so for its commands
 }
 
-// Commands go out as few as possible: each glDrawElements costs llvmpipe more than the few
-// triangles of most of them, so a command continues the last one while the scissor and texture
-// are the same (one rectangle's shapes, each a command of its own in ImGui's list: end_shape)
-// and its indices still fit from the last one's base vertex.
+// Builds the output list's commands: a command continues the last one while the scissor and
+// texture are the same (one rectangle's shapes, each a command of its own in ImGui's list since
+// end_shape; all the unscissored rectangles' triangles) and its indices still fit from the last
+// one's base vertex.
 class CommandWriter {
  public:
   explicit CommandWriter(ImDrawList& out) : out_(out) {}
@@ -190,10 +188,10 @@ class CommandWriter {
   unsigned number_ = 0;
 };
 
-// All rectangles in one ImGui_ImplOpenGL3_RenderDrawData call: one list holding, per
-// rectangle, a callback that clears it and the triangles that reach it (each command with its
-// own base vertex). One upload: llvmpipe flushes its whole scene whenever a buffer the scene
-// still reads is overwritten, which one call per rectangle did each time.
+// All rectangles in one ImGui_ImplOpenGL3_RenderDrawData call: one list holding a callback that
+// clears them all, then the triangles that reach each (each command with its own base vertex).
+// One upload: llvmpipe flushes its whole scene whenever a buffer the scene still reads is
+// overwritten, which one call per rectangle did each time.
 void draw_in_one_call(ImDrawData& data, const FieldBackground& background, int framebuffer_width,
                       int framebuffer_height, const std::vector<PixelRect>& rects) {
   struct Source {
