@@ -20,6 +20,15 @@ if(FIELDLENS_NATIVE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
+# A sanitizer build (README, "Tests"): FIELDLENS_SANITIZE=address,undefined or thread, in a
+# build folder of its own. -O1 with line tables: fast enough to run the tests, short to build.
+set(FIELDLENS_SANITIZE "" CACHE STRING "Build with -fsanitize=<list> (address,undefined or thread)")
+if(FIELDLENS_SANITIZE)
+  add_compile_options(-fsanitize=${FIELDLENS_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${FIELDLENS_SANITIZE})
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g1 -DNDEBUG")
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -40,6 +49,22 @@ add_subdirectory(model)
 add_subdirectory(monitor)
 add_subdirectory(app)
 add_subdirectory(app/scene)  # what-if scene files: needs fieldlens_embedded from app/
+
+# `cpack -G DEB` in the build folder: an installable fieldlens_<version>_<arch>.deb whose
+# dependencies dpkg-shlibdeps reads off the binary (Debian package names).
+set(CPACK_PACKAGE_NAME fieldlens)
+set(CPACK_PACKAGE_VENDOR "fieldlens developers")
+set(CPACK_PACKAGE_CONTACT "fieldlens developers <fieldlens@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "visual debugger and field analyser for RoboCup Soccer Simulation 2D")
+set(CPACK_PACKAGE_INSTALL_DIRECTORY fieldlens)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Mesa's drivers are loaded at run time (GLVND), so dpkg-shlibdeps cannot see them.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, libegl-mesa0, libglx-mesa0")
+include(CPack)
 
 if(FIELDLENS_BUILD_TESTS)
   enable_testing()

@@ -109,3 +109,14 @@ add_executable(fieldlens ${FIELDLENS_CLI_SOURCES})
 target_include_directories(fieldlens PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens PRIVATE fieldlens_gui fieldlens_render fieldlens_monitor fieldlens_model CLI11::CLI11
                       nlohmann_json::nlohmann_json fieldlens_warnings)
+target_compile_definitions(fieldlens PRIVATE FIELDLENS_VERSION="${PROJECT_VERSION}")
+
+# ---- what `cpack -G DEB` puts in the package (packaging/, README "Install") ----
+include(GNUInstallDirs)
+install(TARGETS fieldlens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${FIELDLENS_FORMATION_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/fieldlens/formations)
+install(FILES ${FIELDLENS_SAMPLE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/fieldlens/sample)
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/fieldlens.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/fieldlens.svg
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/fieldlens.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

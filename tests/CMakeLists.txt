@@ -8,3 +8,12 @@ add_subdirectory(monitor)
 add_subdirectory(app)
 add_subdirectory(benchmarks)
 add_subdirectory(fuzz)
+
+# The .deb (cpack -G DEB) installs into a temporary root and runs from there (not in the
+# sanitizer builds: their binary is not what users install).
+if(NOT FIELDLENS_SANITIZE)
+  add_test(NAME deb_package_installs_and_runs
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_install_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_VERSION} ${FIELDLENS_FIXTURES_DIR}/game4_short_v6.rcg.gz)
+  set_tests_properties(deb_package_installs_and_runs PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()

@@ -1,5 +1,6 @@
 // fieldlens: the GUI by default, scriptable subcommands otherwise.
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "app/cli/commands.h"
 #include "app/gui/huge_pages.h"
@@ -9,6 +10,7 @@ int main(int argc, char** argv) {
   CLI::App root{"fieldlens: visual debugger and field analyser for RoboCup Soccer Simulation 2D"};
   root.require_subcommand(0, 1);
   root.fallthrough(false);
+  root.set_version_flag("--version", std::string("fieldlens ") + FIELDLENS_VERSION);
 
   GuiOptions gui;
   root.add_option("log", gui.log_path, "Game log (.rcg or .rcg.gz) to open in the GUI");
