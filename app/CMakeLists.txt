@@ -91,6 +91,7 @@ add_library(fieldlens_gui STATIC
   gui/server_apply.cpp
   gui/window.cpp
   gui/sub_buffer_present.cpp
+  gui/x_error_handler.cpp
   gui/glx_context.cpp
   gui/huge_pages.cpp
   gui/window_input.cpp

@@ -30,6 +30,7 @@
 #include "app/gui/shared_buffer_prefault.h"
 #include "app/gui/sub_buffer_present.h"
 #include "app/gui/view_trace.h"
+#include "app/gui/x_error_handler.h"
 #include "app/headless/image.h"
 #include "app/render/frame_renderer.h"
 #include "app/render/partial_frame.h"
@@ -322,7 +323,12 @@ int run_window(const WindowOptions& options) {
       if (session.live() || session.loading() || strip_filling || (probe && !probe->done()))
         timeout = std::min(timeout, 0.05);
       if (settle_frames > 0 || options.exit_after_frames > 0 || input->wants_frame()) timeout = 0;
+      // Again and again: GLFW ends each of its own X error grabs (window changes, full screen,
+      // some events) with Xlib's handler, which exits (app/gui/x_error_handler.h).
+      catch_x_errors();
       glfwWaitEventsTimeout(timeout);
+      catch_x_errors();
+      report_x_errors();
 
       const auto now = std::chrono::steady_clock::now();
       const double dt = std::chrono::duration<double>(now - last).count();
@@ -493,6 +499,7 @@ int run_window(const WindowOptions& options) {
     settings.show_model_panel = view.show_model_panel;
     if (!save_settings(settings_file, settings, &error)) std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
   }
+  report_x_errors();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

@@ -89,6 +89,12 @@ if(XTST_FOUND)
   target_compile_definitions(app_window_x_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
                              FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   gtest_discover_tests(app_window_x_tests DISCOVERY_MODE PRE_TEST)
+
+  # X errors reported and survived, on a real Xvfb.
+  add_executable(app_window_resize_tests x_error_handler_test.cpp)
+  target_link_libraries(app_window_resize_tests PRIVATE fieldlens_gui PkgConfig::XTST X11::X11 GTest::gtest_main
+                        fieldlens_warnings)
+  gtest_discover_tests(app_window_resize_tests DISCOVERY_MODE PRE_TEST)
 else()
   message(STATUS "xtst not found (Debian: libxtst-dev): the window's X input test is not built")
 endif()
