@@ -91,6 +91,8 @@ add_library(fieldlens_gui STATIC
   gui/server_apply.cpp
   gui/window.cpp
   gui/sub_buffer_present.cpp
+  gui/present_plan.cpp
+  gui/window_present.cpp
   gui/x_error_handler.cpp
   gui/glx_context.cpp
   gui/huge_pages.cpp

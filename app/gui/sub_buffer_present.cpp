@@ -28,13 +28,16 @@ SubBufferPresent::SubBufferPresent(const GlxContext& context) {
   copy_ = context.proc_address("glXCopySubBufferMESA");
 }
 
-void SubBufferPresent::present(const std::vector<render::PixelRect>& rects, int framebuffer_height) const {
+void SubBufferPresent::present(const std::vector<render::PixelRect>& rects, int framebuffer_width,
+                               int framebuffer_height) const {
   const auto copy = reinterpret_cast<CopySubBuffer>(copy_);
   auto* display = static_cast<Display*>(display_);
   // One copy of their bounding box: each glXCopySubBufferMESA waits for the X server (XSync),
   // which costs this process more than the server's copying of the pixels between them.
   render::PixelRect r;
   for (const render::PixelRect& each : rects) r = render::bounding(r, each);
+  // Never a pixel outside the framebuffer: the driver would ask X for it (BadValue).
+  r = render::intersection(r, render::PixelRect{0, 0, framebuffer_width, framebuffer_height});
   // GLX counts rows from the bottom, as glScissor does.
   if (!r.empty()) copy(display, drawable_, r.x0, framebuffer_height - r.y1, r.x1 - r.x0, r.y1 - r.y0);
 }

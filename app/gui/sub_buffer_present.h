@@ -19,8 +19,9 @@ class SubBufferPresent {
   // The same for the window's own GLX context (GlxContext).
   explicit SubBufferPresent(const GlxContext& context);
   bool available() const { return copy_ != nullptr; }
-  // Copies `rects` (framebuffer pixels, top-left origin) to the screen, as their bounding box.
-  void present(const std::vector<render::PixelRect>& rects, int framebuffer_height) const;
+  // Copies `rects` (framebuffer pixels, top-left origin) to the screen, as their bounding box
+  // cut to the framebuffer, whose size must be the driver's (app/gui/present_plan.h).
+  void present(const std::vector<render::PixelRect>& rects, int framebuffer_width, int framebuffer_height) const;
 
  private:
   void (*copy_)() = nullptr;  // glXCopySubBufferMESA

@@ -27,4 +27,8 @@ void ViewTrace::after_frame(const view::ViewState& view, const view::Viewport& f
   playing_ = view.playing;
 }
 
+void ViewTrace::presented(int framebuffer_width, int framebuffer_height) const {
+  if (on_) std::fprintf(stderr, "view: presented %dx%d\n", framebuffer_width, framebuffer_height);
+}
+
 }  // namespace fieldlens::gui

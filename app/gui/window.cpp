@@ -28,8 +28,8 @@
 #include "app/gui/server_apply.h"
 #include "app/gui/settings.h"
 #include "app/gui/shared_buffer_prefault.h"
-#include "app/gui/sub_buffer_present.h"
 #include "app/gui/view_trace.h"
+#include "app/gui/window_present.h"
 #include "app/gui/x_error_handler.h"
 #include "app/headless/image.h"
 #include "app/render/frame_renderer.h"
@@ -290,11 +290,10 @@ int run_window(const WindowOptions& options) {
     renderer.use_static_field_cache(false);
     // Redraw and present only what changed (BENCHMARKS.md "App: window CPU, redraw only what
     // changed"); FIELDLENS_FULL_REDRAW=1 swaps whole frames as before.
-    const SubBufferPresent sub_buffer = glx ? SubBufferPresent(*glx) : SubBufferPresent(window);
     const char* full_redraw_env = std::getenv("FIELDLENS_FULL_REDRAW");
-    const bool partial_redraw = sub_buffer.available() && !(full_redraw_env && *full_redraw_env == '1');
+    WindowPresent present(glx.get(), window, !(full_redraw_env && *full_redraw_env == '1'));
     render::PartialRedraw partial;
-    partial.set_enabled(partial_redraw);
+    partial.set_enabled(present.partial());
     view::ViewState view;
     view.show_stamina = settings.show_stamina;
     view.show_inspector = settings.show_inspector;
@@ -394,27 +393,28 @@ int run_window(const WindowOptions& options) {
       // The framebuffer size as GLFW's callbacks last reported it (no X round trip)
       const int fb_w = input->state().framebuffer_width;
       const int fb_h = input->state().framebuffer_height;
+      const PresentPlan plan = present.begin_frame({fb_w, fb_h}, g_exposed);
+      const std::vector<render::PixelRect> nothing_drawn;
       glViewport(0, 0, fb_w, fb_h);
       const std::vector<render::PixelRect>& drawn =
-          partial.draw(*ImGui::GetDrawData(), renderer, fb_w, fb_h, g_exposed || frames == 0);
-      g_exposed = false;
+          plan.draw ? partial.draw(*ImGui::GetDrawData(), renderer, fb_w, fb_h, plan.full) : nothing_drawn;
+      const bool was_exposed = g_exposed;
+      if (plan.draw) g_exposed = false;
       ++frames;
       const bool last_frame = options.exit_after_frames > 0 && frames >= options.exit_after_frames;
       std::optional<std::string> shot = requests.save_screenshot;
       if (last_frame && !options.screenshot_at_exit.empty()) shot = options.screenshot_at_exit;
-      if (shot) {
+      if (shot && !plan.draw) {
+        std::fprintf(stderr, "fieldlens: no screenshot: the window has no pixels\n");
+      } else if (shot) {
         if (headless::write_png(*shot, read_back_buffer(fb_w, fb_h), error))
           std::fprintf(stderr, "fieldlens: saved %s\n", shot->c_str());
         else
           std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
       }
       if (frames == 1) trace(options.trace_startup, "first frame rendered");
-      if (partial_redraw)
-        sub_buffer.present(drawn, fb_h);  // the back buffer stays: the next frame draws over it
-      else if (glx)
-        glx->swap_buffers();
-      else
-        glfwSwapBuffers(window);
+      present.end_frame(plan, drawn, {fb_w, fb_h});
+      if (plan.draw && (plan.new_size || was_exposed)) view_trace.presented(fb_w, fb_h);
       if (frames == 1) trace(options.trace_startup, "first frame swapped");
       if (options.trace_startup && !traced_first && session.source().size() > 0) {
         glFinish();

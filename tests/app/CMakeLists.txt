@@ -22,7 +22,7 @@ gtest_discover_tests(app_render_tests DISCOVERY_MODE PRE_TEST)
 
 add_executable(app_gui_tests settings_test.cpp game_session_test.cpp scene_requests_test.cpp huge_pages_test.cpp
                window_input_test.cpp driver_preload_test.cpp
-               compose_cache_test.cpp shared_buffer_prefault_test.cpp)
+               compose_cache_test.cpp shared_buffer_prefault_test.cpp present_plan_test.cpp)
 target_compile_definitions(app_gui_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
 target_link_libraries(app_gui_tests PRIVATE fieldlens_gui fieldlens_loopback_server GTest::gtest_main fieldlens_warnings)
 gtest_discover_tests(app_gui_tests DISCOVERY_MODE PRE_TEST)
@@ -90,11 +90,15 @@ if(XTST_FOUND)
                              FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   gtest_discover_tests(app_window_x_tests DISCOVERY_MODE PRE_TEST)
 
-  # X errors reported and survived, on a real Xvfb.
-  add_executable(app_window_resize_tests x_error_handler_test.cpp)
+  # The window resized, full screen and exposed, against the full redraw's picture in a second
+  # Xvfb; and X errors reported and survived.
+  add_executable(app_window_resize_tests window_resize_test.cpp x_error_handler_test.cpp)
   target_link_libraries(app_window_resize_tests PRIVATE fieldlens_gui PkgConfig::XTST X11::X11 GTest::gtest_main
                         fieldlens_warnings)
+  add_dependencies(app_window_resize_tests fieldlens)
+  target_compile_definitions(app_window_resize_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
+                             FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   gtest_discover_tests(app_window_resize_tests DISCOVERY_MODE PRE_TEST)
 else()
-  message(STATUS "xtst not found (Debian: libxtst-dev): the window's X input test is not built")
+  message(STATUS "xtst not found (Debian: libxtst-dev): the window's X input and resize tests are not built")
 endif()
