@@ -40,13 +40,13 @@ asan_targets=(model_tests model_real_game_tests model_what_if_tests
   test_rcg_parallel test_piece_crew test_gzip_whole test_binary_monitor test_packed_show_decoder
   test_show_number_scan test_show_line_tokens test_monitor_live fuzz_sexpr_show fuzz_binary_monitor)
 tsan_targets=(test_rcg_parallel test_piece_crew test_timeline)
-sanitized_tests() {  # folder, -fsanitize list, targets...
-  local dir=$1 sanitize=$2 start=$SECONDS
-  shift 2
+sanitized_tests() {  # folder, -fsanitize list, tests not to run (regex), targets...
+  local dir=$1 sanitize=$2 skip=$3 start=$SECONDS
+  shift 3
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DFIELDLENS_NATIVE=OFF -DFIELDLENS_SANITIZE="$sanitize" >/dev/null
   cmake --build "$dir" -j"$jobs" --target "$@"
   # Only the executables built here: the others register as *_NOT_BUILT.
-  ctest --test-dir "$dir" --output-on-failure -j"$jobs" -E '_NOT_BUILT$'
+  ctest --test-dir "$dir" --output-on-failure -j"$jobs" -E "_NOT_BUILT\$|$skip"
   echo "setup: -fsanitize=$sanitize build and tests took $((SECONDS - start)) s"
 }
 
@@ -55,8 +55,8 @@ case "${1:-run}" in
   test)
     ctest --test-dir build --output-on-failure -j"$jobs"
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-      sanitized_tests build-asan address,undefined "${asan_targets[@]}"
-    TSAN_OPTIONS=halt_on_error=1 sanitized_tests build-tsan thread "${tsan_targets[@]}"
+      sanitized_tests build-asan address,undefined '^$' "${asan_targets[@]}"
+    TSAN_OPTIONS=halt_on_error=1 sanitized_tests build-tsan thread '^fuzz_' "${tsan_targets[@]}"
     ;;
   *)    echo "usage: $0 run|test" >&2; exit 2 ;;
 esac
