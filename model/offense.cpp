@@ -3,18 +3,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "model/degrees.h"
 #include "model/evaluation.h"
 #include "model/kick_ability.h"
 
 namespace model {
 namespace {
-
-double wrap_deg(double deg) {
-  deg = std::fmod(deg, 360.0);
-  if (deg > 180) deg -= 360;
-  if (deg < -180) deg += 360;
-  return deg;
-}
 
 bool inside_pitch(const Vec2& p, const FieldGeometry& field) {
   return std::abs(p.x()) <= field.pitch_length / 2 && std::abs(p.y()) <= field.pitch_width / 2;
@@ -28,7 +22,7 @@ bool sees_an_opponent(const Player& viewer, const WorldState& world) {
     const Vec2 to = o.position - viewer.position;
     if (to.squaredNorm() == 0) return true;
     const double dir_deg = std::atan2(to.y(), to.x()) * 180 / std::numbers::pi;
-    if (std::abs(wrap_deg(dir_deg - viewer.face_deg())) <= viewer.view_width_deg / 2) return true;
+    if (std::abs(wrap_degrees(dir_deg - viewer.face_deg())) <= viewer.view_width_deg / 2) return true;
   }
   return false;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/degrees.h"
 #include "model/player_state.h"
 
 namespace model {
@@ -10,13 +11,6 @@ namespace {
 
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 bool valid_unum(int unum) { return unum >= 1 && unum <= kMaxPlayersPerSide; }
-
-double wrap_deg(double deg) {
-  deg = std::fmod(deg, 360.0);
-  if (deg > 180) deg -= 360;
-  if (deg <= -180) deg += 360;
-  return deg;
-}
 
 template <class T, class Pred>
 void erase_if(std::vector<T>& v, Pred pred) {
@@ -54,7 +48,7 @@ bool WhatIfLayer::move_player(PlayerRef player, const Vec2& position) {
 
 bool WhatIfLayer::set_body(PlayerRef player, double body_deg) {
   if (!valid_unum(player.unum) || !std::isfinite(body_deg)) return false;
-  edit_of(players, player).body_deg = wrap_deg(body_deg);
+  edit_of(players, player).body_deg = wrap_degrees(body_deg);
   return true;
 }
 
