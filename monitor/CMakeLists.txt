@@ -30,5 +30,7 @@ target_sources(fieldlens_monitor PRIVATE
   monitor_commands.cpp
   monitor_client.cpp
   capture_file.cpp
+  game_boundary.cpp
+  live_games.cpp
 )
 target_link_libraries(fieldlens_monitor PRIVATE nlohmann_json::nlohmann_json)

@@ -46,6 +46,16 @@ constexpr std::size_t kMaxInflated = 1 << 20;
 constexpr std::size_t kMaxDatagram = 1 << 16;
 constexpr std::size_t kProcessBatch = 32;  // datagrams handled between socket drains
 
+// The first datagrams a server sends a monitor it has just accepted (doc §2): only these
+// may move an established connection to a new dedicated port. Anything else from an
+// unknown port is a stray, however long the silence.
+bool starts_handshake(std::string_view raw) {
+  if (const auto mode = binary_mode_of(raw))
+    return *mode == DispMode::ServerParams || *mode == DispMode::PlayerParams || *mode == DispMode::PlayerType;
+  return raw.starts_with("(server_param ") || raw.starts_with("(player_param ") ||
+         raw.starts_with("(player_type ");
+}
+
 }  // namespace
 
 std::string_view connection_state_name(ConnectionState state) {
@@ -132,8 +142,11 @@ struct MonitorClient::Shared {
   }
 };
 
-MonitorClient::MonitorClient(MonitorClientOptions options, DatagramSink sink)
-    : options_(options), sink_(std::move(sink)), shared_(std::make_shared<Shared>()) {
+MonitorClient::MonitorClient(MonitorClientOptions options, DatagramSink sink, NewGameSink on_new_game)
+    : options_(options),
+      sink_(std::move(sink)),
+      on_new_game_(std::move(on_new_game)),
+      shared_(std::make_shared<Shared>()) {
   shared_->status.server = options_.server;
 }
 
@@ -211,6 +224,17 @@ void MonitorClient::run() {
   Clock::time_point dispinit_sent{}, next_retry{}, last_rx{}, last_show{};
   std::optional<Clock::time_point> command_sent_at;
   std::vector<ServerReply> new_replies;
+  GameBoundary games;
+  auto new_game = [&](const GameVerdict& verdict) {
+    ++st.games;
+    if (on_new_game_) {
+      try {
+        on_new_game_(verdict);
+      } catch (const std::exception& e) {  // like a throwing sink: keep the thread
+        st.last_error = std::string("new-game callback threw: ") + e.what();
+      }
+    }
+  };
 
   // Commands to the dedicated port are compressed once the server compresses; the init
   // port only ever reads plain text.
@@ -250,6 +274,19 @@ void MonitorClient::run() {
 
     const auto binary_mode = binary_mode_of(text);  // v1 / v2 monitors
     if (text.starts_with("(show ") || binary_mode == DispMode::Show) {
+      if (const auto facts = show_facts(text)) {
+        const GameVerdict verdict = games.on_show(*facts);
+        if (verdict.kind == GameVerdict::Duplicate) {
+          ++st.duplicates;
+          return;
+        }
+        if (verdict.kind == GameVerdict::Late) {
+          ++st.late;
+          return;
+        }
+        if (verdict.new_game()) new_game(verdict);
+        else if (st.games == 0) st.games = 1;
+      }
       if (last_show != Clock::time_point{}) {
         const double interval = ms_between(last_show, at);
         st.interval_ms = st.interval_ms == 0 ? interval : 0.9 * st.interval_ms + 0.1 * interval;
@@ -306,16 +343,21 @@ void MonitorClient::run() {
       accept(raw, at);  // a version-1 monitor is served from the init port itself
       return;
     }
-    if (st.dedicated && from.port == st.dedicated->port) {
-      accept(raw, at);
-      return;
-    }
-    if (awaiting_reply && !refused) {  // the first reply names the dedicated port
+    // The first reply names the dedicated port. Once there is one, only a handshake (a
+    // restarted server's server_param; its port may even be the old one again) may name
+    // another: the same server carrying on after a silence sends no server_param.
+    const bool same_port = st.dedicated && from.port == st.dedicated->port;
+    if (awaiting_reply && !refused && (!st.dedicated || starts_handshake(raw))) {
       st.dedicated = from;
       ++st.connects;
       st.handshake_rtt_ms = ms_between(dispinit_sent, at);
       st.compression = false;  // a fresh (or restarted) server talks plain text
       compress_out = false;
+      if (const GameVerdict verdict = games.on_handshake(); verdict.new_game()) new_game(verdict);
+      accept(raw, at);
+      return;
+    }
+    if (same_port) {
       accept(raw, at);
       return;
     }

@@ -3,8 +3,11 @@
 // (dispinit with NUL to the init port, everything later to the dedicated port the first
 // reply came from), runs its own network thread that drains the socket in a tight loop and
 // hands each accepted datagram (inflated when zlib) to a sink, notices silence, reconnects
-// with back-off, and says goodbye with (dispbye). The UI reads status() and drains
-// take_replies() from its own thread; commands are queued with send().
+// with back-off, and says goodbye with (dispbye). Shows pass a GameBoundary on the way:
+// network copies and late datagrams are dropped (and counted), and a new game (a
+// restarted server) is announced to a second callback before its first datagram reaches
+// the sink. The UI reads status() and drains take_replies() from its own thread; commands
+// are queued with send().
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -15,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "monitor/game_boundary.h"
 #include "monitor/monitor_commands.h"
 #include "monitor/udp_socket.h"
 
@@ -43,11 +47,15 @@ struct ClientStatus {
   ConnectionState state = ConnectionState::Disconnected;
   UdpEndpoint server;                   // init address
   std::optional<UdpEndpoint> dedicated;  // learned from the first reply
-  std::uint64_t datagrams = 0;          // accepted from the server's stream (to the sink)
+  std::uint64_t datagrams = 0;          // accepted from the server's stream (to the sink, but
+                                        // for the duplicates and late ones below)
   std::uint64_t bytes = 0;              // their size on the wire
   std::uint64_t ignored = 0;            // from any other address or port
   std::uint64_t sink_errors = 0;        // datagrams the sink (decoder) rejected
   std::uint64_t connects = 0;           // handshakes that got a reply (1 + reconnects)
+  std::uint64_t games = 0;              // games seen: 1 from the first show, +1 per new game
+  std::uint64_t duplicates = 0;         // copies of the last play_on show, dropped
+  std::uint64_t late = 0;               // shows a few cycles older than the newest, dropped
   std::uint64_t commands_sent = 0;      // besides dispinit/dispbye
   // Latency: handshake_rtt_ms is the time from a dispinit to the first datagram of the
   // reply; reply_rtt_ms the time from the last command to an ok/error/warning reply that
@@ -70,9 +78,14 @@ using DatagramSink = std::function<std::optional<std::string>(std::string_view d
 // A sink that applies each datagram to `timeline` (monitor::apply_datagram).
 DatagramSink timeline_sink(std::shared_ptr<Timeline> timeline);
 
+// Called on the network thread when GameBoundary says a new game begins: after a show of
+// the old game and before any datagram of the new one (its server_param or first show)
+// reaches the sink.
+using NewGameSink = std::function<void(const GameVerdict& verdict)>;
+
 class MonitorClient {
  public:
-  MonitorClient(MonitorClientOptions options, DatagramSink sink);
+  MonitorClient(MonitorClientOptions options, DatagramSink sink, NewGameSink on_new_game = {});
   ~MonitorClient();  // stop()
   MonitorClient(const MonitorClient&) = delete;
   MonitorClient& operator=(const MonitorClient&) = delete;
@@ -97,6 +110,7 @@ class MonitorClient {
   void run();
   MonitorClientOptions options_;
   DatagramSink sink_;
+  NewGameSink on_new_game_;
   std::shared_ptr<Shared> shared_;
   std::thread thread_;
 };

@@ -32,7 +32,10 @@ add_executable(test_monitor_live
   test_client_commands.cpp
   test_client_transport.cpp
   test_client_playback.cpp
+  test_client_faults.cpp
+  test_client_games.cpp
   test_capture_file.cpp
+  test_game_boundary.cpp
 )
 target_link_libraries(test_monitor_live PRIVATE fieldlens_loopback_server GTest::gtest_main
                       ZLIB::ZLIB fieldlens_warnings)

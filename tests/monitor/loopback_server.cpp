@@ -86,6 +86,36 @@ void LoopbackServer::restart() {
   // The dedicated socket is closed by the network thread (it may be polling it).
 }
 
+void LoopbackServer::restart_with(std::vector<CaptureRecord> records) {
+  std::lock_guard lock(mutex_);
+  records_ = std::move(records);
+  init_records_.clear();
+  for (std::size_t i = 0; i < records_.size(); ++i)
+    if (is_init_record(records_[i])) init_records_.push_back(i);
+  next_ = 0;
+  replay_init_ = 0;
+  pause_at_ = SIZE_MAX;
+  restarted_ = true;
+  replay_init_on_restart_ = false;
+  client_.reset();
+}
+
+std::size_t LoopbackServer::record_count() const {
+  std::lock_guard lock(mutex_);
+  return records_.size();
+}
+
+bool LoopbackServer::send_from_foreign_address(const std::string& bytes) {
+  std::optional<UdpEndpoint> to;
+  {
+    std::lock_guard lock(mutex_);
+    to = client_;
+  }
+  if (!to) return false;
+  if (!foreign_socket_) foreign_socket_ = UdpSocket::bind(UdpEndpoint{kLoopbackIp + 1, 0});
+  return foreign_socket_ && foreign_socket_->send_to(*to, bytes);
+}
+
 void LoopbackServer::send_from_init_port(const std::string& bytes) {
   std::optional<UdpEndpoint> to;
   {
@@ -142,8 +172,9 @@ void LoopbackServer::handle(bool on_init_port, const UdpEndpoint& from, std::str
     if (!text.starts_with("(dispinit")) return;
     if (restarted_ || !dedicated_) {
       dedicated_ = UdpSocket::bind(UdpEndpoint{kLoopbackIp, 0});
-      replay_init_ = restarted_ ? init_records_.size() : 0;
+      replay_init_ = restarted_ && replay_init_on_restart_ ? init_records_.size() : 0;
       restarted_ = false;
+      replay_init_on_restart_ = true;
     }
     client_ = from;
     started_ = Clock::now();

@@ -1,13 +1,20 @@
 #pragma once
-// Shared by the client tests: waiting on a condition, a sink that keeps what it got.
+// Shared by the client tests: waiting on a condition, a sink that keeps what it got, the
+// reference timeline of a capture and the comparison with it.
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "monitor/capture_file.h"
+#include "monitor/message_decoder.h"
 #include "monitor/monitor_client.h"
+#include "monitor/timeline.h"
 
 namespace monitor::testing {
 
@@ -42,6 +49,30 @@ struct CollectingSink {
     return datagrams.size();
   }
 };
+
+// The reference: apply_datagram over the records (zlib ones inflated first), as if no
+// network had been in between.
+inline std::shared_ptr<Timeline> decode_straight(const std::vector<CaptureRecord>& records) {
+  auto timeline = std::make_shared<Timeline>();
+  for (const auto& r : records) {
+    if (looks_like_zlib(r.bytes)) {
+      if (const auto text = inflate_datagram(r.bytes)) apply_datagram(*text, *timeline);
+    } else {
+      apply_datagram(r.bytes, *timeline);
+    }
+  }
+  return timeline;
+}
+
+// Same shows (cycle, sub-step and every value) in the same order, and the same params.
+inline void expect_same_shows(const Timeline& got, const Timeline& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    ASSERT_EQ(got.key(i), want.key(i)) << "show " << i;
+    ASSERT_EQ(got.world(i), want.world(i)) << "show " << i << " cycle " << want.key(i).cycle;
+  }
+  EXPECT_TRUE(got.params() == want.params());
+}
 
 inline MonitorClientOptions options_for(const UdpEndpoint& init) {
   MonitorClientOptions o;

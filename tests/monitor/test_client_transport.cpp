@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "monitor/capture_file.h"
+#include "monitor/live_games.h"
 #include "monitor/monitor_client.h"
 #include "tests/monitor/loopback_server.h"
 #include "tests/monitor/test_client_support.h"
@@ -123,6 +124,34 @@ TEST(ClientTransport, DatagramsFromAnotherPortAreIgnoredAndCounted) {
   EXPECT_EQ(sink.size(), total);  // the stray copies never reached the sink
 }
 
+// While the server is silent the client waits for a reply to its re-sent dispinit, but a
+// show from another port of the server's host is no reply: only a handshake (server_param
+// first) may move the connection. The same server then carries on: one game, every show.
+TEST(ClientTransport, DatagramsFromAnotherPortDoNotTakeOverDuringASilence) {
+  REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
+  const std::vector<CaptureRecord> all = *records;
+  LoopbackServer server(std::move(*records));
+  server.pause_at(150);
+  ASSERT_TRUE(server.start());
+  auto games = std::make_shared<LiveGames>();
+  auto options = testing::options_for(server.init_endpoint());
+  options.silence_threshold = 200ms;
+  MonitorClient client(options, live_games_sink(games), live_games_new_game(games));
+  ASSERT_TRUE(client.start());
+  ASSERT_TRUE(wait_until([&] { return client.status().state == ConnectionState::Waiting; }));
+  const std::uint16_t port = client.status().dedicated->port;
+  for (int i = 0; i < 3; ++i) server.send_from_stray_port(all[160].bytes);  // a real show
+  ASSERT_TRUE(wait_until([&] { return client.status().ignored == 3; }));
+  server.resume();
+  ASSERT_TRUE(wait_until([&] { return client.status().datagrams == all.size(); }));
+  const ClientStatus st = client.status();
+  EXPECT_EQ(st.dedicated->port, port);
+  EXPECT_EQ(st.connects, 1u);
+  EXPECT_EQ(st.games, 1u);
+  EXPECT_EQ(games->count(), 1u);
+  testing::expect_same_shows(*games->newest(), *testing::decode_straight(all));
+}
+
 TEST(ClientTransport, SilenceThenRestartReconnectsAndKeepsTheData) {
   REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
   const std::vector<CaptureRecord> all = *records;
@@ -178,27 +207,47 @@ TEST(ClientTransport, SilenceThenRestartReconnectsAndKeepsTheData) {
   EXPECT_EQ(server.dedicated_port(), client.status().dedicated->port);
 }
 
-TEST(ClientTransport, BurstOfFiveThousandShowsLosesNothing) {
-  REQUIRE_CAPTURE(records, "game1_monitor_v5.bin.gz");
-  std::vector<CaptureRecord> burst;
-  for (auto& r : *records)
-    if (r.bytes.starts_with("(show ") && burst.size() < 5000) burst.push_back(r);
-  ASSERT_EQ(burst.size(), 5000u);
+// 10,000 shows back to back: all of game1's 9316, then game2's first 684 (a new game: the
+// cycle goes back from 8000 to 0). Every one reaches the sink in order, and the two games'
+// timelines equal their shows decoded straight.
+TEST(ClientTransport, BurstOfTenThousandShowsLosesNothing) {
+  REQUIRE_CAPTURE(game1, "game1_monitor_v5.bin.gz");
+  REQUIRE_CAPTURE(game2, "game2_monitor_v4.bin.gz");
+  constexpr std::size_t kBurst = 10000;
+  std::vector<CaptureRecord> first, second;
+  for (auto& r : *game1)
+    if (r.bytes.starts_with("(show ")) first.push_back(r);
+  for (auto& r : *game2)
+    if (r.bytes.starts_with("(show ") && first.size() + second.size() < kBurst) second.push_back(r);
+  std::vector<CaptureRecord> burst = first;
+  burst.insert(burst.end(), second.begin(), second.end());
+  ASSERT_EQ(burst.size(), kBurst);
   LoopbackServer server(burst);  // speed 0: back to back
   ASSERT_TRUE(server.start());
   CollectingSink sink;
+  auto games = std::make_shared<LiveGames>();
+  auto to_both = [&, apply = live_games_sink(games), collect = sink.sink()](std::string_view d) {
+    collect(d);
+    return apply(d);
+  };
   auto options = testing::options_for(server.init_endpoint());
-  MonitorClient client(options, sink.sink());
+  MonitorClient client(options, to_both, live_games_new_game(games));
   ASSERT_TRUE(client.start());
-  ASSERT_TRUE(server.wait_for_sent(5000, 20s));
+  ASSERT_TRUE(server.wait_for_sent(kBurst, 30s));
   // Generous: the datagrams are already in the socket buffer or the client's queue.
-  wait_until([&] { return sink.size() == 5000; }, 20s);
+  wait_until([&] { return sink.size() == kBurst; }, 30s);
   const auto got = sink.snapshot();
-  ASSERT_EQ(got.size(), 5000u) << "granted receive buffer " << client.status().receive_buffer_bytes;
+  ASSERT_EQ(got.size(), kBurst) << "granted receive buffer " << client.status().receive_buffer_bytes;
   std::vector<std::string> want;
   for (auto& r : burst) want.push_back(r.bytes);
   EXPECT_EQ(first_difference(got, want), std::nullopt);
-  EXPECT_EQ(client.status().datagrams, 5000u);
+  const ClientStatus st = client.status();
+  EXPECT_EQ(st.datagrams, kBurst);
+  EXPECT_EQ(st.sink_errors, 0u) << st.last_error;
+  EXPECT_EQ(st.games, 2u);
+  ASSERT_EQ(games->count(), 2u);
+  testing::expect_same_shows(*games->game(0).timeline, *testing::decode_straight(first));
+  testing::expect_same_shows(*games->game(1).timeline, *testing::decode_straight(second));
 }
 
 TEST(ClientTransport, CompressedDatagramsAreInflatedAndCommandsCompressedBack) {
