@@ -59,7 +59,7 @@ void GameBoundary::adopt(const ShowFacts& show) {
 
 GameVerdict GameBoundary::on_handshake() {
   if (!seen_show_) return {};
-  return begin_game("the server answered a new handshake (a restarted server)");
+  return begin_game("the server answered a new handshake");  // a restarted server
 }
 
 GameVerdict GameBoundary::on_show(const ShowFacts& show) {

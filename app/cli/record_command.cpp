@@ -1,5 +1,7 @@
 // `fieldlens record`: a headless monitor that records a live game to a v6 .rcg[.gz]
 // until time_over, N cycles, Ctrl+C or --timeout, closing the file properly in every case.
+// A new game on the same port (a restarted server) goes to its own log, NAME-2.rcg, ...
+// (--split game), or ends the recording (--split never).
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
@@ -13,6 +15,8 @@
 #include <thread>
 
 #include "app/cli/commands.h"
+#include "monitor/live_games.h"
+#include "monitor/log_summary.h"
 #include "monitor/monitor_client.h"
 #include "monitor/rcg_writer.h"
 #include "monitor/timeline.h"
@@ -29,14 +33,65 @@ struct RecordOptions {
   int cycles = 0;        // 0: no limit
   double timeout_s = 0;  // 0: wait for the server for ever
   int version = 5;
+  std::string split = "game";  // or "never"
+  double silence_s = 2;
 };
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Team names come from the network: printable ASCII only on the terminal.
+std::string printable(const std::string& name) {
+  if (name.empty()) return "?";
+  std::string out = name.substr(0, 64);
+  for (char& c : out)
+    if (c < 0x20 || c > 0x7e) c = '?';
+  return out;
+}
+
 // Why recording stopped.
-enum class Stop { TimeOver, Cycles, Interrupted, Timeout };
+enum class Stop { TimeOver, Cycles, Interrupted, Timeout, NewGame };
+
+// The log of one game (main thread). Game 1's file is opened before the client starts, so
+// that a bad path fails at once; later ones when their first show arrives.
+struct GameLog {
+  std::size_t number = 1;
+  std::string path;
+  std::shared_ptr<const monitor::Timeline> timeline;
+  std::unique_ptr<monitor::RcgWriter> writer;
+
+  bool open() {
+    writer = std::make_unique<monitor::RcgWriter>();
+    if (writer->open(path, ends_with(path, ".gz"))) return true;
+    std::fprintf(stderr, "fieldlens record: cannot write '%s': %s\n", path.c_str(), writer->error().c_str());
+    return false;
+  }
+  // Writes what is new; nothing before the first show, so that a run that never reaches
+  // a game leaves no header-only log behind.
+  bool sync() {
+    if (!timeline || timeline->empty()) return true;
+    if (!writer && !open()) return false;
+    return writer->sync(*timeline);
+  }
+  // "game 2: wrote 300 shows (cycles 0..300, TeamL vs TeamR) to out-2.rcg"
+  std::string written() const {
+    if (!timeline) return "game " + std::to_string(number) + ": not kept";  // (LiveGames' bound)
+    const monitor::LogSummary s = monitor::summarize(*timeline);
+    return "game " + std::to_string(number) + ": wrote " + std::to_string(writer ? writer->shows_written() : 0) +
+           " shows (cycles " + std::to_string(s.first_cycle) + ".." + std::to_string(s.last_cycle) + ", " +
+           printable(s.left_team) + " vs " + printable(s.right_team) + ") to " + path;
+  }
+  // Writes the rest and closes; false (said on stderr) on an I/O error.
+  bool finish() {
+    const bool synced = sync();
+    const bool closed = !writer || writer->close();
+    if (synced && closed) return true;
+    std::fprintf(stderr, "fieldlens record: writing '%s' failed: %s\n", path.c_str(),
+                 writer ? writer->error().c_str() : "cannot open");
+    return false;
+  }
+};
 
 int record(const RecordOptions& o) {
   using Clock = std::chrono::steady_clock;
@@ -49,35 +104,38 @@ int record(const RecordOptions& o) {
     std::fprintf(stderr, "fieldlens record: --out FILE.rcg[.gz] is required\n");
     return kExitBadUsage;
   }
-  if (o.cycles < 0 || o.timeout_s < 0) {
-    std::fprintf(stderr, "fieldlens record: --cycles and --timeout must not be negative\n");
+  if (o.cycles < 0 || o.timeout_s < 0 || !(o.silence_s > 0)) {
+    std::fprintf(stderr, "fieldlens record: --cycles and --timeout must not be negative, --silence must be positive\n");
     return kExitBadUsage;
   }
+  const bool split = o.split == "game";
 
-  monitor::RcgWriter writer;
-  if (!writer.open(o.out, ends_with(o.out, ".gz"))) {
-    std::fprintf(stderr, "fieldlens record: cannot write '%s': %s\n", o.out.c_str(),
-                 writer.error().c_str());
-    return kExitFailure;
-  }
+  // Two earlier games kept: the main thread takes each game's timeline when it sees it
+  // begin, well before two more could.
+  auto games = std::make_shared<monitor::LiveGames>(2);
+  GameLog log{1, o.out, games->newest(), nullptr};
+  if (!log.open()) return kExitFailure;
 
-  auto timeline = std::make_shared<monitor::Timeline>();
   monitor::MonitorClientOptions client_options;
   client_options.server = *endpoint.endpoint;
   client_options.version = o.version;
-  // The end (time_over, N cycles) is judged on the network thread as each show lands,
-  // so that nothing after it reaches the timeline and the log ends exactly there.
-  std::atomic<int> ended{-1};  // a Stop once decided
-  std::set<int> cycles_seen;   // network thread only
+  client_options.silence_threshold =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(o.silence_s));
+  // The end (time_over, N cycles of a game, a new game with --split never) is judged on
+  // the network thread as each show lands, so that nothing after it reaches the timeline
+  // and the log ends exactly there.
+  std::atomic<int> ended{-1};    // a Stop once decided
+  std::string new_game_stop;     // written before `ended` is set, read after
+  std::shared_ptr<const monitor::Timeline> checking = games->newest();  // network thread only
+  std::set<int> cycles_seen;     // of the game being checked
   std::size_t shows_checked = 0;
   int last_cycle_seen = -1;
   std::atomic<int> last_cycle{-1};
-  auto apply = monitor::timeline_sink(timeline);
-  auto sink = [&, apply](std::string_view datagram) -> std::optional<std::string> {
+  auto sink = [&](std::string_view datagram) -> std::optional<std::string> {
     if (ended.load() >= 0) return std::nullopt;
-    auto error = apply(datagram);
-    for (const std::size_t n = timeline->size(); shows_checked < n; ++shows_checked) {
-      const model::WorldState w = timeline->world(shows_checked);
+    auto error = games->apply(datagram);
+    for (const std::size_t n = checking->size(); shows_checked < n; ++shows_checked) {
+      const model::WorldState w = checking->world(shows_checked);
       last_cycle_seen = w.cycle;
       cycles_seen.insert(w.cycle);
       if (w.play_mode == model::PlayMode::TimeOver)
@@ -88,7 +146,20 @@ int record(const RecordOptions& o) {
     last_cycle = last_cycle_seen;
     return error;
   };
-  monitor::MonitorClient client(client_options, sink);
+  auto on_new_game = [&](const monitor::GameVerdict& verdict) {
+    if (ended.load() >= 0) return;
+    if (!split) {
+      new_game_stop = "a new game started after cycle " + std::to_string(verdict.previous_cycle) + ": " +
+                      printable(verdict.reason) + "; stopping (--split never)";
+      ended = static_cast<int>(Stop::NewGame);
+      return;
+    }
+    games->begin_game(verdict);
+    checking = games->newest();
+    cycles_seen.clear();
+    shows_checked = 0;
+  };
+  monitor::MonitorClient client(client_options, sink, on_new_game);
   const std::string where = monitor::to_string(*endpoint.endpoint);
 
   // Ctrl+C (and a plain kill) end the recording, not the process: the file still gets
@@ -107,7 +178,7 @@ int record(const RecordOptions& o) {
   if (!client.start()) {
     std::fprintf(stderr, "fieldlens record: %s\n", client.status().last_error.c_str());
     restore_signals();
-    writer.close();
+    log.writer->close();
     return kExitFailure;
   }
 
@@ -115,17 +186,20 @@ int record(const RecordOptions& o) {
   auto not_connected_since = Clock::now();
   auto last_progress = Clock::time_point{};
   bool said_waiting = false;
+  bool write_failed = false;
   Stop stop = Stop::Interrupted;
 
   auto progress = [&](bool final_line) {
     const monitor::ClientStatus st = client.status();
     const int cycle = last_cycle.load();
-    std::fprintf(stderr, "%scycle %s  shows %zu  datagrams %llu  bytes %llu%s%s",
-                 tty ? "\r\033[K" : "", cycle < 0 ? "-" : std::to_string(cycle).c_str(),
-                 writer.shows_written(), static_cast<unsigned long long>(st.datagrams),
+    const std::string game = log.number > 1 ? "game " + std::to_string(log.number) + "  " : "";
+    const unsigned long long dropped = st.duplicates + st.late;
+    std::fprintf(stderr, "%s%scycle %s  shows %zu  datagrams %llu  bytes %llu%s%s%s", tty ? "\r\033[K" : "",
+                 game.c_str(), cycle < 0 ? "-" : std::to_string(cycle).c_str(),
+                 log.writer ? log.writer->shows_written() : 0, static_cast<unsigned long long>(st.datagrams),
                  static_cast<unsigned long long>(st.bytes),
-                 final_line ? "" : (st.compression ? "  [zlib]" : ""),
-                 final_line || !tty ? "\n" : "");
+                 dropped ? ("  dropped " + std::to_string(dropped)).c_str() : "",
+                 final_line ? "" : (st.compression ? "  [zlib]" : ""), final_line || !tty ? "\n" : "");
     std::fflush(stderr);
   };
 
@@ -135,9 +209,24 @@ int record(const RecordOptions& o) {
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    // Nothing goes to the file before the first show, so a run that never reaches a game
-    // (no server, wrong port) leaves no header-only log behind.
-    if (!timeline->empty() && !writer.sync(*timeline)) break;
+    // The network thread moved on to the next game: this one is complete. Close its log
+    // and go on with the next game's.
+    while (!write_failed && log.number < games->count()) {
+      if (!log.finish()) {
+        write_failed = true;
+        break;
+      }
+      if (tty) std::fprintf(stderr, "\r\033[K");
+      std::fprintf(stderr, "%s\n", log.written().c_str());
+      const monitor::LiveGame next = games->game(log.number);
+      log = GameLog{log.number + 1, monitor::numbered_log_path(o.out, log.number + 1), next.timeline, nullptr};
+      std::fprintf(stderr, "new game: %s; recording it to %s\n", printable(next.began_because).c_str(),
+                   log.path.c_str());
+    }
+    if (write_failed || !log.sync()) {
+      write_failed = true;
+      break;
+    }
 
     if (const int end = ended.load(); end >= 0) {
       stop = static_cast<Stop>(end);
@@ -171,26 +260,25 @@ int record(const RecordOptions& o) {
 
   client.stop();  // (dispbye)
   restore_signals();
-  const bool synced = timeline->empty() || writer.sync(*timeline);
-  const bool closed = writer.close();
-  if (writer.shows_written() > 0 || stop != Stop::Timeout) progress(true);
-  if (!synced || !closed) {
-    std::fprintf(stderr, "fieldlens record: writing '%s' failed: %s\n", o.out.c_str(),
-                 writer.error().c_str());
-    return kExitFailure;
-  }
+  // (A write error was already said; what was written is closed all the same.)
+  const bool finished = log.finish() && !write_failed;
+  const bool wrote = log.writer && log.writer->shows_written() > 0;
+  if (wrote || stop != Stop::Timeout) progress(true);
+  if (!finished) return kExitFailure;
   const monitor::ClientStatus st = client.status();
   switch (stop) {
     case Stop::TimeOver: std::fprintf(stderr, "time_over: "); break;
     case Stop::Cycles: std::fprintf(stderr, "%d cycles: ", o.cycles); break;
     case Stop::Interrupted: std::fprintf(stderr, "interrupted: "); break;
+    case Stop::NewGame: std::fprintf(stderr, "%s\n", new_game_stop.c_str()); break;
     case Stop::Timeout:
       std::fprintf(stderr, "fieldlens record: no server answered at %s within %g s (%s)\n",
                    where.c_str(), o.timeout_s,
                    st.last_error.empty() ? "no reply" : st.last_error.c_str());
+      if (wrote) std::fprintf(stderr, "%s\n", log.written().c_str());
       return kExitFailure;
   }
-  std::fprintf(stderr, "wrote %zu shows to %s\n", writer.shows_written(), o.out.c_str());
+  std::fprintf(stderr, "%s\n", log.written().c_str());
   return kExitOk;
 }
 
@@ -200,14 +288,26 @@ void add_record_command(CLI::App& root, CommandRunner& run) {
   auto options = std::make_shared<RecordOptions>();
   CLI::App* cmd = root.add_subcommand(
       "record", "Record a live game from rcssserver to a v6 game log (.rcg or .rcg.gz)");
+  cmd->footer(
+      "Recording stops at the first time_over, as rcssmonitor-style recorders do. A new game on\n"
+      "the same port before that (a restarted server: a fresh handshake after a silence, the\n"
+      "cycle going back, other team names) goes to NAME-2.rcg[.gz], NAME-3 ... with --split game,\n"
+      "or ends the recording with --split never. --cycles counts each game's cycles.");
   cmd->add_option("--connect", options->connect, "Server as HOST[:PORT] (port defaults to 6000)")
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Log to write; gzip when it ends in .gz")->required();
-  cmd->add_option("--cycles", options->cycles, "Stop after N cycles (default: until time_over)");
+  cmd->add_option("--cycles", options->cycles, "Stop after N cycles of a game (default: until time_over)");
   cmd->add_option("--timeout", options->timeout_s,
                   "Give up (exit 1) when no server answers for S seconds (default: keep trying)");
   cmd->add_option("--version", options->version, "Monitor protocol version (1, 2: binary; 3, 4 or 5: text)")
       ->check(CLI::Range(1, 5))
+      ->capture_default_str();
+  cmd->add_option("--split", options->split,
+                  "game: each new game to its own log, NAME-2.rcg ...; never: stop at a new game")
+      ->check(CLI::IsMember({"game", "never"}))
+      ->capture_default_str();
+  cmd->add_option("--silence", options->silence_s,
+                  "Seconds without a datagram before the server counts as gone and is asked again")
       ->capture_default_str();
   cmd->callback([&run, options] { run = [options] { return record(*options); }; });
 }

@@ -1,6 +1,7 @@
 // `fieldlens record` run as a process against the loopback peer playing a real capture:
 // the written log loads back with the same shows; Ctrl+C still closes the gzip file;
-// bad HOST:PORT is a usage error; no server with --timeout gives up with exit 1.
+// bad HOST:PORT is a usage error; no server with --timeout gives up with exit 1; a second
+// game on the same port goes to its own log (or ends the recording with --split never).
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -13,6 +14,7 @@
 #include <sstream>
 
 #include "monitor/capture_file.h"
+#include "monitor/game_boundary.h"
 #include "monitor/message_decoder.h"
 #include "monitor/monitor_client.h"
 #include "monitor/rcg_reader.h"
@@ -218,6 +220,104 @@ TEST_F(RecordCommand, CtrlCStillClosesTheGzipFile) {
   const LoadResult log = load_rcg_file(out);
   ASSERT_FALSE(log.error) << log.error->message;  // gzip trailer present
   expect_same_shows(*log.timeline, *decoded(*records, 150));
+}
+
+// Issue #13: a server stopped at cycle 97 and another match started on the same port.
+// The peer plays game1 to cycle 97, goes silent, and comes back as a new server playing
+// game4 to its time_over.
+struct TwoMatches {
+  std::vector<CaptureRecord> first, second;
+  std::size_t second_through_time_over = 0;
+};
+std::optional<TwoMatches> two_matches() {
+  const auto p1 = fixture_path("game1_monitor_v5.bin.gz");
+  const auto second = game4();
+  if (!p1 || !second) return std::nullopt;
+  TwoMatches m;
+  for (CaptureRecord& r : load_capture(*p1).records) {
+    const auto facts = show_facts(r.bytes);
+    if (facts && facts->cycle > 97) break;
+    m.first.push_back(std::move(r));
+  }
+  m.second = *second;
+  for (std::size_t i = 0; i < m.second.size() && m.second_through_time_over == 0; ++i)
+    if (m.second[i].bytes.starts_with("(show 200 (pm 2)")) m.second_through_time_over = i + 1;
+  return m;
+}
+
+// Plays the first match, then (once the recorder has all of it) the second as a new server.
+void play_two_matches(LoopbackServer& server, const TwoMatches& m) {
+  ASSERT_TRUE(server.wait_for_sent(m.first.size(), 20s));
+  server.restart_with(m.second);
+}
+
+TEST_F(RecordCommand, SplitsEachNewGameIntoItsOwnLog) {
+  const auto m = two_matches();
+  if (!m) GTEST_SKIP() << "fixtures game1_monitor_v5 / game4_nocoach_commands_monitor_v5 not found";
+  LoopbackServer server(m->first);
+  ASSERT_TRUE(server.start());
+  const std::string out = path("match.rcg.gz");
+  const Child child = spawn_fieldlens({"record", "--connect", "127.0.0.1:" + std::to_string(server.init_endpoint().port),
+                                       "--out", out, "--silence", "0.2"},
+                                      path("stderr.txt"));
+  ASSERT_GT(child.pid, 0);
+  play_two_matches(server, *m);
+  EXPECT_EQ(wait_exit(child, 30s), 0) << read_text(child.stderr_path);
+  const std::string said = read_text(child.stderr_path);
+
+  const LoadResult first = load_rcg_file(out);
+  ASSERT_FALSE(first.error) << first.error->message;
+  const auto want_first = decoded(m->first, m->first.size());
+  expect_same_shows(*first.timeline, *want_first);
+  EXPECT_TRUE(first.timeline->params() == want_first->params());
+  const std::string second_path = path("match-2.rcg.gz");
+  const LoadResult second = load_rcg_file(second_path);
+  ASSERT_FALSE(second.error) << second.error->message;
+  EXPECT_TRUE(second.gzip);
+  const auto want_second = decoded(m->second, m->second_through_time_over);
+  expect_same_shows(*second.timeline, *want_second);
+  EXPECT_TRUE(second.timeline->params() == want_second->params());
+  EXPECT_FALSE(std::filesystem::exists(path("match-3.rcg.gz")));
+
+  // Each file has its own summary line; the recording ended at game 2's time_over.
+  EXPECT_NE(said.find("game 1: wrote " + std::to_string(want_first->size()) +
+                      " shows (cycles 0..97, HeliosNorth vs HeliosSouth) to " + out),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("recording it to " + second_path), std::string::npos) << said;
+  EXPECT_NE(said.find("time_over: game 2: wrote " + std::to_string(want_second->size()) +
+                      " shows (cycles 0..200, NoCoachL vs NoCoachR) to " + second_path),
+            std::string::npos)
+      << said;
+}
+
+TEST_F(RecordCommand, SplitNeverStopsAtTheNewGame) {
+  const auto m = two_matches();
+  if (!m) GTEST_SKIP() << "fixtures game1_monitor_v5 / game4_nocoach_commands_monitor_v5 not found";
+  LoopbackServer server(m->first);
+  ASSERT_TRUE(server.start());
+  const std::string out = path("match.rcg");
+  const Child child = spawn_fieldlens({"record", "--connect", "127.0.0.1:" + std::to_string(server.init_endpoint().port),
+                                       "--out", out, "--silence", "0.2", "--split", "never"},
+                                      path("stderr.txt"));
+  ASSERT_GT(child.pid, 0);
+  play_two_matches(server, *m);
+  EXPECT_EQ(wait_exit(child, 30s), 0) << read_text(child.stderr_path);
+  const std::string said = read_text(child.stderr_path);
+  EXPECT_NE(said.find("a new game started after cycle 97: the server answered a new handshake"),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("stopping (--split never)"), std::string::npos) << said;
+  const LoadResult log = load_rcg_file(out);
+  ASSERT_FALSE(log.error) << log.error->message;
+  expect_same_shows(*log.timeline, *decoded(m->first, m->first.size()));
+  EXPECT_FALSE(std::filesystem::exists(path("match-2.rcg")));
+}
+
+TEST_F(RecordCommand, ABadSplitIsAUsageError) {
+  const Child child = spawn_fieldlens({"record", "--out", path("x.rcg"), "--split", "sometimes"}, path("stderr.txt"));
+  EXPECT_EQ(wait_exit(child, 10s), 2);
+  EXPECT_NE(read_text(child.stderr_path).find("--split"), std::string::npos) << read_text(child.stderr_path);
 }
 
 TEST_F(RecordCommand, BadHostPortIsAUsageError) {
