@@ -5,9 +5,46 @@
 #include <malloc.h>
 
 #include "app/view/game_loading.h"
+#include "monitor/log_summary.h"
 #include "monitor/rcg_reader.h"
 
 namespace fieldlens::gui {
+namespace {
+
+// Team names are the server's bytes: keep the valid UTF-8 of them for ImGui, a '?' for
+// each byte that is not, and for control characters. (A local minimal one: app/ui is
+// getting a shared valid_utf8 helper on another branch.)
+std::string display_text(std::string_view bytes) {
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size();) {
+    const auto b = static_cast<unsigned char>(bytes[i]);
+    const std::size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xe ? 3 : (b >> 3) == 0x1e ? 4 : 0;
+    bool ok = n > 0 && i + n <= bytes.size();
+    std::uint32_t cp = n == 1 ? b : n == 2 ? (b & 0x1f) : n == 3 ? (b & 0x0f) : (b & 0x07);
+    for (std::size_t k = 1; ok && k < n; ++k) {
+      const auto c = static_cast<unsigned char>(bytes[i + k]);
+      ok = (c >> 6) == 0x2;
+      cp = (cp << 6) | (c & 0x3f);
+    }
+    // No overlong forms, surrogates or code points past U+10FFFF; no control characters.
+    static constexpr std::uint32_t kMin[] = {0, 0, 0x80, 0x800, 0x10000};
+    ok = ok && cp >= kMin[n] && cp <= 0x10ffff && !(cp >= 0xd800 && cp <= 0xdfff) && cp >= 0x20 && cp != 0x7f;
+    if (ok) out.append(bytes.substr(i, n));
+    else out.push_back('?');
+    i += ok ? n : 1;
+  }
+  return out;
+}
+
+std::string game_label(const monitor::Timeline& timeline) {
+  const monitor::LogSummary s = monitor::summarize(timeline);
+  const auto team = [](const std::string& name) { return name.empty() ? std::string("?") : display_text(name); };
+  return team(s.left_team) + " " + std::to_string(s.left_score) + " - " + std::to_string(s.right_score) + " " +
+         team(s.right_team) + ", cycles " + std::to_string(s.first_cycle) + ".." + std::to_string(s.last_cycle) +
+         " (" + std::to_string(s.shows) + " shows)";
+}
+
+}  // namespace
 
 GameSession::GameSession()
     : timeline_(std::make_shared<monitor::Timeline>()),
@@ -71,7 +108,8 @@ bool GameSession::open_log(const std::string& path, std::string& error, unsigned
   return true;
 }
 
-bool GameSession::connect(const std::string& host_port, std::string& error, int monitor_version) {
+bool GameSession::connect(const std::string& host_port, std::string& error, int monitor_version,
+                          std::chrono::milliseconds silence) {
   const monitor::EndpointParse endpoint = monitor::parse_endpoint(host_port, 6000);
   if (!endpoint.endpoint) {
     error = endpoint.error;
@@ -79,19 +117,81 @@ bool GameSession::connect(const std::string& host_port, std::string& error, int 
   }
   disconnect();
   join_loader();
-  auto timeline = std::make_shared<monitor::Timeline>();
+  auto games = std::make_shared<monitor::LiveGames>(kEarlierGamesKept);
   monitor::MonitorClientOptions options;
   options.server = *endpoint.endpoint;
   options.version = monitor_version;
-  auto client = std::make_unique<monitor::MonitorClient>(options, monitor::timeline_sink(timeline));
+  options.silence_threshold = silence;
+  auto client = std::make_unique<monitor::MonitorClient>(options, monitor::live_games_sink(games),
+                                                          monitor::live_games_new_game(games));
   if (!client->start()) {
     error = "cannot connect: " + client->status().last_error;
     return false;
   }
   server_label_ = monitor::to_string(*endpoint.endpoint);
-  replace(timeline, "live " + server_label_);
+  games_ = games;
+  games_taken_ = games_->count();
+  live_ = games_->newest();
+  replace(live_, "live " + server_label_);
   client_ = std::move(client);
   return true;
+}
+
+void GameSession::keep_earlier_game(std::shared_ptr<monitor::Timeline> timeline) {
+  if (!timeline || timeline->empty()) return;
+  earlier_.push_back(EarlierGame{timeline, game_label(*timeline)});
+  if (earlier_.size() > kEarlierGamesKept) earlier_.pop_front();  // (still shown if it is on screen)
+}
+
+bool GameSession::follow_new_game() {
+  if (!games_) return false;
+  const std::size_t count = games_->count();
+  if (count <= games_taken_) return false;
+  const bool was_live = live();
+  // Every game before the newest has ended: its timeline is complete.
+  for (std::size_t i = games_taken_ - 1; i + 1 < count; ++i) keep_earlier_game(games_->game(i).timeline);
+  games_taken_ = count;
+  const std::shared_ptr<monitor::Timeline> ended = live_;
+  live_ = games_->newest();
+  if (writer_ && recorded_ == ended) {  // the recording follows the live game into a new file
+    stop_recording();
+    const std::string next = monitor::numbered_log_path(recording_first_path_, ++recording_game_);
+    auto writer = std::make_unique<monitor::RcgWriter>();
+    if (writer->open(next, next.ends_with(".gz"))) {
+      std::fprintf(stderr, "fieldlens: new game: recording to %s\n", next.c_str());
+      writer_ = std::move(writer);
+      recorded_ = live_;
+      recording_path_ = next;
+    } else {
+      std::fprintf(stderr, "fieldlens: cannot record to %s: %s\n", next.c_str(), writer->error().c_str());
+    }
+  }
+  if (!was_live) return false;
+  replace(live_, "live " + server_label_);
+  return true;
+}
+
+std::vector<std::string> GameSession::earlier_games() const {
+  std::vector<std::string> labels;
+  for (const EarlierGame& g : earlier_) labels.push_back(g.label);
+  return labels;
+}
+
+bool GameSession::show_earlier_game(std::size_t index) {
+  if (index >= earlier_.size()) return false;
+  join_loader();
+  replace(earlier_[index].timeline, "earlier game: " + earlier_[index].label);
+  return true;
+}
+
+std::optional<std::size_t> GameSession::shown_earlier_game() const {
+  for (std::size_t i = 0; i < earlier_.size(); ++i)
+    if (earlier_[i].timeline == timeline_) return i;
+  return std::nullopt;
+}
+
+void GameSession::back_to_live() {
+  if (client_ && live_ && timeline_ != live_) replace(live_, "live " + server_label_);
 }
 
 bool GameSession::start_recording(const std::string& path, std::string& error) {
@@ -103,13 +203,15 @@ bool GameSession::start_recording(const std::string& path, std::string& error) {
     return false;
   }
   writer_ = std::move(writer);
-  recording_path_ = path;
+  recorded_ = timeline_;
+  recording_path_ = recording_first_path_ = path;
+  recording_game_ = 1;
   sync_recording();
   return true;
 }
 
 void GameSession::sync_recording() {
-  if (writer_ && !writer_->sync(*timeline_)) {
+  if (writer_ && !writer_->sync(*recorded_)) {
     std::fprintf(stderr, "fieldlens: recording %s: %s; stopped\n", recording_path_.c_str(), writer_->error().c_str());
     writer_.reset();
   }
@@ -117,7 +219,7 @@ void GameSession::sync_recording() {
 
 void GameSession::stop_recording() {
   if (!writer_) return;
-  writer_->sync(*timeline_);
+  writer_->sync(*recorded_);
   if (writer_->close())
     std::fprintf(stderr, "fieldlens: recorded %zu shows to %s\n", writer_->shows_written(), recording_path_.c_str());
   else
@@ -127,8 +229,12 @@ void GameSession::stop_recording() {
 
 void GameSession::disconnect() {
   stop_recording();
-  if (client_) client_->stop();
+  if (!client_) return;
+  client_->stop();
   client_.reset();
+  keep_earlier_game(live_);  // the game that was live is now one of the earlier ones
+  games_.reset();
+  live_.reset();
 }
 
 bool GameSession::send(const std::string& command) { return client_ && client_->send(command); }
@@ -147,11 +253,12 @@ std::optional<std::string> GameSession::take_error() {
 std::string GameSession::status_line() const {
   if (client_) {
     const monitor::ClientStatus s = client_->status();
+    const std::string earlier = live() ? "" : " (an earlier game on screen)";
     if (s.state == monitor::ConnectionState::Connected) {
       char buf[128];
       const double ms = s.reply_rtt_ms ? *s.reply_rtt_ms : s.handshake_rtt_ms.value_or(0);
       std::snprintf(buf, sizeof buf, "connected to %s, %.0f ms", server_label_.c_str(), ms);
-      return buf;
+      return buf + earlier;
     }
     if (s.state == monitor::ConnectionState::Disconnected)
       return "disconnected from " + server_label_ + (s.last_error.empty() ? "" : ": " + s.last_error);

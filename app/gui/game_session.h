@@ -2,7 +2,11 @@
 // Where the window's shows come from: the sample, a log loading in the background (the
 // timeline fills while the first shows are already on screen), or a live server through
 // monitor::MonitorClient. The views read it through a TimelineSource; they never know which.
+// A live connection holds one timeline per game (monitor::LiveGames): when the server
+// starts a new game, the live view moves on to it and the earlier game stays reachable.
 #include <atomic>
+#include <chrono>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -10,6 +14,7 @@
 #include <thread>
 
 #include "app/view/timeline_source.h"
+#include "monitor/live_games.h"
 #include "monitor/monitor_client.h"
 #include "monitor/rcg_writer.h"
 #include "monitor/timeline.h"
@@ -26,8 +31,11 @@ class GameSession {
   // `parse_threads` as monitor::load_rcg_bytes_into's (0: one per core).
   bool open_log(const std::string& path, std::string& error, unsigned parse_threads = 0);
   // HOST[:PORT] as a monitor of protocol `monitor_version` (1, 2 binary; 3..5 text); false
-  // (and error) when the address is bad or the socket cannot open.
-  bool connect(const std::string& host_port, std::string& error, int monitor_version = 5);
+  // (and error) when the address is bad or the socket cannot open. `silence`: the client's
+  // threshold before it asks the server again (MonitorClientOptions::silence_threshold).
+  bool connect(const std::string& host_port, std::string& error, int monitor_version = 5,
+               std::chrono::milliseconds silence = std::chrono::milliseconds(2000));
+  // Ends the connection; the game on screen stays, as a log, and joins earlier_games().
   void disconnect();
   // One world as the whole timeline (a what-if scene's base, the sandbox), labelled `label`.
   void open_world(const model::WorldState& world, const model::FieldGeometry& field,
@@ -38,7 +46,9 @@ class GameSession {
   // The same timeline, for work that must keep it alive off the UI thread (decision series).
   std::shared_ptr<const monitor::Timeline> shared_timeline() const { return timeline_; }
   std::string label() const { return label_; }
-  bool live() const { return client_ != nullptr; }
+  // Connected, and the live game is on screen (not an earlier one).
+  bool live() const { return client_ != nullptr && timeline_ == live_; }
+  bool connected() const { return client_ != nullptr; }
   bool loading() const { return loading_.load(); }
   // Called on the loader thread when a log opened after this call has loaded or failed
   // (the window wakes its loop with it).
@@ -59,9 +69,29 @@ class GameSession {
   bool recording() const { return writer_ != nullptr; }
   std::string recording_path() const { return recording_path_; }
 
+  // ---- the games of this run: each live game that ended (a new one began, or the
+  // connection closed), oldest first, the last kEarlierGamesKept ----
+  static constexpr std::size_t kEarlierGamesKept = 8;
+  // Once per loop turn: takes in a game the server started since the last call. The live
+  // view moves on to it (true: the shown source changed) unless an earlier game is on
+  // screen; a recording of the live game closes its file and goes on in NAME-2.rcg ...
+  bool follow_new_game();
+  // "HeliosNorth 4 - 5 HeliosSouth, cycles 0..8000 (9316 shows)", valid UTF-8.
+  std::vector<std::string> earlier_games() const;
+  // Shows earlier game `index` as a log while the live game goes on filling; false past the list.
+  bool show_earlier_game(std::size_t index);
+  std::optional<std::size_t> shown_earlier_game() const;
+  void back_to_live();  // connected: the live game on screen again
+
  private:
   void replace(std::shared_ptr<monitor::Timeline> timeline, std::string label);
   void join_loader();
+  void keep_earlier_game(std::shared_ptr<monitor::Timeline> timeline);
+
+  struct EarlierGame {
+    std::shared_ptr<monitor::Timeline> timeline;
+    std::string label;
+  };
 
   std::shared_ptr<monitor::Timeline> timeline_;
   std::unique_ptr<view::TimelineSource> source_;
@@ -71,8 +101,14 @@ class GameSession {
   std::function<void()> on_loaded_;
   std::shared_ptr<std::optional<std::string>> pending_error_;
   std::unique_ptr<monitor::MonitorClient> client_;
+  std::shared_ptr<monitor::LiveGames> games_;
+  std::shared_ptr<monitor::Timeline> live_;  // the live game (games_->newest() as last taken in)
+  std::size_t games_taken_ = 0;              // games_->count() then
+  std::deque<EarlierGame> earlier_;
   std::unique_ptr<monitor::RcgWriter> writer_;
-  std::string recording_path_;
+  std::shared_ptr<const monitor::Timeline> recorded_;  // what writer_ writes
+  std::string recording_path_, recording_first_path_;
+  std::size_t recording_game_ = 1;  // of the recording: its file is numbered_log_path(first, n)
   std::string server_label_;
 };
 

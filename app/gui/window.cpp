@@ -357,6 +357,10 @@ int run_window(const WindowOptions& options) {
         if (probe->poll()) redraw = true;
         status.server_offer = probe->poll();
       }
+      if (session.follow_new_game()) {  // the server started a new game: the live view moves on
+        forget_what_if(view);
+        redraw = true;
+      }
       const std::string live_status = session.status_line();
       if (live_status != status.live_status) redraw = true;
       if (auto e = session.take_error()) {
@@ -374,6 +378,9 @@ int run_window(const WindowOptions& options) {
       status.live_status = live_status;
       status.source_label = session.label();
       status.recent_files = settings.recent_files;
+      status.earlier_games = session.earlier_games();
+      status.shown_earlier_game = session.shown_earlier_game();
+      status.can_go_back_to_live = session.connected() && !session.live();
       status.decisions = decisions.get();
       if (std::string reply = take_reply_line(session); !reply.empty()) status.server_reply = std::move(reply);
 
@@ -458,6 +465,16 @@ int run_window(const WindowOptions& options) {
       if (requests.save_scene) {
         const std::string e = save_scene(session, view, *requests.save_scene);
         report(e.empty() ? "saved scene " + *requests.save_scene : e);
+      }
+      if (requests.show_earlier_game && session.show_earlier_game(*requests.show_earlier_game)) {
+        view.current = 0;
+        view.playing = false;
+        forget_what_if(view);
+      }
+      if (requests.back_to_live) {
+        session.back_to_live();
+        view.follow_live = true;
+        forget_what_if(view);
       }
       if (requests.disconnect) session.disconnect();
       if (requests.kick_off) session.send(monitor::format_dispstart());

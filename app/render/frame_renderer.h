@@ -34,6 +34,11 @@ struct FrameStatus {
   bool server_offer = false;       // a server answered the probe: offer to connect
   bool recording = false;
   std::vector<std::string> recent_files;
+  // File > Recent games: the earlier games of this run (labels, valid UTF-8), which one is
+  // on screen, and whether the live game can come back ("back to live").
+  std::vector<std::string> earlier_games;
+  std::optional<std::size_t> shown_earlier_game;
+  bool can_go_back_to_live = false;
   // The ball holder's decision per show of the source, for the strip under the scrubber
   // (none: no strip). Computed by the host off the UI thread; read here only.
   const view::DecisionSeries* decisions = nullptr;
@@ -55,9 +60,12 @@ struct UiRequests {
   bool toggle_record = false;
   bool toggle_full_screen = false;  // F11
   bool quit = false;
+  std::optional<std::size_t> show_earlier_game;  // an index of FrameStatus::earlier_games
+  bool back_to_live = false;
   bool any() const {
     return open_path || save_screenshot || open_sandbox || open_scene || save_scene || connect ||
-           disconnect || kick_off || drop_ball || apply_what_if || toggle_record || toggle_full_screen || quit;
+           disconnect || kick_off || drop_ball || apply_what_if || toggle_record || toggle_full_screen || quit ||
+           show_earlier_game || back_to_live;
   }
 };
 

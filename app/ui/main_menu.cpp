@@ -76,6 +76,19 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
           if (ImGui::MenuItem(f.c_str())) requests.open_path = f;
         ImGui::EndMenu();
       }
+      if (ImGui::BeginMenu("Recent games", !status.earlier_games.empty())) {  // of this run
+        for (std::size_t i = 0; i < status.earlier_games.size(); ++i) {
+          ImGui::PushID(static_cast<int>(i));  // two games may read the same
+          if (ImGui::MenuItem(status.earlier_games[i].c_str(), nullptr, status.shown_earlier_game == i))
+            requests.show_earlier_game = i;
+          ImGui::PopID();
+        }
+        if (status.can_go_back_to_live) {
+          ImGui::Separator();
+          if (ImGui::MenuItem("Back to live")) requests.back_to_live = true;
+        }
+        ImGui::EndMenu();
+      }
       ImGui::Separator();
       if (ImGui::BeginMenu("New sandbox")) {  // both teams at kick-off, to edit from scratch
         for (const char* l : kFormationNames)
@@ -155,6 +168,10 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
     if (!status.server_reply.empty()) {
       ImGui::Separator();
       ImGui::TextDisabled("%s", status.server_reply.c_str());
+    }
+    if (status.can_go_back_to_live) {
+      ImGui::Separator();
+      if (ImGui::SmallButton("an earlier game: back to live")) requests.back_to_live = true;
     }
     if (status.server_offer && !status.live) {
       ImGui::Separator();

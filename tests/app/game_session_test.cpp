@@ -7,6 +7,7 @@
 
 #include "app/gui/game_session.h"
 #include "monitor/capture_file.h"
+#include "monitor/game_boundary.h"
 #include "monitor/rcg_reader.h"
 #include "tests/monitor/loopback_server.h"
 #include "tests/monitor/test_client_support.h"
@@ -114,6 +115,112 @@ TEST(GameSession, ConnectsWithTheMonitorVersionAskedFor) {
   ASSERT_FALSE(received.empty());
   EXPECT_EQ(received[0].text, std::string("(dispinit version 2)\0", 21));
   session.disconnect();
+}
+
+// Issue #13 in the window: the peer plays game1 to cycle 97, goes silent, then comes back
+// as a new server playing game4. The live view moves on to a new timeline; the first game
+// is listed, can be shown as a log and left again for the live one; a recording of the
+// live game goes on in NAME-2.
+TEST(GameSession, ANewGameOnThePortIsANewTimelineAndTheEarlierOneStaysReachable) {
+  const auto p1 = monitor::testing::fixture_path("game1_monitor_v5.bin.gz");
+  const auto p4 = monitor::testing::fixture_path("game4_nocoach_commands_monitor_v5.bin.gz");
+  if (!p1 || !p4) GTEST_SKIP() << "fixtures game1_monitor_v5 / game4_nocoach_commands_monitor_v5 absent";
+  std::vector<monitor::CaptureRecord> first;
+  for (monitor::CaptureRecord& r : monitor::load_capture(*p1).records) {
+    const auto facts = monitor::show_facts(r.bytes);
+    if (facts && facts->cycle > 97) break;
+    first.push_back(std::move(r));
+  }
+  const std::vector<monitor::CaptureRecord> second = monitor::load_capture(*p4).records;
+  const auto want_first = monitor::testing::decode_straight(first);
+  const auto want_second = monitor::testing::decode_straight(second);
+  using monitor::testing::expect_same_shows;
+  using monitor::testing::wait_until;
+
+  monitor::testing::LoopbackServer server(first);
+  ASSERT_TRUE(server.start());
+  GameSession session;
+  std::string error;
+  ASSERT_TRUE(session.connect("127.0.0.1:" + std::to_string(server.init_endpoint().port), error, 5,
+                              std::chrono::milliseconds(200)))
+      << error;
+  ASSERT_TRUE(wait_until([&] { return session.timeline().size() == want_first->size(); }));
+  const auto recording = temp("live.rcg.gz");
+  ASSERT_TRUE(session.start_recording(recording.string(), error)) << error;
+  ASSERT_TRUE(server.wait_for_sent(first.size(), std::chrono::seconds(10)));
+  server.restart_with(second);
+
+  // The window's loop: take in a new game, keep the recording in sync.
+  bool moved_on = false;
+  ASSERT_TRUE(wait_until([&] {
+    moved_on = session.follow_new_game() || moved_on;
+    session.sync_recording();
+    return moved_on && session.timeline().size() == want_second->size();
+  }));
+  EXPECT_TRUE(session.live());
+  expect_same_shows(session.timeline(), *want_second);
+  const std::vector<std::string> earlier = session.earlier_games();
+  ASSERT_EQ(earlier.size(), 1u);
+  EXPECT_EQ(earlier[0], "HeliosNorth 0 - 0 HeliosSouth, cycles 0..97 (" + std::to_string(want_first->size()) +
+                            " shows)");
+  EXPECT_FALSE(session.shown_earlier_game());
+
+  // File > Recent games > the first one: shown as a log while the live game goes on.
+  EXPECT_FALSE(session.show_earlier_game(1));
+  ASSERT_TRUE(session.show_earlier_game(0));
+  EXPECT_FALSE(session.live());
+  EXPECT_TRUE(session.connected());
+  EXPECT_EQ(session.shown_earlier_game(), 0u);
+  expect_same_shows(session.timeline(), *want_first);
+  EXPECT_NE(session.label().find("earlier game"), std::string::npos) << session.label();
+  EXPECT_NE(session.status_line().find("earlier game"), std::string::npos) << session.status_line();
+  EXPECT_FALSE(session.follow_new_game());  // nothing new
+  session.back_to_live();
+  EXPECT_TRUE(session.live());
+  expect_same_shows(session.timeline(), *want_second);
+
+  session.stop_recording();
+  const monitor::LoadResult log1 = monitor::load_rcg_file(recording.string());
+  ASSERT_FALSE(log1.error) << log1.error->message;
+  expect_same_shows(*log1.timeline, *want_first);
+  const auto recording2 = temp("live-2.rcg.gz");
+  const monitor::LoadResult log2 = monitor::load_rcg_file(recording2.string());
+  ASSERT_FALSE(log2.error) << log2.error->message;
+  expect_same_shows(*log2.timeline, *want_second);
+  std::filesystem::remove(recording);
+  std::filesystem::remove(recording2);
+
+  // The game that was live joins the list when the connection closes.
+  session.disconnect();
+  EXPECT_FALSE(session.connected());
+  ASSERT_EQ(session.earlier_games().size(), 2u);
+  EXPECT_EQ(session.earlier_games()[1], "NoCoachL 0 - 0 NoCoachR, cycles 0..200 (" +
+                                            std::to_string(want_second->size()) + " shows)");
+}
+
+// Team names are the server's bytes; the menu shows them to ImGui, which needs UTF-8.
+// game4 with one byte of the left team's name made invalid (0xff) in every show.
+TEST(GameSession, EarlierGameLabelsAreValidUtf8WhateverTheServerSent) {
+  const auto p4 = monitor::testing::fixture_path("game4_nocoach_commands_monitor_v5.bin.gz");
+  if (!p4) GTEST_SKIP() << "fixture game4_nocoach_commands_monitor_v5 absent";
+  std::vector<monitor::CaptureRecord> records = monitor::load_capture(*p4).records;
+  std::size_t changed = 0;
+  for (monitor::CaptureRecord& r : records) {
+    const std::size_t at = r.bytes.find("(tm NoCoachL ");
+    if (at == std::string::npos) continue;
+    r.bytes[at + 4 + 7] = '\xff';  // "NoCoach\xff"
+    ++changed;
+  }
+  ASSERT_GT(changed, 200u);
+  monitor::testing::LoopbackServer server(records);
+  ASSERT_TRUE(server.start());
+  GameSession session;
+  std::string error;
+  ASSERT_TRUE(session.connect("127.0.0.1:" + std::to_string(server.init_endpoint().port), error)) << error;
+  ASSERT_TRUE(monitor::testing::wait_until([&] { return session.timeline().size() == 299u; }));
+  session.disconnect();
+  ASSERT_EQ(session.earlier_games().size(), 1u);
+  EXPECT_EQ(session.earlier_games()[0], "NoCoach? 0 - 0 NoCoachR, cycles 0..200 (299 shows)");
 }
 
 // Polls like the window's loop does (every few ms) until the probe gives its answer.
