@@ -1,5 +1,7 @@
 #include "monitor/game_boundary.h"
 
+#include <charconv>
+
 #include "model/world_state.h"
 #include "monitor/binary_monitor.h"
 #include "monitor/fast_show.h"
@@ -19,6 +21,62 @@ std::string teams_text(const std::string& left, const std::string& right) {
   return (left.empty() ? "?" : left) + " vs " + (right.empty() ? "?" : right);
 }
 
+// Reads "(show T (pm N) (tm L R" off the front of `text`, the header every monitor show
+// starts with (doc §4), and checks only that the rest closes it: the client looks at every
+// show, and a full decode here would double its work per show (the body's values are the
+// decoder's to judge when the sink applies the datagram). nullopt for any other layout.
+class HeaderReader {
+ public:
+  explicit HeaderReader(std::string_view text) : rest_(text) {}
+  bool literal(std::string_view s) {
+    if (!rest_.starts_with(s)) return false;
+    rest_.remove_prefix(s.size());
+    return true;
+  }
+  bool integer(int& value) {
+    const auto [end, ec] = std::from_chars(rest_.data(), rest_.data() + rest_.size(), value);
+    if (ec != std::errc{}) return false;
+    rest_.remove_prefix(static_cast<std::size_t>(end - rest_.data()));
+    return true;
+  }
+  bool name(std::string& out) {  // an atom; "null" is no team, as the decoders read it
+    std::size_t n = 0;
+    while (n < rest_.size() && rest_[n] != ' ' && rest_[n] != '(' && rest_[n] != ')' && rest_[n] != '\0') ++n;
+    if (n == 0) return false;
+    const std::string_view atom = rest_.substr(0, n);
+    out = atom == "null" ? std::string() : std::string(atom);
+    rest_.remove_prefix(n);
+    return true;
+  }
+
+ private:
+  std::string_view rest_;
+};
+
+// The text is one whole S-expression: its first parenthesis closes at its last byte. A
+// cut show never closes, shows run together close early; a scan is cheap next to a decode.
+bool one_expression(std::string_view text) {
+  int depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '(') ++depth;
+    else if (text[i] == ')' && --depth == 0) return i + 1 == text.size();
+  }
+  return false;
+}
+
+std::optional<ShowFacts> text_show_header(std::string_view text) {
+  HeaderReader r(text);
+  ShowFacts f;
+  int pm = 0;
+  if (!r.literal("(show ") || !r.integer(f.cycle) || !r.literal(" (pm ") || !r.integer(pm) || !r.literal(") (tm ") ||
+      !r.name(f.left_team) || !r.literal(" ") || !r.name(f.right_team) || !r.literal(" "))
+    return std::nullopt;
+  const auto mode = model::play_mode_from_id(pm);
+  if (!mode || !one_expression(text)) return std::nullopt;
+  f.play_mode = *mode;
+  return f;
+}
+
 }  // namespace
 
 std::optional<ShowFacts> show_facts(std::string_view datagram) {
@@ -33,6 +91,7 @@ std::optional<ShowFacts> show_facts(std::string_view datagram) {
   } else {
     const std::string_view text = sexpr::trim_message(datagram);
     if (!text.starts_with("(show ")) return std::nullopt;
+    if (auto facts = text_show_header(text)) return facts;
     bool had_pm = false, had_tm = false;
     if (!fast_decode_show(text, world, model::PlayMode::BeforeKickOff, {}, had_pm, had_tm) &&
         decode_show(text, world, model::PlayMode::BeforeKickOff, {}))

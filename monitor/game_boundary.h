@@ -22,8 +22,10 @@ struct ShowFacts {
 };
 
 // The facts of one monitor datagram (text v3..v5 or binary v1/v2, NUL kept or not):
-// nullopt for anything but a show, and for a show that does not decode (the decoder
-// reports that one when the datagram is applied).
+// nullopt for anything but a show, and for one that is cut or runs into another. A text
+// show is read by its header, "(show T (pm N) (tm L R", when it has that layout (every
+// rcssserver monitor show does) and its parentheses close at its end; other layouts are
+// decoded whole, and give nullopt when they do not decode.
 std::optional<ShowFacts> show_facts(std::string_view datagram);
 
 // A show this many cycles or fewer behind the newest one is an out-of-order datagram of

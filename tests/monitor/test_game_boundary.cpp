@@ -72,13 +72,17 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, ShowFactsOfCapture,
                                            "game1_monitor_v1_first300", "game1_monitor_v2_first300",
                                            "nogame_mixed_monitor_v4"));
 
-TEST(ShowFacts, NothingForOtherMessagesOrACutShow) {
+TEST(ShowFacts, NothingForOtherMessagesACutShowOrShowsRunTogether) {
   REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
   EXPECT_FALSE(show_facts((*records)[0].bytes));  // server_param
   const std::string& show = (*records)[40].bytes;
-  ASSERT_TRUE(show.starts_with("(show "));
+  const std::string& next = (*records)[41].bytes;
+  ASSERT_TRUE(show.starts_with("(show ") && next.starts_with("(show "));
   EXPECT_TRUE(show_facts(show));
   EXPECT_FALSE(show_facts(show.substr(0, show.size() / 2)));
+  EXPECT_FALSE(show_facts(show.substr(0, show.find("(tm ") + 6)));
+  EXPECT_FALSE(show_facts(show + next));
+  EXPECT_FALSE(show_facts(show.substr(0, show.size() - 1) + next));  // without the NUL between
   EXPECT_FALSE(show_facts(""));
 }
 
