@@ -219,6 +219,7 @@ void MonitorClient::run() {
   }
   bool awaiting_reply = false;  // a dispinit went out and nothing has come back yet
   bool refused = false;         // illegal_client_version: retrying cannot help
+  bool gave_up = false;         // silent, and options_.reconnect is off
   bool compress_out = false;
   auto retry = options_.retry_initial;
   Clock::time_point dispinit_sent{}, next_retry{}, last_rx{}, last_show{};
@@ -320,7 +321,7 @@ void MonitorClient::run() {
   };
 
   auto handle = [&](const UdpEndpoint& from, std::string_view raw, Clock::time_point at) {
-    if (from.ip != server.ip) {
+    if (from.ip != server.ip || gave_up) {
       ++st.ignored;
       return;
     }
@@ -403,7 +404,7 @@ void MonitorClient::run() {
     Clock::time_point deadline = now + std::chrono::milliseconds(100);
     if (st.state == ConnectionState::Connected)
       deadline = std::min(deadline, last_rx + options_.silence_threshold);
-    else if (!refused)
+    else if (!refused && !gave_up)
       deadline = std::min(deadline, next_retry);
     const int timeout_ms =
         pending.empty()
@@ -429,10 +430,16 @@ void MonitorClient::run() {
     const auto later = Clock::now();
     if (pending.empty() && st.state == ConnectionState::Connected &&
         later - last_rx >= options_.silence_threshold) {
-      st.state = ConnectionState::Waiting;
-      retry = options_.retry_initial;
-      send_dispinit();
-    } else if (!refused && pending.empty() &&
+      if (options_.reconnect) {
+        st.state = ConnectionState::Waiting;
+        retry = options_.retry_initial;
+        send_dispinit();
+      } else {
+        gave_up = true;
+        st.state = ConnectionState::Disconnected;
+        st.last_error = "the server went silent (auto-reconnect is off)";
+      }
+    } else if (!refused && !gave_up && pending.empty() &&
                (st.state == ConnectionState::Connecting || st.state == ConnectionState::Waiting) &&
                later >= next_retry) {
       send_dispinit();
@@ -444,7 +451,7 @@ void MonitorClient::run() {
     new_replies.clear();
   }
 
-  if (st.dedicated && !refused) send_text(*st.dedicated, with_nul(format_dispbye()), true);
+  if (st.dedicated && !refused && !gave_up) send_text(*st.dedicated, with_nul(format_dispbye()), true);
   st.state = ConnectionState::Disconnected;
   std::lock_guard lock(sh.mutex);
   sh.status = st;

@@ -41,6 +41,9 @@ struct MonitorClientOptions {
   std::chrono::milliseconds retry_initial{500};  // dispinit re-send back-off: doubles...
   std::chrono::milliseconds retry_max{8000};     // ...up to this
   int receive_buffer_bytes = 32 << 20;           // asked for; status() says what was granted
+  // After a silence, ask the server again (rcssmonitor's --auto-reconnect). Off: the client
+  // gives up (Disconnected, later datagrams ignored) once the server has been silent.
+  bool reconnect = true;
 };
 
 struct ClientStatus {

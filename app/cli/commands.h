@@ -1,8 +1,11 @@
 #pragma once
 // The `fieldlens` subcommands. Each add_*_command registers its options on the root
 // app; when the user picks it, `run` is set to the command's body (its exit code).
+#include <array>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace CLI {
 class App;
@@ -30,7 +33,22 @@ struct GuiOptions {
   std::string connect_host;  // non-empty: connect live (HOST[:PORT])
   bool connect = false;
   int monitor_version = 5;   // (dispinit version N) for --connect: 1, 2 binary, 3..5 text
+  bool auto_reconnect = true;               // after a silence, ask the server again
+  int window_width = 0, window_height = 0;  // --geometry WxH; 0: the size saved last time
 };
 int run_gui(const GuiOptions& options);
+// The window options rcssmonitor users type (--server-host, --server-port, --auto-reconnect,
+// --geometry) beside fieldlens's own (--connect). finish_gui_options folds them into
+// `options` after parsing; it returns an error that names the option, or nothing.
+struct MonitorStyleOptions {
+  std::string server_host;
+  int server_port = 0;
+  std::string geometry;
+};
+void add_gui_options(CLI::App& root, GuiOptions& options, MonitorStyleOptions& monitor_style);
+std::optional<std::string> finish_gui_options(const CLI::App& root, const MonitorStyleOptions& monitor_style,
+                                              GuiOptions& options);
+// "1600x1000" -> {1600, 1000}; nothing for anything else (sizes 100..16384).
+std::optional<std::array<int, 2>> parse_geometry(std::string_view text);
 
 }  // namespace fieldlens::cli

@@ -5,6 +5,8 @@
 // (GLFW's own GLX context instead of app/gui/glx_context's, BENCHMARKS.md "App: launch"),
 // FIELDLENS_NO_DRIVER_PRELOAD=1 (Mesa loads inside the first glX call, app/gui/driver_preload.h),
 // FIELDLENS_NO_SHM_PREFAULT=1 (the first frame faults its back buffer in, app/gui/shared_buffer_prefault.h).
+#include <CLI/CLI.hpp>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -64,6 +66,61 @@ int headless_first_frame(const GuiOptions& options) {
 
 }  // namespace
 
+std::optional<std::array<int, 2>> parse_geometry(std::string_view text) {
+  const std::size_t x = text.find_first_of("xX");
+  if (x == std::string_view::npos) return std::nullopt;
+  const auto number = [](std::string_view digits) -> std::optional<int> {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (ec != std::errc{} || end != digits.data() + digits.size() || value < 100 || value > 16384) return std::nullopt;
+    return value;
+  };
+  const auto width = number(text.substr(0, x)), height = number(text.substr(x + 1));
+  if (!width || !height) return std::nullopt;
+  return std::array<int, 2>{*width, *height};
+}
+
+void add_gui_options(CLI::App& root, GuiOptions& options, MonitorStyleOptions& monitor_style) {
+  root.add_option("log", options.log_path, "Game log (.rcg or .rcg.gz) to open in the GUI");
+  root.add_option("--connect", options.connect_host, "Connect live to rcssserver as a monitor")
+      ->expected(0, 1)
+      ->default_str("127.0.0.1:6000");
+  root.add_option("--monitor-version", options.monitor_version,
+                  "Monitor protocol for --connect: 1, 2 (binary) or 3, 4, 5 (text)")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
+  root.add_option("--server-host", monitor_style.server_host,
+                  "As rcssmonitor: connect to this server (with --server-port; default 127.0.0.1)");
+  root.add_option("--server-port", monitor_style.server_port,
+                  "As rcssmonitor: connect to this monitor port (default 6000)")
+      ->check(CLI::Range(1, 65535));
+  root.add_flag("--auto-reconnect,!--no-auto-reconnect", options.auto_reconnect,
+                "After the server has been silent, ask it again (default on)");
+  root.add_option("--geometry", monitor_style.geometry, "Window size WxH, e.g. 1600x1000 (default: the last size)");
+}
+
+std::optional<std::string> finish_gui_options(const CLI::App& root, const MonitorStyleOptions& monitor_style,
+                                              GuiOptions& options) {
+  options.connect = root.count("--connect") > 0;
+  if (options.connect && options.connect_host.empty()) options.connect_host = "127.0.0.1:6000";
+  const bool monitor_style_server = root.count("--server-host") > 0 || root.count("--server-port") > 0;
+  if (monitor_style_server && options.connect)
+    return "--server-host / --server-port: give either them or --connect, not both";
+  if (monitor_style_server) {
+    if (monitor_style.server_host.empty() && root.count("--server-host") > 0) return "--server-host: empty host";
+    const std::string host = monitor_style.server_host.empty() ? "127.0.0.1" : monitor_style.server_host;
+    options.connect = true;
+    options.connect_host = host + ":" + std::to_string(monitor_style.server_port ? monitor_style.server_port : 6000);
+  }
+  if (!monitor_style.geometry.empty()) {
+    const auto size = parse_geometry(monitor_style.geometry);
+    if (!size) return "--geometry: expected WxH with each side 100..16384, such as 1600x1000";
+    options.window_width = (*size)[0];
+    options.window_height = (*size)[1];
+  }
+  return std::nullopt;
+}
+
 int run_gui(const GuiOptions& options) {
   if (!options.log_path.empty() && !std::filesystem::exists(options.log_path)) {
     std::fprintf(stderr, "fieldlens: no such log: %s\n", options.log_path.c_str());
@@ -74,6 +131,9 @@ int run_gui(const GuiOptions& options) {
   window.log_path = options.log_path;
   if (options.connect) window.connect_host = options.connect_host;
   window.monitor_version = options.monitor_version;
+  window.auto_reconnect = options.auto_reconnect;
+  window.window_width = options.window_width;
+  window.window_height = options.window_height;
   if (const char* frames = std::getenv("FIELDLENS_EXIT_AFTER_FRAMES")) window.exit_after_frames = std::atoi(frames);
   if (const char* shot = std::getenv("FIELDLENS_SCREENSHOT_AT_EXIT")) window.screenshot_at_exit = shot;
   window.autoplay = std::getenv("FIELDLENS_AUTOPLAY") != nullptr;

@@ -1,5 +1,6 @@
 // fieldlens: the GUI by default, scriptable subcommands otherwise.
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <string>
 
 #include "app/cli/commands.h"
@@ -13,14 +14,8 @@ int main(int argc, char** argv) {
   root.set_version_flag("--version", std::string("fieldlens ") + FIELDLENS_VERSION);
 
   GuiOptions gui;
-  root.add_option("log", gui.log_path, "Game log (.rcg or .rcg.gz) to open in the GUI");
-  root.add_option("--connect", gui.connect_host, "Connect live to rcssserver as a monitor")
-      ->expected(0, 1)
-      ->default_str("127.0.0.1:6000");
-  root.add_option("--monitor-version", gui.monitor_version,
-                  "Monitor protocol for --connect: 1, 2 (binary) or 3, 4, 5 (text)")
-      ->check(CLI::Range(1, 5))
-      ->capture_default_str();
+  MonitorStyleOptions monitor_style;
+  add_gui_options(root, gui, monitor_style);
 
   CommandRunner run;
   add_eval_command(root, run);
@@ -37,8 +32,10 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadUsage;
   }
   if (run) return run();
+  if (const auto error = finish_gui_options(root, monitor_style, gui)) {
+    std::fprintf(stderr, "fieldlens: %s\n", error->c_str());
+    return kExitBadUsage;
+  }
   fieldlens::gui::restart_with_huge_pages(argv);  // the window's launch: returns when done once
-  gui.connect = root.count("--connect") > 0;
-  if (gui.connect && gui.connect_host.empty()) gui.connect_host = "127.0.0.1:6000";
   return run_gui(gui);
 }

@@ -122,6 +122,7 @@ bool GameSession::connect(const std::string& host_port, std::string& error, int 
   options.server = *endpoint.endpoint;
   options.version = monitor_version;
   options.silence_threshold = silence;
+  options.reconnect = auto_reconnect_;
   auto client = std::make_unique<monitor::MonitorClient>(options, monitor::live_games_sink(games),
                                                           monitor::live_games_new_game(games));
   if (!client->start()) {

@@ -37,6 +37,9 @@ class GameSession {
                std::chrono::milliseconds silence = std::chrono::milliseconds(2000));
   // Ends the connection; the game on screen stays, as a log, and joins earlier_games().
   void disconnect();
+  // Whether the live client asks a silent server again (on by default; rcssmonitor's
+  // --auto-reconnect). Applies to the next connect().
+  void set_auto_reconnect(bool on) { auto_reconnect_ = on; }
   // One world as the whole timeline (a what-if scene's base, the sandbox), labelled `label`.
   void open_world(const model::WorldState& world, const model::FieldGeometry& field,
                   const model::PlayerTypes& types, std::string label);
@@ -110,6 +113,7 @@ class GameSession {
   std::string recording_path_, recording_first_path_;
   std::size_t recording_game_ = 1;  // of the recording: its file is numbered_log_path(first, n)
   std::string server_label_;
+  bool auto_reconnect_ = true;
 };
 
 // Non-blocking check for a server on the init port, by the handshake every real capture

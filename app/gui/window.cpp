@@ -155,10 +155,15 @@ int run_window(const WindowOptions& options) {
   const auto settings_file = settings_path();
   Settings settings = load_settings(settings_file, &warning);
   if (!warning.empty()) std::fprintf(stderr, "fieldlens: %s\n", warning.c_str());
+  if (options.window_width > 0 && options.window_height > 0) {
+    settings.window_width = options.window_width;
+    settings.window_height = options.window_height;
+  }
 
   // The game first: a log starts loading on its own thread before GLFW, X and GL come up
   // (together ~250 ms of this thread's CPU: libGL/LLVM loading, the GLX context, shaders).
   GameSession session;
+  session.set_auto_reconnect(options.auto_reconnect);
   const auto waker = std::make_shared<LoopWaker>();
   session.on_loaded([waker, trace_startup = options.trace_startup] {
     trace(trace_startup, "log loaded", "loader thread");

@@ -9,6 +9,8 @@ struct WindowOptions {
   std::string log_path;      // empty: the sample
   std::string connect_host;  // non-empty: live
   int monitor_version = 5;   // the (dispinit version N) it connects with
+  bool auto_reconnect = true;  // after a silence, ask the server again
+  int window_width = 0, window_height = 0;  // > 0: this size instead of the saved one
   bool probe_server = true;  // offer to connect when a server answers on 127.0.0.1:6000
   int exit_after_frames = 0; // > 0: quit after that many frames (benchmarks, smoke tests)
   std::string screenshot_at_exit;  // with exit_after_frames: PNG of the last frame

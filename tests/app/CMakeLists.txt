@@ -28,10 +28,12 @@ target_link_libraries(app_gui_tests PRIVATE fieldlens_gui fieldlens_loopback_ser
 gtest_discover_tests(app_gui_tests DISCOVERY_MODE PRE_TEST)
 
 # The CLI as a user runs it (spawns the fieldlens binary).
-add_executable(app_cli_tests render_command_test.cpp)
+add_executable(app_cli_tests render_command_test.cpp gui_options_test.cpp)
 target_link_libraries(app_cli_tests PRIVATE fieldlens_render GTest::gtest_main fieldlens_warnings)
 add_dependencies(app_cli_tests fieldlens)
+target_include_directories(app_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(app_cli_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
+                           FIELDLENS_VERSION="${PROJECT_VERSION}"
                            FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(app_cli_tests DISCOVERY_MODE PRE_TEST)
 
@@ -92,7 +94,7 @@ if(XTST_FOUND)
 
   # The window resized, full screen and exposed, against the full redraw's picture in a second
   # Xvfb; and X errors reported and survived.
-  add_executable(app_window_resize_tests window_resize_test.cpp x_error_handler_test.cpp)
+  add_executable(app_window_resize_tests window_resize_test.cpp x_error_handler_test.cpp window_options_test.cpp)
   target_link_libraries(app_window_resize_tests PRIVATE fieldlens_gui PkgConfig::XTST X11::X11 GTest::gtest_main
                         fieldlens_warnings)
   add_dependencies(app_window_resize_tests fieldlens)

@@ -207,6 +207,35 @@ TEST(ClientTransport, SilenceThenRestartReconnectsAndKeepsTheData) {
   EXPECT_EQ(server.dedicated_port(), client.status().dedicated->port);
 }
 
+// rcssmonitor without --auto-reconnect: once the server is silent the client gives up. No
+// dispinit is re-sent, and what the server sends after that no longer reaches the sink.
+TEST(ClientTransport, WithoutReconnectASilenceDisconnectsForGood) {
+  REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
+  LoopbackServer server(std::move(*records));
+  server.pause_at(150);
+  ASSERT_TRUE(server.start());
+  CollectingSink sink;
+  auto options = testing::options_for(server.init_endpoint());
+  options.silence_threshold = 200ms;
+  options.reconnect = false;
+  MonitorClient client(options, sink.sink());
+  ASSERT_TRUE(client.start());
+  ASSERT_TRUE(wait_until([&] { return sink.size() == 150; }));
+  ASSERT_TRUE(wait_until([&] { return client.status().state == ConnectionState::Disconnected; }));
+  EXPECT_NE(client.status().last_error.find("auto-reconnect is off"), std::string::npos);
+
+  server.resume();
+  ASSERT_TRUE(wait_until([&] { return server.records_sent() == server.record_count(); }));
+  ASSERT_TRUE(wait_until([&] { return client.status().ignored > 0; }));
+  EXPECT_EQ(sink.size(), 150u);
+  EXPECT_EQ(client.status().state, ConnectionState::Disconnected);
+  const auto dispinits = [&] {
+    const auto got = server.received();
+    return std::count_if(got.begin(), got.end(), [](auto& c) { return c.on_init_port && c.text == kDispinit; });
+  };
+  EXPECT_EQ(dispinits(), 1);
+}
+
 // 10,000 shows back to back: all of game1's 9316, then game2's first 684 (a new game: the
 // cycle goes back from 8000 to 0). Every one reaches the sink in order, and the two games'
 // timelines equal their shows decoded straight.
