@@ -8,6 +8,9 @@ add_library(fieldlens_monitor STATIC
   compact_show.cpp
   timeline.cpp
   show_store.cpp
+  show_history.cpp
+  spill_chunk.cpp
+  spill_file.cpp
   rcg_reader.cpp
   rcg_writer.cpp
   log_summary.cpp

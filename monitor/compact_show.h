@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <type_traits>
 
 #include "model/world_state.h"
 
@@ -45,6 +46,7 @@ struct PackedShow {
   PackedPlayer players[kSlots];
   static constexpr std::uint8_t kWhole = 1;
 };
+static_assert(sizeof(PackedShow) == 948 && std::is_trivially_copyable_v<PackedShow>);  // no padding
 
 // What changes rarely for one player, shared through a dictionary.
 struct PlayerAttrs {
@@ -85,5 +87,45 @@ inline double decode_fixed(std::int32_t m, double scale) {
 // value == m / 10^k, k in 0..7, |m| < 2^20: packed as (m << 3) | k.
 bool encode_decimal24(double value, std::int32_t& packed);
 double decode_decimal24(std::int32_t packed);
+
+// The show a record holds, its dictionary references looked up in `dicts` (the timeline's
+// ShowStore, or the small tables of a chunk read back from the spill file), which has
+// attr(i), counter_base(i) and team_pair(i). Not for records flagged kWhole.
+template <class Dictionaries>
+model::WorldState unpack_show(const PackedShow& r, const Dictionaries& dicts) {
+  const CounterBase& base = dicts.counter_base(r.counter_base);
+  model::WorldState w;
+  w.cycle = r.cycle;
+  w.play_mode = static_cast<model::PlayMode>(r.play_mode);
+  w.teams = dicts.team_pair(r.teams);
+  constexpr double kPos = 1e4, kAng = 1e3;
+  w.ball.position = model::Vec2(decode_fixed(get24(r.ball), kPos), decode_fixed(get24(r.ball + 3), kPos));
+  w.ball.velocity = model::Vec2(decode_fixed(get24(r.ball + 6), kPos), decode_fixed(get24(r.ball + 9), kPos));
+  for (int s = 0; s < kSlots; ++s) {
+    const PackedPlayer& q = r.players[s];
+    model::Player& p = w.players[s];
+    p.state = getu24(q.state);
+    p.position = model::Vec2(decode_fixed(get24(q.pos), kPos), decode_fixed(get24(q.pos + 3), kPos));
+    p.velocity = model::Vec2(decode_fixed(get24(q.vel), kPos), decode_fixed(get24(q.vel + 3), kPos));
+    p.body_deg = decode_fixed(get24(q.body), kAng);
+    p.neck_deg = decode_fixed(get24(q.neck), kAng);
+    p.stamina = decode_decimal24(get24(q.stamina));
+    p.stamina_capacity = decode_decimal24(get24(q.capacity));
+    const PlayerAttrs& a = dicts.attr(q.attrs[0] | (q.attrs[1] << 8));
+    p.type_id = a.type_id;
+    p.view_high = a.view_high;
+    p.view_width_deg = a.view_width_deg;
+    p.effort = a.effort;
+    p.recovery = a.recovery;
+    p.focus_dist = a.focus_dist;
+    p.focus_dir_deg = a.focus_dir_deg;
+    if (a.has_point) p.point_to = model::Vec2(a.point_x, a.point_y);
+    if (q.attention != 0)
+      p.attention_to = model::PlayerRef{(q.attention & 0x80) ? model::Side::Right : model::Side::Left,
+                                        q.attention & 0x7F};
+    for (int c = 0; c < kCounters; ++c) p.counters[c] = base[s][c] + q.counters[c];
+  }
+  return w;
+}
 
 }  // namespace monitor::detail

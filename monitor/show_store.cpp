@@ -135,49 +135,20 @@ bool ShowStore::pack(const model::WorldState& w, PackedShow& out) {
   return true;
 }
 
-model::WorldState ShowStore::unpack(std::size_t index) const {
-  const PackedShow& r = shows[index];
-  if (r.flags & PackedShow::kWhole) {
-    std::lock_guard lock(whole_mutex);
-    return whole.at(index);
-  }
-  const CounterBase& base = counter_bases[r.counter_base];
-  model::WorldState w;
-  w.cycle = r.cycle;
-  w.play_mode = static_cast<model::PlayMode>(r.play_mode);
-  w.teams = teams[r.teams];
-  constexpr double kPos = 1e4, kAng = 1e3;
-  w.ball.position = model::Vec2(decode_fixed(get24(r.ball), kPos), decode_fixed(get24(r.ball + 3), kPos));
-  w.ball.velocity = model::Vec2(decode_fixed(get24(r.ball + 6), kPos), decode_fixed(get24(r.ball + 9), kPos));
-  for (int s = 0; s < kSlots; ++s) {
-    const PackedPlayer& q = r.players[s];
-    model::Player& p = w.players[s];
-    p.state = getu24(q.state);
-    p.position = model::Vec2(decode_fixed(get24(q.pos), kPos), decode_fixed(get24(q.pos + 3), kPos));
-    p.velocity = model::Vec2(decode_fixed(get24(q.vel), kPos), decode_fixed(get24(q.vel + 3), kPos));
-    p.body_deg = decode_fixed(get24(q.body), kAng);
-    p.neck_deg = decode_fixed(get24(q.neck), kAng);
-    p.stamina = decode_decimal24(get24(q.stamina));
-    p.stamina_capacity = decode_decimal24(get24(q.capacity));
-    const PlayerAttrs& a = attrs[q.attrs[0] | (q.attrs[1] << 8)];
-    p.type_id = a.type_id;
-    p.view_high = a.view_high;
-    p.view_width_deg = a.view_width_deg;
-    p.effort = a.effort;
-    p.recovery = a.recovery;
-    p.focus_dist = a.focus_dist;
-    p.focus_dir_deg = a.focus_dir_deg;
-    if (a.has_point) p.point_to = model::Vec2(a.point_x, a.point_y);
-    if (q.attention != 0)
-      p.attention_to = model::PlayerRef{(q.attention & 0x80) ? model::Side::Right : model::Side::Left,
-                                        q.attention & 0x7F};
-    for (int c = 0; c < kCounters; ++c) p.counters[c] = base[s][c] + q.counters[c];
-  }
-  return w;
+std::size_t ShowStore::memory_bytes() const {
+  std::size_t bytes = sizeof(*this) + counter_bases.memory_bytes() + attrs.memory_bytes() +
+                      teams.memory_bytes() + team_strings_bytes;
+  bytes += attrs_index.bucket_count() * sizeof(void*) +
+           attrs_index.size() * (sizeof(PlayerAttrs) + 2 * sizeof(void*) + 8);
+  return bytes;
 }
 
 bool ShowStore::import(const PackedShow& theirs, const ShowStore& from, ForeignIndex& map,
                        PackedShow& ours) {
+  if (map.generation != generation) {  // the timeline started new dictionaries: map afresh
+    map = ForeignIndex{};
+    map.generation = generation;
+  }
   ours = theirs;
   const auto mapped = [](std::vector<std::int32_t>& table, std::size_t i) -> std::int32_t& {
     if (table.size() <= i) table.resize(i + 1, -1);

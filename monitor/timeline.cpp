@@ -4,28 +4,15 @@
 #include <stdexcept>
 
 #include "monitor/packed_show_decoder.h"
+#include "monitor/show_history.h"
 #include "monitor/show_store.h"
 
 namespace monitor {
 
 using detail::PackedShow;
+using detail::ShowHistory;
 
-namespace {
-
-// The sub-step of a show at `cycle` appended after the store's last one (stoppages repeat a
-// cycle: 0, 1, 2, ...); also notes in the store when its cycles stop being in order.
-std::uint16_t next_sub_step(detail::ShowStore& st, int cycle) {
-  const std::size_t n = st.shows.size();
-  if (n == 0) return 0;
-  const PackedShow& prev = st.shows[n - 1];
-  if (cycle < prev.cycle) st.keys_sorted = false;
-  if (prev.cycle != cycle) return 0;
-  return static_cast<std::uint16_t>(prev.sub_step == 0xFFFF ? 0xFFFF : prev.sub_step + 1);
-}
-
-}  // namespace
-
-Timeline::Timeline() : store_(std::make_unique<detail::ShowStore>()) {}
+Timeline::Timeline() : history_(std::make_unique<ShowHistory>()) {}
 Timeline::~Timeline() = default;
 
 void Timeline::set_params(GameParams params) {
@@ -66,17 +53,14 @@ void Timeline::set_player_type(const model::PlayerType& type, model::ParamSet al
 }
 
 void Timeline::append_show(const model::WorldState& world) {
-  detail::ShowStore& st = *store_;
-  const std::size_t index = st.shows.size();
-  if (index >= decltype(st.shows)::kCapacity) return;  // full: drop (2M shows)
+  ShowHistory& h = *history_;
+  const std::size_t index = h.size();
+  if (index >= ShowHistory::kCapacity) return;  // full: drop (2M shows)
+  detail::ShowStore& st = h.dictionaries_for_append();
   PackedShow rec{};
   rec.cycle = world.cycle;
-  rec.sub_step = next_sub_step(st, world.cycle);
-  if (!st.pack(world, rec)) {
-    rec.flags |= PackedShow::kWhole;
-    std::lock_guard lock(st.whole_mutex);
-    st.whole[index] = world;
-  }
+  rec.sub_step = h.next_sub_step(world.cycle);
+  const bool packed = st.pack(world, rec);
   {
     std::lock_guard lock(side_mutex_);
     if (world.play_mode != current_mode_) {
@@ -88,18 +72,19 @@ void Timeline::append_show(const model::WorldState& world) {
       current_teams_ = world.teams;
     }
   }
-  st.shows.push_back(rec);
+  h.push(rec, packed ? nullptr : &world);
 }
 
 bool Timeline::append_packed(const detail::PackedShow& show, const detail::ShowStore& from,
                              detail::ForeignIndex& map, bool own_play_mode, bool own_teams) {
-  detail::ShowStore& st = *store_;
-  const std::size_t index = st.shows.size();
-  if (index >= decltype(st.shows)::kCapacity) return true;  // full: dropped, as append_show does
+  ShowHistory& h = *history_;
+  const std::size_t index = h.size();
+  if (index >= ShowHistory::kCapacity) return true;  // full: dropped, as append_show does
+  detail::ShowStore& st = h.dictionaries_for_append();
   PackedShow rec;
   if (!st.import(show, from, map, rec)) return false;
   rec.flags = 0;
-  rec.sub_step = next_sub_step(st, rec.cycle);
+  rec.sub_step = h.next_sub_step(rec.cycle);
   // Play mode and teams as the serial decoder would have set them.
   const model::PlayMode mode = own_play_mode ? static_cast<model::PlayMode>(show.play_mode) : current_mode_;
   const std::array<model::Team, 2>& teams = own_teams ? from.teams[show.teams] : current_teams_;
@@ -116,31 +101,41 @@ bool Timeline::append_packed(const detail::PackedShow& show, const detail::ShowS
       current_teams_ = teams;
     }
   }
-  st.shows.push_back(rec);
+  h.push(rec, nullptr);
   return true;
 }
 
 bool Timeline::append_show_line(std::string_view line) {
-  detail::ShowStore& st = *store_;
-  const std::size_t index = st.shows.size();
+  ShowHistory& h = *history_;
+  const std::size_t index = h.size();
   // A full store and an unpackable play mode take the general path, which knows what to do.
   const int mode = static_cast<int>(current_mode_);  // this (the writer's) thread's own
-  if (index >= decltype(st.shows)::kCapacity || mode < 0 || mode > 255) return false;
+  if (index >= ShowHistory::kCapacity || mode < 0 || mode > 255) return false;
+  detail::ShowStore& st = h.dictionaries_for_append();
   PackedShow rec{};
   if (!decode_log_show_packed(line, st, rec)) return false;
   // A log show carries no play mode or teams: the current ones, so no change to note.
   if (!st.teams_of(current_teams_, rec.teams)) return false;
   rec.play_mode = static_cast<std::uint8_t>(mode);
-  rec.sub_step = next_sub_step(st, rec.cycle);
-  st.shows.push_back(rec);
+  rec.sub_step = h.next_sub_step(rec.cycle);
+  h.push(rec, nullptr);
   return true;
 }
+
+namespace {
+std::size_t message_bytes(const ServerMessage& m) { return sizeof(ServerMessage) + m.text.capacity(); }
+}  // namespace
 
 void Timeline::add_message(ServerMessage message) {
   message.show_index = size();
   std::lock_guard lock(side_mutex_);
-  message_bytes_ += sizeof(ServerMessage) + message.text.capacity();
+  message_bytes_ += message_bytes(message);
   messages_.push_back(std::move(message));
+  while (message_bound_ > 0 && messages_.size() > message_bound_) {
+    message_bytes_ -= message_bytes(messages_.front());
+    messages_.pop_front();
+    ++messages_dropped_;
+  }
 }
 
 void Timeline::set_player_type_of(PlayerTypeChange change) {
@@ -174,50 +169,63 @@ std::array<model::Team, 2> Timeline::current_teams() const {
   return current_teams_;
 }
 
-std::size_t Timeline::size() const { return store_->shows.size(); }
+void Timeline::set_memory_bound(MemoryBound bound) {
+  {
+    std::lock_guard lock(side_mutex_);
+    message_bound_ = bound.messages;
+    while (message_bound_ > 0 && messages_.size() > message_bound_) {
+      message_bytes_ -= message_bytes(messages_.front());
+      messages_.pop_front();
+      ++messages_dropped_;
+    }
+  }
+  history_->set_bound(bound.shows, std::move(bound.spill_dir));
+}
+
+std::size_t Timeline::size() const { return history_->size(); }
 
 model::WorldState Timeline::world(std::size_t index) const {
   if (index >= size()) throw std::out_of_range("Timeline::world: index past the last show");
-  return store_->unpack(index);
+  return history_->world(index);
 }
 
 ShowKey Timeline::key(std::size_t index) const {
   if (index >= size()) throw std::out_of_range("Timeline::key: index past the last show");
-  const PackedShow& r = store_->shows[index];
-  return {r.cycle, r.sub_step};
+  const detail::KeyRecord& k = history_->key(index);
+  return {k.cycle, k.sub_step};
 }
 
 std::optional<std::size_t> Timeline::index_of(int cycle, int sub_step) const {
   const std::size_t n = size();
-  const auto& shows = store_->shows;
-  if (!store_->keys_sorted) {  // the server restarted: keys repeat, take the first
+  const ShowHistory& shows = *history_;
+  if (!shows.keys_sorted()) {  // the server restarted: keys repeat, take the first
     for (std::size_t i = 0; i < n; ++i)
-      if (shows[i].cycle == cycle && shows[i].sub_step == sub_step) return i;
+      if (shows.key(i).cycle == cycle && shows.key(i).sub_step == sub_step) return i;
     return std::nullopt;
   }
   std::size_t lo = 0, hi = n;
   while (lo < hi) {
     const std::size_t mid = lo + (hi - lo) / 2;
-    const PackedShow& r = shows[mid];
+    const detail::KeyRecord& r = shows.key(mid);
     if (r.cycle < cycle || (r.cycle == cycle && r.sub_step < sub_step)) lo = mid + 1;
     else hi = mid;
   }
-  if (lo < n && shows[lo].cycle == cycle && shows[lo].sub_step == sub_step) return lo;
+  if (lo < n && shows.key(lo).cycle == cycle && shows.key(lo).sub_step == sub_step) return lo;
   return std::nullopt;
 }
 
 std::size_t Timeline::index_at_or_after(int cycle) const {
   const std::size_t n = size();
-  const auto& shows = store_->shows;
-  if (!store_->keys_sorted) {
+  const ShowHistory& shows = *history_;
+  if (!shows.keys_sorted()) {
     for (std::size_t i = 0; i < n; ++i)
-      if (shows[i].cycle >= cycle) return i;
+      if (shows.key(i).cycle >= cycle) return i;
     return n;
   }
   std::size_t lo = 0, hi = n;
   while (lo < hi) {
     const std::size_t mid = lo + (hi - lo) / 2;
-    if (shows[mid].cycle < cycle) lo = mid + 1;
+    if (shows.key(mid).cycle < cycle) lo = mid + 1;
     else hi = mid;
   }
   return lo;
@@ -255,33 +263,25 @@ model::PlayerTypes Timeline::player_types() const {
 
 std::vector<ServerMessage> Timeline::messages() const {
   std::lock_guard lock(side_mutex_);
-  return messages_;
+  return {messages_.begin(), messages_.end()};
 }
 
 std::size_t Timeline::message_count() const {
   std::lock_guard lock(side_mutex_);
-  return messages_.size();
+  return messages_dropped_ + messages_.size();
 }
 
 std::vector<ServerMessage> Timeline::messages_from(std::size_t first) const {
   std::lock_guard lock(side_mutex_);
-  if (first >= messages_.size()) return {};
-  return {messages_.begin() + static_cast<std::ptrdiff_t>(first), messages_.end()};
+  const std::size_t skip = first > messages_dropped_ ? first - messages_dropped_ : 0;
+  if (skip >= messages_.size()) return {};
+  return {messages_.begin() + static_cast<std::ptrdiff_t>(skip), messages_.end()};
 }
 
 std::size_t Timeline::memory_bytes() const {
-  const detail::ShowStore& st = *store_;
-  std::size_t bytes = sizeof(*this) + sizeof(st);
-  bytes += st.shows.memory_bytes() + st.counter_bases.memory_bytes() + st.attrs.memory_bytes() +
-           st.teams.memory_bytes() + st.team_strings_bytes;
-  bytes += st.attrs_index.bucket_count() * sizeof(void*) +
-           st.attrs_index.size() * (sizeof(detail::PlayerAttrs) + 2 * sizeof(void*) + 8);
-  {
-    std::lock_guard lock(st.whole_mutex);
-    bytes += st.whole.size() * (sizeof(model::WorldState) + 4 * sizeof(void*));
-  }
+  std::size_t bytes = sizeof(*this) + history_->memory_bytes();
   std::lock_guard lock(side_mutex_);
-  bytes += message_bytes_ + messages_.capacity() * sizeof(ServerMessage) - messages_.size() * sizeof(ServerMessage);
+  bytes += message_bytes_;  // each message's own size is in it; the deque's blocks add ~1 %
   bytes += play_mode_changes_.capacity() * sizeof(PlayModeChange) +
            score_changes_.capacity() * (sizeof(ScoreChange) + 32) +
            player_type_changes_.capacity() * sizeof(PlayerTypeChange);
@@ -290,9 +290,14 @@ std::size_t Timeline::memory_bytes() const {
   return bytes;
 }
 
-std::size_t Timeline::uncompact_show_count() const {
-  std::lock_guard lock(store_->whole_mutex);
-  return store_->whole.size();
+std::size_t Timeline::uncompact_show_count() const { return history_->whole_count(); }
+
+StorageStats Timeline::storage_stats() const {
+  const detail::HistoryStats h = history_->stats();
+  StorageStats s{h.shows_in_memory, h.shows_spilled, h.spill_file_bytes, h.chunk_reads, 0, h.status};
+  std::lock_guard lock(side_mutex_);
+  s.messages_dropped = messages_dropped_;
+  return s;
 }
 
 }  // namespace monitor

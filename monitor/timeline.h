@@ -5,10 +5,15 @@
 // never reallocated and are published through an atomic size; the side tables sit
 // behind a small mutex. Shows are stored compactly (about 1 KB each, see
 // compact_show.h) and expanded to model::WorldState on read.
+//
+// Endless live sessions: set_memory_bound() keeps only the most recent shows in memory
+// and moves older ones to a spill file, read back on demand (show_history.h); the keys
+// stay in memory, so every lookup covers the whole history. Without a bound (the default,
+// and what log loading uses) every show stays in memory.
 #include <array>
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -78,8 +83,36 @@ struct GameParams {  // from server_param / player_param / player_type
   bool operator==(const GameParams&) const = default;
 };
 
+// How much of a long session stays in memory (Timeline::set_memory_bound).
+struct MemoryBound {
+  // The most recent shows kept in memory; older ones go, 256 at a time, to a spill file and
+  // are read back when asked for. 0: every show stays in memory.
+  std::size_t shows = 0;
+  // The most recent messages kept; older ones are dropped and counted
+  // (StorageStats::messages_dropped). 0: all are kept.
+  std::size_t messages = 0;
+  std::string spill_dir;  // "": $TMPDIR, else /tmp. The file is unlinked as soon as it is made.
+};
+
+// For the live paths (GUI, record): an hour of shows at 10 a second (36,000, ~34 MB packed,
+// about four full matches, so a whole match scrubs from memory) and 50,000 messages (~5 MB:
+// more than a match with send_comms on). A 24-hour session then holds ~50 MB.
+inline MemoryBound live_memory_bound() { return {36000, 50000, {}}; }
+
+struct StorageStats {
+  std::size_t shows_in_memory = 0;
+  std::size_t shows_spilled = 0;   // older than the bound, in the spill file
+  std::uint64_t spill_file_bytes = 0;
+  std::uint64_t chunk_reads = 0;   // spilled chunks read back (cache misses)
+  std::size_t messages_dropped = 0;
+  // Empty while all is well; else the first spill error, said once. After a write error
+  // (unwritable dir, disk full) nothing more is spilled and the newer shows stay in memory.
+  std::string status;
+};
+
 namespace detail {
-struct ShowStore;  // compact storage, show_store.h
+class ShowHistory;  // chunked, spillable storage of the shows, show_history.h
+struct ShowStore;   // compact storage dictionaries, show_store.h
 struct PackedShow;
 struct ForeignIndex;
 }
@@ -118,11 +151,16 @@ class Timeline {
   // The play mode and teams the next log show inherits (the last noted or shown).
   model::PlayMode current_play_mode() const;
   std::array<model::Team, 2> current_teams() const;
+  // From now on keep at most `bound` in memory (see MemoryBound; call it on the writer
+  // thread or before the writer starts). Shows already past the bound are spilled at once.
+  void set_memory_bound(MemoryBound bound);
 
   // ---- readers: never tear, never block the writer for long ----
   std::size_t size() const;
   bool empty() const { return size() == 0; }
-  // Expanded from compact storage; throws std::out_of_range past size().
+  // Expanded from compact storage (read back from the spill file when it was spilled: a
+  // fraction of a ms, then cached); throws std::out_of_range past size(). A spilled show
+  // whose bytes cannot be read back comes as an empty world of its cycle (see status).
   model::WorldState world(std::size_t index) const;
   ShowKey key(std::size_t index) const;
   std::optional<std::size_t> index_of(int cycle, int sub_step = 0) const;  // exact match
@@ -134,21 +172,26 @@ class Timeline {
   // Two parts of params() without copying the rest (the maps of every parameter): per frame.
   model::FieldGeometry geometry() const;
   model::PlayerTypes player_types() const;
+  // Messages are numbered from 0 in arrival order. Under a message bound the oldest are
+  // dropped: messages() holds the kept ones, the last messages().size() numbers.
   std::vector<ServerMessage> messages() const;
-  std::size_t message_count() const;
-  std::vector<ServerMessage> messages_from(std::size_t first) const;  // [first, count)
+  std::size_t message_count() const;  // every message ever added, dropped ones included
+  std::vector<ServerMessage> messages_from(std::size_t first) const;  // [first, count), kept ones
   std::size_t memory_bytes() const;  // for the 12 MB budget (game1)
   // Shows that did not fit the compact encoding and are kept whole (should be ~0).
   std::size_t uncompact_show_count() const;
+  StorageStats storage_stats() const;
 
  private:
-  std::unique_ptr<detail::ShowStore> store_;
+  std::unique_ptr<detail::ShowHistory> history_;
   mutable std::mutex side_mutex_;  // guards everything below
   GameParams params_;
   std::vector<PlayModeChange> play_mode_changes_;
   std::vector<ScoreChange> score_changes_;
   std::vector<PlayerTypeChange> player_type_changes_;
-  std::vector<ServerMessage> messages_;
+  std::deque<ServerMessage> messages_;
+  std::size_t messages_dropped_ = 0;
+  std::size_t message_bound_ = 0;
   std::size_t message_bytes_ = 0;
   model::PlayMode current_mode_ = model::PlayMode::BeforeKickOff;
   std::array<model::Team, 2> current_teams_;
