@@ -9,13 +9,13 @@ namespace monitor::detail {
 namespace {
 
 constexpr std::size_t kChunkMask = ShowHistory::kChunkSize - 1;
-// Retired chunks the writer lets pile up (while readers happen to be busy whenever it looks)
-// before it waits for a moment without readers.
+// Retired chunks the writer lets pile up (while a reader happens to be in the oldest one
+// whenever it looks) before it waits for that reader to leave.
 constexpr std::size_t kMaxRetired = 8;
 
 class ReadGuard {
  public:
-  explicit ReadGuard(std::atomic<std::size_t>& readers) : readers_(readers) {
+  explicit ReadGuard(std::atomic<std::uint32_t>& readers) : readers_(readers) {
     readers_.fetch_add(1, std::memory_order_seq_cst);
   }
   ~ReadGuard() { readers_.fetch_sub(1, std::memory_order_release); }
@@ -23,7 +23,7 @@ class ReadGuard {
   ReadGuard& operator=(const ReadGuard&) = delete;
 
  private:
-  std::atomic<std::size_t>& readers_;
+  std::atomic<std::uint32_t>& readers_;
 };
 
 }  // namespace
@@ -90,7 +90,7 @@ bool ShowHistory::push(PackedShow rec, const model::WorldState* whole) {
   buffer->shows[n & kChunkMask] = rec;
   keys_.push_back({rec.cycle, rec.sub_step});  // publishes the show
   if (bound_ > 0 && !spill_stopped_) spill_due();
-  if (!retired_chunks_.empty() || !retired_dictionaries_.empty()) reclaim(false);
+  if (!retired_.empty()) reclaim();
   update_dictionary_bytes();
   return true;
 }
@@ -139,29 +139,33 @@ bool ShowHistory::spill_chunk(std::size_t c) {
   spill_file_bytes_.store(file_->size(), std::memory_order_relaxed);
   chunks_[c].store(nullptr, std::memory_order_seq_cst);  // see the header: after the bytes
   chunks_spilled_.store(c + 1, std::memory_order_release);
-  retired_chunks_.emplace_back(buffer);
+  retired_.push_back(Retired{c, std::unique_ptr<ChunkBuffer>(buffer), nullptr});
   if (generations_.size() > 1 && generations_.front().end_chunk == c + 1) {
-    retired_dictionaries_.push_back(std::move(generations_.front().dict));
+    retired_.push_back(Retired{c, nullptr, std::move(generations_.front().dict)});
     generations_.pop_front();
   }
-  reclaim(retired_chunks_.size() >= kMaxRetired);
+  reclaim();
   return true;
 }
 
-void ShowHistory::reclaim(bool wait) {
-  while (readers_.load(std::memory_order_seq_cst) != 0) {
-    if (!wait) return;
-    std::this_thread::yield();
+void ShowHistory::reclaim() {
+  while (!retired_.empty()) {
+    const Retired& r = retired_.front();
+    if (r.buffer && readers_[r.chunk].load(std::memory_order_seq_cst) != 0) {
+      if (retired_.size() <= kMaxRetired) return;  // try again after the next show
+      std::this_thread::yield();
+      continue;
+    }
+    if (r.buffer) chunk_buffers_.fetch_sub(1, std::memory_order_relaxed);
+    retired_.pop_front();
   }
-  chunk_buffers_.fetch_sub(retired_chunks_.size(), std::memory_order_relaxed);
-  retired_chunks_.clear();
-  retired_dictionaries_.clear();
 }
 
 void ShowHistory::update_dictionary_bytes() {
   std::size_t bytes = 0;
   for (const Generation& g : generations_) bytes += g.dict->memory_bytes();
-  for (const auto& d : retired_dictionaries_) bytes += d->memory_bytes();
+  for (const Retired& r : retired_)
+    if (r.dict) bytes += r.dict->memory_bytes();
   dictionary_bytes_.store(bytes, std::memory_order_relaxed);
 }
 
@@ -173,7 +177,7 @@ void ShowHistory::note_error(const std::string& error) const {
 model::WorldState ShowHistory::world(std::size_t index) const {
   const std::size_t c = index >> kChunkBits;
   {
-    ReadGuard guard(readers_);
+    ReadGuard guard(readers_[c]);
     if (const ChunkBuffer* buffer = chunks_[c].load(std::memory_order_seq_cst)) {
       const PackedShow& r = buffer->shows[index & kChunkMask];
       if (!(r.flags & PackedShow::kWhole)) return buffer->dict->unpack(r);

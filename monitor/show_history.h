@@ -16,12 +16,14 @@
 // Freeing while readers read. A spilled chunk's pointer is swapped to null only after its
 // bytes are in the file, and the memory it pointed to (and a finished generation) is freed
 // only when no reader can still hold the old pointer: every read of an in-memory chunk
-// counts itself in `readers_` around the read, and the writer frees what it retired once it
-// sees the count at zero after the swap. Both sides are seq_cst: a reader either counted
-// itself before the swap (the writer then waits for it to leave) or loaded the pointer after
-// the swap and saw null. The writer never waits for the spilled path, which has a mutex of
-// its own (readers only); it waits for readers only when many retired chunks pile up, and
-// then for one unpack at most.
+// counts itself in that chunk's reader count around the read, and the writer frees a
+// retired chunk once it sees the chunk's count at zero after the swap. Both sides are
+// seq_cst: a reader either counted itself before the swap (the writer then waits for it to
+// leave) or loaded the pointer after the swap and saw null. Only readers of the chunk at
+// the spill frontier can delay that, for one unpack each; the writer does not wait for
+// them unless several retired chunks pile up. Retired things are freed in order, and a
+// generation after its last chunk, so a generation outlives every reader of its chunks.
+// The spilled path has a mutex of its own, which only readers take.
 #include <array>
 #include <atomic>
 #include <cstddef>
@@ -110,6 +112,11 @@ class ShowHistory {
     std::size_t first_chunk = 0;
     std::size_t end_chunk = kMaxChunks;  // past its last chunk, once the next one started
   };
+  struct Retired {  // a spilled chunk's memory, or (dict set) a generation past its last chunk
+    std::size_t chunk = 0;
+    std::unique_ptr<ChunkBuffer> buffer;
+    std::unique_ptr<ShowStore> dict;
+  };
   struct CachedChunk {
     std::size_t chunk = 0;
     std::shared_ptr<const SpilledChunk> data;
@@ -119,7 +126,7 @@ class ShowHistory {
   bool needs_new_generation(const Generation& g, std::size_t size) const;
   void spill_due();
   bool spill_chunk(std::size_t chunk);
-  void reclaim(bool wait);
+  void reclaim();
   void update_dictionary_bytes();
   std::shared_ptr<const SpilledChunk> spilled_chunk(std::size_t chunk) const;
   model::WorldState whole_show(std::size_t index) const;
@@ -134,8 +141,8 @@ class ShowHistory {
   mutable std::mutex whole_mutex_;
   std::map<std::size_t, model::WorldState> whole_;  // shows that did not pack
   std::unique_ptr<SpillFile> file_;                 // set before the first chunk is spilled
-  alignas(64) mutable std::atomic<std::size_t> readers_{0};
-  alignas(64) std::atomic<std::size_t> chunks_spilled_{0};
+  mutable std::array<std::atomic<std::uint32_t>, kMaxChunks> readers_{};  // per chunk
+  std::atomic<std::size_t> chunks_spilled_{0};
   std::atomic<std::size_t> chunk_buffers_{0};  // allocated, not yet freed
   std::atomic<std::size_t> dictionary_bytes_{0};
   std::atomic<std::uint64_t> spill_file_bytes_{0};
@@ -152,8 +159,7 @@ class ShowHistory {
   std::size_t bound_ = 0;
   std::string spill_dir_;
   bool spill_stopped_ = false;  // after an error: the rest stays in memory
-  std::vector<std::unique_ptr<ChunkBuffer>> retired_chunks_;
-  std::vector<std::unique_ptr<ShowStore>> retired_dictionaries_;
+  std::deque<Retired> retired_;  // oldest first
 };
 
 }  // namespace monitor::detail

@@ -9,6 +9,11 @@ add_executable(monitor_live_benchmark monitor_live_benchmark.cpp)
 target_link_libraries(monitor_live_benchmark PRIVATE fieldlens_loopback_server benchmark::benchmark
                       fieldlens_warnings)
 
+# 1,000,000 live shows with and without Timeline's memory bound, and seeks into spilled shows.
+add_executable(monitor_memory_benchmark monitor_memory_benchmark.cpp)
+target_link_libraries(monitor_memory_benchmark PRIVATE fieldlens_loopback_server benchmark::benchmark
+                      fieldlens_warnings)
+
 add_executable(app_frame_benchmark app_frame_benchmark.cpp)
 target_link_libraries(app_frame_benchmark PRIVATE fieldlens_render benchmark::benchmark fieldlens_warnings)
 

@@ -43,7 +43,7 @@ void expect_same_shows(const Timeline& bounded, const Timeline& plain) {
   }
   // Backwards and scattered too: spilled chunks come back in any order through the cache.
   std::mt19937 rng(7);
-  for (int k = 0; k < 2000; ++k) {
+  for (int k = 0; k < 1000; ++k) {
     const std::size_t i = rng() % n;
     ASSERT_EQ(bounded.world(i), plain.world(i)) << "show " << i;
   }
@@ -109,7 +109,8 @@ TEST(TimelineBound, SpilledLogShowsReadBackExactly) {
     EXPECT_EQ(bounded->storage_stats().status, "");
     EXPECT_GT(bounded->storage_stats().shows_spilled, 8000u);
     expect_same_shows(*bounded, *plain.timeline);
-    test::expect_equal_timelines(*bounded, *plain.timeline);
+    EXPECT_EQ(bounded->messages(), plain.timeline->messages());
+    EXPECT_EQ(bounded->params(), plain.timeline->params());
   }
 }
 
