@@ -95,8 +95,9 @@ struct MemoryBound {
 };
 
 // For the live paths (GUI, record): an hour of shows at 10 a second (36,000, ~34 MB packed,
-// about four full matches, so a whole match scrubs from memory) and 50,000 messages (~5 MB:
-// more than a match with send_comms on). A 24-hour session then holds ~50 MB.
+// about four full matches, so a whole match scrubs from memory) and 50,000 messages (~5 MB,
+// more than a match sends with send_comms on). A 24-hour session (864,000 shows) then
+// holds ~43 MB of shows, keys and dictionaries plus those messages, instead of ~0.9 GB.
 inline MemoryBound live_memory_bound() { return {36000, 50000, {}}; }
 
 struct StorageStats {
