@@ -38,8 +38,8 @@ cmake --build build -j"$jobs"
 asan_targets=(model_tests model_real_game_tests model_what_if_tests
   test_rcg_reader test_decoder_captures test_rcg_writer test_sexpr test_timeline test_decoder_fast
   test_rcg_parallel test_piece_crew test_gzip_whole test_binary_monitor test_packed_show_decoder
-  test_show_number_scan test_show_line_tokens test_monitor_live fuzz_sexpr_show fuzz_binary_monitor)
-tsan_targets=(test_rcg_parallel test_piece_crew test_timeline)
+  test_show_number_scan test_show_line_tokens test_timeline_bound test_monitor_live fuzz_sexpr_show fuzz_binary_monitor)
+tsan_targets=(test_rcg_parallel test_piece_crew test_timeline test_timeline_bound)
 sanitized_tests() {  # folder, -fsanitize list, tests not to run (regex), targets...
   local dir=$1 sanitize=$2 skip=$3 start=$SECONDS
   shift 3

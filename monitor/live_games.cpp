@@ -3,9 +3,20 @@
 #include "monitor/message_decoder.h"
 
 namespace monitor {
+namespace {
+
+// A live game can go on for ever (a trainer's session): its timeline keeps the last hour in
+// memory and spills the rest (live_memory_bound).
+std::shared_ptr<Timeline> live_timeline() {
+  auto timeline = std::make_shared<Timeline>();
+  timeline->set_memory_bound(live_memory_bound());
+  return timeline;
+}
+
+}  // namespace
 
 LiveGames::LiveGames(std::size_t keep_earlier)
-    : keep_earlier_(keep_earlier), writing_(std::make_shared<Timeline>()) {
+    : keep_earlier_(keep_earlier), writing_(live_timeline()) {
   games_.push_back(LiveGame{writing_, {}});
 }
 
@@ -16,7 +27,7 @@ std::optional<std::string> LiveGames::apply(std::string_view datagram) {
 }
 
 void LiveGames::begin_game(const GameVerdict& verdict) {
-  writing_ = std::make_shared<Timeline>();
+  writing_ = live_timeline();
   std::lock_guard lock(mutex_);
   games_.push_back(LiveGame{writing_, verdict.reason});
   // Forget the oldest beyond the bound (a reader holding one keeps it alive).

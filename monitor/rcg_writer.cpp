@@ -324,6 +324,8 @@ bool RcgWriter::sync(const Timeline& timeline) {
   const std::size_t shows = timeline.size();
   const std::vector<PlayModeChange> modes = timeline.play_mode_changes();
   const std::vector<ScoreChange> scores = timeline.score_changes();
+  // Under a memory bound the oldest messages are dropped: those not written by then are gone.
+  messages_written_ = std::max(messages_written_, timeline.storage_stats().messages_dropped);
   const std::vector<ServerMessage> messages = timeline.messages_from(messages_written_);
   std::size_t next_message = 0;
   // Everything recorded before show i goes out before it, in the order the log had:

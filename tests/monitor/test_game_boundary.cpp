@@ -227,6 +227,25 @@ TEST(LiveGames, EachGameItsOwnTimelineTheOldestForgottenPastTheBound) {
   EXPECT_FALSE(games.game(7).timeline);
 }
 
+// A live game may run for ever (a trainer's session): past live_memory_bound()'s shows its
+// timeline spills the oldest to disk, and what it keeps in memory stays near the bound.
+TEST(LiveGames, ALongGameKeepsOnlyTheLiveBoundInMemory) {
+  REQUIRE_CAPTURE(records, "game1_monitor_v5.bin.gz");
+  auto shared = std::make_shared<LiveGames>(1);
+  auto sink = live_games_sink(shared);
+  const std::size_t bound = live_memory_bound().shows;
+  while (shared->newest()->size() < bound + 1024)
+    for (const auto& r : *records) sink(r.bytes);
+  const StorageStats stats = shared->newest()->storage_stats();
+  EXPECT_GT(stats.shows_spilled, 0u);
+  EXPECT_LE(stats.shows_in_memory, bound + 512);
+  EXPECT_EQ(stats.shows_in_memory + stats.shows_spilled, shared->newest()->size());
+  EXPECT_EQ(stats.status, "");
+  // The oldest show reads back from the spill file as it came.
+  const auto straight = testing::decode_straight(*records);
+  EXPECT_EQ(shared->newest()->world(0), straight->world(0));
+}
+
 TEST(NumberedLogPath, TheNumberGoesBeforeTheExtension) {
   EXPECT_EQ(numbered_log_path("out.rcg.gz", 1), "out.rcg.gz");
   EXPECT_EQ(numbered_log_path("out.rcg.gz", 2), "out-2.rcg.gz");
