@@ -36,6 +36,7 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # whole-buffe
 # Where the shared fixtures live (read-only, beside the checkout); tests skip when absent.
 set(FIELDLENS_FIXTURES_DIR "${CMAKE_SOURCE_DIR}/../shared/fixtures" CACHE PATH "rcssserver recordings")
 
+add_subdirectory(text)   # untrusted strings made safe for JSON, terminal, ImGui, file names
 add_subdirectory(model)
 add_subdirectory(monitor)
 add_subdirectory(app)

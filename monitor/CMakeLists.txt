@@ -32,3 +32,5 @@ target_sources(fieldlens_monitor PRIVATE
   capture_file.cpp
 )
 target_link_libraries(fieldlens_monitor PRIVATE nlohmann_json::nlohmann_json)
+# Every layer above may make log strings safe for output (text/safe_text.h).
+target_link_libraries(fieldlens_monitor PUBLIC fieldlens_text)
