@@ -103,9 +103,29 @@ add_library(fieldlens_gui STATIC
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)
 
-# ---- the executable ----
+# ---- the commands' bodies, callable in-process (tests, the end-to-end fuzz) ----
+set(FIELDLENS_CLI_LIBRARY_SOURCES
+  cli/cli_output.cpp
+  cli/info_command.cpp
+  cli/decide_command.cpp
+  cli/decision_json.cpp
+  cli/eval_command.cpp
+  cli/render_command.cpp
+  cli/bench_command.cpp
+  cli/bench_registry.cpp
+  cli/bench_app.cpp
+  cli/bench_model.cpp
+  cli/bench_monitor.cpp
+)
+add_library(fieldlens_cli STATIC ${FIELDLENS_CLI_LIBRARY_SOURCES})
+target_link_libraries(fieldlens_cli PUBLIC fieldlens_render fieldlens_scene fieldlens_monitor fieldlens_model
+                      fieldlens_text CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE fieldlens_warnings)
+
+# ---- the executable: main, the GUI and any other command file ----
 file(GLOB FIELDLENS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+list(TRANSFORM FIELDLENS_CLI_LIBRARY_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(REMOVE_ITEM FIELDLENS_CLI_SOURCES ${FIELDLENS_CLI_LIBRARY_SOURCES})
 add_executable(fieldlens ${FIELDLENS_CLI_SOURCES})
 target_include_directories(fieldlens PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fieldlens PRIVATE fieldlens_gui fieldlens_render fieldlens_monitor fieldlens_model CLI11::CLI11
+target_link_libraries(fieldlens PRIVATE fieldlens_cli fieldlens_gui fieldlens_render fieldlens_monitor fieldlens_model CLI11::CLI11
                       nlohmann_json::nlohmann_json fieldlens_warnings)

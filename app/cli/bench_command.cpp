@@ -1,25 +1,24 @@
 // `fieldlens bench [NAME...] [--json]`: runs built-in benchmarks in-process and prints each
 // one's median in ms.
+#include "app/cli/bench_command.h"
+
 #include <CLI/CLI.hpp>
-#include <cstdio>
+#include <exception>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "app/cli/bench_registry.h"
+#include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
+#include "text/safe_json.h"
+#include "text/safe_text.h"
 
 namespace fieldlens::cli {
-namespace {
 
-struct BenchOptions {
-  std::vector<std::string> names;
-  bool json = false;
-  bool list = false;
-};
-
-int run_bench(const BenchOptions& o) {
+int run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   const std::vector<BenchCase>& cases = bench_cases();
   std::vector<const BenchCase*> chosen;
   for (const std::string& name : o.names) {
@@ -29,34 +28,39 @@ int run_bench(const BenchOptions& o) {
     if (!found) {
       std::string valid;
       for (const BenchCase& c : cases) valid += (valid.empty() ? "" : ", ") + c.name;
-      std::fprintf(stderr, "fieldlens bench: unknown benchmark '%s'; valid names: %s\n",
-                   name.c_str(), valid.c_str());
+      print(err, "fieldlens bench: unknown benchmark '%s'; valid names: %s\n",
+            text::terminal_safe(name).c_str(), valid.c_str());
       return kExitBadUsage;
     }
     chosen.push_back(found);
   }
   if (o.list) {
-    for (const BenchCase& c : cases) std::printf("%-14s %s\n", c.name.c_str(), c.description.c_str());
+    for (const BenchCase& c : cases) print(out, "%-14s %s\n", c.name.c_str(), c.description.c_str());
     return kExitOk;
   }
   if (chosen.empty())
     for (const BenchCase& c : cases) chosen.push_back(&c);
 
-  nlohmann::json out = nlohmann::json::object();
+  nlohmann::json result = nlohmann::json::object();
   for (const BenchCase* c : chosen) {
-    const double ms = c->median_ms();
-    if (o.json) {
-      out[c->name] = ms;
-    } else {
-      std::printf("%-14s %10.3f ms  %s\n", c->name.c_str(), ms, c->description.c_str());
-      std::fflush(stdout);
+    double ms = 0;
+    try {  // a case that cannot run (no OpenGL, a bad $FIELDLENS_BENCH_LOG) says why, not abort()
+      ms = c->median_ms();
+    } catch (const std::exception& e) {
+      print(err, "fieldlens bench: %s: %s\n", c->name.c_str(), text::terminal_safe(e.what()).c_str());
+      return kExitFailure;
     }
+    if (o.json)
+      result[c->name] = ms;
+    else
+      print(out, "%-14s %10.3f ms  %s\n", c->name.c_str(), ms, c->description.c_str());
   }
-  if (o.json) std::cout << out.dump() << "\n";
+  if (o.json) {
+    out << text::json_dump(result) << "\n";
+    out.flush();
+  }
   return kExitOk;
 }
-
-}  // namespace
 
 void add_bench_command(CLI::App& root, CommandRunner& run) {
   auto options = std::make_shared<BenchOptions>();
@@ -65,7 +69,7 @@ void add_bench_command(CLI::App& root, CommandRunner& run) {
   cmd->add_option("names", options->names, "Benchmarks to run (default: all; see --list)");
   cmd->add_flag("--json", options->json, "Print {\"name\": median_ms, ...}");
   cmd->add_flag("--list", options->list, "List the benchmarks and exit");
-  cmd->callback([&run, options] { run = [options] { return run_bench(*options); }; });
+  cmd->callback([&run, options] { run = [options] { return run_bench(*options, std::cout, std::cerr); }; });
 }
 
 }  // namespace fieldlens::cli

@@ -1,5 +1,7 @@
 // `fieldlens decide`: the model's decisions for one world (a log's show or a scene file),
 // as JSON or a readable table.
+#include "app/cli/decide_command.h"
+
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
@@ -9,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
 #include "app/cli/decision_json.h"
 #include "app/scene/embedded_formations.h"
@@ -17,26 +20,21 @@
 #include "model/decision_text.h"
 #include "model/world_decisions.h"
 #include "monitor/rcg_reader.h"
+#include "text/safe_json.h"
+#include "text/safe_text.h"
 
 namespace fieldlens::cli {
 namespace {
 
-struct DecideOptions {
-  std::string log_path;
-  std::string scene_path;
-  std::string cycle;  // "N" or "N.K"
-  std::string save_scene;
-  bool json = false;
-  std::optional<double> shoot_threshold, d_unit, press_radius, trust_threshold;
-  std::optional<std::string> formation_l, formation_r;
-};
+using text::terminal_safe;
 
-int bad_usage(const std::string& message) {
-  std::fprintf(stderr, "fieldlens decide: %s\n", message.c_str());
+// Messages quote paths, arguments and log bytes: terminal_safe as a whole.
+int bad_usage(std::ostream& err, const std::string& message) {
+  print(err, "fieldlens decide: %s\n", terminal_safe(message).c_str());
   return kExitBadUsage;
 }
-int failure(const std::string& message) {
-  std::fprintf(stderr, "fieldlens decide: %s\n", message.c_str());
+int failure(std::ostream& err, const std::string& message) {
+  print(err, "fieldlens decide: %s\n", terminal_safe(message).c_str());
   return kExitFailure;
 }
 
@@ -78,20 +76,20 @@ std::string side_text(model::Side s) { return std::string(1, model::side_char(s)
 // JSON writes a non-finite number (a broken show) as null: print it as nan, never throw.
 double num(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
 
-void print_table(const model::WorldState& world, const model::WorldDecisions& d,
-                 const nlohmann::json& out) {
-  std::printf("cycle %d (%s): possession %s, ball (%.2f, %.2f)", world.cycle,
-              std::string(model::play_mode_name(world.play_mode)).c_str(),
-              d.possession.side ? side_text(*d.possession.side).c_str() : "none",
-              world.ball.position.x(), world.ball.position.y());
+void print_table(std::ostream& out, const model::WorldState& world, const model::WorldDecisions& d,
+                 const nlohmann::json& decided) {
+  print(out, "cycle %d (%s): possession %s, ball (%.2f, %.2f)", world.cycle,
+        std::string(model::play_mode_name(world.play_mode)).c_str(),
+        d.possession.side ? side_text(*d.possession.side).c_str() : "none",
+        world.ball.position.x(), world.ball.position.y());
   if (d.holder)
-    std::printf(", ball holder %s %d (%s)\n", side_text(d.holder->player.side).c_str(),
-                d.holder->player.unum, d.holder->can_kick ? "can kick" : "cannot kick");
+    print(out, ", ball holder %s %d (%s)\n", side_text(d.holder->player.side).c_str(),
+          d.holder->player.unum, d.holder->can_kick ? "can kick" : "cannot kick");
   else
-    std::printf(", no ball holder\n");
-  std::printf("%-4s %4s %7s %7s %6s %6s %2s %7s %9s  %-9s %-15s %4s  %s\n", "side", "unum", "x", "y",
-              "d", "alpha", "xi", "S", "D", "decision", "target", "pass", "reason");
-  for (const auto& p : out["players"]) {
+    print(out, ", no ball holder\n");
+  print(out, "%-4s %4s %7s %7s %6s %6s %2s %7s %9s  %-9s %-15s %4s  %s\n", "side", "unum", "x", "y",
+        "d", "alpha", "xi", "S", "D", "decision", "target", "pass", "reason");
+  for (const auto& p : decided["players"]) {
     std::string target = "-";
     if (p["target"].is_array()) {
       char buf[48];
@@ -99,44 +97,46 @@ void print_table(const model::WorldState& world, const model::WorldDecisions& d,
       target = buf;
     }
     const std::string pass = p["pass_to"].is_null() ? "-" : std::to_string(p["pass_to"].get<int>());
-    std::printf("%-4s %4d %7.2f %7.2f %6.2f %6.3f %2d %7.4f %9.3g  %-9s %-15s %4s  %s\n",
-                p["side"].get<std::string>().c_str(), p["unum"].get<int>(), num(p["x"]),
-                num(p["y"]), num(p["d"]), num(p["alpha"]), p["xi"].get<int>(),
-                num(p["shooting_success"]), num(p["defensive"]), p["decision"].get<std::string>().c_str(),
-                target.c_str(), pass.c_str(), p["reason"].get<std::string>().c_str());
+    print(out, "%-4s %4d %7.2f %7.2f %6.2f %6.3f %2d %7.4f %9.3g  %-9s %-15s %4s  %s\n",
+          p["side"].get<std::string>().c_str(), p["unum"].get<int>(), num(p["x"]),
+          num(p["y"]), num(p["d"]), num(p["alpha"]), p["xi"].get<int>(),
+          num(p["shooting_success"]), num(p["defensive"]), p["decision"].get<std::string>().c_str(),
+          target.c_str(), pass.c_str(), p["reason"].get<std::string>().c_str());
   }
 }
 
-int run_decide(const DecideOptions& o) {
+}  // namespace
+
+int run_decide(const DecideOptions& o, std::ostream& out, std::ostream& err) {
   const bool from_log = !o.log_path.empty(), from_scene = !o.scene_path.empty();
-  if (from_log == from_scene) return bad_usage("give either a LOG or --scene FILE (one of them)");
+  if (from_log == from_scene) return bad_usage(err, "give either a LOG or --scene FILE (one of them)");
   if (from_scene && !o.cycle.empty())
-    return bad_usage("--cycle applies to a log; a scene file holds one world");
+    return bad_usage(err, "--cycle applies to a log; a scene file holds one world");
   if (from_scene && !o.save_scene.empty())
-    return bad_usage("--save-scene applies to a log (a scene is saved already)");
-  if (from_log && o.cycle.empty()) return bad_usage("--cycle N (or N.K) is required with a log");
+    return bad_usage(err, "--save-scene applies to a log (a scene is saved already)");
+  if (from_log && o.cycle.empty()) return bad_usage(err, "--cycle N (or N.K) is required with a log");
   if (o.shoot_threshold && (!std::isfinite(*o.shoot_threshold) || *o.shoot_threshold < 0))
-    return bad_usage("--shoot-threshold must be a finite number >= 0");
+    return bad_usage(err, "--shoot-threshold must be a finite number >= 0");
   if (o.d_unit && (!std::isfinite(*o.d_unit) || *o.d_unit <= 0))
-    return bad_usage("--d-unit must be a finite number > 0");
+    return bad_usage(err, "--d-unit must be a finite number > 0");
   if (o.press_radius && (!std::isfinite(*o.press_radius) || *o.press_radius < 0))
-    return bad_usage("--press-radius must be a finite number >= 0");
+    return bad_usage(err, "--press-radius must be a finite number >= 0");
   if (o.trust_threshold && (!std::isfinite(*o.trust_threshold) || *o.trust_threshold < 0))
-    return bad_usage("--trust-threshold must be a finite number >= 0");
+    return bad_usage(err, "--trust-threshold must be a finite number >= 0");
   for (const auto* f : {&o.formation_l, &o.formation_r})
     if (*f && !scene::embedded_formation(**f))
-      return bad_usage(std::string(f == &o.formation_l ? "--formation-l" : "--formation-r") + ": " +
+      return bad_usage(err, std::string(f == &o.formation_l ? "--formation-l" : "--formation-r") + ": " +
                        scene::embedded_formation(**f).error());
   std::optional<CycleArg> cycle;
   if (from_log) {
     cycle = parse_cycle(o.cycle);
-    if (!cycle) return bad_usage("--cycle: expected N or N.K (non-negative integers), not '" + o.cycle + "'");
+    if (!cycle) return bad_usage(err, "--cycle: expected N or N.K (non-negative integers), not '" + o.cycle + "'");
   }
 
   Input in;
   if (from_scene) {
     auto loaded = scene::load_scene_file(o.scene_path);
-    if (!loaded) return failure(loaded.error());
+    if (!loaded) return failure(err, loaded.error());
     const scene::Scene& s = *loaded;
     in.world = s.edited_world();
     in.field = s.field;
@@ -153,24 +153,24 @@ int run_decide(const DecideOptions& o) {
     const int sub = cycle->sub_step.value_or(0);
     const auto index = t.index_of(cycle->cycle, sub);
     if (!index) {
-      if (r.error) return failure(o.log_path + ": " + r.error->message +
+      if (r.error) return failure(err, o.log_path + ": " + r.error->message +
                                   " (no show at cycle " + o.cycle + " before the fault)");
-      if (t.empty()) return failure(o.log_path + ": no shows in the log");
+      if (t.empty()) return failure(err, o.log_path + ": no shows in the log");
       if (count > 0)
-        return bad_usage("cycle " + std::to_string(cycle->cycle) + " has sub-steps 0.." +
+        return bad_usage(err, "cycle " + std::to_string(cycle->cycle) + " has sub-steps 0.." +
                          std::to_string(count - 1) + " only, not " + std::to_string(sub));
-      return bad_usage("cycle " + std::to_string(cycle->cycle) + " is not in " + o.log_path +
+      return bad_usage(err, "cycle " + std::to_string(cycle->cycle) + " is not in " + o.log_path +
                        " (shows from cycle " + std::to_string(t.key(0).cycle) + " to " +
                        std::to_string(t.key(t.size() - 1).cycle) + ")");
     }
     if (r.error)
-      std::fprintf(stderr, "fieldlens decide: warning: %s: %s (the show asked for loaded before it)\n",
-                   o.log_path.c_str(), r.error->message.c_str());
+      print(err, "fieldlens decide: warning: %s: %s (the show asked for loaded before it)\n",
+            terminal_safe(o.log_path).c_str(), terminal_safe(r.error->message).c_str());
     if (count > 1 && !cycle->sub_step)
-      std::fprintf(stderr,
-                   "fieldlens decide: cycle %d has %d shows (a stoppage); using sub-step 0, "
-                   "pick one with --cycle %d.K\n",
-                   cycle->cycle, count, cycle->cycle);
+      print(err,
+            "fieldlens decide: cycle %d has %d shows (a stoppage); using sub-step 0, "
+            "pick one with --cycle %d.K\n",
+            cycle->cycle, count, cycle->cycle);
     in.world = t.world(*index);
     const monitor::GameParams gp = t.params();
     in.field = gp.geometry;
@@ -194,32 +194,32 @@ int run_decide(const DecideOptions& o) {
   if (in.pending_scene) {
     in.pending_scene->params = in.params;
     const std::string error = scene::save_scene_file(*in.pending_scene, o.save_scene);
-    if (!error.empty()) return failure(error);
+    if (!error.empty()) return failure(err, error);
   }
 
   const auto fl = scene::embedded_formation(in.formation_l);
   const auto fr = scene::embedded_formation(in.formation_r);
-  if (!fl) return failure("formation l: " + fl.error());
-  if (!fr) return failure("formation r: " + fr.error());
+  if (!fl) return failure(err, "formation l: " + fl.error());
+  if (!fr) return failure(err, "formation r: " + fr.error());
   const model::WorldDecisions decisions =
       model::decide_all(in.world, in.field, in.types, {*fl, *fr}, in.params);
-  nlohmann::json out = decisions_to_json(in.world, decisions, in.field, in.types, in.params);
-  out["source"] = in.source;
-  if (in.source.contains("sub_step")) out["sub_step"] = in.source["sub_step"];
-  out["params"] = {{"shoot_threshold", in.params.shoot_threshold},
+  nlohmann::json decided = decisions_to_json(in.world, decisions, in.field, in.types, in.params);
+  decided["source"] = in.source;
+  if (in.source.contains("sub_step")) decided["sub_step"] = in.source["sub_step"];
+  decided["params"] = {{"shoot_threshold", in.params.shoot_threshold},
                    {"d_unit", in.params.d_unit},
                    {"press_radius", in.params.press_radius},
                    {"trust_threshold", in.params.trust_threshold}};
-  out["formations"] = {{"l", in.formation_l}, {"r", in.formation_r}};
+  decided["formations"] = {{"l", in.formation_l}, {"r", in.formation_r}};
 
-  if (o.json)
-    std::cout << out.dump() << "\n";
-  else
-    print_table(in.world, decisions, out);
+  if (o.json) {
+    out << text::json_dump(decided) << "\n";
+    out.flush();
+  } else {
+    print_table(out, in.world, decisions, decided);
+  }
   return kExitOk;
 }
-
-}  // namespace
 
 void add_decide_command(CLI::App& root, CommandRunner& run) {
   auto o = std::make_shared<DecideOptions>();
@@ -239,7 +239,7 @@ void add_decide_command(CLI::App& root, CommandRunner& run) {
                   "Trust a teammate when Believe >= this (default 1/2500)");
   cmd->add_option("--formation-l", o->formation_l, "Formation of the left side: 4-4-2 or 4-3-3");
   cmd->add_option("--formation-r", o->formation_r, "Formation of the right side: 4-4-2 or 4-3-3");
-  cmd->callback([&run, o] { run = [o] { return run_decide(*o); }; });
+  cmd->callback([&run, o] { run = [o] { return run_decide(*o, std::cout, std::cerr); }; });
 }
 
 }  // namespace fieldlens::cli

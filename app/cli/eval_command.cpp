@@ -1,4 +1,6 @@
 // `fieldlens eval`: the paper's functions at one point, as JSON or a short table.
+#include "app/cli/eval_command.h"
+
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
@@ -9,24 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
 #include "model/evaluation.h"
 #include "model/interference.h"
 #include "model/visual_angle.h"
+#include "text/safe_json.h"
+#include "text/safe_text.h"
 
 namespace fieldlens::cli {
 namespace {
-
-struct EvalOptions {
-  double x = 0, y = 0;
-  std::string side = "l";
-  double f = 1, f_max = 1;
-  std::optional<int> xi;
-  std::optional<std::string> opponents;
-  double d_unit = 1;
-  double press_radius = 2;
-  bool json = false;
-};
 
 std::string trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
@@ -68,22 +62,25 @@ std::optional<std::vector<model::Vec2>> parse_opponents(const std::string& text,
   return out;
 }
 
-int bad_usage(const std::string& message) {
-  std::fprintf(stderr, "fieldlens eval: %s\n", message.c_str());
+// Messages quote the arguments: terminal_safe as a whole.
+int bad_usage(std::ostream& err, const std::string& message) {
+  print(err, "fieldlens eval: %s\n", text::terminal_safe(message).c_str());
   return kExitBadUsage;
 }
 
-int run_eval(const EvalOptions& o) {
-  if (!std::isfinite(o.x) || !std::isfinite(o.y)) return bad_usage("--x and --y must be finite");
+}  // namespace
+
+int run_eval(const EvalOptions& o, std::ostream& out, std::ostream& err) {
+  if (!std::isfinite(o.x) || !std::isfinite(o.y)) return bad_usage(err, "--x and --y must be finite");
   const auto side = o.side.size() == 1 ? model::side_from_char(o.side[0]) : std::nullopt;
-  if (!side) return bad_usage("--side must be l or r, not '" + o.side + "'");
+  if (!side) return bad_usage(err, "--side must be l or r, not '" + o.side + "'");
   if (!std::isfinite(o.f) || !std::isfinite(o.f_max) || o.f < 0 || o.f_max <= 0)
-    return bad_usage("--f must be >= 0 and --fmax > 0 (finite)");
-  if (o.f > o.f_max) return bad_usage("--f must not exceed --fmax");
-  if (!std::isfinite(o.d_unit) || o.d_unit <= 0) return bad_usage("--d-unit must be > 0");
+    return bad_usage(err, "--f must be >= 0 and --fmax > 0 (finite)");
+  if (o.f > o.f_max) return bad_usage(err, "--f must not exceed --fmax");
+  if (!std::isfinite(o.d_unit) || o.d_unit <= 0) return bad_usage(err, "--d-unit must be > 0");
   if (!std::isfinite(o.press_radius) || o.press_radius < 0)
-    return bad_usage("--press-radius must be >= 0");
-  if (o.xi && *o.xi < 0) return bad_usage("--xi must be >= 0");
+    return bad_usage(err, "--press-radius must be >= 0");
+  if (o.xi && *o.xi < 0) return bad_usage(err, "--xi must be >= 0");
 
   model::ModelParams params;
   params.d_unit = o.d_unit;
@@ -96,7 +93,7 @@ int run_eval(const EvalOptions& o) {
   if (o.opponents) {
     std::string error;
     const auto opponents = parse_opponents(*o.opponents, error);
-    if (!opponents) return bad_usage(error);
+    if (!opponents) return bad_usage(err, error);
     const double goal_x = model::attacked_goal_x(field, *side);
     interference = model::interference(point, model::goal_posts(field, goal_x), *opponents, params);
     xi = interference->xi();
@@ -115,7 +112,7 @@ int run_eval(const EvalOptions& o) {
   const Eigen::Vector2d pair = model::paper_gradient(own_d, own_alpha);
 
   if (o.json) {
-    nlohmann::json out = {
+    nlohmann::json result = {
         {"x", o.x},
         {"y", o.y},
         {"side", std::string(1, model::side_char(*side))},
@@ -136,32 +133,31 @@ int run_eval(const EvalOptions& o) {
         {"press_radius", o.press_radius},
     };
     if (interference) {
-      out["xi_in_triangle"] = interference->in_triangle;
-      out["xi_pressing"] = interference->pressing;
+      result["xi_in_triangle"] = interference->in_triangle;
+      result["xi_pressing"] = interference->pressing;
     }
-    std::cout << out.dump() << "\n";
+    out << text::json_dump(result) << "\n";
+    out.flush();
     return kExitOk;
   }
 
-  std::printf("point            (%g, %g), side %c attacks the goal at x = %g\n", o.x, o.y,
-              model::side_char(*side), goal_x);
-  std::printf("d                %.6g (d_unit %g m)\n", d, o.d_unit);
-  std::printf("alpha            %.6g rad (%.4g deg)\n", alpha, alpha * 180 / M_PI);
+  print(out, "point            (%g, %g), side %c attacks the goal at x = %g\n", o.x, o.y,
+        model::side_char(*side), goal_x);
+  print(out, "d                %.6g (d_unit %g m)\n", d, o.d_unit);
+  print(out, "alpha            %.6g rad (%.4g deg)\n", alpha, alpha * 180 / M_PI);
   if (interference)
-    std::printf("xi               %d (%d in the shot triangle, %d within %g m)\n", xi,
-                interference->in_triangle, interference->pressing, o.press_radius);
+    print(out, "xi               %d (%d in the shot triangle, %d within %g m)\n", xi,
+          interference->in_triangle, interference->pressing, o.press_radius);
   else
-    std::printf("xi               %d\n", xi);
-  std::printf("f / f_max        %g / %g\n", o.f, o.f_max);
-  std::printf("Shooting_Success %.6g\n", s);
-  std::printf("own goal         x = %g: d %.6g, alpha %.6g\n", own_x, own_d, own_alpha);
-  std::printf("Defensive        %.6g\n", defensive);
-  std::printf("grad D (field)   (%.6g, %.6g) per metre\n", grad.x(), grad.y());
-  std::printf("grad D (paper)   dD/dd %.6g, dD/dalpha %.6g\n", pair.x(), pair.y());
+    print(out, "xi               %d\n", xi);
+  print(out, "f / f_max        %g / %g\n", o.f, o.f_max);
+  print(out, "Shooting_Success %.6g\n", s);
+  print(out, "own goal         x = %g: d %.6g, alpha %.6g\n", own_x, own_d, own_alpha);
+  print(out, "Defensive        %.6g\n", defensive);
+  print(out, "grad D (field)   (%.6g, %.6g) per metre\n", grad.x(), grad.y());
+  print(out, "grad D (paper)   dD/dd %.6g, dD/dalpha %.6g\n", pair.x(), pair.y());
   return kExitOk;
 }
-
-}  // namespace
 
 void add_eval_command(CLI::App& root, CommandRunner& run) {
   auto options = std::make_shared<EvalOptions>();
@@ -182,7 +178,7 @@ void add_eval_command(CLI::App& root, CommandRunner& run) {
   cmd->add_option("--press-radius", options->press_radius,
                   "Press radius of the xi rule in m (default 2)");
   cmd->add_flag("--json", options->json, "Print one JSON object");
-  cmd->callback([&run, options] { run = [options] { return run_eval(*options); }; });
+  cmd->callback([&run, options] { run = [options] { return run_eval(*options, std::cout, std::cerr); }; });
 }
 
 }  // namespace fieldlens::cli

@@ -8,15 +8,20 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "app/cli/commands.h"
 #include "app/gui/window.h"
 #include "app/headless/headless_renderer.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
+#include "text/safe_text.h"
 
 namespace fieldlens::cli {
 namespace {
+
+// Paths and a log's fault messages are bytes: shown safe on the terminal.
+using text::terminal_safe;
 
 bool has_display() {
   const char* x = std::getenv("DISPLAY");
@@ -37,9 +42,11 @@ int headless_first_frame(const GuiOptions& options) {
       options.log_path.empty() ? view::load_sample() : monitor::load_rcg_file(options.log_path);
   const std::string label = options.log_path.empty() ? view::sample_name() : options.log_path;
   const std::filesystem::path out = headless_frame_path();
-  if (loaded.error) std::fprintf(stderr, "fieldlens: %s: %s\n", label.c_str(), loaded.error->message.c_str());
+  if (loaded.error)
+    std::fprintf(stderr, "fieldlens: %s: %s\n", terminal_safe(label).c_str(),
+                 terminal_safe(loaded.error->message).c_str());
   if (loaded.timeline->empty()) {
-    std::fprintf(stderr, "fieldlens: no display, and %s has no shows to draw\n", label.c_str());
+    std::fprintf(stderr, "fieldlens: no display, and %s has no shows to draw\n", terminal_safe(label).c_str());
     return kExitFailure;
   }
   std::string error;
@@ -54,11 +61,11 @@ int headless_first_frame(const GuiOptions& options) {
   status.source_label = label;
   const headless::Image image = renderer->render(view, source, status, 3);
   if (!headless::write_png(out.string(), image, error)) {
-    std::fprintf(stderr, "fieldlens: no display, and %s\n", error.c_str());
+    std::fprintf(stderr, "fieldlens: no display, and %s\n", terminal_safe(error).c_str());
     return kExitFailure;
   }
   std::printf("fieldlens: no display (DISPLAY/WAYLAND_DISPLAY unset); wrote the first frame of %s to %s\n",
-              label.c_str(), out.c_str());
+              terminal_safe(label).c_str(), terminal_safe(out.string()).c_str());
   return kExitOk;
 }
 
@@ -66,7 +73,7 @@ int headless_first_frame(const GuiOptions& options) {
 
 int run_gui(const GuiOptions& options) {
   if (!options.log_path.empty() && !std::filesystem::exists(options.log_path)) {
-    std::fprintf(stderr, "fieldlens: no such log: %s\n", options.log_path.c_str());
+    std::fprintf(stderr, "fieldlens: no such log: %s\n", terminal_safe(options.log_path).c_str());
     return kExitBadUsage;
   }
   if (!has_display()) return headless_first_frame(options);

@@ -1,8 +1,11 @@
 // fieldlens: the GUI by default, scriptable subcommands otherwise.
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
 
 #include "app/cli/commands.h"
 #include "app/gui/huge_pages.h"
+#include "text/safe_text.h"
 
 int main(int argc, char** argv) {
   using namespace fieldlens::cli;
@@ -34,7 +37,16 @@ int main(int argc, char** argv) {
     const int code = root.exit(e);
     return code == 0 ? kExitOk : kExitBadUsage;
   }
-  if (run) return run();
+  if (run) {
+    // The commands report every fault themselves; this is the last line of defence, so that
+    // a fault they missed is a message and exit 1, never std::terminate's abort().
+    try {
+      return run();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "fieldlens: internal error: %s\n", text::terminal_safe(e.what()).c_str());
+      return kExitFailure;
+    }
+  }
   fieldlens::gui::restart_with_huge_pages(argv);  // the window's launch: returns when done once
   gui.connect = root.count("--connect") > 0;
   if (gui.connect && gui.connect_host.empty()) gui.connect_host = "127.0.0.1:6000";

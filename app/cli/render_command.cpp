@@ -1,8 +1,11 @@
 // `fieldlens render`: the GUI's frame of one cycle (or a series) to PNG, headless (EGL).
+#include "app/cli/render_command.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -10,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
 #include "app/headless/headless_renderer.h"
 #include "app/render/field_layers.h"
@@ -18,25 +22,12 @@
 #include "app/view/decision_series.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
+#include "text/safe_text.h"
 
 namespace fieldlens::cli {
 namespace {
 
-struct RenderOptions {
-  std::string log_path;
-  bool sample = false;
-  std::string scene_path;
-  std::optional<int> cycle;
-  std::string cycles;  // A:B:STEP
-  std::string size = "1280x800";
-  std::string overlays;
-  std::string select;
-  bool ui = true;
-  bool no_ui = false;
-  bool stamina = false;
-  std::string out;
-  std::string out_dir;
-};
+using text::terminal_safe;
 
 bool parse_size(const std::string& text, int& w, int& h) {
   char x = 0;
@@ -76,29 +67,30 @@ std::string valid_overlays() {
   return list;
 }
 
-int bad_usage(const std::string& message) {
-  std::fprintf(stderr, "fieldlens render: %s\n", message.c_str());
+// Messages quote paths, arguments and log bytes: terminal_safe as a whole.
+int bad_usage(std::ostream& err, const std::string& message) {
+  print(err, "fieldlens render: %s\n", terminal_safe(message).c_str());
   return kExitBadUsage;
 }
-
-void progress_bar(std::size_t done, std::size_t total, int cycle) {
-  const int width = 30;
-  const int filled = total ? static_cast<int>(width * done / total) : width;
-  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu cycle %d", filled, "##############################", width - filled, "",
-               done, total, cycle);
-  if (done == total) std::fputc('\n', stderr);
-  std::fflush(stderr);
+int failure(std::ostream& err, const std::string& message) {
+  print(err, "fieldlens render: %s\n", terminal_safe(message).c_str());
+  return kExitFailure;
 }
 
-int run_scene_render(const RenderOptions& o, view::ViewState view, int width, int height) {
-  if (!o.log_path.empty() || o.sample) return bad_usage("--scene draws the scene's world: give no LOG or --sample");
-  if (o.cycle || !o.cycles.empty()) return bad_usage("--scene has one world: give no --cycle / --cycles");
-  if (o.out.empty()) return bad_usage("--scene needs --out FILE.png");
+void progress_bar(std::ostream& err, std::size_t done, std::size_t total, int cycle) {
+  const int width = 30;
+  const int filled = total ? static_cast<int>(width * done / total) : width;
+  print(err, "\r[%.*s%*s] %zu/%zu cycle %d%s", filled, "##############################", width - filled, "",
+        done, total, cycle, done == total ? "\n" : "");
+}
+
+int run_scene_render(const RenderOptions& o, view::ViewState view, int width, int height, std::ostream& out,
+                     std::ostream& err) {
+  if (!o.log_path.empty() || o.sample) return bad_usage(err, "--scene draws the scene's world: give no LOG or --sample");
+  if (o.cycle || !o.cycles.empty()) return bad_usage(err, "--scene has one world: give no --cycle / --cycles");
+  if (o.out.empty()) return bad_usage(err, "--scene needs --out FILE.png");
   auto loaded = scene::load_scene_file(o.scene_path);
-  if (!loaded) {
-    std::fprintf(stderr, "fieldlens render: %s\n", loaded.error().c_str());
-    return kExitFailure;
-  }
+  if (!loaded) return failure(err, loaded.error());
   const scene::Scene& sc = loaded.value();
   // The timeline is the scene's base world; its edits go into the what-if layer, as in the GUI.
   const std::optional<model::PlayerRef> selected = view.selected;
@@ -107,34 +99,30 @@ int run_scene_render(const RenderOptions& o, view::ViewState view, int width, in
   const view::TimelineSource source(view::world_timeline(sc.world, sc.field, sc.player_types));
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(width, height, error);
-  if (!renderer) {
-    std::fprintf(stderr, "fieldlens render: no headless OpenGL: %s\n", error.c_str());
-    return kExitFailure;
-  }
+  if (!renderer) return failure(err, "no headless OpenGL: " + error);
   render::FrameStatus status;
   status.source_label = o.scene_path;
   const headless::Image image = renderer->render(view, source, status, 3);
-  if (!headless::write_png(o.out, image, error)) {
-    std::fprintf(stderr, "fieldlens render: %s\n", error.c_str());
-    return kExitFailure;
-  }
-  std::printf("%s\n", o.out.c_str());
+  if (!headless::write_png(o.out, image, error)) return failure(err, error);
+  print(out, "%s\n", terminal_safe(o.out).c_str());
   return kExitOk;
 }
 
-int run_render(const RenderOptions& o) {
+}  // namespace
+
+int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   const bool scene = !o.scene_path.empty();
   if (!scene && o.sample == !o.log_path.empty())
-    return bad_usage("give a LOG, --sample or --scene FILE.json (exactly one)");
+    return bad_usage(err, "give a LOG, --sample or --scene FILE.json (exactly one)");
   if (!scene && o.cycle.has_value() == !o.cycles.empty())
-    return bad_usage("give --cycle N or --cycles A:B:STEP (exactly one)");
-  if (o.cycle && o.out.empty()) return bad_usage("--cycle needs --out FILE.png");
-  if (!o.cycles.empty() && o.out_dir.empty()) return bad_usage("--cycles needs --out-dir DIR");
+    return bad_usage(err, "give --cycle N or --cycles A:B:STEP (exactly one)");
+  if (o.cycle && o.out.empty()) return bad_usage(err, "--cycle needs --out FILE.png");
+  if (!o.cycles.empty() && o.out_dir.empty()) return bad_usage(err, "--cycles needs --out-dir DIR");
   int width = 0, height = 0;
-  if (!parse_size(o.size, width, height)) return bad_usage("--size must be WxH (16..8192), got '" + o.size + "'");
+  if (!parse_size(o.size, width, height)) return bad_usage(err, "--size must be WxH (16..8192), got '" + o.size + "'");
   int first = 0, last = 0, step = 1;
   if (!o.cycles.empty() && !parse_series(o.cycles, first, last, step))
-    return bad_usage("--cycles must be A:B or A:B:STEP with A <= B and STEP > 0, got '" + o.cycles + "'");
+    return bad_usage(err, "--cycles must be A:B or A:B:STEP with A <= B and STEP > 0, got '" + o.cycles + "'");
 
   view::ViewState view;
   view.show_ui = o.ui && !o.no_ui;
@@ -145,56 +133,48 @@ int run_render(const RenderOptions& o) {
     while (std::getline(list, name, ',')) {
       if (name.empty()) continue;
       const auto overlay = view::overlay_from_name(name);
-      if (!overlay) return bad_usage("unknown overlay '" + name + "'; valid: " + valid_overlays());
+      if (!overlay) return bad_usage(err, "unknown overlay '" + name + "'; valid: " + valid_overlays());
       if (!view::overlay_implemented(*overlay))
-        std::fprintf(stderr, "fieldlens render: warning: overlay '%s' is not implemented yet; drawing without it\n",
-                     name.c_str());
+        print(err, "fieldlens render: warning: overlay '%s' is not implemented yet; drawing without it\n",
+              terminal_safe(name).c_str());
       view.overlays.set(*overlay, true);
     }
   }
   if (!o.select.empty()) {
     view.selected = parse_player(o.select);
-    if (!view.selected) return bad_usage("--select must be l1..l11 or r1..r11, got '" + o.select + "'");
+    if (!view.selected) return bad_usage(err, "--select must be l1..l11 or r1..r11, got '" + o.select + "'");
   }
-  if (scene) return run_scene_render(o, std::move(view), width, height);
+  if (scene) return run_scene_render(o, std::move(view), width, height, out, err);
 
   const monitor::LoadResult loaded = o.sample ? view::load_sample() : monitor::load_rcg_file(o.log_path);
   const std::string label = o.sample ? view::sample_name() : o.log_path;
   if (loaded.error)
-    std::fprintf(stderr, "fieldlens render: %s: %s%s\n", label.c_str(), loaded.error->message.c_str(),
-                 loaded.timeline->empty() ? "" : " (keeping the shows read before it)");
+    print(err, "fieldlens render: %s: %s%s\n", terminal_safe(label).c_str(),
+          terminal_safe(loaded.error->message).c_str(),
+          loaded.timeline->empty() ? "" : " (keeping the shows read before it)");
   const monitor::Timeline& timeline = *loaded.timeline;
-  if (timeline.empty()) {
-    std::fprintf(stderr, "fieldlens render: %s has no shows\n", label.c_str());
-    return kExitFailure;
-  }
+  if (timeline.empty()) return failure(err, label + " has no shows");
 
   std::vector<std::pair<int, std::size_t>> frames;  // (cycle, show index)
   const auto index_of = [&](int cycle) -> std::optional<std::size_t> { return timeline.index_of(cycle, 0); };
   if (o.cycle) {
     const auto index = index_of(*o.cycle);
-    if (!index) return bad_usage("cycle " + std::to_string(*o.cycle) + " is not in " + label + " (" +
+    if (!index) return bad_usage(err, "cycle " + std::to_string(*o.cycle) + " is not in " + label + " (" +
                                  view::describe_range(timeline) + ")");
     frames.emplace_back(*o.cycle, *index);
   } else {
     for (int c = first; c <= last; c += step)
       if (const auto index = index_of(c)) frames.emplace_back(c, *index);
     if (frames.empty())
-      return bad_usage("no cycle of " + o.cycles + " is in " + label + " (" + view::describe_range(timeline) + ")");
+      return bad_usage(err, "no cycle of " + o.cycles + " is in " + label + " (" + view::describe_range(timeline) + ")");
     std::error_code ec;
     std::filesystem::create_directories(o.out_dir, ec);
-    if (ec) {
-      std::fprintf(stderr, "fieldlens render: cannot create %s: %s\n", o.out_dir.c_str(), ec.message().c_str());
-      return kExitFailure;
-    }
+    if (ec) return failure(err, "cannot create " + o.out_dir + ": " + ec.message());
   }
 
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(width, height, error);
-  if (!renderer) {
-    std::fprintf(stderr, "fieldlens render: no headless OpenGL: %s\n", error.c_str());
-    return kExitFailure;
-  }
+  if (!renderer) return failure(err, "no headless OpenGL: " + error);
   const auto source = std::make_shared<view::TimelineSource>(loaded.timeline);
   render::FrameStatus status;
   status.source_label = label;
@@ -218,18 +198,16 @@ int run_render(const RenderOptions& o) {
       path = (std::filesystem::path(o.out_dir) / name).string();
     }
     if (!headless::write_png(path, image, error)) {
-      std::fprintf(stderr, "\nfieldlens render: %s\n", error.c_str());
-      return kExitFailure;
+      if (done > 0) print(err, "\n");
+      return failure(err, error);
     }
     ++done;
-    if (o.cycle) std::printf("%s\n", path.c_str());
-    else progress_bar(done, frames.size(), cycle);
+    if (o.cycle) print(out, "%s\n", terminal_safe(path).c_str());
+    else progress_bar(err, done, frames.size(), cycle);
   }
-  if (!o.cycle) std::printf("%zu frames in %s\n", done, o.out_dir.c_str());
+  if (!o.cycle) print(out, "%zu frames in %s\n", done, terminal_safe(o.out_dir).c_str());
   return kExitOk;
 }
-
-}  // namespace
 
 void add_render_command(CLI::App& root, CommandRunner& run) {
   auto options = std::make_shared<RenderOptions>();
@@ -247,7 +225,7 @@ void add_render_command(CLI::App& root, CommandRunner& run) {
   cmd->add_flag("--stamina", options->stamina, "Draw stamina bars under the players");
   cmd->add_option("--out", options->out, "Output PNG (with --cycle)");
   cmd->add_option("--out-dir", options->out_dir, "Output folder (with --cycles): frame_CCCCC.png");
-  cmd->callback([&run, options] { run = [options] { return run_render(*options); }; });
+  cmd->callback([&run, options] { run = [options] { return run_render(*options, std::cout, std::cerr); }; });
 }
 
 }  // namespace fieldlens::cli
