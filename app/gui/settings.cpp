@@ -7,6 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "text/safe_json.h"
+#include "text/safe_text.h"
+
 namespace fieldlens::gui {
 
 std::filesystem::path settings_path() {
@@ -38,8 +41,13 @@ std::string settings_to_json(const Settings& s) {
                           {"contour_levels", o.contour_levels},
                           {"gradient_spacing", o.gradient_spacing}};
   j["show_model_panel"] = s.show_model_panel;
-  j["recent_files"] = s.recent_files;
-  return j.dump(2);
+  // JSON holds UTF-8 only: a path that is not (a Latin-1 file name) cannot round-trip, so
+  // it is left out rather than saved as a different, U+FFFD-repaired path.
+  nlohmann::json recent = nlohmann::json::array();
+  for (const std::string& f : s.recent_files)
+    if (text::is_valid_utf8(f)) recent.push_back(f);
+  j["recent_files"] = std::move(recent);
+  return text::json_dump(j, 2);
 }
 
 namespace {

@@ -8,7 +8,7 @@ add_library(fieldlens_scene STATIC
   scene_view.cpp
 )
 target_include_directories(fieldlens_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fieldlens_scene PUBLIC fieldlens_model fieldlens_monitor fieldlens_embedded fieldlens_view
+target_link_libraries(fieldlens_scene PUBLIC fieldlens_model fieldlens_monitor fieldlens_embedded fieldlens_view fieldlens_text
                       nlohmann_json::nlohmann_json
                       PRIVATE fieldlens_warnings)
 target_link_libraries(fieldlens PRIVATE fieldlens_scene)

@@ -7,6 +7,7 @@
 
 #include "app/scene/embedded_formations.h"
 #include "model/player_state.h"
+#include "text/safe_json.h"
 
 namespace fieldlens::scene {
 namespace {
@@ -511,7 +512,8 @@ json scene_to_json(const Scene& s) {
   return out;
 }
 
-std::string scene_to_text(const Scene& scene) { return scene_to_json(scene).dump(2) + "\n"; }
+// A team name from a log need not be UTF-8: json_dump writes U+FFFD where dump() would throw.
+std::string scene_to_text(const Scene& scene) { return text::json_dump(scene_to_json(scene), 2) + "\n"; }
 
 model::Result<Scene> scene_from_text(std::string_view text, std::string_view source_name) {
   const std::string name(source_name);

@@ -63,6 +63,19 @@ TEST(Settings, RecentListIsCapped) {
   EXPECT_EQ(s.recent_files.front(), "f24");
 }
 
+// A file name is bytes (Latin-1 "caf\xe9.rcg"): saving must not throw (nlohmann's dump does on
+// non-UTF-8), and a path JSON cannot hold is left out rather than saved as another path.
+TEST(Settings, ARecentPathThatIsNotUtf8IsLeftOutNotAThrow) {
+  Settings s;
+  add_recent(s, "/logs/ok.rcg");
+  add_recent(s, "/logs/caf\xe9.rcg");
+  std::string json;
+  ASSERT_NO_THROW(json = settings_to_json(s));
+  std::string warning;
+  EXPECT_EQ(settings_from_json(json, &warning).recent_files, std::vector<std::string>{"/logs/ok.rcg"});
+  EXPECT_TRUE(warning.empty()) << warning;
+}
+
 TEST(Settings, LivesUnderXdgConfigHomeAndSavesThere) {
   const auto dir = std::filesystem::temp_directory_path() / ("fieldlens-settings-" + std::to_string(::getpid()));
   ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
