@@ -51,6 +51,10 @@ class FieldLayer {
 // scoreboard: in drawing order.
 std::vector<std::unique_ptr<FieldLayer>> default_layers();
 
+// The scoreboard's line: team names (made safe for ImGui and shortened), score, penalties,
+// play mode, cycle, game clock and the live status.
+std::string scoreboard_text(const model::WorldState& world, std::string_view live_status);
+
 ImVec2 to_im(const model::Vec2& v);
 // Ends the shape just drawn with its own draw command (when it drew anything). The window's
 // damage diff compares a frame's commands one by one, so a shape whose triangle count changes

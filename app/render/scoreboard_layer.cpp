@@ -4,47 +4,55 @@
 
 #include "app/render/field_layers.h"
 #include "app/view/playback.h"
+#include "text/safe_text.h"
 
 namespace fieldlens::render {
 namespace {
 
+// A log's team name is any bytes, of any length: shown safe and at most this long.
+constexpr std::size_t kTeamNameShownBytes = 40;
+
 std::string team_label(const model::Team& t, const char* fallback) {
-  return t.name.empty() ? fallback : t.name;
+  return t.name.empty() ? fallback : text::shortened(text::terminal_safe(t.name), kTeamNameShownBytes);
 }
 
 class ScoreboardLayer final : public FieldLayer {
  public:
   std::string_view name() const override { return "scoreboard"; }
   void draw(const LayerContext& c) const override {
-    const model::WorldState& w = c.world;
-    const model::Team& l = w.team(model::Side::Left);
-    const model::Team& r = w.team(model::Side::Right);
-    const std::string_view mode = model::play_mode_name(w.play_mode);
-    std::string text = team_label(l, "(left)") + "  " + std::to_string(l.score) + " : " +
-                       std::to_string(r.score) + "  " + team_label(r, "(right)");
-    if (l.penalties || r.penalties) {
-      char pen[48];
-      std::snprintf(pen, sizeof pen, "  (pen %d:%d)", l.penalties ? l.penalties->scored : 0,
-                    r.penalties ? r.penalties->scored : 0);
-      text += pen;
-    }
-    text += "   ";
-    text += mode.empty() ? "-" : std::string(mode);
-    text += "   cycle " + std::to_string(w.cycle) + "   " + view::game_clock(w.cycle);
-    if (!c.live_status.empty()) text += "   |  " + std::string(c.live_status);
+    const std::string line = scoreboard_text(c.world, c.live_status);
     const auto& vp = c.transform.viewport();
-    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 size = ImGui::CalcTextSize(line.c_str());
     const float x = static_cast<float>(vp.origin.x() + (vp.size.x() - size.x) / 2);
     const float y = static_cast<float>(vp.origin.y()) + 4.0f;
     c.draw.AddRectFilled(ImVec2(x - 10, y - 2), ImVec2(x + size.x + 10, y + size.y + 4), IM_COL32(0, 0, 0, 170), 4.0f);
     // Team colour swatches beside the names.
     c.draw.AddRectFilled(ImVec2(x - 8, y + 2), ImVec2(x - 3, y + size.y), team_colour(model::Side::Left, false));
     c.draw.AddRectFilled(ImVec2(x + size.x + 3, y + 2), ImVec2(x + size.x + 8, y + size.y), team_colour(model::Side::Right, false));
-    c.draw.AddText(ImVec2(x, y + 1), IM_COL32(255, 255, 255, 255), text.c_str());
+    c.draw.AddText(ImVec2(x, y + 1), IM_COL32(255, 255, 255, 255), line.c_str());
   }
 };
 
 }  // namespace
+
+std::string scoreboard_text(const model::WorldState& w, std::string_view live_status) {
+  const model::Team& l = w.team(model::Side::Left);
+  const model::Team& r = w.team(model::Side::Right);
+  const std::string_view mode = model::play_mode_name(w.play_mode);
+  std::string line = team_label(l, "(left)") + "  " + std::to_string(l.score) + " : " +
+                     std::to_string(r.score) + "  " + team_label(r, "(right)");
+  if (l.penalties || r.penalties) {
+    char pen[48];
+    std::snprintf(pen, sizeof pen, "  (pen %d:%d)", l.penalties ? l.penalties->scored : 0,
+                  r.penalties ? r.penalties->scored : 0);
+    line += pen;
+  }
+  line += "   ";
+  line += mode.empty() ? "-" : std::string(mode);
+  line += "   cycle " + std::to_string(w.cycle) + "   " + view::game_clock(w.cycle);
+  if (!live_status.empty()) line += "   |  " + text::terminal_safe(live_status);
+  return line;
+}
 
 std::unique_ptr<FieldLayer> make_scoreboard_layer() { return std::make_unique<ScoreboardLayer>(); }
 

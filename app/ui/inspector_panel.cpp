@@ -11,6 +11,7 @@
 #include "app/ui/panels.h"
 #include "app/view/what_if_analysis.h"
 #include "model/decision_text.h"
+#include "text/safe_text.h"
 
 namespace fieldlens::ui {
 
@@ -57,7 +58,8 @@ void inspector_panel(view::ViewState& view, const model::WorldState& world, cons
     if (!p.on_pitch()) {
       ImGui::TextDisabled("not on the pitch");
     } else {
-      ImGui::Text("%s%s", world.team(p.side).name.c_str(), p.is_goalie() ? "  (goalie)" : "");
+      ImGui::Text("%s%s", text::shortened(text::terminal_safe(world.team(p.side).name), 60).c_str(),
+                  p.is_goalie() ? "  (goalie)" : "");
       ImGui::Text("position  %7.2f %7.2f", p.position.x(), p.position.y());
       ImGui::Text("velocity  %7.3f %7.3f  |v| %.3f", p.velocity.x(), p.velocity.y(), p.velocity.norm());
       ImGui::Text("body %7.1f deg  neck %6.1f deg", p.body_deg, p.neck_deg);

@@ -9,6 +9,7 @@
 
 #include "app/ui/panels.h"
 #include "app/view/playback.h"
+#include "text/safe_text.h"
 
 namespace fieldlens::ui {
 namespace {
@@ -72,8 +73,12 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
     if (ImGui::BeginMenu("File")) {
       if (ImGui::MenuItem("Open log...", "Ctrl+O")) view.show_open_dialog = true;
       if (ImGui::BeginMenu("Recent", !status.recent_files.empty())) {
-        for (const std::string& f : status.recent_files)
-          if (ImGui::MenuItem(f.c_str())) requests.open_path = f;
+        for (std::size_t i = 0; i < status.recent_files.size(); ++i) {
+          // Paths are bytes: shown safe, opened as they are; the index keeps two look-alikes apart.
+          const std::string& f = status.recent_files[i];
+          const std::string label = text::terminal_safe(f) + "###recent" + std::to_string(i);
+          if (ImGui::MenuItem(label.c_str())) requests.open_path = f;
+        }
         ImGui::EndMenu();
       }
       ImGui::Separator();
@@ -154,7 +159,7 @@ float main_menu(view::ViewState& view, const render::FrameStatus& status, render
     }
     if (!status.server_reply.empty()) {
       ImGui::Separator();
-      ImGui::TextDisabled("%s", status.server_reply.c_str());
+      ImGui::TextDisabled("%s", text::shortened(text::terminal_safe(status.server_reply), 200).c_str());  // server text
     }
     if (status.server_offer && !status.live) {
       ImGui::Separator();

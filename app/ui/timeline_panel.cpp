@@ -11,6 +11,7 @@
 #include "app/ui/panels.h"
 #include "app/view/decision_strip.h"
 #include "app/view/playback.h"
+#include "text/safe_text.h"
 
 namespace fieldlens::ui {
 namespace {
@@ -133,7 +134,7 @@ ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& sourc
       }
     }
     ImGui::SameLine();
-    ImGui::TextDisabled("%s", status.source_label.c_str());
+    ImGui::TextDisabled("%s", text::terminal_safe(status.source_label).c_str());  // a path: any bytes
 
     // Scrubber.
     const ImVec2 origin = ImGui::GetCursorScreenPos();
