@@ -92,3 +92,12 @@ if(XTST_FOUND)
 else()
   message(STATUS "xtst not found (Debian: libxtst-dev): the window's X input test is not built")
 endif()
+
+# Every command's output on hostile log strings (invalid UTF-8, NUL, controls, 10 kB), and
+# the commands fuzzed end to end on damaged copies of real logs: in-process (fieldlens_cli).
+add_executable(app_cli_safe_output_tests cli_safe_output_test.cpp command_fuzz_test.cpp)
+target_link_libraries(app_cli_safe_output_tests PRIVATE fieldlens_cli GTest::gtest_main fieldlens_warnings)
+target_include_directories(app_cli_safe_output_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(app_cli_safe_output_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
+                           FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(app_cli_safe_output_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
