@@ -55,3 +55,32 @@ else()
                    ${FIELDLENS_FIXTURES_DIR}/game1_monitor_v2_first300.bin.gz)
   set_tests_properties(fuzz_binary_monitor PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# The whole `fieldlens info` path (load -> summarize -> JSON dump / text), same scheme.
+# Seeds: prefixes of the real logs, read at run time (skipped when the fixtures are absent).
+add_executable(fuzz_info fuzz_info.cpp)
+target_link_libraries(fuzz_info PRIVATE fieldlens_warnings)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # Everything the path runs, compiled into the target: the log loader, the summary, the
+  # info command's JSON / text and text/.
+  get_target_property(FUZZ_MONITOR_SOURCES fieldlens_monitor SOURCES)
+  list(TRANSFORM FUZZ_MONITOR_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/monitor/)
+  target_sources(fuzz_info PRIVATE ${FUZZ_MONITOR_SOURCES} ${PROJECT_SOURCE_DIR}/text/safe_text.cpp
+                 ${PROJECT_SOURCE_DIR}/text/safe_json.cpp ${PROJECT_SOURCE_DIR}/app/cli/info_command.cpp
+                 ${PROJECT_SOURCE_DIR}/app/cli/cli_output.cpp)
+  target_include_directories(fuzz_info PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fuzz_info PRIVATE fieldlens_model Threads::Threads ZLIB::ZLIB PkgConfig::LIBDEFLATE
+                        nlohmann_json::nlohmann_json CLI11::CLI11)
+  target_compile_options(fuzz_info PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_info PRIVATE -fsanitize=fuzzer,address,undefined)
+  set(FUZZ_INFO_WORK ${CMAKE_CURRENT_BINARY_DIR}/fuzz_info_corpus)
+  file(MAKE_DIRECTORY ${FUZZ_INFO_WORK})
+  add_test(NAME fuzz_info COMMAND fuzz_info -runs=2000 -max_len=200000 -seed=1 ${FUZZ_INFO_WORK} ${FUZZ_CORPUS})
+else()
+  target_sources(fuzz_info PRIVATE fuzz_driver_main.cpp)
+  target_link_libraries(fuzz_info PRIVATE fieldlens_cli ZLIB::ZLIB)
+  add_test(NAME fuzz_info
+           COMMAND fuzz_info --runs 2000 --log-prefixes ${FIELDLENS_FIXTURES_DIR}/game4_short_v6.rcg.gz
+                   ${FIELDLENS_FIXTURES_DIR}/game1_v6.rcg.gz)
+  set_tests_properties(fuzz_info PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -1,7 +1,8 @@
 // A stand-in for libFuzzer's main when the compiler has none (g++): runs every seed,
 // then `--runs N` deterministic random mutations of them (flip, insert, erase, splice,
 // cut), so CTest exercises the target on every build. Seeds: files and directories
-// given on the command line; `*.rcg.gz` logs are cut into short lines at run time.
+// given on the command line; `*.rcg.gz` logs are cut into short lines at run time, or,
+// after `--log-prefixes` (for targets that load a whole log), into whole-log prefixes.
 #include <zlib.h>
 
 #include <cstdint>
@@ -48,6 +49,24 @@ void seeds_from_log(const std::string& path, std::vector<std::string>& seeds) {
   }
 }
 
+// Whole logs for a target that loads one: the text's first 4 KB, 32 KB and 128 KB (header,
+// params, types, the first shows), the header plus a 16 KB window from the middle, and the
+// .gz file itself when it is small.
+void prefixes_from_log(const std::string& path, std::vector<std::string>& seeds) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (f == nullptr) return;
+  std::string text;
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = gzread(f, buf, sizeof(buf))) > 0 && text.size() < (4u << 20)) text.append(buf, n);
+  gzclose(f);
+  for (const std::size_t size : {4096u, 32768u, 131072u}) seeds.push_back(text.substr(0, size));
+  const std::size_t header = text.find('\n') + 1;
+  if (header > 0 && text.size() > 2 * 16384) seeds.push_back(text.substr(0, header) + text.substr(text.size() / 2, 16384));
+  const std::string packed = read_all(path);
+  if (packed.size() <= (256u << 10)) seeds.push_back(packed);
+}
+
 // A few records of each mode from a real monitor capture ([uint32 LE length][datagram],
 // gzip'd): binary datagrams for the binary target.
 void seeds_from_capture(const std::string& path, std::vector<std::string>& seeds) {
@@ -78,10 +97,15 @@ void run(const std::string& input) {
 int main(int argc, char** argv) {
   std::vector<std::string> seeds;
   long runs = 20000;
+  bool log_prefixes = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--runs" && i + 1 < argc) {
       runs = std::atol(argv[++i]);
+      continue;
+    }
+    if (arg == "--log-prefixes") {
+      log_prefixes = true;
       continue;
     }
     const std::filesystem::path p(arg);
@@ -89,7 +113,7 @@ int main(int argc, char** argv) {
       for (const auto& e : std::filesystem::directory_iterator(p))
         if (e.is_regular_file()) seeds.push_back(read_all(e.path()));
     } else if (arg.size() > 7 && arg.substr(arg.size() - 7) == ".rcg.gz") {
-      if (std::filesystem::exists(p)) seeds_from_log(arg, seeds);
+      if (std::filesystem::exists(p)) (log_prefixes ? prefixes_from_log : seeds_from_log)(arg, seeds);
     } else if (arg.size() > 7 && arg.substr(arg.size() - 7) == ".bin.gz") {
       if (std::filesystem::exists(p)) seeds_from_capture(arg, seeds);
     } else if (std::filesystem::exists(p)) {
