@@ -98,6 +98,7 @@ endif()
 add_executable(app_cli_safe_output_tests cli_safe_output_test.cpp command_fuzz_test.cpp)
 target_link_libraries(app_cli_safe_output_tests PRIVATE fieldlens_cli GTest::gtest_main fieldlens_warnings)
 target_include_directories(app_cli_safe_output_tests PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(app_cli_safe_output_tests fieldlens)
 target_compile_definitions(app_cli_safe_output_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
-                           FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+                           FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>" FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(app_cli_safe_output_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)

@@ -20,6 +20,7 @@
 #include "app/render/field_layers.h"
 #include "app/scene/scene_file.h"
 #include "monitor/rcg_reader.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/fixture_files.h"
 #include "tests/support/hostile_log.h"
 #include "text/safe_text.h"
@@ -189,6 +190,18 @@ TEST_F(HostileLog, TheScoreboardLineIsSafeAndShort) {
   EXPECT_NE(line.find("\\x1b]0;pwned\\x07L"), std::string::npos) << line;
   EXPECT_LT(line.size(), 200u);  // the 10 kB name is cut
   EXPECT_NE(line.find("RRR..."), std::string::npos) << line;
+}
+
+// The binary itself, as issue #13's user ran it: `info --json` exited by SIGABRT here.
+TEST_F(HostileLog, TheBinaryPrintsJsonWhereItAborted) {
+  const fs::path plain = dir_ / "hostile_plain_name.rcg";
+  fs::copy_file(log_, plain, fs::copy_options::overwrite_existing);
+  const auto r = fieldlens::test::run_fieldlens("info --json " + plain.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output.substr(0, 300);
+  EXPECT_EQ(json::parse(r.output)["teams"]["left"], text::valid_utf8(fieldlens::test::kHostileLeftName));
+  const auto text_run = fieldlens::test::run_fieldlens("info " + plain.string(), fieldlens::test::Stderr::Merge);
+  EXPECT_EQ(text_run.exit_code, 0);
+  EXPECT_TERMINAL_CLEAN(text_run.output);
 }
 
 TEST(CommandArguments, EvalEchoesABadSideSafely) {
