@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "text/safe_text.h"
 #include "text/utf8_sequence.h"
 
 namespace text {
@@ -24,8 +25,10 @@ std::string json_dump(const nlohmann::json& value, int indent) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(seq.code_point));
       out += buf;
-    } else {
+    } else if (seq.valid) {
       out.append(dumped, at, seq.length);
+    } else {
+      out += kReplacementCharacter;  // not reached: the replace handler left none
     }
     at += seq.length;
   }

@@ -3,6 +3,7 @@
 // better: valid JSON (parsed back) or a clear error, and no raw control byte on a terminal.
 // In-process, through the same run_* functions the CLI calls.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -53,11 +54,16 @@ class HostileLog : public ::testing::Test {
   static void SetUpTestSuite() {
     const std::string text = fieldlens::test::gunzip_file(FIELDLENS_FIXTURES_DIR "/game4_short_v6.rcg.gz");
     if (text.empty()) return;
-    dir_ = fs::path(FIELDLENS_TEST_OUTPUT_DIR) / "safe_output";
+    // One folder per process: ctest -j runs each test of this suite in its own process.
+    dir_ = fs::path(FIELDLENS_TEST_OUTPUT_DIR) / "safe_output" / std::to_string(::getpid());
     fs::create_directories(dir_);
     // A file name is bytes too: it is echoed in messages and in JSON.
     log_ = (dir_ / "hostile\x1b[31m\xff.rcg").string();
     std::ofstream(log_, std::ios::binary) << fieldlens::test::hostile_strings_log(text);
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    if (!dir_.empty()) fs::remove_all(dir_, ec);
   }
   void SetUp() override {
     if (log_.empty()) GTEST_SKIP() << "fixture absent: " FIELDLENS_FIXTURES_DIR "/game4_short_v6.rcg.gz";

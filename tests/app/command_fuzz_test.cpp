@@ -5,6 +5,7 @@
 // error, naming the line and byte offset of a fault, with nothing a terminal would act on.
 // Deterministic (fixed seed) and bounded (a few seconds); skipped without the fixtures.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -60,8 +61,12 @@ class CommandFuzz : public ::testing::Test {
     sources_.push_back({"game4_short", game4});
     // A slice: the header, params, types and the first ~1000 shows (about 3.4 MB).
     sources_.push_back({"game1_slice", game1.substr(0, 3'400'000)});
-    dir_ = fs::path(FIELDLENS_TEST_OUTPUT_DIR) / "command_fuzz";
+    dir_ = fs::path(FIELDLENS_TEST_OUTPUT_DIR) / "command_fuzz" / std::to_string(::getpid());
     fs::create_directories(dir_);
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    if (!dir_.empty()) fs::remove_all(dir_, ec);
   }
   void SetUp() override {
     if (sources_.empty()) GTEST_SKIP() << "fixtures absent: game4_short_v6.rcg.gz / game1_v6.rcg.gz in "
