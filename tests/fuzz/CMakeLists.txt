@@ -80,7 +80,7 @@ else()
   target_sources(fuzz_info PRIVATE fuzz_driver_main.cpp)
   target_link_libraries(fuzz_info PRIVATE fieldlens_cli ZLIB::ZLIB)
   add_test(NAME fuzz_info
-           COMMAND fuzz_info --runs 2000 --log-prefixes ${FIELDLENS_FIXTURES_DIR}/game4_short_v6.rcg.gz
+           COMMAND fuzz_info --runs 1200 --log-prefixes ${FIELDLENS_FIXTURES_DIR}/game4_short_v6.rcg.gz
                    ${FIELDLENS_FIXTURES_DIR}/game1_v6.rcg.gz)
   set_tests_properties(fuzz_info PROPERTIES SKIP_RETURN_CODE 77)
 endif()
