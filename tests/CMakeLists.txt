@@ -8,6 +8,7 @@ add_subdirectory(monitor)
 add_subdirectory(app)
 add_subdirectory(benchmarks)
 add_subdirectory(fuzz)
+add_subdirectory(text)
 
 # The .deb (cpack -G DEB) installs into a temporary root and runs from there (not in the
 # sanitizer builds: their binary is not what users install).
