@@ -89,7 +89,7 @@ struct Scanner {
     }
     double d = 0;
     if (!number(d)) return false;
-    v = static_cast<int>(d);
+    v = sexpr::saturating_int(d);
     return true;
   }
   // The same arithmetic as sexpr::parse_double's fast path (exact for <= 15 digits and

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 namespace monitor::sexpr {
 namespace {
@@ -186,6 +187,13 @@ std::optional<double> parse_double(std::string_view s) {
   if (ec == std::errc::result_out_of_range) return negative ? -HUGE_VAL : HUGE_VAL;
   if (ec != std::errc()) return std::nullopt;
   return v;
+}
+
+int saturating_int(double value) {
+  if (std::isnan(value)) return 0;
+  if (value >= static_cast<double>(std::numeric_limits<int>::max())) return std::numeric_limits<int>::max();
+  if (value <= static_cast<double>(std::numeric_limits<int>::min())) return std::numeric_limits<int>::min();
+  return static_cast<int>(value);
 }
 
 std::optional<int> parse_int(std::string_view s) {

@@ -59,6 +59,9 @@ class Reader {
 // The whole view must be the number. Exact (correctly rounded) like std::from_chars.
 std::optional<double> parse_double(std::string_view text);
 std::optional<int> parse_int(std::string_view text);
+// A number from a log as an int, saturated at int's range (NaN: 0): a damaged log may say
+// 1e44 where a count belongs, and converting that unsaturated is undefined behaviour.
+int saturating_int(double value);
 // A player state word: hex with 0x prefix ("0x40001") or plain "0" / decimal.
 std::optional<std::uint32_t> parse_state_word(std::string_view text);
 

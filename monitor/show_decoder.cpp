@@ -185,7 +185,7 @@ std::optional<DecodeError> read_player(Cursor& c, model::Player& p) {
                                           "counters");
       if (m < 0) return err;
       if (m < 11) return error_at(t.offset, "c needs 11 or 12 counters");
-      for (int i = 0; i < m; ++i) p.counters[i] = static_cast<int>(k[i]);
+      for (int i = 0; i < m; ++i) p.counters[i] = sexpr::saturating_int(k[i]);
     } else {
       if (!c.reader().skip_list()) return error_at(t.offset, "unterminated player part");
     }

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
+#include <limits>
 
 #include "monitor/fast_show.h"
+#include "monitor/sexpr.h"
 #include "monitor/show_decoder.h"
 #include "test_rcg_util.h"
 
@@ -55,6 +58,32 @@ TEST(DecoderFast, SameAsTheGeneralDecoderOnLogShows) {
   }
   ASSERT_EQ(shows.size(), 199u);
   check_all(shows, "game4 log");
+}
+
+// A damaged log may hold a number far outside int where a counter belongs ("(c 1e44 ..."):
+// both decoders saturate it (converting it unsaturated is undefined behaviour, which the
+// sanitizer build turns into a failure), and agree.
+TEST(DecoderFast, CountersBeyondIntSaturateInBothDecoders) {
+  FIELDLENS_REQUIRE_FIXTURE("game4_short_v6.rcg.gz");
+  const std::string log = test::gunzip_file(test::fixture_path("game4_short_v6.rcg.gz"));
+  const std::size_t at = log.find("\n(show 50 ");
+  ASSERT_NE(at, std::string::npos);
+  std::string show = log.substr(at + 1, log.find('\n', at + 1) - at - 1);
+  const std::size_t c = show.find("(c 0 10 ");
+  ASSERT_NE(c, std::string::npos);
+  show.replace(c, 8, "(c 1e44 -1e44 ");
+  const std::array<model::Team, 2> teams{};
+  model::WorldState general, quick;
+  ASSERT_FALSE(decode_show(show, general, model::PlayMode::PlayOn, teams));
+  bool pm = false, tm = false;
+  if (fast_decode_show(show, quick, model::PlayMode::PlayOn, teams, pm, tm)) {
+    EXPECT_EQ(general, quick);
+  }
+  const auto& counters = general.player(model::Side::Left, 1).counters;
+  EXPECT_EQ(counters[0], std::numeric_limits<int>::max());
+  EXPECT_EQ(counters[1], std::numeric_limits<int>::min());
+  EXPECT_EQ(sexpr::saturating_int(std::nan("")), 0);
+  EXPECT_EQ(sexpr::saturating_int(-7.9), -7);
 }
 
 TEST(DecoderFast, SameAsTheGeneralDecoderOnMonitorShowsOfEveryVersion) {
