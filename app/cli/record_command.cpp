@@ -20,6 +20,7 @@
 #include "monitor/monitor_client.h"
 #include "monitor/rcg_writer.h"
 #include "monitor/timeline.h"
+#include "text/safe_text.h"
 
 namespace fieldlens::cli {
 namespace {
@@ -41,14 +42,13 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Team names come from the network: printable ASCII only on the terminal.
-std::string printable(const std::string& name) {
-  if (name.empty()) return "?";
-  std::string out = name.substr(0, 64);
-  for (char& c : out)
-    if (c < 0x20 || c > 0x7e) c = '?';
-  return out;
+// Team names, paths and the server's text reach the terminal: valid UTF-8, controls escaped,
+// long names shortened (text/safe_text.h).
+std::string printable(const std::string& text) {
+  if (text.empty()) return "?";
+  return text::terminal_safe(text::shortened(text, 64));
 }
+std::string safe(const std::string& text) { return text::terminal_safe(text); }
 
 // Why recording stopped.
 enum class Stop { TimeOver, Cycles, Interrupted, Timeout, NewGame };
@@ -64,7 +64,7 @@ struct GameLog {
   bool open() {
     writer = std::make_unique<monitor::RcgWriter>();
     if (writer->open(path, ends_with(path, ".gz"))) return true;
-    std::fprintf(stderr, "fieldlens record: cannot write '%s': %s\n", path.c_str(), writer->error().c_str());
+    std::fprintf(stderr, "fieldlens record: cannot write '%s': %s\n", safe(path).c_str(), safe(writer->error()).c_str());
     return false;
   }
   // Writes what is new; nothing before the first show, so that a run that never reaches
@@ -80,15 +80,15 @@ struct GameLog {
     const monitor::LogSummary s = monitor::summarize(*timeline);
     return "game " + std::to_string(number) + ": wrote " + std::to_string(writer ? writer->shows_written() : 0) +
            " shows (cycles " + std::to_string(s.first_cycle) + ".." + std::to_string(s.last_cycle) + ", " +
-           printable(s.left_team) + " vs " + printable(s.right_team) + ") to " + path;
+           printable(s.left_team) + " vs " + printable(s.right_team) + ") to " + safe(path);
   }
   // Writes the rest and closes; false (said on stderr) on an I/O error.
   bool finish() {
     const bool synced = sync();
     const bool closed = !writer || writer->close();
     if (synced && closed) return true;
-    std::fprintf(stderr, "fieldlens record: writing '%s' failed: %s\n", path.c_str(),
-                 writer ? writer->error().c_str() : "cannot open");
+    std::fprintf(stderr, "fieldlens record: writing '%s' failed: %s\n", safe(path).c_str(),
+                 writer ? safe(writer->error()).c_str() : "cannot open");
     return false;
   }
 };
@@ -97,7 +97,7 @@ int record(const RecordOptions& o) {
   using Clock = std::chrono::steady_clock;
   const monitor::EndpointParse endpoint = monitor::parse_endpoint(o.connect, 6000);
   if (!endpoint.endpoint) {
-    std::fprintf(stderr, "fieldlens record: --connect: %s\n", endpoint.error.c_str());
+    std::fprintf(stderr, "fieldlens record: --connect: %s\n", safe(endpoint.error).c_str());
     return kExitBadUsage;
   }
   if (o.out.empty()) {
@@ -176,7 +176,7 @@ int record(const RecordOptions& o) {
   };
 
   if (!client.start()) {
-    std::fprintf(stderr, "fieldlens record: %s\n", client.status().last_error.c_str());
+    std::fprintf(stderr, "fieldlens record: %s\n", safe(client.status().last_error).c_str());
     restore_signals();
     log.writer->close();
     return kExitFailure;
@@ -221,7 +221,7 @@ int record(const RecordOptions& o) {
       const monitor::LiveGame next = games->game(log.number);
       log = GameLog{log.number + 1, monitor::numbered_log_path(o.out, log.number + 1), next.timeline, nullptr};
       std::fprintf(stderr, "new game: %s; recording it to %s\n", printable(next.began_because).c_str(),
-                   log.path.c_str());
+                   safe(log.path).c_str());
     }
     if (write_failed || !log.sync()) {
       write_failed = true;
@@ -274,7 +274,7 @@ int record(const RecordOptions& o) {
     case Stop::Timeout:
       std::fprintf(stderr, "fieldlens record: no server answered at %s within %g s (%s)\n",
                    where.c_str(), o.timeout_s,
-                   st.last_error.empty() ? "no reply" : st.last_error.c_str());
+                   st.last_error.empty() ? "no reply" : safe(st.last_error).c_str());
       if (wrote) std::fprintf(stderr, "%s\n", log.written().c_str());
       return kExitFailure;
   }

@@ -7,38 +7,17 @@
 #include "app/view/game_loading.h"
 #include "monitor/log_summary.h"
 #include "monitor/rcg_reader.h"
+#include "text/safe_text.h"
 
 namespace fieldlens::gui {
 namespace {
 
-// Team names are the server's bytes: keep the valid UTF-8 of them for ImGui, a '?' for
-// each byte that is not, and for control characters. (A local minimal one: app/ui is
-// getting a shared valid_utf8 helper on another branch.)
-std::string display_text(std::string_view bytes) {
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size();) {
-    const auto b = static_cast<unsigned char>(bytes[i]);
-    const std::size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xe ? 3 : (b >> 3) == 0x1e ? 4 : 0;
-    bool ok = n > 0 && i + n <= bytes.size();
-    std::uint32_t cp = n == 1 ? b : n == 2 ? (b & 0x1f) : n == 3 ? (b & 0x0f) : (b & 0x07);
-    for (std::size_t k = 1; ok && k < n; ++k) {
-      const auto c = static_cast<unsigned char>(bytes[i + k]);
-      ok = (c >> 6) == 0x2;
-      cp = (cp << 6) | (c & 0x3f);
-    }
-    // No overlong forms, surrogates or code points past U+10FFFF; no control characters.
-    static constexpr std::uint32_t kMin[] = {0, 0, 0x80, 0x800, 0x10000};
-    ok = ok && cp >= kMin[n] && cp <= 0x10ffff && !(cp >= 0xd800 && cp <= 0xdfff) && cp >= 0x20 && cp != 0x7f;
-    if (ok) out.append(bytes.substr(i, n));
-    else out.push_back('?');
-    i += ok ? n : 1;
-  }
-  return out;
-}
-
 std::string game_label(const monitor::Timeline& timeline) {
   const monitor::LogSummary s = monitor::summarize(timeline);
-  const auto team = [](const std::string& name) { return name.empty() ? std::string("?") : display_text(name); };
+  // The server's bytes, shown in a menu: valid UTF-8, controls escaped, long names cut.
+  const auto team = [](const std::string& name) {
+    return name.empty() ? std::string("?") : text::terminal_safe(text::shortened(name, 40));
+  };
   return team(s.left_team) + " " + std::to_string(s.left_score) + " - " + std::to_string(s.right_score) + " " +
          team(s.right_team) + ", cycles " + std::to_string(s.first_cycle) + ".." + std::to_string(s.last_cycle) +
          " (" + std::to_string(s.shows) + " shows)";
@@ -159,12 +138,13 @@ bool GameSession::follow_new_game() {
     const std::string next = monitor::numbered_log_path(recording_first_path_, ++recording_game_);
     auto writer = std::make_unique<monitor::RcgWriter>();
     if (writer->open(next, next.ends_with(".gz"))) {
-      std::fprintf(stderr, "fieldlens: new game: recording to %s\n", next.c_str());
+      std::fprintf(stderr, "fieldlens: new game: recording to %s\n", text::terminal_safe(next).c_str());
       writer_ = std::move(writer);
       recorded_ = live_;
       recording_path_ = next;
     } else {
-      std::fprintf(stderr, "fieldlens: cannot record to %s: %s\n", next.c_str(), writer->error().c_str());
+      std::fprintf(stderr, "fieldlens: cannot record to %s: %s\n", text::terminal_safe(next).c_str(),
+                   text::terminal_safe(writer->error()).c_str());
     }
   }
   if (!was_live) return false;
@@ -213,7 +193,8 @@ bool GameSession::start_recording(const std::string& path, std::string& error) {
 
 void GameSession::sync_recording() {
   if (writer_ && !writer_->sync(*recorded_)) {
-    std::fprintf(stderr, "fieldlens: recording %s: %s; stopped\n", recording_path_.c_str(), writer_->error().c_str());
+    std::fprintf(stderr, "fieldlens: recording %s: %s; stopped\n", text::terminal_safe(recording_path_).c_str(),
+                 text::terminal_safe(writer_->error()).c_str());
     writer_.reset();
   }
 }
@@ -222,9 +203,11 @@ void GameSession::stop_recording() {
   if (!writer_) return;
   writer_->sync(*recorded_);
   if (writer_->close())
-    std::fprintf(stderr, "fieldlens: recorded %zu shows to %s\n", writer_->shows_written(), recording_path_.c_str());
+    std::fprintf(stderr, "fieldlens: recorded %zu shows to %s\n", writer_->shows_written(),
+                 text::terminal_safe(recording_path_).c_str());
   else
-    std::fprintf(stderr, "fieldlens: recording %s: %s\n", recording_path_.c_str(), writer_->error().c_str());
+    std::fprintf(stderr, "fieldlens: recording %s: %s\n", text::terminal_safe(recording_path_).c_str(),
+                 text::terminal_safe(writer_->error()).c_str());
   writer_.reset();
 }
 

@@ -220,7 +220,7 @@ TEST(GameSession, EarlierGameLabelsAreValidUtf8WhateverTheServerSent) {
   ASSERT_TRUE(monitor::testing::wait_until([&] { return session.timeline().size() == 299u; }));
   session.disconnect();
   ASSERT_EQ(session.earlier_games().size(), 1u);
-  EXPECT_EQ(session.earlier_games()[0], "NoCoach? 0 - 0 NoCoachR, cycles 0..200 (299 shows)");
+  EXPECT_EQ(session.earlier_games()[0], "NoCoach\uFFFD 0 - 0 NoCoachR, cycles 0..200 (299 shows)");
 }
 
 // Polls like the window's loop does (every few ms) until the probe gives its answer.
