@@ -21,6 +21,7 @@ add_library(fieldlens_model STATIC
   shooting_grid.cpp
   contour_lines.cpp
   offside_line.cpp
+  shots.cpp
 )
 target_include_directories(fieldlens_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_model PUBLIC Eigen3::Eigen

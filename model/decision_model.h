@@ -18,6 +18,7 @@
 //   world_decisions.h  decide_all: possession, holder and one decision per player
 //   decision_text.h    explain(...): one-line reasons for the inspector and the CLI
 //   shooting_grid.h    S / xi / D over the pitch, vectorised, and the scalar oracle
+//   shots.h            kicks and shots in a game's shows, their outcome and numbers (issue 16)
 #include "model/decision_text.h"
 #include "model/defense.h"
 #include "model/evaluation.h"
@@ -30,5 +31,6 @@
 #include "model/possession.h"
 #include "model/shooting_grid.h"
 #include "model/shot_evaluation.h"
+#include "model/shots.h"
 #include "model/visual_angle.h"
 #include "model/world_decisions.h"

@@ -22,6 +22,7 @@ add_library(fieldlens_monitor STATIC
   binary_log_reader.cpp
   packed_show_decoder.cpp
   show_line_tokens.cpp
+  shot_reading.cpp
 )
 # --- monitor live: append the live client's sources below with target_sources ---
 

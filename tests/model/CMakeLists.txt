@@ -35,3 +35,9 @@ add_executable(model_what_if_tests what_if_test.cpp)
 target_link_libraries(model_what_if_tests PRIVATE fieldlens_model GTest::gtest_main fieldlens_warnings)
 target_compile_definitions(model_what_if_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(model_what_if_tests DISCOVERY_MODE PRE_TEST)
+
+# Shots from the real corpus games (model/shots.h read through monitor/); skips without them.
+add_executable(model_shots_tests shots_test.cpp)
+target_link_libraries(model_shots_tests PRIVATE fieldlens_model fieldlens_monitor GTest::gtest_main fieldlens_warnings)
+target_compile_definitions(model_shots_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
+gtest_discover_tests(model_shots_tests DISCOVERY_MODE PRE_TEST)
