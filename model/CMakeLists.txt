@@ -22,7 +22,12 @@ add_library(fieldlens_model STATIC
   contour_lines.cpp
   offside_line.cpp
   shots.cpp
+  calibration.cpp
+  xg_model.cpp
 )
 target_include_directories(fieldlens_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_model PUBLIC Eigen3::Eigen
                       PRIVATE nlohmann_json::nlohmann_json fieldlens_warnings)
+# GCC 12 with -march=native warns falsely (-Wmaybe-uninitialized) inside Eigen's AVX-512
+# GEMM/GEMV kernels, which the logistic fits of calibration.cpp instantiate.
+set_source_files_properties(calibration.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

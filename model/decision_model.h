@@ -18,6 +18,8 @@
 //   world_decisions.h  decide_all: possession, holder and one decision per player
 //   decision_text.h    explain(...): one-line reasons for the inspector and the CLI
 //   shooting_grid.h    S / xi / D over the pitch, vectorised, and the scalar oracle
+//   calibration.h      AUC, Brier, log loss, reliability, fitted d_unit, logistic baselines
+//   xg_model.h         the fitted xG model and its JSON file
 //   shots.h            kicks and shots in a game's shows, their outcome and numbers (issue 16)
 #include "model/decision_text.h"
 #include "model/defense.h"
@@ -32,5 +34,7 @@
 #include "model/shooting_grid.h"
 #include "model/shot_evaluation.h"
 #include "model/shots.h"
+#include "model/calibration.h"
+#include "model/xg_model.h"
 #include "model/visual_angle.h"
 #include "model/world_decisions.h"

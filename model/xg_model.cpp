@@ -1,0 +1,79 @@
+#include "model/xg_model.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace model {
+
+XgModel fit_xg_model(std::span<const ShotSample> samples) {
+  Eigen::VectorXd y(static_cast<Eigen::Index>(samples.size()));
+  XgModel m;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    y(static_cast<Eigen::Index>(i)) = samples[i].goal ? 1 : 0;
+    m.goals += samples[i].goal ? 1 : 0;
+  }
+  const Eigen::VectorXd c = fit_logistic(feature_matrix(samples, FeatureSet::Xg), y);
+  m.features = feature_names(FeatureSet::Xg);
+  m.intercept = c(0);
+  m.coefficients.assign(c.data() + 1, c.data() + c.size());
+  m.shots = static_cast<int>(samples.size());
+  return m;
+}
+
+double xg_probability(const XgModel& model, const ShotSample& sample) {
+  const Eigen::VectorXd x = features_of(sample, FeatureSet::Xg);
+  double z = model.intercept;
+  for (std::size_t i = 0; i < model.coefficients.size() && i < static_cast<std::size_t>(x.size()); ++i)
+    z += model.coefficients[i] * x(static_cast<Eigen::Index>(i));
+  return 1 / (1 + std::exp(-z));
+}
+
+std::string xg_model_json(const XgModel& m) {
+  nlohmann::json j;
+  j["format"] = "fieldlens-xg";
+  j["version"] = 1;
+  j["features"] = m.features;
+  j["intercept"] = m.intercept;
+  j["coefficients"] = m.coefficients;
+  j["fitted_on"] = {{"shots", m.shots}, {"goals", m.goals}};
+  return j.dump(2) + "\n";
+}
+
+std::optional<XgModel> parse_xg_model(std::string_view text, std::string* error) {
+  const auto fail = [&](const std::string& why) -> std::optional<XgModel> {
+    if (error) *error = why;
+    return std::nullopt;
+  };
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return fail("not a JSON object");
+  if (j.value("format", std::string()) != "fieldlens-xg") return fail("/format: not \"fieldlens-xg\"");
+  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1)
+    return fail("/version: only version 1 is known");
+  const std::vector<std::string> want = feature_names(FeatureSet::Xg);
+  if (!j.contains("features") || !j["features"].is_array()) return fail("/features: missing");
+  XgModel m;
+  for (std::size_t i = 0; i < j["features"].size(); ++i) {
+    if (!j["features"][i].is_string()) return fail("/features/" + std::to_string(i) + ": not a string");
+    m.features.push_back(j["features"][i].get<std::string>());
+  }
+  if (m.features != want) return fail("/features: expected d_m, alpha, xi, goalie_line_m, goalie_shooter_m, open_angle");
+  if (!j.contains("intercept") || !j["intercept"].is_number()) return fail("/intercept: not a number");
+  m.intercept = j["intercept"].get<double>();
+  if (!j.contains("coefficients") || !j["coefficients"].is_array() || j["coefficients"].size() != want.size())
+    return fail("/coefficients: expected " + std::to_string(want.size()) + " numbers");
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    if (!j["coefficients"][i].is_number()) return fail("/coefficients/" + std::to_string(i) + ": not a number");
+    m.coefficients.push_back(j["coefficients"][i].get<double>());
+  }
+  if (!std::isfinite(m.intercept)) return fail("/intercept: not finite");
+  for (std::size_t i = 0; i < m.coefficients.size(); ++i)
+    if (!std::isfinite(m.coefficients[i])) return fail("/coefficients/" + std::to_string(i) + ": not finite");
+  if (j.contains("fitted_on") && j["fitted_on"].is_object()) {
+    const auto& f = j["fitted_on"];
+    if (f.contains("shots") && f["shots"].is_number_integer()) m.shots = f["shots"].get<int>();
+    if (f.contains("goals") && f["goals"].is_number_integer()) m.goals = f["goals"].get<int>();
+  }
+  return m;
+}
+
+}  // namespace model

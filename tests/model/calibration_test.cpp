@@ -1,0 +1,119 @@
+// The calibration module against values worked out by hand (the arithmetic is in the comments).
+#include "model/calibration.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "model/xg_model.h"
+
+namespace model {
+namespace {
+
+// Four shots: S 0.1, 0.4, 0.35, 0.8; goals the last two.
+const std::vector<double> kS = {0.1, 0.4, 0.35, 0.8};
+const std::vector<std::uint8_t> kGoals = {0, 0, 1, 1};
+
+TEST(Calibration, AucFromRanksWithTiesAsHalf) {
+  // Goal/non-goal pairs: 0.35>0.1 yes, 0.35>0.4 no, 0.8>0.1 yes, 0.8>0.4 yes: 3 of 4.
+  EXPECT_DOUBLE_EQ(auc(kS, kGoals), 0.75);
+  const std::vector<double> tied = {0.5, 0.5, 0.2};
+  const std::vector<std::uint8_t> g = {1, 0, 0};
+  EXPECT_DOUBLE_EQ(auc(tied, g), 0.75);  // (0.5 + 1) / 2
+  EXPECT_TRUE(std::isnan(auc(tied, std::vector<std::uint8_t>{0, 0, 0})));
+}
+
+TEST(Calibration, BrierAndLogLossClipped) {
+  // (0.1^2 + 0.4^2 + 0.65^2 + 0.2^2) / 4 = 0.158125
+  EXPECT_NEAR(brier_score(kS, kGoals), 0.158125, 1e-15);
+  // -(ln 0.9 + ln 0.6 + ln 0.35 + ln 0.8) / 4
+  EXPECT_NEAR(log_loss(kS, kGoals), 0.47228795380917615, 1e-14);
+  // A goal at S = 0 costs -ln(1e-6) = 13.815511, not infinity.
+  EXPECT_NEAR(log_loss(std::vector<double>{0.0}, std::vector<std::uint8_t>{1}), 13.815510557964274, 1e-9);
+}
+
+TEST(Calibration, ReliabilityBinsOnHalfDecades) {
+  const std::vector<ReliabilityBin> bins = reliability(kS, kGoals);
+  ASSERT_EQ(bins.size(), 10u);
+  EXPECT_NEAR(bins[0].lo, 1e-5, 1e-18);
+  EXPECT_NEAR(bins[9].hi, 1.0, 1e-12);
+  // log10 0.1 = -1: bin 8 = [10^-1, 10^-0.5); 0.35, 0.4 and 0.8 are in bin 9.
+  EXPECT_EQ(bins[8].n, 1);
+  EXPECT_NEAR(bins[8].mean_s, 0.1, 1e-15);
+  EXPECT_EQ(bins[8].goal_rate, 0.0);
+  EXPECT_EQ(bins[9].n, 3);
+  EXPECT_NEAR(bins[9].mean_s, (0.4 + 0.35 + 0.8) / 3, 1e-15);
+  EXPECT_NEAR(bins[9].goal_rate, 2.0 / 3, 1e-15);
+  for (int b = 0; b < 8; ++b) EXPECT_EQ(bins[b].n, 0);
+}
+
+TEST(Calibration, ThresholdOfLargestTprMinusFpr) {
+  // Descending: 0.8 (goal) J = 0.5 - 0; 0.4 J = 0.5 - 0.5; 0.35 J = 1 - 0.5; 0.1 J = 0.
+  // 0.8 and 0.35 tie at 0.5: the higher one.
+  const Threshold t = best_threshold(kS, kGoals);
+  EXPECT_DOUBLE_EQ(t.threshold, 0.8);
+  EXPECT_DOUBLE_EQ(t.tpr_minus_fpr, 0.5);
+}
+
+TEST(Calibration, FittedDUnitOfAGoalAndAMissAtOnePoint) {
+  // One goal and one miss 10 m from the line, alpha = pi, f = f_max, xi = 0: the loss
+  // -ln S - ln(1 - S) is least at S = 0.5. With u = 1/(1+d), S = u + u^2 - u^3 = 0.5 at
+  // u = 0.4030317, d = 1.4811943, so d_unit = 10 / d = 6.7513087 m.
+  ShotSample s;
+  s.goal_line_m = 10;
+  s.alpha = std::numbers::pi;
+  std::vector<ShotSample> samples = {s, s};
+  samples[0].goal = true;
+  const DUnitFit fit = fit_d_unit(samples);
+  EXPECT_NEAR(fit.d_unit, 6.7513087, 1e-4);
+  EXPECT_NEAR(fit.log_loss, std::log(2.0), 1e-9);
+}
+
+TEST(Calibration, LogisticFitOfABinaryFeature) {
+  // x = 0: 1 goal in 4, x = 1: 3 in 4. The maximum likelihood: intercept logit(1/4) =
+  // -ln 3, slope logit(3/4) - logit(1/4) = 2 ln 3.
+  Eigen::MatrixXd x(8, 1);
+  x << 0, 0, 0, 0, 1, 1, 1, 1;
+  Eigen::VectorXd y(8);
+  y << 1, 0, 0, 0, 1, 1, 1, 0;
+  const Eigen::VectorXd c = fit_logistic(x, y, 0.0);
+  EXPECT_NEAR(c(0), -std::log(3.0), 1e-8);
+  EXPECT_NEAR(c(1), 2 * std::log(3.0), 1e-8);
+  // The same data as two games: each game is predicted by a fit on the other, which is the
+  // same fit, so the held-out log loss is -(6 ln 3/4 + 2 ln 1/4) / 8 = 0.5623351.
+  Eigen::MatrixXd x2(16, 1);
+  x2 << x, x;
+  Eigen::VectorXd y2(16);
+  y2 << y, y;
+  std::vector<int> games(16, 0);
+  for (int i = 8; i < 16; ++i) games[i] = 1;
+  const std::vector<double> p = leave_one_game_out(x2, y2, games, 0.0);
+  std::vector<std::uint8_t> g;
+  for (int i = 0; i < 16; ++i) g.push_back(y2(i) > 0.5);
+  EXPECT_NEAR(log_loss(p, g), 0.5623351446188083, 1e-8);
+}
+
+TEST(XgModel, JsonRoundTripAndErrors) {
+  XgModel m;
+  m.features = feature_names(FeatureSet::Xg);
+  m.intercept = -1.25;
+  m.coefficients = {-0.1, 0.8, -0.3, 0.05, 0.01, 1.5};
+  m.shots = 300;
+  m.goals = 43;
+  std::string error;
+  const auto back = parse_xg_model(xg_model_json(m), &error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_EQ(*back, m);
+  // p = 1 / (1 + exp(-z)), z = -1.25 - 0.1*10 + 0.8*1 - 0.3*1 + 0.05*2 + 0.01*10 + 1.5*0.5 = -0.8
+  ShotSample s;
+  s.goal_line_m = 10, s.alpha = 1, s.xi = 1, s.goalie_line_m = 2, s.goalie_shooter_m = 10, s.open_angle = 0.5;
+  EXPECT_NEAR(xg_probability(m, s), 1 / (1 + std::exp(0.8)), 1e-12);
+  EXPECT_FALSE(parse_xg_model("{\"format\": \"fieldlens-xg\", \"version\": 1}", &error));
+  EXPECT_NE(error.find("/features"), std::string::npos);
+  EXPECT_FALSE(parse_xg_model("not json", &error));
+}
+
+}  // namespace
+}  // namespace model
