@@ -22,12 +22,15 @@ file(GLOB FIELDLENS_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders
      ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
 file(GLOB FIELDLENS_SAMPLE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/sample/*.rcg.gz)
 file(GLOB FIELDLENS_FORMATION_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/formations/*.json)
+file(GLOB FIELDLENS_XG_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/xg/*.json)
 fieldlens_embed(shaders ${FIELDLENS_SHADER_FILES})
 fieldlens_embed(samples ${FIELDLENS_SAMPLE_FILES})
 fieldlens_embed(formations ${FIELDLENS_FORMATION_FILES})
+fieldlens_embed(xg_models ${FIELDLENS_XG_FILES})
 
 add_library(fieldlens_embedded STATIC embed/embedded_files.cpp
-            ${FIELDLENS_EMBED_shaders} ${FIELDLENS_EMBED_samples} ${FIELDLENS_EMBED_formations})
+            ${FIELDLENS_EMBED_shaders} ${FIELDLENS_EMBED_samples} ${FIELDLENS_EMBED_formations}
+            ${FIELDLENS_EMBED_xg_models})
 target_include_directories(fieldlens_embedded PUBLIC ${PROJECT_SOURCE_DIR})
 
 # ---- view logic, no GL ----
@@ -110,6 +113,8 @@ target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor gl
 set(FIELDLENS_CLI_LIBRARY_SOURCES
   cli/cli_output.cpp
   cli/info_command.cpp
+  cli/analyse_command.cpp
+  cli/analyse_rows.cpp
   cli/decide_command.cpp
   cli/decision_json.cpp
   cli/eval_command.cpp

@@ -1,5 +1,6 @@
 #pragma once
-// Files compiled into the binary at build time (shaders/, assets/sample/, assets/formations/).
+// Files compiled into the binary at build time (shaders/, assets/sample/, assets/formations/,
+// assets/xg/).
 #include <optional>
 #include <span>
 #include <string_view>
@@ -14,6 +15,7 @@ struct File {
 std::span<const File> shaders();
 std::span<const File> samples();
 std::span<const File> formations();
+std::span<const File> xg_models();  // assets/xg/*.json: fitted xG models (analyse)
 
 // The file called `name` in `files`, if any.
 std::optional<std::string_view> find(std::span<const File> files, std::string_view name);

@@ -114,3 +114,10 @@ add_dependencies(app_cli_safe_output_tests fieldlens)
 target_compile_definitions(app_cli_safe_output_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
                            FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>" FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(app_cli_safe_output_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+
+# `fieldlens analyse` in-process over the corpus: JSON, CSV and shards agree.
+add_executable(app_analyse_tests analyse_command_test.cpp)
+target_link_libraries(app_analyse_tests PRIVATE fieldlens_cli GTest::gtest_main fieldlens_warnings)
+target_compile_definitions(app_analyse_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
+                           FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(app_analyse_tests DISCOVERY_MODE PRE_TEST)
