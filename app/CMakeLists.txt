@@ -1,5 +1,5 @@
 # The fieldlens executable (GUI, headless renderer, CLI) and the app libraries under it:
-#   fieldlens_embedded  shaders/, assets/sample/, assets/formations/ compiled in
+#   fieldlens_embedded  shaders/, assets/sample/, assets/formations/, assets/xg/ compiled in
 #   fieldlens_view      view state, field<->screen transforms, playback, picking (no GL)
 #   fieldlens_render    the frame (field layers, heatmap GPU pass, ImGui panels) + headless EGL
 #   fieldlens_gui       the GLFW window and settings
@@ -144,6 +144,7 @@ include(GNUInstallDirs)
 install(TARGETS fieldlens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${FIELDLENS_FORMATION_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/fieldlens/formations)
 install(FILES ${FIELDLENS_SAMPLE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/fieldlens/sample)
+install(FILES ${FIELDLENS_XG_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/fieldlens/xg)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/fieldlens.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/fieldlens.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)

@@ -122,6 +122,33 @@ TEST(Analyse, AFailingLogIsReportedAndTheOthersAnalysed) {
   EXPECT_EQ(j["games"][0]["goals"].get<int>(), 7);
 }
 
+// assets/xg/default.json is compiled in, loads by default, and is the xG model fitted on the
+// corpus (regenerate it with `fieldlens analyse CORPUS --save-model assets/xg/default.json`).
+TEST(Analyse, BundledXgModelIsTheCorpusFitAndLoadsByDefault) {
+  const auto bundled = bundled_xg_model();
+  ASSERT_TRUE(bundled) << "assets/xg/default.json missing from the build or not a valid model";
+  EXPECT_EQ(bundled->features, model::feature_names(model::FeatureSet::Xg));
+  if (!std::filesystem::is_directory(kCorpus)) GTEST_SKIP() << "corpus fixtures missing: " << kCorpus;
+  AnalyseOptions o;
+  o.inputs = {kCorpus};
+  o.json = true;
+  o.save_model = kOut + "/analyse_refit.json";
+  const Outcome r = run(o);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto refit = model::parse_xg_model(read(o.save_model));
+  ASSERT_TRUE(refit);
+  EXPECT_EQ(refit->shots, bundled->shots);
+  EXPECT_EQ(refit->goals, bundled->goals);
+  EXPECT_NEAR(refit->intercept, bundled->intercept, 1e-9);
+  for (std::size_t i = 0; i < refit->coefficients.size(); ++i)
+    EXPECT_NEAR(refit->coefficients[i], bundled->coefficients[i], 1e-9) << refit->features[i];
+  for (const auto& shot : nlohmann::json::parse(r.out)["shots"]) {
+    ASSERT_TRUE(shot["xg"].is_number());
+    EXPECT_GT(shot["xg"].get<double>(), 0.0);
+    EXPECT_LT(shot["xg"].get<double>(), 1.0);
+  }
+}
+
 TEST(Analyse, BadArgumentsAreUsageErrors) {
   AnalyseOptions o;
   o.inputs = {kCorpus};
