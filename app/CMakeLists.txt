@@ -124,6 +124,7 @@ set(FIELDLENS_CLI_LIBRARY_SOURCES
   cli/bench_app.cpp
   cli/bench_model.cpp
   cli/bench_monitor.cpp
+  cli/bench_analyse.cpp
 )
 add_library(fieldlens_cli STATIC ${FIELDLENS_CLI_LIBRARY_SOURCES})
 target_link_libraries(fieldlens_cli PUBLIC fieldlens_render fieldlens_scene fieldlens_monitor fieldlens_model

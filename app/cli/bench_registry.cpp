@@ -4,6 +4,7 @@
 #include <chrono>
 #include <ctime>
 
+#include "app/cli/bench_analyse.h"
 #include "app/cli/bench_app.h"
 #include "app/cli/bench_monitor.h"
 #include "app/cli/bench_model.h"
@@ -32,6 +33,8 @@ const std::vector<BenchCase>& bench_cases() {
        bench_app::frame_overlays_static},
       {"log_load", "parse a game log into a Timeline (embedded sample; $FIELDLENS_BENCH_LOG=PATH)",
        bench_monitor::log_load},
+      {"analyse_corpus", "fieldlens analyse over $FIELDLENS_BENCH_CORPUS (the 8 corpus games), one process",
+       bench_analyse::analyse_corpus},
       // Other areas: one line each here, e.g. {"log_load", "...", bench_monitor::log_load},
   };
   return cases;
