@@ -149,6 +149,35 @@ TEST(Analyse, BundledXgModelIsTheCorpusFitAndLoadsByDefault) {
   }
 }
 
+TEST(AnalyseCsv, BadTextIsAnErrorNamingTheLine) {
+  std::string why;
+  EXPECT_FALSE(parse_csv("", &why));
+  EXPECT_NE(why.find("line 1"), std::string::npos) << why;
+  EXPECT_FALSE(parse_csv("a,b,c\n", &why));
+  EXPECT_NE(why.find("header"), std::string::npos) << why;
+  const std::string header = std::string(kCsvHeader) + "\n";
+  EXPECT_FALSE(parse_csv(header + "x.rcg,12,l,9\n", &why));
+  EXPECT_NE(why.find("line 2: 4 fields"), std::string::npos) << why;
+  EXPECT_FALSE(parse_csv(header + "\"x.rcg,12\n", &why));
+  EXPECT_NE(why.find("not closed"), std::string::npos) << why;
+  // One good row, then the same with a side that is neither l nor r.
+  ShotRow r;
+  r.file = "a \"quoted\", name.rcg";
+  r.outcome = "saved";
+  r.xg = 0.25;
+  std::ostringstream good;
+  write_csv(good, {r});
+  const auto rows = parse_csv(good.str(), &why);
+  ASSERT_TRUE(rows) << why;
+  ASSERT_EQ(rows->size(), 1u);
+  EXPECT_EQ((*rows)[0].file, r.file);
+  EXPECT_EQ((*rows)[0].xg, 0.25);
+  std::string bad = good.str();
+  bad.replace(bad.find(",l,"), 3, ",x,");
+  EXPECT_FALSE(parse_csv(bad, &why));
+  EXPECT_NE(why.find("line 2"), std::string::npos) << why;
+}
+
 TEST(Analyse, BadArgumentsAreUsageErrors) {
   AnalyseOptions o;
   o.inputs = {kCorpus};

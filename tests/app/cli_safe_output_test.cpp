@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "app/cli/analyse_command.h"
 #include "app/cli/bench_command.h"
 #include "app/cli/decide_command.h"
 #include "app/cli/eval_command.h"
@@ -91,6 +92,32 @@ TEST_F(HostileLog, InfoJsonParsesBackWithTheNamesRepaired) {
   EXPECT_EQ(j["shows"], 199);
   EXPECT_TERMINAL_CLEAN(o.out);
   EXPECT_TERMINAL_CLEAN(o.err);
+}
+
+TEST_F(HostileLog, AnalyseJsonTextAndCsvStaySafe) {
+  fieldlens::cli::AnalyseOptions o;
+  o.inputs = {log_};
+  o.json = true;
+  o.csv_path = (dir_ / "analyse.csv").string();
+  const Output j = run(o, fieldlens::cli::run_analyse);
+  ASSERT_EQ(j.code, 0) << j.err;
+  const json parsed = json::parse(j.out);
+  EXPECT_EQ(parsed["games"][0]["teams"]["left"], text::valid_utf8(fieldlens::test::kHostileLeftName));
+  EXPECT_EQ(parsed["games"][0]["file"], text::valid_utf8(log_));
+  EXPECT_TERMINAL_CLEAN(j.out);
+  EXPECT_TERMINAL_CLEAN(j.err);
+  o.json = false;
+  const Output t = run(o, fieldlens::cli::run_analyse);
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_TERMINAL_CLEAN(t.out);
+  // The CSV keeps the file name's bytes (quoted), and reads back.
+  fieldlens::cli::AnalyseOptions back;
+  back.from_csv = {o.csv_path};
+  back.json = true;
+  const Output b = run(back, fieldlens::cli::run_analyse);
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(json::parse(b.out)["summary"], parsed["summary"]);
+  EXPECT_TERMINAL_CLEAN(b.out);
 }
 
 TEST_F(HostileLog, InfoTextShowsTheControlsEscaped) {
