@@ -265,15 +265,31 @@ Calibration calibrate(std::span<const ShotSample> samples) {
     games.push_back(samples[i].game);
     y(static_cast<Eigen::Index>(i)) = samples[i].goal ? 1 : 0;
   }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   c.shots = static_cast<int>(samples.size());
   c.goals = static_cast<int>(std::count(goals.begin(), goals.end(), 1));
   c.auc = auc(s, goals);
-  c.brier = brier_score(s, goals);
-  c.log_loss = log_loss(s, goals);
   c.reliability = reliability(s, goals);
-  c.fit = fit_d_unit(samples);
-  c.threshold = best_threshold(s, goals);
+  if (samples.empty()) {
+    c.brier = c.log_loss = nan;
+    c.fit = {nan, nan};
+    c.threshold = {nan, nan};
+  } else {
+    c.brier = brier_score(s, goals);
+    c.log_loss = log_loss(s, goals);
+    c.fit = fit_d_unit(samples);
+    c.threshold = best_threshold(s, goals);
+  }
+  // Cross-validation needs a game to hold out and another to fit on: with fewer, no figure
+  // (an in-sample fit would flatter the baselines).
+  std::vector<int> ids = games;
+  std::sort(ids.begin(), ids.end());
+  const bool cross = std::unique(ids.begin(), ids.end()) - ids.begin() >= 2;
   for (const FeatureSet set : {FeatureSet::Distance, FeatureSet::DistanceAngle, FeatureSet::LogS, FeatureSet::Xg}) {
+    if (!cross) {
+      c.baselines[feature_set_name(set)] = {nan, nan};
+      continue;
+    }
     const std::vector<double> p = leave_one_game_out(feature_matrix(samples, set), y, games);
     c.baselines[feature_set_name(set)] = {auc(p, goals), log_loss(p, goals)};
   }

@@ -84,8 +84,10 @@ struct Calibration {
   std::vector<ReliabilityBin> reliability;
   DUnitFit fit;
   Threshold threshold;
-  std::map<std::string, Scores> baselines;  // by feature_set_name, cross-validated
+  std::map<std::string, Scores> baselines;  // by feature_set_name, cross-validated (NaN: < 2 games)
 };
+// NaN where a figure has no meaning: AUC without both goals and misses, everything of the
+// fit without shots, the baselines with fewer than two games that hold shots.
 Calibration calibrate(std::span<const ShotSample> samples);
 
 }  // namespace model

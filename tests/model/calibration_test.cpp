@@ -95,6 +95,19 @@ TEST(Calibration, LogisticFitOfABinaryFeature) {
   EXPECT_NEAR(log_loss(p, g), 0.5623351446188083, 1e-8);
 }
 
+TEST(Calibration, NoCrossValidatedFigureFromOneGame) {
+  std::vector<ShotSample> samples(6);
+  for (int i = 0; i < 6; ++i) samples[i].goal = i % 2, samples[i].distance_m = i, samples[i].alpha = 0.1 * i;
+  const Calibration one = calibrate(samples);
+  EXPECT_TRUE(std::isnan(one.baselines.at("distance").auc));
+  for (int i = 3; i < 6; ++i) samples[i].game = 1;
+  const Calibration two = calibrate(samples);
+  EXPECT_FALSE(std::isnan(two.baselines.at("distance").log_loss));
+  const Calibration none = calibrate({});
+  EXPECT_TRUE(std::isnan(none.fit.d_unit));
+  EXPECT_TRUE(std::isnan(none.log_loss));
+}
+
 TEST(XgModel, JsonRoundTripAndErrors) {
   XgModel m;
   m.features = feature_names(FeatureSet::Xg);
