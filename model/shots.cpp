@@ -189,7 +189,7 @@ void ShotFinder::follow_open_shot(const WorldState& world, const std::vector<Kic
     return close(ShotOutcome::Missed);
 }
 
-void ShotFinder::add(const WorldState& world, std::size_t index) {
+void ShotFinder::add(WorldState world, std::size_t index) {
   const std::vector<Kick> touches = touches_at(world, index);
   if (open_) follow_open_shot(world, touches);
   for (const Kick& t : touches) {
@@ -204,7 +204,7 @@ void ShotFinder::add(const WorldState& world, std::size_t index) {
       open_age_ = 0;
     }
   }
-  previous_ = world;
+  previous_ = std::move(world);
 }
 
 std::vector<Shot> ShotFinder::finish() {

@@ -81,8 +81,9 @@ double open_angle(const Vec2& point, const Vec2& goalie, double reach, const Goa
 class ShotFinder {
  public:
   explicit ShotFinder(ShotContext context);
-  // The next show, in timeline order (`index` is its position there).
-  void add(const WorldState& world, std::size_t index);
+  // The next show, in timeline order (`index` is its position there). Kept as the previous
+  // show afterwards: pass it by move when done with it.
+  void add(WorldState world, std::size_t index);
   // Closes a shot still open (missed) and returns every shot, in kick order.
   std::vector<Shot> finish();
   const std::vector<Kick>& kicks() const { return kicks_; }
