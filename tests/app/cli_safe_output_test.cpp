@@ -24,6 +24,7 @@
 #include "tests/support/cli_run.h"
 #include "tests/support/fixture_files.h"
 #include "tests/support/hostile_log.h"
+#include "tests/support/in_process_command.h"
 #include "text/safe_text.h"
 
 namespace {
@@ -32,20 +33,8 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 using fieldlens::test::terminal_fault;
 
-struct Output {
-  int code = -1;
-  std::string out, err;
-};
-
-template <class Options, class Run>
-Output run(const Options& options, Run body) {
-  std::ostringstream out, err;
-  Output o;
-  o.code = body(options, out, err);
-  o.out = out.str();
-  o.err = err.str();
-  return o;
-}
+using Output = fieldlens::test::CommandOutput;
+const auto run = [](const auto& options, auto body) { return fieldlens::test::run_command(options, body); };
 
 #define EXPECT_TERMINAL_CLEAN(s) EXPECT_EQ(terminal_fault(s), "") << (s).substr(0, 400)
 

@@ -21,6 +21,7 @@
 #include "monitor/rcg_reader.h"
 #include "tests/support/fixture_files.h"
 #include "tests/support/hostile_log.h"
+#include "tests/support/in_process_command.h"
 
 namespace {
 
@@ -28,24 +29,8 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 using fieldlens::test::terminal_fault;
 
-struct Output {
-  int code = -1;
-  std::string out, err;
-};
-
-template <class Options, class Run>
-Output run_command(const Options& options, Run body) {
-  std::ostringstream out, err;
-  Output o;
-  try {
-    o.code = body(options, out, err);
-  } catch (const std::exception& e) {  // in the CLI this would be std::terminate: abort()
-    ADD_FAILURE() << "threw: " << e.what();
-  }
-  o.out = out.str();
-  o.err = err.str();
-  return o;
-}
+using Output = fieldlens::test::CommandOutput;
+using fieldlens::test::run_command;
 
 struct Source {
   std::string name;

@@ -39,19 +39,6 @@ using testing::fixture_path;
 using testing::LoopbackServer;
 using testing::wait_until;
 
-const std::vector<CaptureRecord>* capture(const std::string& name) {
-  static std::map<std::string, std::vector<CaptureRecord>> cache;
-  if (const auto it = cache.find(name); it != cache.end()) return &it->second;
-  const auto path = fixture_path(name);
-  if (!path) return nullptr;
-  CaptureLoad load = load_capture(*path);
-  if (load.error) return nullptr;
-  return &(cache[name] = std::move(load.records));
-}
-
-#define REQUIRE_CAPTURE(var, name)                                       \
-  const std::vector<CaptureRecord>* var = capture(name);                 \
-  if (!var) GTEST_SKIP() << "fixture " << name << " not found under FIELDLENS_FIXTURES_DIR"
 
 const char* const kGame4 = "game4_nocoach_commands_monitor_v5.bin.gz";
 
@@ -88,7 +75,7 @@ void expect_cycles_never_go_back(const Timeline& t) {
 }
 
 TEST(ClientFaults, DuplicatedPlayOnShowsAreDroppedAndCounted) {
-  REQUIRE_CAPTURE(records, kGame4);
+  REQUIRE_SHARED_CAPTURE(records, kGame4);
   std::vector<CaptureRecord> doubled;
   std::size_t copies = 0;
   for (std::size_t i = 0; i < records->size(); ++i) {
@@ -113,7 +100,7 @@ TEST(ClientFaults, DuplicatedPlayOnShowsAreDroppedAndCounted) {
 }
 
 TEST(ClientFaults, ReorderedShowsKeepTheCycleOrder) {
-  REQUIRE_CAPTURE(records, kGame4);
+  REQUIRE_SHARED_CAPTURE(records, kGame4);
   // Swap some pairs of consecutive play_on shows: the later cycle arrives first.
   std::vector<CaptureRecord> swapped = *records;
   std::vector<CaptureRecord> kept;  // what an append-only timeline can hold: the late one goes
@@ -148,7 +135,7 @@ TEST(ClientFaults, ReorderedShowsKeepTheCycleOrder) {
 // datagram (about 9 KB) are not one message: a sink error, and nothing of it in the
 // timeline; the stream goes on.
 TEST(ClientFaults, ADatagramOverEightKilobytesIsRejectedAndTheStreamGoesOn) {
-  REQUIRE_CAPTURE(records, kGame4);
+  REQUIRE_SHARED_CAPTURE(records, kGame4);
   std::vector<CaptureRecord> with_big = *records;
   CaptureRecord big;
   for (std::size_t i = 100; big.bytes.size() <= 8192; ++i)
@@ -170,7 +157,7 @@ TEST(ClientFaults, ADatagramOverEightKilobytesIsRejectedAndTheStreamGoesOn) {
 }
 
 TEST(ClientFaults, DatagramsFromAnotherAddressAreIgnoredAndCounted) {
-  REQUIRE_CAPTURE(records, kGame4);
+  REQUIRE_SHARED_CAPTURE(records, kGame4);
   LivePeer peer(*records, 100);
   ASSERT_TRUE(wait_until([&] { return peer.client->status().datagrams >= 100; }));
   const std::size_t before = peer.client->status().datagrams;
@@ -193,8 +180,8 @@ TEST(ClientFaults, DatagramsFromAnotherAddressAreIgnoredAndCounted) {
 // a bare error also comes from the init port mid-game (game3's real bytes). Both reach
 // take_replies(); neither is a show, and the connection carries on.
 TEST(ClientFaults, ErrorRepliesAreSurfacedAndLeaveTheTimelineAlone) {
-  REQUIRE_CAPTURE(records, kGame4);
-  REQUIRE_CAPTURE(game3, "game3_commands_monitor_v3.bin.gz");
+  REQUIRE_SHARED_CAPTURE(records, kGame4);
+  REQUIRE_SHARED_CAPTURE(game3, "game3_commands_monitor_v3.bin.gz");
   const auto bare = std::find_if(game3->begin(), game3->end(),
                                  [](const CaptureRecord& r) { return r.bytes.starts_with("(error "); });
   ASSERT_NE(bare, game3->end());
@@ -226,7 +213,7 @@ TEST(ClientFaults, ErrorRepliesAreSurfacedAndLeaveTheTimelineAlone) {
 // 100 ms and 8 re-sent dispinits with the back-off capped at 200 ms), then the same server
 // carries on from the same port: one game, every show once, one connect.
 TEST(ClientFaults, ALongSilenceThenTheSameStreamIsOneGame) {
-  REQUIRE_CAPTURE(records, kGame4);
+  REQUIRE_SHARED_CAPTURE(records, kGame4);
   LivePeer peer(*records, 150, [](MonitorClientOptions& o) {
     o.silence_threshold = 100ms;
     o.retry_initial = 20ms;

@@ -23,16 +23,6 @@ using testing::fixture_path;
 using testing::LoopbackServer;
 using testing::wait_until;
 
-const std::vector<CaptureRecord>* capture(const std::string& name) {
-  static std::map<std::string, std::vector<CaptureRecord>> cache;
-  if (const auto it = cache.find(name); it != cache.end()) return &it->second;
-  const auto path = fixture_path(name);
-  if (!path) return nullptr;
-  CaptureLoad load = load_capture(*path);
-  if (load.error) return nullptr;
-  return &(cache[name] = std::move(load.records));
-}
-
 // The records of `all` up to and including the first show of `cycle`.
 std::vector<CaptureRecord> through_cycle(const std::vector<CaptureRecord>& all, int cycle) {
   std::vector<CaptureRecord> out;
@@ -80,8 +70,8 @@ TwoGames play_two_games(const std::vector<CaptureRecord>& a, const std::vector<C
 }
 
 TEST(ClientGames, ARestartedServerOnThePortIsASecondGame) {
-  const auto* game1 = capture("game1_monitor_v5.bin.gz");
-  const auto* game4 = capture("game4_nocoach_commands_monitor_v5.bin.gz");
+  const auto* game1 = testing::shared_capture("game1_monitor_v5.bin.gz");
+  const auto* game4 = testing::shared_capture("game4_nocoach_commands_monitor_v5.bin.gz");
   if (!game1 || !game4) GTEST_SKIP() << "fixtures game1_monitor_v5 / game4_nocoach_commands_monitor_v5 absent";
   // Issue #13: stopped at cycle 97, then another match on the same port.
   const std::vector<CaptureRecord> a = through_cycle(*game1, 97);
@@ -103,7 +93,7 @@ TEST(ClientGames, ARestartedServerOnThePortIsASecondGame) {
 
 // The same capture twice (a server restarted for a replay of the same match).
 TEST(ClientGames, TheSameCaptureTwiceIsTwoGames) {
-  const auto* game4 = capture("game4_nocoach_commands_monitor_v5.bin.gz");
+  const auto* game4 = testing::shared_capture("game4_nocoach_commands_monitor_v5.bin.gz");
   if (!game4) GTEST_SKIP() << "fixture game4_nocoach_commands_monitor_v5 absent";
   const TwoGames run = play_two_games(*game4, *game4);
   EXPECT_EQ(run.status.games, 2u);

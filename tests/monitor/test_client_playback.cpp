@@ -21,22 +21,10 @@ namespace monitor {
 namespace {
 
 using namespace std::chrono_literals;
+using testing::decode_straight;
 using testing::fixture_path;
 using testing::LoopbackServer;
 using testing::wait_until;
-
-// The reference: apply_datagram over the file's records (zlib ones inflated first).
-std::shared_ptr<Timeline> decode_straight(const std::vector<CaptureRecord>& records) {
-  auto timeline = std::make_shared<Timeline>();
-  for (const auto& r : records) {
-    if (looks_like_zlib(r.bytes)) {
-      if (const auto text = inflate_datagram(r.bytes)) apply_datagram(*text, *timeline);
-    } else {
-      apply_datagram(r.bytes, *timeline);
-    }
-  }
-  return timeline;
-}
 
 struct LiveRun {
   std::shared_ptr<Timeline> timeline = std::make_shared<Timeline>();

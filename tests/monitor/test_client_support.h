@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <map>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -15,6 +16,7 @@
 #include "monitor/message_decoder.h"
 #include "monitor/monitor_client.h"
 #include "monitor/timeline.h"
+#include "tests/monitor/loopback_server.h"
 
 namespace monitor::testing {
 
@@ -49,6 +51,21 @@ struct CollectingSink {
     return datagrams.size();
   }
 };
+
+// A real capture from the fixtures, read once per test process; nullptr when absent.
+inline const std::vector<CaptureRecord>* shared_capture(const std::string& name) {
+  static std::map<std::string, std::vector<CaptureRecord>> cache;
+  if (const auto it = cache.find(name); it != cache.end()) return &it->second;
+  const auto path = fixture_path(name);
+  if (!path) return nullptr;
+  CaptureLoad load = load_capture(*path);
+  if (load.error) return nullptr;
+  return &(cache[name] = std::move(load.records));
+}
+
+#define REQUIRE_SHARED_CAPTURE(var, name)                                   \
+  const std::vector<CaptureRecord>* var = ::monitor::testing::shared_capture(name); \
+  if (!var) GTEST_SKIP() << "fixture " << name << " not found under FIELDLENS_FIXTURES_DIR"
 
 // The reference: apply_datagram over the records (zlib ones inflated first), as if no
 // network had been in between.

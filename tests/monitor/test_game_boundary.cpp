@@ -17,19 +17,6 @@ namespace {
 
 using testing::fixture_path;
 
-const std::vector<CaptureRecord>* capture(const std::string& name) {
-  static std::map<std::string, std::vector<CaptureRecord>> cache;
-  if (const auto it = cache.find(name); it != cache.end()) return &it->second;
-  const auto path = fixture_path(name);
-  if (!path) return nullptr;
-  CaptureLoad load = load_capture(*path);
-  if (load.error) return nullptr;
-  return &(cache[name] = std::move(load.records));
-}
-
-#define REQUIRE_CAPTURE(var, name)                                                    \
-  const std::vector<CaptureRecord>* var = capture(name);                              \
-  if (!var) GTEST_SKIP() << "fixture " << name << " not found under FIELDLENS_FIXTURES_DIR"
 
 std::vector<ShowFacts> facts_of(const std::vector<CaptureRecord>& records) {
   std::vector<ShowFacts> out;
@@ -54,7 +41,7 @@ class ShowFactsOfCapture : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ShowFactsOfCapture, AgreeWithTheDecodedTimeline) {
   const std::string name = std::string(GetParam()) + ".bin.gz";
-  REQUIRE_CAPTURE(records, name);
+  REQUIRE_SHARED_CAPTURE(records, name);
   const auto timeline = testing::decode_straight(*records);
   const std::vector<ShowFacts> facts = facts_of(*records);
   ASSERT_EQ(facts.size(), timeline->size());
@@ -73,7 +60,7 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, ShowFactsOfCapture,
                                            "nogame_mixed_monitor_v4"));
 
 TEST(ShowFacts, NothingForOtherMessagesACutShowOrShowsRunTogether) {
-  REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
+  REQUIRE_SHARED_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
   EXPECT_FALSE(show_facts((*records)[0].bytes));  // server_param
   const std::string& show = (*records)[40].bytes;
   const std::string& next = (*records)[41].bytes;
@@ -89,7 +76,7 @@ TEST(ShowFacts, NothingForOtherMessagesACutShowOrShowsRunTogether) {
 TEST(GameBoundary, OneCaptureIsOneGame) {
   for (const char* name : {"game4_nocoach_commands_monitor_v5.bin.gz", "game1_monitor_v5.bin.gz",
                            "game2_monitor_v4.bin.gz", "game1_monitor_v2_first300.bin.gz"}) {
-    const auto* records = capture(name);
+    const auto* records = testing::shared_capture(name);
     if (!records) GTEST_SKIP() << "fixture " << name << " not found under FIELDLENS_FIXTURES_DIR";
     GameBoundary b;
     EXPECT_FALSE(b.on_handshake().new_game()) << name;  // the first connect
@@ -101,8 +88,8 @@ TEST(GameBoundary, OneCaptureIsOneGame) {
 
 // The case: game A stopped mid-way, then a new server's game from cycle 0.
 TEST(GameBoundary, TheCycleGoingBackStartsANewGame) {
-  REQUIRE_CAPTURE(a, "game1_monitor_v5.bin.gz");
-  REQUIRE_CAPTURE(b, "game4_nocoach_commands_monitor_v5.bin.gz");
+  REQUIRE_SHARED_CAPTURE(a, "game1_monitor_v5.bin.gz");
+  REQUIRE_SHARED_CAPTURE(b, "game4_nocoach_commands_monitor_v5.bin.gz");
   std::vector<ShowFacts> first;
   for (const ShowFacts& f : facts_of(*a))
     if (f.cycle <= 97) first.push_back(f);
@@ -119,7 +106,7 @@ TEST(GameBoundary, TheCycleGoingBackStartsANewGame) {
 }
 
 TEST(GameBoundary, AHandshakeAfterShowsStartsANewGameBeforeItsFirstShow) {
-  REQUIRE_CAPTURE(a, "game4_nocoach_commands_monitor_v5.bin.gz");
+  REQUIRE_SHARED_CAPTURE(a, "game4_nocoach_commands_monitor_v5.bin.gz");
   std::vector<ShowFacts> shows = facts_of(*a);
   GameBoundary b;
   EXPECT_FALSE(b.on_handshake().new_game());
@@ -136,8 +123,8 @@ TEST(GameBoundary, AHandshakeAfterShowsStartsANewGameBeforeItsFirstShow) {
 
 // game1 to cycle 100, then game2 from cycle 150 on: the cycle goes on, the names change.
 TEST(GameBoundary, OtherTeamNamesStartANewGame) {
-  REQUIRE_CAPTURE(a, "game1_monitor_v5.bin.gz");
-  REQUIRE_CAPTURE(b, "game2_monitor_v4.bin.gz");
+  REQUIRE_SHARED_CAPTURE(a, "game1_monitor_v5.bin.gz");
+  REQUIRE_SHARED_CAPTURE(b, "game2_monitor_v4.bin.gz");
   std::vector<ShowFacts> first, second;
   for (const ShowFacts& f : facts_of(*a))
     if (f.cycle <= 100) first.push_back(f);
@@ -154,8 +141,8 @@ TEST(GameBoundary, OtherTeamNamesStartANewGame) {
 
 // A monitor connected before the teams: names appear (empty before), same game.
 TEST(GameBoundary, NamesAppearingAreTheSameGame) {
-  REQUIRE_CAPTURE(empty, "nogame_mixed_monitor_v5.bin.gz");
-  REQUIRE_CAPTURE(game, "game4_nocoach_commands_monitor_v5.bin.gz");
+  REQUIRE_SHARED_CAPTURE(empty, "nogame_mixed_monitor_v5.bin.gz");
+  REQUIRE_SHARED_CAPTURE(game, "game4_nocoach_commands_monitor_v5.bin.gz");
   const std::vector<ShowFacts> before = facts_of(*empty);
   ASSERT_FALSE(before.empty());
   ASSERT_TRUE(before[0].left_team.empty());
@@ -165,7 +152,7 @@ TEST(GameBoundary, NamesAppearingAreTheSameGame) {
 }
 
 TEST(GameBoundary, CopiesOfPlayOnShowsAndLateShowsAreToldApart) {
-  REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
+  REQUIRE_SHARED_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
   const std::vector<ShowFacts> shows = facts_of(*records);
   // The first run of three play_on shows (cycles k, k+1, k+2).
   const auto play_on = [&](std::size_t i) { return shows[i].play_mode == model::PlayMode::PlayOn; };
@@ -189,7 +176,7 @@ TEST(GameBoundary, CopiesOfPlayOnShowsAndLateShowsAreToldApart) {
 }
 
 TEST(GameBoundary, LateByMoreThanTheWindowIsANewGame) {
-  REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
+  REQUIRE_SHARED_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
   const std::vector<ShowFacts> shows = facts_of(*records);
   std::optional<std::size_t> at_50, back_in_window, back_past_window;
   for (std::size_t i = 0; i < shows.size(); ++i) {
@@ -205,7 +192,7 @@ TEST(GameBoundary, LateByMoreThanTheWindowIsANewGame) {
 }
 
 TEST(LiveGames, EachGameItsOwnTimelineTheOldestForgottenPastTheBound) {
-  REQUIRE_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
+  REQUIRE_SHARED_CAPTURE(records, "game4_nocoach_commands_monitor_v5.bin.gz");
   auto shared = std::make_shared<LiveGames>(1);
   LiveGames& games = *shared;
   auto sink = live_games_sink(shared);
@@ -230,7 +217,7 @@ TEST(LiveGames, EachGameItsOwnTimelineTheOldestForgottenPastTheBound) {
 // A live game may run for ever (a trainer's session): past live_memory_bound()'s shows its
 // timeline spills the oldest to disk, and what it keeps in memory stays near the bound.
 TEST(LiveGames, ALongGameKeepsOnlyTheLiveBoundInMemory) {
-  REQUIRE_CAPTURE(records, "game1_monitor_v5.bin.gz");
+  REQUIRE_SHARED_CAPTURE(records, "game1_monitor_v5.bin.gz");
   auto shared = std::make_shared<LiveGames>(1);
   auto sink = live_games_sink(shared);
   const std::size_t bound = live_memory_bound().shows;
