@@ -1,7 +1,11 @@
 # The fieldlens executable (GUI, headless renderer, CLI) and the app libraries under it:
 #   fieldlens_embedded  shaders/, assets/sample/, assets/formations/ compiled in
 #   fieldlens_view      view state, field<->screen transforms, playback, picking (no GL)
-#   fieldlens_render    the frame (field layers, heatmap GPU pass, ImGui panels) + headless EGL
+#   fieldlens_render    the field (layers, heatmap GPU pass, caches, partial redraw), EGL context;
+#                       no ImGui window and nothing of app/ui
+#   fieldlens_ui        the ImGui panels around the field (menus, timeline, inspector, help ...)
+#   fieldlens_frame     the frame: the field and the panels, with the frame's input (shortcut
+#                       keys, the mouse over the field) between them; the headless renderer
 #   fieldlens_gui       the GLFW window and settings
 
 # ---- embedded files: regenerated when a file is added, removed or changed ----
@@ -43,14 +47,15 @@ add_library(fieldlens_view STATIC
   view/decision_series.cpp
   view/decision_strip.cpp
   view/what_if_apply.cpp
+  view/shortcuts.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded PRIVATE fieldlens_warnings)
 
-# ---- the frame: GL + ImGui, used by the window and the headless context ----
+# ---- the field: GL + ImGui draw lists, used by the frame and the headless context ----
 add_library(fieldlens_render STATIC
   render/gl.cpp
-  render/frame_renderer.cpp
+  render/field_renderer.cpp
   render/keep_freed_memory.cpp
   render/dirty_region.cpp
   render/partial_frame.cpp
@@ -67,6 +72,15 @@ add_library(fieldlens_render STATIC
   render/player_layers.cpp
   render/ghost_layer.cpp
   render/scoreboard_layer.cpp
+  headless/egl_context.cpp
+  headless/image.cpp
+)
+target_compile_definitions(fieldlens_render PUBLIC GL_GLEXT_PROTOTYPES)
+target_link_libraries(fieldlens_render PUBLIC fieldlens_view fieldlens_embedded PkgConfig::IMGUI
+                      OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS} PRIVATE fieldlens_warnings)
+
+# ---- the panels ----
+add_library(fieldlens_ui STATIC
   ui/main_menu.cpp
   ui/timeline_panel.cpp
   ui/inspector_panel.cpp
@@ -75,13 +89,18 @@ add_library(fieldlens_render STATIC
   ui/field_menu.cpp
   ui/model_params_panel.cpp
   ui/heatmap_tooltip.cpp
-  headless/egl_context.cpp
-  headless/headless_renderer.cpp
-  headless/image.cpp
 )
-target_compile_definitions(fieldlens_render PUBLIC GL_GLEXT_PROTOTYPES)
-target_link_libraries(fieldlens_render PUBLIC fieldlens_view fieldlens_embedded PkgConfig::IMGUI
-                      OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS} PRIVATE fieldlens_warnings)
+target_link_libraries(fieldlens_ui PUBLIC fieldlens_render PRIVATE fieldlens_warnings)
+
+# ---- the frame: field + panels + the frame's input; the headless renderer of it ----
+add_library(fieldlens_frame STATIC
+  frame/frame.cpp
+  frame/shown_world.cpp
+  frame/field_mouse.cpp
+  frame/shortcut_keys.cpp
+  headless/headless_renderer.cpp
+)
+target_link_libraries(fieldlens_frame PUBLIC fieldlens_ui PRIVATE fieldlens_warnings)
 
 # ---- the GLFW window ----
 add_library(fieldlens_gui STATIC
@@ -103,14 +122,14 @@ add_library(fieldlens_gui STATIC
   gui/compose_cache.cpp
   gui/shared_buffer_prefault.cpp
 )
-target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json
+target_link_libraries(fieldlens_gui PUBLIC fieldlens_frame fieldlens_monitor glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)
 
 # ---- the executable ----
 file(GLOB FIELDLENS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(fieldlens ${FIELDLENS_CLI_SOURCES})
 target_include_directories(fieldlens PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fieldlens PRIVATE fieldlens_gui fieldlens_render fieldlens_monitor fieldlens_model CLI11::CLI11
+target_link_libraries(fieldlens PRIVATE fieldlens_gui fieldlens_frame fieldlens_monitor fieldlens_model CLI11::CLI11
                       nlohmann_json::nlohmann_json fieldlens_warnings)
 target_compile_definitions(fieldlens PRIVATE FIELDLENS_VERSION="${PROJECT_VERSION}")
 

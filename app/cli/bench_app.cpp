@@ -39,7 +39,7 @@ double frames_median(const view::OverlaySet& overlays, Motion motion) {
   view.show_stamina = true;
   // A show with a clear attack in the middle of the sample (its goal is near the end).
   view.current = source.size() / 2;
-  render::FrameStatus status;
+  view::FrameStatus status;
   status.source_label = "bench";
   const auto next = [&] {
     switch (motion) {
@@ -134,7 +134,7 @@ double frame_playing_partial() {
   if (!decisions.wait_for(source->size(), 60000)) throw std::runtime_error("the decision series did not finish");
   view::ViewState view;
   view.playing = true;
-  render::FrameStatus status;
+  view::FrameStatus status;
   status.source_label = "sample";
   status.decisions = &decisions;
   const auto next = [&] {

@@ -50,7 +50,7 @@ int headless_first_frame(const GuiOptions& options) {
   }
   const view::TimelineSource source(loaded.timeline);
   view::ViewState view;
-  render::FrameStatus status;
+  view::FrameStatus status;
   status.source_label = label;
   const headless::Image image = renderer->render(view, source, status, 3);
   if (!headless::write_png(out.string(), image, error)) {

@@ -111,7 +111,7 @@ int run_scene_render(const RenderOptions& o, view::ViewState view, int width, in
     std::fprintf(stderr, "fieldlens render: no headless OpenGL: %s\n", error.c_str());
     return kExitFailure;
   }
-  render::FrameStatus status;
+  view::FrameStatus status;
   status.source_label = o.scene_path;
   const headless::Image image = renderer->render(view, source, status, 3);
   if (!headless::write_png(o.out, image, error)) {
@@ -196,7 +196,7 @@ int run_render(const RenderOptions& o) {
     return kExitFailure;
   }
   const auto source = std::make_shared<view::TimelineSource>(loaded.timeline);
-  render::FrameStatus status;
+  view::FrameStatus status;
   status.source_label = label;
   // The window's decision strip, with the whole log decided first (~80 ms a game).
   std::unique_ptr<view::DecisionSeries> decisions;

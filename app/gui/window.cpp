@@ -32,7 +32,7 @@
 #include "app/gui/window_present.h"
 #include "app/gui/x_error_handler.h"
 #include "app/headless/image.h"
-#include "app/render/frame_renderer.h"
+#include "app/frame/frame.h"
 #include "app/render/partial_frame.h"
 #include "app/render/field_layers.h"
 #include "app/render/keep_freed_memory.h"
@@ -284,7 +284,7 @@ int run_window(const WindowOptions& options) {
   int exit_code = 0;
   {
 
-    render::FrameRenderer renderer;
+    frame::Frame renderer;
     // Measured under Xvfb/GLX: blitting the cached pitch into the back buffer costs ~1.5-2 ms
     // of CPU a frame more than drawing it (BENCHMARKS.md "App: frames").
     renderer.use_static_field_cache(false);
@@ -304,7 +304,7 @@ int run_window(const WindowOptions& options) {
     view.playing = options.autoplay;
     bool traced_first = false, traced_loaded = false;
     ViewTrace view_trace(options.trace_view);
-    render::FrameStatus status;
+    view::FrameStatus status;
     std::size_t seen_revision = static_cast<std::size_t>(-1);
     // The decision strip's series: one per timeline and d_unit, grown by its own thread.
     std::unique_ptr<view::DecisionSeries> decisions;
@@ -386,7 +386,7 @@ int run_window(const WindowOptions& options) {
       if (frames == 0) trace(options.trace_startup, "ImGui shaders and font atlas");
       input->new_frame();  // in place of ImGui_ImplGlfw_NewFrame()
       ImGui::NewFrame();
-      const render::UiRequests requests = renderer.draw(view, session.source(), status);
+      const view::UiRequests requests = renderer.draw(view, session.source(), status);
       ImGui::Render();
       view_trace.after_frame(view, renderer.field_viewport());
       if (frames == 0) trace(options.trace_startup, "first frame built");
@@ -397,7 +397,7 @@ int run_window(const WindowOptions& options) {
       const std::vector<render::PixelRect> nothing_drawn;
       glViewport(0, 0, fb_w, fb_h);
       const std::vector<render::PixelRect>& drawn =
-          plan.draw ? partial.draw(*ImGui::GetDrawData(), renderer, fb_w, fb_h, plan.full) : nothing_drawn;
+          plan.draw ? partial.draw(*ImGui::GetDrawData(), renderer.field(), fb_w, fb_h, plan.full) : nothing_drawn;
       const bool was_exposed = g_exposed;
       if (plan.draw) g_exposed = false;
       ++frames;

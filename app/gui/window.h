@@ -1,5 +1,5 @@
 #pragma once
-// The GLFW window: the same FrameRenderer as headless, fed by GLFW input; redraws only
+// The GLFW window: the same frame::Frame as headless, fed by GLFW input; redraws only
 // when something changed (events, playback, new live shows).
 #include <string>
 

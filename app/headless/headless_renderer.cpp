@@ -67,7 +67,7 @@ std::unique_ptr<HeadlessRenderer> HeadlessRenderer::create(int width, int height
     error = "ImGui OpenGL3 backend failed to initialise";
     return nullptr;
   }
-  r->renderer_ = std::make_unique<render::FrameRenderer>();
+  r->renderer_ = std::make_unique<frame::Frame>();
   if (previous) ImGui::SetCurrentContext(previous);
   return r;
 }
@@ -91,8 +91,8 @@ ImGuiIO& HeadlessRenderer::io() {
   return ImGui::GetIO();
 }
 
-render::UiRequests HeadlessRenderer::frame(view::ViewState& view, const view::ShowSource& source,
-                                           const render::FrameStatus& status, float dt) {
+view::UiRequests HeadlessRenderer::frame(view::ViewState& view, const view::ShowSource& source,
+                                           const view::FrameStatus& status, float dt) {
   egl_->make_current();
   ImGui::SetCurrentContext(imgui_);
   ImGuiIO& io = ImGui::GetIO();
@@ -100,12 +100,12 @@ render::UiRequests HeadlessRenderer::frame(view::ViewState& view, const view::Sh
   io.DeltaTime = dt > 0 ? dt : 1.0f / 60.0f;
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
-  const render::UiRequests requests = renderer_->draw(view, source, status);
+  const view::UiRequests requests = renderer_->draw(view, source, status);
   ImGui::Render();
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, width_, height_);
   if (partial_on_) {
-    drawn_ = partial_.draw(*ImGui::GetDrawData(), *renderer_, width_, height_, false);
+    drawn_ = partial_.draw(*ImGui::GetDrawData(), renderer_->field(), width_, height_, false);
     return requests;
   }
   renderer_->draw_background(width_, height_);
@@ -115,7 +115,7 @@ render::UiRequests HeadlessRenderer::frame(view::ViewState& view, const view::Sh
 }
 
 Image HeadlessRenderer::render(view::ViewState& view, const view::ShowSource& source,
-                               const render::FrameStatus& status, int frames) {
+                               const view::FrameStatus& status, int frames) {
   for (int i = 0; i < std::max(1, frames); ++i) frame(view, source, status);
   return read_pixels();
 }

@@ -7,7 +7,7 @@
 
 #include "app/headless/egl_context.h"
 #include "app/headless/image.h"
-#include "app/render/frame_renderer.h"
+#include "app/frame/frame.h"
 #include "app/render/partial_frame.h"
 
 struct ImGuiContext;
@@ -23,17 +23,17 @@ class HeadlessRenderer {
   HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
 
   // One frame: NewFrame, input + field + UI, Render into the FBO. Set io() input before.
-  render::UiRequests frame(view::ViewState& view, const view::ShowSource& source,
-                           const render::FrameStatus& status, float dt_seconds = 1.0f / 60.0f);
+  view::UiRequests frame(view::ViewState& view, const view::ShowSource& source,
+                           const view::FrameStatus& status, float dt_seconds = 1.0f / 60.0f);
   // `frames` frames (ImGui's first differs from the later ones), then the pixels.
-  Image render(view::ViewState& view, const view::ShowSource& source, const render::FrameStatus& status,
+  Image render(view::ViewState& view, const view::ShowSource& source, const view::FrameStatus& status,
                int frames = 3);
   Image read_pixels() const;
   // Waits until the GPU (llvmpipe) has drawn everything: for timing a frame.
   void finish() const;
 
   ImGuiIO& io();
-  render::FrameRenderer& renderer() { return *renderer_; }
+  frame::Frame& renderer() { return *renderer_; }
   // Draw each frame over the last one, only where it changed, as the window does (off: whole
   // frames); the rectangles the last frame drew.
   void set_partial_redraw(bool on) {
@@ -48,7 +48,7 @@ class HeadlessRenderer {
   HeadlessRenderer() = default;
   std::unique_ptr<EglContext> egl_;
   ImGuiContext* imgui_ = nullptr;
-  std::unique_ptr<render::FrameRenderer> renderer_;
+  std::unique_ptr<frame::Frame> renderer_;
   render::PartialRedraw partial_;
   bool partial_on_ = false;
   std::vector<render::PixelRect> drawn_;

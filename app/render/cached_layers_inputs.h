@@ -2,7 +2,7 @@
 // Everything the layers under the players (pitch lines, heatmap legend and contours, zones,
 // arcs, gradient, trust) read when they draw. Paused, the static field cache holds their list;
 // when these inputs are the same as the last frame's, so would the list be, and the frame
-// keeps it instead of tessellating it again (FrameRenderer::draw).
+// keeps it instead of tessellating it again (FieldRenderer::draw_layers).
 #include <array>
 #include <optional>
 

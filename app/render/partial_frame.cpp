@@ -4,7 +4,7 @@
 
 #include "backends/imgui_impl_opengl3.h"
 
-#include "app/render/frame_renderer.h"
+#include "app/render/field_renderer.h"
 #include "app/render/gl.h"
 
 namespace fieldlens::render {
@@ -345,7 +345,7 @@ void draw_frame_in_rects(ImDrawData& data, const FieldBackground& background, in
   }
 }
 
-const std::vector<PixelRect>& PartialRedraw::draw(ImDrawData& data, FrameRenderer& renderer, int framebuffer_width,
+const std::vector<PixelRect>& PartialRedraw::draw(ImDrawData& data, FieldRenderer& renderer, int framebuffer_width,
                                                   int framebuffer_height, bool full) {
   std::optional<std::vector<PixelRect>> damage;
   if (enabled_) {

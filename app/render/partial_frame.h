@@ -11,7 +11,7 @@
 
 namespace fieldlens::render {
 
-class FrameRenderer;
+class FieldRenderer;
 
 // Needs the current GL context and ImGui's OpenGL3 backend; `data` is this frame's
 // ImGui::GetDrawData() (its clip rectangles are changed while drawing and restored).
@@ -26,7 +26,7 @@ class PartialRedraw {
   // new), when the renderer used its static field cache (not in the draw data) or when the
   // change is not one the draw data describes. Returns the rectangles drawn (one covering the
   // framebuffer for a full redraw, none when nothing changed).
-  const std::vector<PixelRect>& draw(ImDrawData& data, FrameRenderer& renderer, int framebuffer_width,
+  const std::vector<PixelRect>& draw(ImDrawData& data, FieldRenderer& renderer, int framebuffer_width,
                                      int framebuffer_height, bool full);
   // Only whole frames from now on (the host presents by swapping).
   void set_enabled(bool on) {

@@ -40,7 +40,7 @@ void path_dialog(const char* title, const char* prompt, const char* action, bool
 
 const char* const kFormationNames[] = {"4-4-2", "4-3-3"};  // assets/formations
 
-void open_dialog(view::ViewState& view, render::UiRequests& requests, std::string& path) {
+void open_dialog(view::ViewState& view, view::UiRequests& requests, std::string& path) {
   if (!view.show_open_dialog) return;
   ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
   ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x / 2, 120), ImGuiCond_Appearing, ImVec2(0.5f, 0));
@@ -65,7 +65,7 @@ void open_dialog(view::ViewState& view, render::UiRequests& requests, std::strin
 
 }  // namespace
 
-float main_menu(view::ViewState& view, const render::FrameStatus& status, render::UiRequests& requests,
+float main_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests,
                 std::string& open_path_buffer, std::string& scene_path_buffer) {
   float height = 0;
   if (ImGui::BeginMainMenuBar()) {

@@ -4,7 +4,9 @@
 #include <optional>
 #include <vector>
 
-#include "app/render/frame_renderer.h"
+#include "app/render/heatmap_inputs.h"
+#include "app/view/field_transform.h"
+#include "app/view/frame_status.h"
 #include "app/view/show_source.h"
 #include "app/view/view_state.h"
 #include "model/player_type.h"
@@ -13,7 +15,7 @@
 namespace fieldlens::ui {
 
 // The main menu bar; returns its height in pixels.
-float main_menu(view::ViewState& view, const render::FrameStatus& status, render::UiRequests& requests,
+float main_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests,
                 std::string& open_path_buffer, std::string& scene_path_buffer);
 // The timeline strip at the bottom: play/pause, speed, scrubber with goal and play-mode
 // marks and, when the host computes status.decisions, the decision strip under it
@@ -29,7 +31,7 @@ struct ScrubberRect {
   StripRect strip;  // zero size when the strip is not shown
 };
 ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& source,
-                     const std::vector<view::TimelineMark>& marks, const render::FrameStatus& status);
+                     const std::vector<view::TimelineMark>& marks, const view::FrameStatus& status);
 // The selected player of `world` (the edited world), with the model's numbers for it.
 void inspector_panel(view::ViewState& view, const model::WorldState& world,
                      const model::FieldGeometry& field, const model::PlayerTypes& types);
@@ -43,6 +45,7 @@ struct FieldMenuTarget {
   std::optional<model::PlayerRef> player;  // under the click
 };
 void field_menu(view::ViewState& view, const model::WorldState& world, const FieldMenuTarget& target);
+// F1: every row of the shortcut table (app/view/shortcuts.h).
 void help_panel(view::ViewState& view);
 // The model's parameters and the overlays' options (View > Model parameters): every overlay
 // follows the values at once.
@@ -51,11 +54,5 @@ void model_params_panel(view::ViewState& view);
 // xi, from the model at that exact point (not read back from the texture).
 void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTransform& transform,
                      const view::Viewport& field_viewport, bool dragging);
-// Shortcut list (shown by the help window, and in README).
-struct Shortcut {
-  const char* keys;
-  const char* action;
-};
-const std::vector<Shortcut>& shortcuts();
 
 }  // namespace fieldlens::ui

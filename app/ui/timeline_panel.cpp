@@ -100,7 +100,7 @@ StripRect decision_strip(view::ViewState& view, const view::ShowSource& source, 
 }  // namespace
 
 ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& source,
-                     const std::vector<view::TimelineMark>& marks, const render::FrameStatus& status) {
+                     const std::vector<view::TimelineMark>& marks, const view::FrameStatus& status) {
   const ImGuiIO& io = ImGui::GetIO();
   const std::size_t size = source.size();
   ScrubberRect rect;

@@ -1,6 +1,7 @@
 # Tests of app/: view logic without pixels, and headless (EGL surfaceless) frames.
-add_executable(app_view_tests field_transform_test.cpp playback_test.cpp timeline_marks_test.cpp)
+add_executable(app_view_tests field_transform_test.cpp playback_test.cpp timeline_marks_test.cpp shortcuts_test.cpp)
 target_link_libraries(app_view_tests PRIVATE fieldlens_view GTest::gtest_main fieldlens_warnings)
+target_compile_definitions(app_view_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(app_view_tests DISCOVERY_MODE PRE_TEST)
 
 # The decision strip's series (off the UI thread) against decide_all, and its columns.
@@ -13,7 +14,7 @@ gtest_discover_tests(app_decision_series_tests DISCOVERY_MODE PRE_TEST)
 add_executable(app_render_tests headless_ui_test.cpp heatmap_gpu_test.cpp screenshot_test.cpp static_field_cache_test.cpp
                timeline_source_test.cpp overlay_geometry_test.cpp overlay_panel_test.cpp partial_redraw_test.cpp
                player_marks_test.cpp heatmap_contour_paths_test.cpp)
-target_link_libraries(app_render_tests PRIVATE fieldlens_render GTest::gtest_main fieldlens_warnings)
+target_link_libraries(app_render_tests PRIVATE fieldlens_frame GTest::gtest_main fieldlens_warnings)
 target_compile_definitions(app_render_tests PRIVATE
   FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
   FIELDLENS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
@@ -29,7 +30,7 @@ gtest_discover_tests(app_gui_tests DISCOVERY_MODE PRE_TEST)
 
 # The CLI as a user runs it (spawns the fieldlens binary).
 add_executable(app_cli_tests render_command_test.cpp)
-target_link_libraries(app_cli_tests PRIVATE fieldlens_render GTest::gtest_main fieldlens_warnings)
+target_link_libraries(app_cli_tests PRIVATE fieldlens_frame GTest::gtest_main fieldlens_warnings)
 add_dependencies(app_cli_tests fieldlens)
 target_compile_definitions(app_cli_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
                            FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
@@ -63,10 +64,10 @@ gtest_discover_tests(app_decide_fixture_tests DISCOVERY_MODE PRE_TEST)
 
 # What-if in the GUI: drags / wheel / Esc / undo over the timeline, headless; inspector numbers.
 add_executable(app_what_if_tests test_what_if.cpp)
-target_link_libraries(app_what_if_tests PRIVATE fieldlens_render fieldlens_scene GTest::gtest_main fieldlens_warnings)
+target_link_libraries(app_what_if_tests PRIVATE fieldlens_frame fieldlens_scene GTest::gtest_main fieldlens_warnings)
 gtest_discover_tests(app_what_if_tests DISCOVERY_MODE PRE_TEST)
 add_executable(app_what_if_cli_tests test_what_if_render.cpp)
-target_link_libraries(app_what_if_cli_tests PRIVATE fieldlens_render fieldlens_scene GTest::gtest_main fieldlens_warnings)
+target_link_libraries(app_what_if_cli_tests PRIVATE fieldlens_frame fieldlens_scene GTest::gtest_main fieldlens_warnings)
 add_dependencies(app_what_if_cli_tests fieldlens)
 target_compile_definitions(app_what_if_cli_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
                            FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -64,7 +64,7 @@ class HeadlessUi : public ::testing::Test {
   std::unique_ptr<view::WorldListSource> source_;
   std::unique_ptr<headless::HeadlessRenderer> renderer_;
   view::ViewState view_;
-  render::FrameStatus status_;
+  view::FrameStatus status_;
 };
 
 TEST_F(HeadlessUi, ClickingAPlayerSelectsItAndClickingGrassUnselects) {

@@ -55,11 +55,11 @@ class OverlayPanel : public ::testing::Test {
   std::unique_ptr<view::WorldListSource> source_;
   std::unique_ptr<headless::HeadlessRenderer> renderer_;
   view::ViewState view_;
-  render::FrameStatus status_;
+  view::FrameStatus status_;
 };
 
 TEST_F(OverlayPanel, UntickingTheTriangleRuleRedrawsTheHeatmapWithoutIt) {
-  const render::FrameRenderer& frame = renderer_->renderer();
+  const frame::Frame& frame = renderer_->renderer();
   ASSERT_TRUE(frame.last_heatmap_inputs());
   ASSERT_TRUE(frame.last_heatmap_inputs()->count_triangle);
   const int renders = frame.heatmap()->render_count();

@@ -202,7 +202,7 @@ class PartialRedraw : public ::testing::Test {
   const monitor::LoadResult sample = view::load_sample();
   const std::shared_ptr<view::TimelineSource> shared_source = std::make_shared<view::TimelineSource>(sample.timeline);
   const view::TimelineSource& source = *shared_source;
-  render::FrameStatus status;
+  view::FrameStatus status;
 };
 
 // The window's case: the sample played show by show (players, ball, scoreboard, timeline

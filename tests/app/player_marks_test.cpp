@@ -63,7 +63,7 @@ class PlayerMarks : public ::testing::Test {
   monitor::LoadResult sample_;
   std::unique_ptr<view::TimelineSource> source_;
   view::ViewState view_;
-  render::FrameStatus status_;
+  view::FrameStatus status_;
 };
 
 TEST_F(PlayerMarks, OffsideLinesRunDownThePitchAtTheModelsX) {

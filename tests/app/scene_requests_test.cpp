@@ -94,7 +94,7 @@ TEST_F(SceneFiles, TheLoadedSceneRendersAsRenderSceneAndAsBeforeSaving) {
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(640, 400, error);
   if (!renderer) GTEST_SKIP() << "no headless EGL here: " << error;
-  const render::FrameStatus status;
+  const view::FrameStatus status;
   view::ViewState before = view_;
   // What the GUI showed: the log's show 100 with the edits (the show as the only one, so
   // the timeline bar reads the same: a scene is one show).

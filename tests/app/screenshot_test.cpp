@@ -59,7 +59,7 @@ void render_shots(const std::shared_ptr<monitor::Timeline>& timeline, const std:
   auto renderer = headless::HeadlessRenderer::create(kWidth, kHeight, error);
   if (!renderer) GTEST_SKIP() << "no headless EGL here: " << error;
   const view::TimelineSource source(timeline);
-  render::FrameStatus status;
+  view::FrameStatus status;
   status.source_label = "golden";
   for (const Shot& shot : shots) {
     SCOPED_TRACE(shot.name);
@@ -99,7 +99,7 @@ TEST(Screenshot, EachOverlayAloneAndAllTogether) {
   auto renderer = headless::HeadlessRenderer::create(kWidth, kHeight, error);
   if (!renderer) GTEST_SKIP() << "no headless EGL here: " << error;
   const view::TimelineSource source(sample.timeline);
-  render::FrameStatus status;
+  view::FrameStatus status;
   status.source_label = "golden";
   const auto index = sample.timeline->index_of(1135);
   ASSERT_TRUE(index);

@@ -44,7 +44,7 @@ class StaticFieldCache : public ::testing::Test {
   std::unique_ptr<headless::HeadlessRenderer> cached, direct;
   const monitor::LoadResult sample = view::load_sample();
   const view::TimelineSource source{sample.timeline};
-  render::FrameStatus status;
+  view::FrameStatus status;
 };
 
 TEST_F(StaticFieldCache, SamePixelsAsDrawingThePitchEachFrameAndRedrawnOnlyWhenThePitchChanges) {

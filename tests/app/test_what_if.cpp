@@ -93,7 +93,7 @@ class WhatIfUi : public ::testing::Test {
   std::unique_ptr<view::WorldListSource> source_;
   std::unique_ptr<headless::HeadlessRenderer> renderer_;
   view::ViewState view_;
-  render::FrameStatus status_;
+  view::FrameStatus status_;
   const model::WorldState recorded_ = testing::attack_scene(102);
 };
 

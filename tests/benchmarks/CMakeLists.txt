@@ -10,7 +10,7 @@ target_link_libraries(monitor_live_benchmark PRIVATE fieldlens_loopback_server b
                       fieldlens_warnings)
 
 add_executable(app_frame_benchmark app_frame_benchmark.cpp)
-target_link_libraries(app_frame_benchmark PRIVATE fieldlens_render benchmark::benchmark fieldlens_warnings)
+target_link_libraries(app_frame_benchmark PRIVATE fieldlens_frame benchmark::benchmark fieldlens_warnings)
 
 add_executable(monitor_load_benchmark monitor_load_benchmark.cpp)
 target_link_libraries(monitor_load_benchmark PRIVATE fieldlens_monitor benchmark::benchmark ZLIB::ZLIB

@@ -31,7 +31,7 @@ void frame(benchmark::State& state, bool ui, bool heatmap, bool playing = false)
   view.show_ui = ui;
   view.overlays.set(fieldlens::view::Overlay::Heatmap, heatmap);
   view.playing = playing;  // the heatmap drops to its 0.2 m grid while playing
-  fieldlens::render::FrameStatus status;
+  fieldlens::view::FrameStatus status;
   for (int i = 0; i < 5; ++i) renderer->frame(view, source, status);
   const double cpu0 = process_cpu_seconds();
   for (auto _ : state) {

@@ -1,0 +1,85 @@
+#include "app/frame/frame.h"
+
+#include <algorithm>
+
+#include "imgui.h"
+
+#include "app/frame/shortcut_keys.h"
+#include "app/ui/panels.h"
+#include "app/view/picking.h"
+
+namespace fieldlens::frame {
+
+view::UiRequests Frame::draw(view::ViewState& view, const view::ShowSource& source, const view::FrameStatus& status) {
+  const view::ViewState before = view;
+  view::UiRequests requests;
+  const model::FieldGeometry field = source.geometry();
+  const model::PlayerTypes types = source.player_types();
+  const std::size_t size = source.size();
+  if (status.live && view.follow_live && size > 0) view.current = size - 1;
+  if (size > 0) view.current = std::min(view.current, size - 1);
+
+  lay_out(view, status, requests);
+  handle_input(view, source, requests, field);
+  // Before anything reads the parameters, so an edit shows in the frame that made it.
+  if (view.show_ui && view.show_model_panel) ui::model_params_panel(view);
+  field_.draw({shown_.world(), shown_.recorded(), field, types, view, field_viewport_, status.live_status, size > 0});
+  draw_panels(view, source, status, field, types);
+
+  view_changed_ = view.current != before.current || !(view.camera == before.camera) ||
+                  view.selected != before.selected || !(view.overlays == before.overlays) ||
+                  view.show_ui != before.show_ui || view.playing != before.playing ||
+                  view.show_stamina != before.show_stamina || view.speed_step != before.speed_step ||
+                  view.show_help != before.show_help || view.show_player_types != before.show_player_types ||
+                  view.show_inspector != before.show_inspector ||
+                  view.show_decision_strip != before.show_decision_strip ||
+                  view.what_if.revision() != before.what_if.revision() || view.d_unit != before.d_unit ||
+                  !(view.params == before.params) || !(view.overlay_options == before.overlay_options) ||
+                  view.show_model_panel != before.show_model_panel ||
+                  view.show_view_cones != before.show_view_cones ||
+                  view.show_offside_lines != before.show_offside_lines;
+  return requests;
+}
+
+// The menu bar on top, the timeline (and the decision strip) at the bottom, the field between.
+void Frame::lay_out(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests) {
+  const ImGuiIO& io = ImGui::GetIO();
+  float top = 0, bottom = 0;
+  if (view.show_ui) top = ui::main_menu(view, status, requests, open_path_buffer_, scene_path_buffer_);
+  const bool strip = view.show_ui && view.show_decision_strip && status.decisions;
+  if (view.show_ui) bottom = ui::kTimelineHeight + (strip ? ui::kDecisionStripHeight : 0.0f);
+  field_viewport_ = view::Viewport{{0.0, top}, {io.DisplaySize.x, std::max(1.0f, io.DisplaySize.y - top - bottom)}};
+}
+
+void Frame::handle_input(view::ViewState& view, const view::ShowSource& source, view::UiRequests& requests,
+                         const model::FieldGeometry& field) {
+  view::ShortcutContext keys{view, source, requests, field_viewport_, shown_.world()};
+  handle_shortcut_keys(keys);
+  shown_.fetch(source, view.current);
+  shown_.apply_what_if(view);
+  mouse_.handle(view, field, field_viewport_, shown_.world());
+  shown_.apply_what_if(view);  // this frame's drag reaches the heatmap, overlays and panels now
+  if (view.auto_select) view.selected = view::nearest_to_ball(shown_.world(), view.auto_select_side);
+}
+
+void Frame::draw_panels(view::ViewState& view, const view::ShowSource& source, const view::FrameStatus& status,
+                        const model::FieldGeometry& field, const model::PlayerTypes& types) {
+  scrubber_rect_ = {};
+  decision_strip_rect_ = {};
+  if (view.show_ui) {
+    const auto marks = source.marks();
+    const ui::ScrubberRect r = ui::timeline_panel(view, source, marks, status);
+    scrubber_rect_ = {r.x, r.y, r.width, r.height};
+    decision_strip_rect_ = {r.strip.x, r.strip.y, r.strip.width, r.strip.height};
+    if (view.show_inspector && view.selected) ui::inspector_panel(view, shown_.world(), field, types);
+    if (view.show_player_types) ui::player_types_panel(view, types);
+    if (view.show_help) ui::help_panel(view);
+    if (const auto& heatmap = field_.last_heatmap_inputs()) {
+      const view::FieldTransform transform(field_viewport_, field, view.camera);
+      ui::heatmap_tooltip(*heatmap, transform, field_viewport_, view.what_if.dragging().has_value());
+    }
+  }
+  ui::field_menu(view, shown_.world(), mouse_.menu_target());
+}
+
+}  // namespace fieldlens::frame

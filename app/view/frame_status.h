@@ -1,0 +1,49 @@
+#pragma once
+// What passes between the host (window, headless) and the frame each frame, in both
+// directions: FrameStatus the host tells the panels about itself, UiRequests what the user
+// asked the host to do (menus, shortcuts). Here, below both, so neither includes the other.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fieldlens::view {
+
+class DecisionSeries;
+
+// What the host (window, headless) tells the UI about itself.
+struct FrameStatus {
+  std::string source_label;        // log path or "sample"
+  std::string live_status;         // "connected to 127.0.0.1:6000, 2 ms" / "waiting for server ..."
+  bool live = false;               // a live connection is the source
+  bool server_offer = false;       // a server answered the probe: offer to connect
+  bool recording = false;
+  std::vector<std::string> recent_files;
+  // The ball holder's decision per show of the source, for the strip under the scrubber
+  // (none: no strip). Computed by the host off the UI thread; read here only.
+  const DecisionSeries* decisions = nullptr;
+  std::string server_reply;  // the last apply report or server reply, for the menu bar
+};
+
+// What the user asked the host to do this frame (menus, shortcuts).
+struct UiRequests {
+  std::optional<std::string> open_path;
+  std::optional<std::string> save_screenshot;  // PNG path
+  std::optional<std::array<std::string, 2>> open_sandbox;  // formation names, left and right
+  std::optional<std::string> open_scene;  // a what-if scene file (JSON)
+  std::optional<std::string> save_scene;  // the shown show + edits as a scene file
+  bool connect = false;
+  bool disconnect = false;
+  bool kick_off = false;
+  bool drop_ball = false;
+  bool apply_what_if = false;  // send the what-if edits to the live server
+  bool toggle_record = false;
+  bool toggle_full_screen = false;  // F11
+  bool quit = false;
+  bool any() const {
+    return open_path || save_screenshot || open_sandbox || open_scene || save_scene || connect ||
+           disconnect || kick_off || drop_ball || apply_what_if || toggle_record || toggle_full_screen || quit;
+  }
+};
+
+}  // namespace fieldlens::view
