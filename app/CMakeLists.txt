@@ -121,6 +121,7 @@ add_library(fieldlens_gui STATIC
   gui/driver_preload.cpp
   gui/compose_cache.cpp
   gui/shared_buffer_prefault.cpp
+  gui/launch_tuning.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_frame fieldlens_monitor glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)

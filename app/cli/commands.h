@@ -7,6 +7,9 @@
 namespace CLI {
 class App;
 }
+namespace fieldlens::gui {
+struct LaunchTuning;
+}
 
 namespace fieldlens::cli {
 
@@ -31,6 +34,6 @@ struct GuiOptions {
   bool connect = false;
   int monitor_version = 5;   // (dispinit version N) for --connect: 1, 2 binary, 3..5 text
 };
-int run_gui(const GuiOptions& options);
+int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning);
 
 }  // namespace fieldlens::cli

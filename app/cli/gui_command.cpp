@@ -1,15 +1,12 @@
 // `fieldlens` with no subcommand: the window; with no display, one headless frame instead.
-// Measurement hooks (environment): FIELDLENS_EXIT_AFTER_FRAMES=N, FIELDLENS_SCREENSHOT_AT_EXIT=PNG,
-// FIELDLENS_AUTOPLAY=1, FIELDLENS_TRACE_STARTUP=1,
-// FIELDLENS_EXIT_WHEN_LOADED=1 (see BENCHMARKS.md "App: frames"), FIELDLENS_GLFW_CONTEXT=1
-// (GLFW's own GLX context instead of app/gui/glx_context's, BENCHMARKS.md "App: launch"),
-// FIELDLENS_NO_DRIVER_PRELOAD=1 (Mesa loads inside the first glX call, app/gui/driver_preload.h),
-// FIELDLENS_NO_SHM_PREFAULT=1 (the first frame faults its back buffer in, app/gui/shared_buffer_prefault.h).
+// The window's tunings and measurement hooks come from the environment through
+// app/gui/launch_tuning.h, read once in main.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
 #include "app/cli/commands.h"
+#include "app/gui/launch_tuning.h"
 #include "app/gui/window.h"
 #include "app/headless/headless_renderer.h"
 #include "app/view/game_loading.h"
@@ -64,7 +61,7 @@ int headless_first_frame(const GuiOptions& options) {
 
 }  // namespace
 
-int run_gui(const GuiOptions& options) {
+int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning) {
   if (!options.log_path.empty() && !std::filesystem::exists(options.log_path)) {
     std::fprintf(stderr, "fieldlens: no such log: %s\n", options.log_path.c_str());
     return kExitBadUsage;
@@ -74,12 +71,7 @@ int run_gui(const GuiOptions& options) {
   window.log_path = options.log_path;
   if (options.connect) window.connect_host = options.connect_host;
   window.monitor_version = options.monitor_version;
-  if (const char* frames = std::getenv("FIELDLENS_EXIT_AFTER_FRAMES")) window.exit_after_frames = std::atoi(frames);
-  if (const char* shot = std::getenv("FIELDLENS_SCREENSHOT_AT_EXIT")) window.screenshot_at_exit = shot;
-  window.autoplay = std::getenv("FIELDLENS_AUTOPLAY") != nullptr;
-  window.trace_startup = std::getenv("FIELDLENS_TRACE_STARTUP") != nullptr;
-  window.exit_when_loaded = std::getenv("FIELDLENS_EXIT_WHEN_LOADED") != nullptr;
-  window.trace_view = std::getenv("FIELDLENS_TRACE_VIEW") != nullptr;
+  window.tuning = tuning;
   const int rc = gui::run_window(window);
   if (rc != 0) std::fprintf(stderr, "fieldlens: could not open a window; try `fieldlens render --sample --cycle 1100 --out f.png`\n");
   return rc == 0 ? kExitOk : kExitFailure;

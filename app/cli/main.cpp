@@ -4,9 +4,13 @@
 
 #include "app/cli/commands.h"
 #include "app/gui/huge_pages.h"
+#include "app/gui/launch_tuning.h"
 
 int main(int argc, char** argv) {
   using namespace fieldlens::cli;
+  // Read once; the window and every command see only this (app/gui/launch_tuning.h).
+  const fieldlens::gui::LaunchTuning tuning = fieldlens::gui::launch_tuning_from_environment();
+  fieldlens::gui::apply_process_tuning(tuning);
   CLI::App root{"fieldlens: visual debugger and field analyser for RoboCup Soccer Simulation 2D"};
   root.require_subcommand(0, 1);
   root.fallthrough(false);
@@ -37,8 +41,8 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadUsage;
   }
   if (run) return run();
-  fieldlens::gui::restart_with_huge_pages(argv);  // the window's launch: returns when done once
+  if (tuning.huge_pages) fieldlens::gui::restart_with_huge_pages(argv);  // the window's launch: returns when done once
   gui.connect = root.count("--connect") > 0;
   if (gui.connect && gui.connect_host.empty()) gui.connect_host = "127.0.0.1:6000";
-  return run_gui(gui);
+  return run_gui(gui, tuning);
 }

@@ -48,9 +48,8 @@ bool is_loaded(const char* soname) {
 
 }  // namespace
 
-DriverPreload::DriverPreload() {
-  const char* off = std::getenv("FIELDLENS_NO_DRIVER_PRELOAD");
-  if (off && *off == '1') return;
+DriverPreload::DriverPreload(bool start) {
+  if (!start) return;
   thread_ = std::thread([this] { run(); });
 }
 

@@ -36,8 +36,8 @@ std::string dri_dir_beside(std::string_view vendor_library_path);
 
 class DriverPreload {
  public:
-  // Starts the thread, unless FIELDLENS_NO_DRIVER_PRELOAD=1.
-  DriverPreload();
+  // Starts the thread when `start` (LaunchTuning::driver_preload).
+  explicit DriverPreload(bool start = true);
   ~DriverPreload();  // waits for the thread (which does not start loading if it has not yet)
   DriverPreload(const DriverPreload&) = delete;
   DriverPreload& operator=(const DriverPreload&) = delete;

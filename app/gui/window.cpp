@@ -35,7 +35,6 @@
 #include "app/frame/frame.h"
 #include "app/render/partial_frame.h"
 #include "app/render/field_layers.h"
-#include "app/render/keep_freed_memory.h"
 #include "app/render/gl.h"
 #include "app/view/decision_series.h"
 #include "app/view/playback.h"
@@ -146,11 +145,9 @@ headless::Image read_back_buffer(int w, int h) {
 
 int run_window(const WindowOptions& options) {
   glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "fieldlens: GLFW 0x%x: %s\n", code, text); });
-  trace(options.trace_startup, "run_window");
-  // Before any thread starts: the loader's timeline chunks and Mesa's buffers come from the
-  // heaps (app/render/keep_freed_memory.h), ~3,000 page faults fewer at launch.
-  render::keep_freed_memory();
-  DriverPreload driver_preload;  // Mesa and LLVM load on their own thread (app/gui/driver_preload.h)
+  trace(options.tuning.trace_startup, "run_window");
+  const LaunchTuning& tuning = options.tuning;  // malloc's settings: main applied them before any thread
+  DriverPreload driver_preload(tuning.driver_preload);  // Mesa and LLVM load on their own thread
   std::string warning;
   const auto settings_file = settings_path();
   Settings settings = load_settings(settings_file, &warning);
@@ -160,7 +157,7 @@ int run_window(const WindowOptions& options) {
   // (together ~250 ms of this thread's CPU: libGL/LLVM loading, the GLX context, shaders).
   GameSession session;
   const auto waker = std::make_shared<LoopWaker>();
-  session.on_loaded([waker, trace_startup = options.trace_startup] {
+  session.on_loaded([waker, trace_startup = options.tuning.trace_startup] {
     trace(trace_startup, "log loaded", "loader thread");
     waker->wake();
   });
@@ -182,17 +179,17 @@ int run_window(const WindowOptions& options) {
   } else {
     session.open_sample();
   }
-  trace(options.trace_startup, "log loader started");
+  trace(options.tuning.trace_startup, "log loader started");
   // llvmpipe rasterises on this thread instead of handing each frame to its worker threads
   // (read when the GL context is made; a user's own LP_NUM_THREADS wins): the window's
   // playing frames are small, and the hand-offs cost more CPU than they share out
   // (BENCHMARKS.md "App: window CPU, ImGui's X round trips and llvmpipe's threads").
-  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
-  use_compose_cache();  // glfwInit's X input method reads the compiled Compose table from it
+  if (tuning.llvmpipe_one_thread) setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+  if (tuning.compose_cache) use_compose_cache();  // glfwInit's X input method reads the compiled Compose table
   if (!glfwInit()) return 1;
   driver_preload.glfw_ready();
   waker->arm(true);
-  trace(options.trace_startup, "glfwInit");
+  trace(options.tuning.trace_startup, "glfwInit");
   std::optional<ServerProbe> probe;
   if (options.probe_server && options.connect_host.empty()) probe.emplace();
 
@@ -208,7 +205,7 @@ int run_window(const WindowOptions& options) {
     int width = 0, height = 0;
     io.Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);  // baked here, uploaded by the GL backend
   }
-  trace(options.trace_startup, "ImGui context and font atlas");
+  trace(options.tuning.trace_startup, "ImGui context and font atlas");
 
   // The window's input: our callbacks first (the ImGui backend chains to them); size, focus,
   // cursor and mouse buttons kept by GlfwInput for the frames (no X round trips). Bound before
@@ -232,20 +229,20 @@ int run_window(const WindowOptions& options) {
   };
 
   // The GL context: our own GLX one on a window made without (app/gui/glx_context.h: 50-80 ms
-  // less of this thread's CPU), else GLFW's. FIELDLENS_GLFW_CONTEXT=1 asks for GLFW's.
+  // less of this thread's CPU), else GLFW's (LaunchTuning::own_glx_context off asks for GLFW's).
   std::unique_ptr<GlxContext> glx;
   GLFWwindow* window = nullptr;
-  if (const char* glfw_context = std::getenv("FIELDLENS_GLFW_CONTEXT"); !(glfw_context && *glfw_context == '1')) {
+  if (tuning.own_glx_context) {
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     window = glfwCreateWindow(settings.window_width, settings.window_height, "fieldlens", nullptr, nullptr);
     glfwDefaultWindowHints();
     if (window) bind_input(window);
-    trace(options.trace_startup, "glfwCreateWindow and its input");
+    trace(options.tuning.trace_startup, "glfwCreateWindow and its input");
     driver_preload.wait();
-    trace(options.trace_startup, "Mesa driver loaded");
+    trace(options.tuning.trace_startup, "Mesa driver loaded");
     if (window) glx = GlxContext::create(window, error);
     if (window && !glx) {
-      if (options.trace_startup) std::fprintf(stderr, "startup: %s; GLFW makes the context\n", error.c_str());
+      if (options.tuning.trace_startup) std::fprintf(stderr, "startup: %s; GLFW makes the context\n", error.c_str());
       unbind_input();
       glfwDestroyWindow(window);
       window = nullptr;
@@ -260,7 +257,7 @@ int run_window(const WindowOptions& options) {
     window = glfwCreateWindow(settings.window_width, settings.window_height, "fieldlens", nullptr, nullptr);
     if (window) bind_input(window);
   }
-  trace(options.trace_startup, glx ? "GLX context" : "glfwCreateWindow with its context");
+  trace(options.tuning.trace_startup, glx ? "GLX context" : "glfwCreateWindow with its context");
   if (!window) {
     ImGui::DestroyContext();
     waker->arm(false);
@@ -274,12 +271,12 @@ int run_window(const WindowOptions& options) {
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
   }
-  trace(options.trace_startup, "context made current");
+  trace(options.tuning.trace_startup, "context made current");
   std::optional<SharedBufferPrefault> prefault;
-  if (glx && !std::getenv("FIELDLENS_NO_SHM_PREFAULT")) prefault.emplace();  // the back buffer's pages, meanwhile
-  if (options.trace_startup) std::fprintf(stderr, "startup: window and GL context at %.0f ms\n", ms_since_process_start());
+  if (glx && tuning.shm_prefault) prefault.emplace();  // the back buffer's pages, meanwhile
+  if (options.tuning.trace_startup) std::fprintf(stderr, "startup: window and GL context at %.0f ms\n", ms_since_process_start());
   ImGui_ImplOpenGL3_Init("#version 330 core");
-  trace(options.trace_startup, "ImGui init");
+  trace(options.tuning.trace_startup, "ImGui init");
 
   int exit_code = 0;
   {
@@ -289,9 +286,8 @@ int run_window(const WindowOptions& options) {
     // of CPU a frame more than drawing it (BENCHMARKS.md "App: frames").
     renderer.use_static_field_cache(false);
     // Redraw and present only what changed (BENCHMARKS.md "App: window CPU, redraw only what
-    // changed"); FIELDLENS_FULL_REDRAW=1 swaps whole frames as before.
-    const char* full_redraw_env = std::getenv("FIELDLENS_FULL_REDRAW");
-    WindowPresent present(glx.get(), window, !(full_redraw_env && *full_redraw_env == '1'));
+    // changed"); LaunchTuning::partial_redraw off swaps whole frames as before.
+    WindowPresent present(glx.get(), window, tuning.partial_redraw);
     render::PartialRedraw partial;
     partial.set_enabled(present.partial());
     view::ViewState view;
@@ -301,9 +297,9 @@ int run_window(const WindowOptions& options) {
     view.d_unit = settings.d_unit;
     view.overlay_options = settings.overlay_options;
     view.show_model_panel = settings.show_model_panel;
-    view.playing = options.autoplay;
+    view.playing = options.tuning.autoplay;
     bool traced_first = false, traced_loaded = false;
-    ViewTrace view_trace(options.trace_view);
+    ViewTrace view_trace(options.tuning.trace_view);
     view::FrameStatus status;
     std::size_t seen_revision = static_cast<std::size_t>(-1);
     // The decision strip's series: one per timeline and d_unit, grown by its own thread.
@@ -321,7 +317,7 @@ int run_window(const WindowOptions& options) {
       const bool strip_filling = decisions && decisions->size() < session.source().size();
       if (session.live() || session.loading() || strip_filling || (probe && !probe->done()))
         timeout = std::min(timeout, 0.05);
-      if (settle_frames > 0 || options.exit_after_frames > 0 || input->wants_frame()) timeout = 0;
+      if (settle_frames > 0 || options.tuning.exit_after_frames > 0 || input->wants_frame()) timeout = 0;
       // Again and again: GLFW ends each of its own X error grabs (window changes, full screen,
       // some events) with Xlib's handler, which exits (app/gui/x_error_handler.h).
       catch_x_errors();
@@ -332,7 +328,7 @@ int run_window(const WindowOptions& options) {
       const auto now = std::chrono::steady_clock::now();
       const double dt = std::chrono::duration<double>(now - last).count();
       last = now;
-      bool redraw = g_dirty || settle_frames > 0 || options.exit_after_frames > 0 || input->wants_frame();
+      bool redraw = g_dirty || settle_frames > 0 || options.tuning.exit_after_frames > 0 || input->wants_frame();
       if (view::advance_playback(view, dt, session.source().size())) redraw = true;
       if (session.source().revision() != seen_revision) {
         seen_revision = session.source().revision();
@@ -383,13 +379,13 @@ int run_window(const WindowOptions& options) {
       if (std::string reply = take_reply_line(session); !reply.empty()) status.server_reply = std::move(reply);
 
       ImGui_ImplOpenGL3_NewFrame();
-      if (frames == 0) trace(options.trace_startup, "ImGui shaders and font atlas");
+      if (frames == 0) trace(options.tuning.trace_startup, "ImGui shaders and font atlas");
       input->new_frame();  // in place of ImGui_ImplGlfw_NewFrame()
       ImGui::NewFrame();
       const view::UiRequests requests = renderer.draw(view, session.source(), status);
       ImGui::Render();
       view_trace.after_frame(view, renderer.field_viewport());
-      if (frames == 0) trace(options.trace_startup, "first frame built");
+      if (frames == 0) trace(options.tuning.trace_startup, "first frame built");
       // The framebuffer size as GLFW's callbacks last reported it (no X round trip)
       const int fb_w = input->state().framebuffer_width;
       const int fb_h = input->state().framebuffer_height;
@@ -401,9 +397,9 @@ int run_window(const WindowOptions& options) {
       const bool was_exposed = g_exposed;
       if (plan.draw) g_exposed = false;
       ++frames;
-      const bool last_frame = options.exit_after_frames > 0 && frames >= options.exit_after_frames;
+      const bool last_frame = options.tuning.exit_after_frames > 0 && frames >= options.tuning.exit_after_frames;
       std::optional<std::string> shot = requests.save_screenshot;
-      if (last_frame && !options.screenshot_at_exit.empty()) shot = options.screenshot_at_exit;
+      if (last_frame && !options.tuning.screenshot_at_exit.empty()) shot = options.tuning.screenshot_at_exit;
       if (shot && !plan.draw) {
         std::fprintf(stderr, "fieldlens: no screenshot: the window has no pixels\n");
       } else if (shot) {
@@ -412,17 +408,17 @@ int run_window(const WindowOptions& options) {
         else
           std::fprintf(stderr, "fieldlens: %s\n", error.c_str());
       }
-      if (frames == 1) trace(options.trace_startup, "first frame rendered");
+      if (frames == 1) trace(options.tuning.trace_startup, "first frame rendered");
       present.end_frame(plan, drawn, {fb_w, fb_h});
       if (plan.draw && (plan.new_size || was_exposed)) view_trace.presented(fb_w, fb_h);
-      if (frames == 1) trace(options.trace_startup, "first frame swapped");
-      if (options.trace_startup && !traced_first && session.source().size() > 0) {
+      if (frames == 1) trace(options.tuning.trace_startup, "first frame swapped");
+      if (options.tuning.trace_startup && !traced_first && session.source().size() > 0) {
         glFinish();
         traced_first = true;
         std::fprintf(stderr, "startup: first frame with %zu shows on screen at %.0f ms after exec\n",
                      session.source().size(), ms_since_process_start());
       }
-      if (options.trace_startup && drawing_whole_log && !traced_loaded) {
+      if (options.tuning.trace_startup && drawing_whole_log && !traced_loaded) {
         glFinish();
         traced_loaded = true;
         rusage self{};
@@ -432,7 +428,7 @@ int run_window(const WindowOptions& options) {
                      session.source().size(), ms_since_process_start(), cpu_ms);
       }
       if (drawing_whole_log && decisions && decisions->held()) decisions->resume();
-      if (options.exit_when_loaded && drawing_whole_log) glfwSetWindowShouldClose(window, GLFW_TRUE);
+      if (options.tuning.exit_when_loaded && drawing_whole_log) glfwSetWindowShouldClose(window, GLFW_TRUE);
       if (renderer.view_changed() || requests.any()) settle_frames = std::max(settle_frames, 2);
 
       if (requests.open_path) {

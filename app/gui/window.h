@@ -3,6 +3,8 @@
 // when something changed (events, playback, new live shows).
 #include <string>
 
+#include "app/gui/launch_tuning.h"
+
 namespace fieldlens::gui {
 
 struct WindowOptions {
@@ -10,12 +12,11 @@ struct WindowOptions {
   std::string connect_host;  // non-empty: live
   int monitor_version = 5;   // the (dispinit version N) it connects with
   bool probe_server = true;  // offer to connect when a server answers on 127.0.0.1:6000
-  int exit_after_frames = 0; // > 0: quit after that many frames (benchmarks, smoke tests)
-  std::string screenshot_at_exit;  // with exit_after_frames: PNG of the last frame
-  bool autoplay = false;           // start playing (CPU measurements)
-  bool trace_startup = false;      // print when the first frame and the full log are on screen
-  bool exit_when_loaded = false;   // quit after the first frame that shows the whole log (launch benchmark)
-  bool trace_view = false;         // print the field's place, selection and play/pause changes (tests)
+  // The platform tunings and the measurement hooks: exit_after_frames (> 0: quit after that
+  // many frames), screenshot_at_exit (with it: a PNG of the last frame), autoplay, trace_startup
+  // (when the first frame and the full log are on screen), exit_when_loaded (quit after the first
+  // frame that shows the whole log), trace_view (the field's place, selection, play/pause).
+  LaunchTuning tuning;
 };
 
 // 0 on a normal close; 1 when no window could be made (message printed).

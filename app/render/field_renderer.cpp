@@ -4,12 +4,11 @@
 
 #include "app/render/heatmap_contours.h"
 #include "app/render/heatmap_renderer.h"
-#include "app/render/keep_freed_memory.h"
 #include "app/render/static_field_cache.h"
 
 namespace fieldlens::render {
 
-FieldRenderer::FieldRenderer() : layers_(default_layers()) { keep_freed_memory(); }
+FieldRenderer::FieldRenderer() : layers_(default_layers()) {}
 FieldRenderer::~FieldRenderer() = default;
 
 void FieldRenderer::draw(const FieldScene& scene) {
