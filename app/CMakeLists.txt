@@ -48,6 +48,8 @@ add_library(fieldlens_view STATIC
   view/decision_strip.cpp
   view/what_if_apply.cpp
   view/shortcuts.cpp
+  view/formations.cpp
+  view/decision_strip_owner.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded PRIVATE fieldlens_warnings)

@@ -201,8 +201,7 @@ int run_render(const RenderOptions& o) {
   // The window's decision strip, with the whole log decided first (~80 ms a game).
   std::unique_ptr<view::DecisionSeries> decisions;
   if (const auto formations = render::formations_for(view); view.show_ui && formations) {
-    view::SeriesConfig config{*formations, {}};
-    config.params.d_unit = view.d_unit;
+    view::SeriesConfig config{*formations, view::model_params(view)};
     decisions = std::make_unique<view::DecisionSeries>(source, std::move(config));
     decisions->wait_for(source->size(), 600000);
     status.decisions = decisions.get();

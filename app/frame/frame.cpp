@@ -33,7 +33,7 @@ view::UiRequests Frame::draw(view::ViewState& view, const view::ShowSource& sour
                   view.show_help != before.show_help || view.show_player_types != before.show_player_types ||
                   view.show_inspector != before.show_inspector ||
                   view.show_decision_strip != before.show_decision_strip ||
-                  view.what_if.revision() != before.what_if.revision() || view.d_unit != before.d_unit ||
+                  view.what_if.revision() != before.what_if.revision() ||
                   !(view.params == before.params) || !(view.overlay_options == before.overlay_options) ||
                   view.show_model_panel != before.show_model_panel ||
                   view.show_view_cones != before.show_view_cones ||

@@ -36,7 +36,7 @@
 #include "app/render/partial_frame.h"
 #include "app/render/field_layers.h"
 #include "app/render/gl.h"
-#include "app/view/decision_series.h"
+#include "app/view/decision_strip_owner.h"
 #include "app/view/playback.h"
 #include "monitor/monitor_commands.h"
 
@@ -294,7 +294,7 @@ int run_window(const WindowOptions& options) {
     view.show_stamina = settings.show_stamina;
     view.show_inspector = settings.show_inspector;
     view.overlays = settings.overlays;
-    view.d_unit = settings.d_unit;
+    view.params.d_unit = settings.d_unit;
     view.overlay_options = settings.overlay_options;
     view.show_model_panel = settings.show_model_panel;
     view.playing = options.tuning.autoplay;
@@ -302,10 +302,7 @@ int run_window(const WindowOptions& options) {
     ViewTrace view_trace(options.tuning.trace_view);
     view::FrameStatus status;
     std::size_t seen_revision = static_cast<std::size_t>(-1);
-    // The decision strip's series: one per timeline and d_unit, grown by its own thread.
-    std::unique_ptr<view::DecisionSeries> decisions;
-    std::shared_ptr<const monitor::Timeline> decisions_timeline;
-    std::size_t decisions_seen = 0;
+    view::DecisionStripOwner decisions;  // the strip's series, in step with the timeline and the model
     int settle_frames = 3;  // ImGui needs a frame or two after a change to settle
     int frames = 0;
     auto last = std::chrono::steady_clock::now();
@@ -314,7 +311,7 @@ int run_window(const WindowOptions& options) {
       // while live or loading (new shows arrive without events).
       double timeout = 0.5;
       if (const auto next = view::seconds_to_next_show(view)) timeout = *next;
-      const bool strip_filling = decisions && decisions->size() < session.source().size();
+      const bool strip_filling = decisions.filling(session.source().size());
       if (session.live() || session.loading() || strip_filling || (probe && !probe->done()))
         timeout = std::min(timeout, 0.05);
       if (settle_frames > 0 || options.tuning.exit_after_frames > 0 || input->wants_frame()) timeout = 0;
@@ -334,26 +331,8 @@ int run_window(const WindowOptions& options) {
         seen_revision = session.source().revision();
         redraw = true;
       }
-      const auto formations = render::formations_for(view);
-      const auto same_formations = [&] {
-        const auto& f = decisions->config().formations;
-        return f[0].name == (*formations)[0].name && f[1].name == (*formations)[1].name;
-      };
-      if (formations && (!decisions || decisions_timeline != session.shared_timeline() ||
-                         decisions->config().params.d_unit != view.d_unit || !same_formations())) {
-        decisions.reset();  // its thread stops before the next one starts
-        decisions_timeline = session.shared_timeline();
-        view::SeriesConfig config{*formations, {}};
-        config.params.d_unit = view.d_unit;
-        // Held while a log loads: resumed once the whole log is on screen (launch time).
-        decisions = std::make_unique<view::DecisionSeries>(std::make_shared<view::TimelineSource>(decisions_timeline),
-                                                           std::move(config), session.loading());
-        decisions_seen = 0;
-      }
-      if (decisions && decisions->size() != decisions_seen) {  // the strip fills in
-        decisions_seen = decisions->size();
-        redraw = true;
-      }
+      // Held while a log loads: resumed once the whole log is on screen (launch time).
+      if (decisions.update(session.shared_timeline(), view, session.loading())) redraw = true;
       if (probe && !probe->done()) {
         if (probe->poll()) redraw = true;
         status.server_offer = probe->poll();
@@ -375,7 +354,7 @@ int run_window(const WindowOptions& options) {
       status.live_status = live_status;
       status.source_label = session.label();
       status.recent_files = settings.recent_files;
-      status.decisions = decisions.get();
+      status.decisions = decisions.series();
       if (std::string reply = take_reply_line(session); !reply.empty()) status.server_reply = std::move(reply);
 
       ImGui_ImplOpenGL3_NewFrame();
@@ -427,7 +406,7 @@ int run_window(const WindowOptions& options) {
         std::fprintf(stderr, "startup: whole log (%zu shows) loaded and on screen at %.0f ms after exec (process CPU %.0f ms)\n",
                      session.source().size(), ms_since_process_start(), cpu_ms);
       }
-      if (drawing_whole_log && decisions && decisions->held()) decisions->resume();
+      if (drawing_whole_log) decisions.resume();
       if (options.tuning.exit_when_loaded && drawing_whole_log) glfwSetWindowShouldClose(window, GLFW_TRUE);
       if (renderer.view_changed() || requests.any()) settle_frames = std::max(settle_frames, 2);
 
@@ -490,7 +469,7 @@ int run_window(const WindowOptions& options) {
     settings.show_stamina = view.show_stamina;
     settings.show_inspector = view.show_inspector;
     settings.overlays = view.overlays;
-    settings.d_unit = view.d_unit;
+    settings.d_unit = view.params.d_unit;
     settings.overlay_options = view.overlay_options;
     settings.show_model_panel = view.show_model_panel;
     if (!save_settings(settings_file, settings, &error)) std::fprintf(stderr, "fieldlens: %s\n", error.c_str());

@@ -10,6 +10,7 @@
 #include "imgui.h"
 
 #include "app/view/field_transform.h"
+#include "app/view/formations.h"
 #include "app/view/view_state.h"
 #include "model/field_geometry.h"
 #include "model/formation.h"
@@ -57,13 +58,9 @@ ImVec2 to_im(const model::Vec2& v);
 // (a flashing kick ring, the ball's velocity line) then shifts only its own command's triangles,
 // not those of every shape drawn after it in the same command.
 void end_shape(ImDrawList& draw);
-// The formation both sides get in the decisions overlay and the inspector: the first
-// embedded one (assets/formations/); none when no embedded file parses (no decisions then).
-const std::optional<model::Formation>& default_formation();
-// The formations the view's overlays, inspector and decision strip use: the scene's
-// (view.formations) or default_formation() for both; null when neither exists. Points into
-// `view` or a static: valid while view.formations is not reassigned (no copy a frame).
-const std::array<model::Formation, 2>* formations_for(const view::ViewState& view);
+// The formations the layers use (app/view/formations.h, where they are parsed).
+using view::default_formation;
+using view::formations_for;
 // The pitch's grass and margin are not drawn as quads: llvmpipe pays per blended pixel, and
 // two quads covering the view cost as much as the rest of the frame. The host clears the
 // framebuffer with the margin colour and, scissored, the pitch rectangle with the grass

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/embed/embedded_files.h"
 #include "app/render/field_layers.h"
 #include "app/render/heatmap_inputs.h"
 #include "model/evaluation.h"
@@ -13,25 +12,6 @@
 #include "model/world_decisions.h"
 
 namespace fieldlens::render {
-
-const std::optional<model::Formation>& default_formation() {
-  static const std::optional<model::Formation> formation = [] () -> std::optional<model::Formation> {
-    for (const auto& f : embedded::formations()) {
-      auto parsed = model::parse_formation(f.bytes, f.name);
-      if (parsed) return std::move(parsed).value();
-    }
-    return std::nullopt;
-  }();
-  return formation;
-}
-
-const std::array<model::Formation, 2>* formations_for(const view::ViewState& view) {
-  if (view.formations) return &*view.formations;
-  static const std::optional<std::array<model::Formation, 2>> both =
-      default_formation() ? std::optional(std::array<model::Formation, 2>{*default_formation(), *default_formation()})
-                          : std::nullopt;
-  return both ? &*both : nullptr;
-}
 
 std::vector<GradientArrow> gradient_arrows(const model::FieldGeometry& field, model::Side defending, double d_unit,
                                            double spacing) {
@@ -79,7 +59,7 @@ class GradientLayer final : public FieldLayer {
   void draw(const LayerContext& c) const override {
     if (!c.view.overlays[view::Overlay::Gradient]) return;
     const model::Side side = defending_side(c.world, c.view.selected);
-    for (const GradientArrow& a : gradient_arrows(c.field, side, c.view.d_unit, c.view.overlay_options.gradient_spacing))
+    for (const GradientArrow& a : gradient_arrows(c.field, side, c.view.params.d_unit, c.view.overlay_options.gradient_spacing))
       arrow(c.draw, to_im(c.transform.to_screen(a.base)), to_im(c.transform.to_screen(a.tip)),
             IM_COL32(120, 200, 255, static_cast<int>(255 * a.strength)), 1.0f, false);
   }

@@ -3,7 +3,6 @@
 # into the fieldlens executable here; GUI / render code links it where it loads scenes.
 add_library(fieldlens_scene STATIC
   scene_file.cpp
-  embedded_formations.cpp
   scene_from_log.cpp
   scene_view.cpp
 )

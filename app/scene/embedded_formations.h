@@ -1,16 +1,11 @@
 #pragma once
-// The formations compiled in from assets/formations/, by name ("4-4-2", "4-3-3").
-#include <string>
-#include <string_view>
-#include <vector>
-
-#include "model/formation.h"
-#include "model/result.h"
+// The formations compiled in from assets/formations/, by name ("4-4-2", "4-3-3"), as the
+// scene files name them; parsed once in app/view/formations.h.
+#include "app/view/formations.h"
 
 namespace fieldlens::scene {
 
-// Parsed once; an unknown name gives an error listing the known ones.
-model::Result<model::Formation> embedded_formation(std::string_view name);
-std::vector<std::string> embedded_formation_names();
+using view::embedded_formation;
+using view::embedded_formation_names;
 
 }  // namespace fieldlens::scene

@@ -6,7 +6,7 @@ namespace fieldlens::scene {
 
 void show_scene(const Scene& scene, view::ViewState& view) {
   view.what_if.load(scene.what_if);
-  view.d_unit = scene.params.d_unit;
+  view.params.d_unit = scene.params.d_unit;
   view.current = 0;
   view.playing = false;
   view.selected.reset();
@@ -26,7 +26,7 @@ Scene scene_of_view(const view::ViewState& view, const model::WorldState& base, 
   s.field = field;
   s.player_types = types;
   s.what_if = view.what_if.history().current();
-  s.params.d_unit = view.d_unit;
+  s.params.d_unit = view.params.d_unit;
   if (view.formations) {
     s.formation_l = (*view.formations)[0].name;
     s.formation_r = (*view.formations)[1].name;

@@ -8,6 +8,7 @@
 #include "imgui.h"
 
 #include "app/render/field_layers.h"
+#include "app/view/formations.h"
 #include "app/ui/panels.h"
 #include "app/view/what_if_analysis.h"
 #include "model/decision_text.h"
@@ -18,7 +19,7 @@ namespace {
 
 void model_section(const view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
                    const model::PlayerTypes& types, model::PlayerRef player) {
-  const auto a = view::analyse_player(world, field, types, player, view.d_unit, render::formations_for(view));
+  const auto a = view::analyse_player(world, field, types, player, view.params.d_unit, view::formations_for(view));
   if (!a) return;
   const model::ShotEvaluation& s = a->shot;
   ImGui::Text("S %.4f  d %.2f  alpha %.1f deg", s.s, s.d, s.alpha * 180.0 / 3.14159265358979);

@@ -116,10 +116,10 @@ float main_menu(view::ViewState& view, const view::FrameStatus& status, view::Ui
       ImGui::Separator();
       if (ImGui::MenuItem("Fit pitch", "I")) view.camera = view::fit(view.camera);
       if (ImGui::MenuItem("Swap sides", "Ctrl+R", view.camera.swapped)) view.camera = view::swap_sides(view.camera);
-      float d_unit = static_cast<float>(view.d_unit);
+      float d_unit = static_cast<float>(view.params.d_unit);
       ImGui::SetNextItemWidth(120);
       if (ImGui::SliderFloat("d unit (m)", &d_unit, 0.1f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
-        view.d_unit = d_unit;
+        view.params.d_unit = d_unit;
       ImGui::Separator();
       if (ImGui::BeginMenu("What-if")) {
         view::WhatIfEditor& edit = view.what_if;

@@ -52,8 +52,9 @@ void model_section(view::ViewState& view) {
   float threshold = static_cast<float>(p.shoot_threshold);
   if (ImGui::SliderFloat("shoot threshold", &threshold, 0.001f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic))
     p.shoot_threshold = threshold;
-  float d_unit = static_cast<float>(view.d_unit);
-  if (ImGui::SliderFloat("d unit (m)", &d_unit, 0.1f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) view.d_unit = d_unit;
+  float d_unit = static_cast<float>(view.params.d_unit);
+  if (ImGui::SliderFloat("d unit (m)", &d_unit, 0.1f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
+    view.params.d_unit = d_unit;
   // Believe(d) = 1 / d^2 >= threshold  <=>  d <= 1 / sqrt(threshold): edit it as that distance.
   float trust_m = static_cast<float>(1.0 / std::sqrt(p.trust_threshold));
   if (ImGui::SliderFloat("trust distance (m)", &trust_m, 1.0f, 120.0f, "%.1f")) p.trust_threshold = 1.0 / (trust_m * trust_m);
@@ -70,10 +71,7 @@ void model_section(view::ViewState& view) {
       p.kick_override->f = std::min(p.kick_override->f, p.kick_override->f_max);
     }
   }
-  if (ImGui::Button("Model defaults")) {
-    view.params = model::ModelParams{};
-    view.d_unit = model::ModelParams{}.d_unit;
-  }
+  if (ImGui::Button("Model defaults")) view.params = model::ModelParams{};
 }
 
 void overlay_section(view::ViewState& view) {

@@ -11,9 +11,7 @@ std::optional<Overlay> overlay_from_name(std::string_view name) {
 bool overlay_implemented(Overlay overlay) { return overlay != Overlay::Count; }
 
 model::ModelParams model_params(const ViewState& view) {
-  model::ModelParams params = view.params;
-  params.d_unit = view.d_unit;
-  return params;
+  return view.params;
 }
 
 }  // namespace fieldlens::view

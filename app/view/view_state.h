@@ -52,18 +52,17 @@ struct ViewState {
   bool show_open_dialog = false;
   bool show_open_scene_dialog = false;
   bool show_save_scene_dialog = false;
-  double d_unit = 1.0;             // model-spec "d_unit" (metres per unit of d)
   WhatIfEditor what_if;            // edits shown over the current show, never in the timeline
   // The formations of an opened scene or sandbox (by side_index); none: the default for both.
   std::optional<std::array<model::Formation, 2>> formations;
   OverlayOptions overlay_options;  // heatmap field, scale, opacity, contours, arrow spacing
-  model::ModelParams params;       // every overlay's model parameters; d_unit is d_unit above
+  model::ModelParams params;       // every overlay's model parameters (d_unit: metres per unit of d)
   bool show_model_panel = false;
 
   double speed() const { return kSpeeds[static_cast<std::size_t>(speed_step)]; }
 };
 
-// The parameters the overlays, panels and decisions use: `params` with `d_unit`.
+// The parameters the overlays, panels and decisions use.
 model::ModelParams model_params(const ViewState& view);
 
 }  // namespace fieldlens::view

@@ -5,7 +5,7 @@ target_compile_definitions(app_view_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJEC
 gtest_discover_tests(app_view_tests DISCOVERY_MODE PRE_TEST)
 
 # The decision strip's series (off the UI thread) against decide_all, and its columns.
-add_executable(app_decision_series_tests decision_series_test.cpp)
+add_executable(app_decision_series_tests decision_series_test.cpp decision_strip_owner_test.cpp)
 target_link_libraries(app_decision_series_tests PRIVATE fieldlens_view fieldlens_scene GTest::gtest_main
                       fieldlens_warnings)
 target_compile_definitions(app_decision_series_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")

@@ -49,7 +49,7 @@ class SceneFiles : public ::testing::Test {
     session_.open_sample();
     ASSERT_GT(session_.source().size(), 100u);
     view_.current = 100;
-    view_.d_unit = 3;
+    view_.params.d_unit = 3;
     view_.formations = std::array<model::Formation, 2>{scene::embedded_formation("4-3-3").value(),
                                                        scene::embedded_formation("4-4-2").value()};
     view_.selected = model::PlayerRef{model::Side::Left, 7};
@@ -79,7 +79,7 @@ TEST_F(SceneFiles, ASavedSceneLoadsBackWithItsWorldEditsParametersAndSelection) 
   ASSERT_EQ(other.source().size(), 1u);
   EXPECT_EQ(other.source().world(0), recorded);
   EXPECT_EQ(loaded.what_if.layer(), view_.what_if.layer());
-  EXPECT_DOUBLE_EQ(loaded.d_unit, 3);
+  EXPECT_DOUBLE_EQ(loaded.params.d_unit, 3);
   EXPECT_EQ(loaded.selected, view_.selected);
   ASSERT_TRUE(loaded.formations);
   EXPECT_EQ((*loaded.formations)[0].name, "4-3-3");

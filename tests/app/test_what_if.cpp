@@ -81,7 +81,7 @@ class WhatIfUi : public ::testing::Test {
   const model::WorldState& shown() const { return renderer_->renderer().world(); }
   std::optional<render::HeatmapInputs> expected_inputs(const model::WorldState& world) const {
     auto inputs = render::heatmap_inputs(world, source_->geometry(), source_->player_types(), view_.selected,
-                                         view_.d_unit);
+                                         view_.params.d_unit);
     if (inputs) inputs->cell = render::kHeatmapCell;
     return inputs;
   }
@@ -139,7 +139,7 @@ TEST_F(WhatIfUi, DraggingADefenderMovesItInTheLayerAndTheModelFollowsOnTheEdited
   EXPECT_EQ(l9_after->offense->own.interference.in_triangle, l9_before->offense->own.interference.in_triangle + 1);
   EXPECT_LT(l9_after->offense->own.s, l9_before->offense->own.s);
   const auto analysis = view::analyse_player(shown(), source_->geometry(), source_->player_types(), kL9,
-                                             view_.d_unit, render::formations_for(view_));
+                                             view_.params.d_unit, render::formations_for(view_));
   ASSERT_TRUE(analysis);
   EXPECT_EQ(analysis->reason, model::explain(*l9_after));
   EXPECT_DOUBLE_EQ(analysis->shot.s, l9_after->offense->own.s);
