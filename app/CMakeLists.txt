@@ -124,6 +124,12 @@ add_library(fieldlens_gui STATIC
   gui/compose_cache.cpp
   gui/shared_buffer_prefault.cpp
   gui/launch_tuning.cpp
+  gui/launch_trace.cpp
+  gui/window_setup.cpp
+  gui/gl_window.cpp
+  gui/window_loop.cpp
+  gui/request_dispatch.cpp
+  gui/screenshot.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_frame fieldlens_monitor glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)

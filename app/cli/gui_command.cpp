@@ -73,7 +73,8 @@ int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning) {
   window.monitor_version = options.monitor_version;
   window.tuning = tuning;
   const int rc = gui::run_window(window);
-  if (rc != 0) std::fprintf(stderr, "fieldlens: could not open a window; try `fieldlens render --sample --cycle 1100 --out f.png`\n");
+  if (rc == gui::kWindowFailed)
+    std::fprintf(stderr, "fieldlens: could not open a window; try `fieldlens render --sample --cycle 1100 --out f.png`\n");
   return rc == 0 ? kExitOk : kExitFailure;
 }
 

@@ -7,8 +7,7 @@
 
 namespace fieldlens::gui {
 
-GlfwInput::GlfwInput(GLFWwindow* window, Hook on_input, Hook on_resize)
-    : window_(window), on_input_(on_input), on_resize_(on_resize) {
+GlfwInput::GlfwInput(GLFWwindow* window) : window_(window) {
   static_assert(ImGuiMouseCursor_COUNT == 9);
   glfwGetWindowSize(window, &state_.window_width, &state_.window_height);
   glfwGetFramebufferSize(window, &state_.framebuffer_width, &state_.framebuffer_height);
@@ -30,34 +29,33 @@ GlfwInput::GlfwInput(GLFWwindow* window, Hook on_input, Hook on_resize)
     if (GlfwInput* self = of(w)) {
       self->state_.window_width = width;
       self->state_.window_height = height;
-      self->on_resize_(w);
-      self->on_input_(w);
+      mark_exposed(w);
     }
   });
   glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int width, int height) {
     if (GlfwInput* self = of(w)) {
       self->state_.framebuffer_width = width;
       self->state_.framebuffer_height = height;
-      self->on_input_(w);
+      mark_dirty(w);
     }
   });
   glfwSetWindowFocusCallback(window, [](GLFWwindow* w, int focused) {
     if (GlfwInput* self = of(w)) {
       self->state_.focused = focused != 0;
-      self->on_input_(w);
+      mark_dirty(w);
     }
   });
   glfwSetCursorEnterCallback(window, [](GLFWwindow* w, int entered) {
     if (GlfwInput* self = of(w)) {
       self->state_.cursor_inside = entered != 0;
-      self->on_input_(w);
+      mark_dirty(w);
     }
   });
   glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
     if (GlfwInput* self = of(w)) {
       self->state_.cursor_x = x;
       self->state_.cursor_y = y;
-      self->on_input_(w);
+      mark_dirty(w);
     }
   });
   glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
@@ -67,8 +65,12 @@ GlfwInput::GlfwInput(GLFWwindow* window, Hook on_input, Hook on_resize)
       self->state_.held[button] = action == GLFW_PRESS;
       if (action == GLFW_PRESS) self->state_.pressed[button] = true;
     }
-    self->on_input_(w);
+    mark_dirty(w);
   });
+  glfwSetWindowRefreshCallback(window, mark_exposed);
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double) { mark_dirty(w); });
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int, int, int, int) { mark_dirty(w); });
+  glfwSetCharCallback(window, [](GLFWwindow* w, unsigned) { mark_dirty(w); });
 }
 
 GlfwInput::~GlfwInput() {
@@ -78,6 +80,14 @@ GlfwInput::~GlfwInput() {
 }
 
 GlfwInput* GlfwInput::of(GLFWwindow* window) { return static_cast<GlfwInput*>(glfwGetWindowUserPointer(window)); }
+
+void GlfwInput::mark_dirty(GLFWwindow* window) {
+  if (GlfwInput* self = of(window)) self->damage_.dirty = true;
+}
+
+void GlfwInput::mark_exposed(GLFWwindow* window) {
+  if (GlfwInput* self = of(window)) self->damage_ = {true, true};
+}
 
 void GlfwInput::new_frame() {
   release_pending_ = update_io(state_, glfwGetTime(), ImGui::GetIO());

@@ -15,13 +15,18 @@ struct GLFWcursor;
 
 namespace fieldlens::gui {
 
+// What the window's events since the last frame ask for (the loop clears them).
+struct WindowDamage {
+  bool dirty = true;    // any event: draw a frame
+  bool exposed = true;  // a new size or an expose: the content is lost or new, draw and present all of it
+};
+
 class GlfwInput {
  public:
-  using Hook = void (*)(GLFWwindow*);
-  // Installs the window's size, framebuffer-size, focus, cursor and mouse-button callbacks
-  // (and its user pointer); `on_input` is called after each of them, `on_resize` also after a
-  // size change. Asks X once for the starting size, focus and cursor.
-  GlfwInput(GLFWwindow* window, Hook on_input, Hook on_resize);
+  // Installs the window's size, framebuffer-size, focus, cursor, mouse-button, scroll, key,
+  // character and refresh callbacks (and its user pointer); each marks damage(). Asks X once
+  // for the starting size, focus and cursor.
+  explicit GlfwInput(GLFWwindow* window);
   ~GlfwInput();  // before glfwTerminate: it destroys the cursors
   GlfwInput(const GlfwInput&) = delete;
   GlfwInput& operator=(const GlfwInput&) = delete;
@@ -31,15 +36,18 @@ class GlfwInput {
   // A click came and went within the last frame: one more frame shows the release.
   bool wants_frame() const { return release_pending_; }
   const WindowInput& state() const { return state_; }
+  WindowDamage& damage() { return damage_; }
 
  private:
   static GlfwInput* of(GLFWwindow* window);
   void update_cursor_shape();
 
+  static void mark_dirty(GLFWwindow* window);
+  static void mark_exposed(GLFWwindow* window);
+
   GLFWwindow* window_;
-  Hook on_input_;
-  Hook on_resize_;
   WindowInput state_;
+  WindowDamage damage_;
   std::array<GLFWcursor*, 9> cursors_{};  // per ImGuiMouseCursor; null: the arrow
   int cursor_shown_ = -2;                 // the ImGuiMouseCursor set last (-2: none yet)
   bool release_pending_ = false;

@@ -123,6 +123,28 @@ bool save_settings(const std::filesystem::path& path, const Settings& settings, 
   return static_cast<bool>(out);
 }
 
+void apply_settings(const Settings& settings, view::ViewState& view) {
+  view.show_stamina = settings.show_stamina;
+  view.show_inspector = settings.show_inspector;
+  view.overlays = settings.overlays;
+  view.params.d_unit = settings.d_unit;
+  view.overlay_options = settings.overlay_options;
+  view.show_model_panel = settings.show_model_panel;
+}
+
+void remember_view(const view::ViewState& view, int window_width, int window_height, Settings& settings) {
+  if (window_width > 0 && window_height > 0) {
+    settings.window_width = window_width;
+    settings.window_height = window_height;
+  }
+  settings.show_stamina = view.show_stamina;
+  settings.show_inspector = view.show_inspector;
+  settings.overlays = view.overlays;
+  settings.d_unit = view.params.d_unit;
+  settings.overlay_options = view.overlay_options;
+  settings.show_model_panel = view.show_model_panel;
+}
+
 void add_recent(Settings& settings, const std::string& path) {
   auto& r = settings.recent_files;
   r.erase(std::remove(r.begin(), r.end(), path), r.end());

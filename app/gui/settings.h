@@ -29,6 +29,11 @@ Settings load_settings(const std::filesystem::path& path, std::string* warning =
 bool save_settings(const std::filesystem::path& path, const Settings& settings, std::string* error = nullptr);
 void add_recent(Settings& settings, const std::string& path);
 
+// What the view starts with from the settings, and what the settings keep of it when the
+// window closes (with the window's size, unless it is not known: width or height 0).
+void apply_settings(const Settings& settings, view::ViewState& view);
+void remember_view(const view::ViewState& view, int window_width, int window_height, Settings& settings);
+
 std::string settings_to_json(const Settings& settings);
 Settings settings_from_json(const std::string& text, std::string* warning = nullptr);
 

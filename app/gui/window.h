@@ -19,7 +19,10 @@ struct WindowOptions {
   LaunchTuning tuning;
 };
 
-// 0 on a normal close; 1 when no window could be made (message printed).
+inline constexpr int kWindowClosed = 0;      // a normal close
+inline constexpr int kWindowFailed = 1;      // no window could be made (GLFW, the window, its GL context)
+inline constexpr int kWindowHookFailed = 2;  // it ran, but the screenshot at exit could not be written
+
 int run_window(const WindowOptions& options);
 
 }  // namespace fieldlens::gui

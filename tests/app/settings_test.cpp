@@ -74,5 +74,36 @@ TEST(Settings, LivesUnderXdgConfigHomeAndSavesThere) {
   std::filesystem::remove_all(dir);
 }
 
+// What the window starts its view with and keeps of it at close: the same fields both ways,
+// and the window's size only when known.
+TEST(Settings, TheViewStartsFromThemAndTheyKeepTheViewAtClose) {
+  Settings s;
+  s.show_stamina = true;
+  s.show_inspector = false;
+  s.overlays.set(view::Overlay::Zones, true);
+  s.d_unit = 4;
+  s.overlay_options.opacity = 0.3;
+  s.show_model_panel = true;
+  view::ViewState view;
+  apply_settings(s, view);
+  EXPECT_TRUE(view.show_stamina);
+  EXPECT_FALSE(view.show_inspector);
+  EXPECT_TRUE(view.overlays[view::Overlay::Zones]);
+  EXPECT_DOUBLE_EQ(view.params.d_unit, 4);
+  EXPECT_DOUBLE_EQ(view.overlay_options.opacity, 0.3);
+  EXPECT_TRUE(view.show_model_panel);
+
+  Settings kept;
+  remember_view(view, 0, 700, kept);  // size unknown: the settings keep theirs
+  EXPECT_EQ(kept.window_width, Settings{}.window_width);
+  EXPECT_EQ(kept.window_height, Settings{}.window_height);
+  EXPECT_EQ(kept, s);
+  view.params.d_unit = 7;
+  remember_view(view, 1500, 900, kept);
+  EXPECT_EQ(kept.window_width, 1500);
+  EXPECT_EQ(kept.window_height, 900);
+  EXPECT_DOUBLE_EQ(kept.d_unit, 7);
+}
+
 }  // namespace
 }  // namespace fieldlens::gui
