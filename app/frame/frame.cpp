@@ -1,6 +1,7 @@
 #include "app/frame/frame.h"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "imgui.h"
 
@@ -11,7 +12,8 @@
 namespace fieldlens::frame {
 
 view::UiRequests Frame::draw(view::ViewState& view, const view::ShowSource& source, const view::FrameStatus& status) {
-  const view::ViewState before = view;
+  const view::DrawnView before = view;
+  const std::uint64_t what_if_before = view.what_if.revision();
   view::UiRequests requests;
   const model::FieldGeometry field = source.geometry();
   const model::PlayerTypes types = source.player_types();
@@ -26,18 +28,7 @@ view::UiRequests Frame::draw(view::ViewState& view, const view::ShowSource& sour
   field_.draw({shown_.world(), shown_.recorded(), field, types, view, field_viewport_, status.live_status, size > 0});
   draw_panels(view, source, status, field, types);
 
-  view_changed_ = view.current != before.current || !(view.camera == before.camera) ||
-                  view.selected != before.selected || !(view.overlays == before.overlays) ||
-                  view.show_ui != before.show_ui || view.playing != before.playing ||
-                  view.show_stamina != before.show_stamina || view.speed_step != before.speed_step ||
-                  view.show_help != before.show_help || view.show_player_types != before.show_player_types ||
-                  view.show_inspector != before.show_inspector ||
-                  view.show_decision_strip != before.show_decision_strip ||
-                  view.what_if.revision() != before.what_if.revision() ||
-                  !(view.params == before.params) || !(view.overlay_options == before.overlay_options) ||
-                  view.show_model_panel != before.show_model_panel ||
-                  view.show_view_cones != before.show_view_cones ||
-                  view.show_offside_lines != before.show_offside_lines;
+  view_changed_ = !(static_cast<const view::DrawnView&>(view) == before) || view.what_if.revision() != what_if_before;
   return requests;
 }
 

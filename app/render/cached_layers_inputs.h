@@ -27,7 +27,7 @@ struct CachedLayersInputs {
   view::OverlaySet overlays;
   view::OverlayOptions overlay_options;
   model::ModelParams params;  // with the view's d_unit
-  std::optional<std::array<model::Formation, 2>> formations;  // formations_for(view), none without
+  std::optional<view::FormationPair> formations;  // formations_for(view), none without
   std::optional<HeatmapInputs> heatmap;
   // ImGui's side: the list's anti-aliasing flags, font texture and full-screen clip rectangle.
   ImDrawListFlags draw_flags = 0;

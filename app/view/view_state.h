@@ -30,12 +30,21 @@ struct OverlaySet {
 
 inline constexpr std::array<double, 7> kSpeeds = {0.25, 0.5, 1, 2, 4, 8, 16};
 
-struct ViewState {
+// The two sides' formations (by side_index) of an opened scene or sandbox, comparable.
+struct FormationPair : std::array<model::Formation, 2> {
+  FormationPair() = default;
+  FormationPair(std::array<model::Formation, 2> both) : std::array<model::Formation, 2>(std::move(both)) {}
+  bool operator==(const FormationPair& other) const;
+};
+
+// Everything about the view that a frame draws from. The frame compares it whole (the
+// defaulted ==) to know whether the next frame shows something else, so a field added here
+// cannot be left out of that comparison; what a frame does not draw lives in ViewState.
+struct DrawnView {
   FieldCamera camera;
   std::size_t current = 0;         // show index in the source
   bool playing = false;
   int speed_step = 2;              // index into kSpeeds: 1x
-  double play_accumulator = 0;     // fractional shows not yet advanced
   bool follow_live = true;         // live: stay on the newest show until the user scrubs back
   std::optional<model::PlayerRef> selected;
   bool auto_select = false;        // A: keep selecting the player nearest the ball
@@ -52,12 +61,18 @@ struct ViewState {
   bool show_open_dialog = false;
   bool show_open_scene_dialog = false;
   bool show_save_scene_dialog = false;
-  WhatIfEditor what_if;            // edits shown over the current show, never in the timeline
-  // The formations of an opened scene or sandbox (by side_index); none: the default for both.
-  std::optional<std::array<model::Formation, 2>> formations;
+  // The formations of an opened scene or sandbox; none: the default for both.
+  std::optional<FormationPair> formations;
   OverlayOptions overlay_options;  // heatmap field, scale, opacity, contours, arrow spacing
   model::ModelParams params;       // every overlay's model parameters (d_unit: metres per unit of d)
   bool show_model_panel = false;
+
+  bool operator==(const DrawnView&) const = default;
+};
+
+struct ViewState : DrawnView {
+  double play_accumulator = 0;     // fractional shows not yet advanced
+  WhatIfEditor what_if;            // edits shown over the current show, never in the timeline (its revision() says when they change)
 
   double speed() const { return kSpeeds[static_cast<std::size_t>(speed_step)]; }
 };
