@@ -29,6 +29,5 @@ target_sources(fieldlens_monitor PRIVATE
   udp_socket.cpp
   monitor_commands.cpp
   monitor_client.cpp
-  capture_file.cpp
+  server_probe.cpp
 )
-target_link_libraries(fieldlens_monitor PRIVATE nlohmann_json::nlohmann_json)

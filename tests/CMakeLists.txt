@@ -2,6 +2,12 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 include(GoogleTest)
 
+# Test support: the fixtures' monitor captures (NAME.bin.gz + NAME.jsonl.gz), for the live
+# client's tests and benchmarks and the loopback server that replays them.
+add_library(fieldlens_capture_file STATIC support/capture_file.cpp)
+target_include_directories(fieldlens_capture_file PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fieldlens_capture_file PUBLIC ZLIB::ZLIB PRIVATE nlohmann_json::nlohmann_json fieldlens_warnings)
+
 # One folder per library under test; each adds its own executables.
 add_subdirectory(model)
 add_subdirectory(monitor)

@@ -11,6 +11,7 @@
 #include "app/gui/gl_window.h"
 #include "app/gui/launch_trace.h"
 #include "app/gui/settings.h"
+#include "monitor/server_probe.h"
 #include "app/gui/view_trace.h"
 #include "app/gui/window.h"
 #include "app/gui/window_present.h"
@@ -59,7 +60,7 @@ class WindowLoop {
   view::ViewState view_;
   view::FrameStatus status_;
   view::DecisionStripOwner decisions_;  // the strip's series, in step with the timeline and the model
-  std::optional<ServerProbe> probe_;
+  std::optional<monitor::ServerProbe> probe_;  // offers to connect to a server on 127.0.0.1:6000
   ViewTrace view_trace_;
   std::string live_status_;
   std::size_t seen_revision_ = static_cast<std::size_t>(-1);

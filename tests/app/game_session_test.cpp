@@ -6,7 +6,8 @@
 #include <unistd.h>
 
 #include "app/gui/game_session.h"
-#include "monitor/capture_file.h"
+#include "monitor/server_probe.h"
+#include "tests/support/capture_file.h"
 #include "monitor/rcg_reader.h"
 #include "tests/monitor/loopback_server.h"
 #include "tests/monitor/test_client_support.h"
@@ -115,6 +116,8 @@ TEST(GameSession, ConnectsWithTheMonitorVersionAskedFor) {
   EXPECT_EQ(received[0].text, std::string("(dispinit version 2)\0", 21));
   session.disconnect();
 }
+
+using monitor::ServerProbe;
 
 // Polls like the window's loop does (every few ms) until the probe gives its answer.
 bool poll_until_done(ServerProbe& probe, int give_up_ms) {

@@ -8,7 +8,7 @@
 #include <memory>
 #include <thread>
 
-#include "monitor/capture_file.h"
+#include "tests/support/capture_file.h"
 #include "monitor/message_decoder.h"
 #include "monitor/monitor_client.h"
 #include "monitor/timeline.h"

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "monitor/capture_file.h"
+#include "tests/support/capture_file.h"
 #include "monitor/udp_socket.h"
 
 namespace monitor::testing {

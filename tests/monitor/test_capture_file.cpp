@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "monitor/capture_file.h"
+#include "tests/support/capture_file.h"
 #include "tests/monitor/loopback_server.h"
 
 namespace monitor {

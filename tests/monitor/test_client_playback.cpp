@@ -9,7 +9,7 @@
 #include <iterator>
 #include <memory>
 
-#include "monitor/capture_file.h"
+#include "tests/support/capture_file.h"
 #include "monitor/message_decoder.h"
 #include "monitor/monitor_client.h"
 #include "monitor/rcg_reader.h"

@@ -12,7 +12,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "monitor/capture_file.h"
+#include "tests/support/capture_file.h"
 #include "monitor/message_decoder.h"
 #include "monitor/monitor_client.h"
 #include "monitor/rcg_reader.h"

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "monitor/capture_file.h"
+#include "tests/support/capture_file.h"
 #include "monitor/monitor_client.h"
 #include "tests/monitor/loopback_server.h"
 #include "tests/monitor/test_client_support.h"

@@ -1,4 +1,4 @@
-#include "monitor/capture_file.h"
+#include "tests/support/capture_file.h"
 
 #include <zlib.h>
 
