@@ -188,12 +188,14 @@ class CommandWriter {
   unsigned number_ = 0;
 };
 
+}  // namespace
+
 // All rectangles in one ImGui_ImplOpenGL3_RenderDrawData call: one list holding a callback that
 // clears them all, then the triangles that reach each (each command with its own base vertex).
 // One upload: llvmpipe flushes its whole scene whenever a buffer the scene still reads is
 // overwritten, which one call per rectangle did each time.
-void draw_in_one_call(ImDrawData& data, const FieldBackground& background, int framebuffer_width,
-                      int framebuffer_height, const std::vector<PixelRect>& rects) {
+void draw_frame_in_rects(ImDrawData& data, const FieldBackground& background, int framebuffer_width,
+                         int framebuffer_height, const std::vector<PixelRect>& rects) {
   struct Source {
     TriangleBoxes boxes;
     VertexTags tags;  // a batch is one output command
@@ -260,97 +262,17 @@ void draw_in_one_call(ImDrawData& data, const FieldBackground& background, int f
   glDisable(GL_SCISSOR_TEST);
 }
 
-}  // namespace
-
-void draw_frame_in_rects(ImDrawData& data, const FieldBackground& background, int framebuffer_width,
-                         int framebuffer_height, const std::vector<PixelRect>& rects) {
-  if (ImGui::GetIO().BackendFlags & ImGuiBackendFlags_RendererHasVtxOffset) {
-    draw_in_one_call(data, background, framebuffer_width, framebuffer_height, rects);
-    return;
-  }
-  // Without base vertices (a list may not fit 16-bit indices from one base), one call per
-  // rectangle with the lists cut down in place.
-  // Each rectangle's pass draws only the triangles that can reach it, in their order, from
-  // only the vertices they use (llvmpipe pays per vertex and triangle even for what its
-  // scissor throws away, and the backend uploads whole buffers), with integer clip
-  // rectangles: the backend's truncations then give exactly the box cut here.
-  struct Saved {
-    ImVector<ImDrawVert> vertices;
-    ImVector<ImDrawIdx> indices;
-    ImVector<ImDrawCmd> commands;
-    TriangleBoxes boxes;
-    VertexTags tags;  // a batch is one rectangle's pass
-  };
-  std::vector<Saved> saved(static_cast<std::size_t>(data.CmdListsCount));
-  for (int l = 0; l < data.CmdListsCount; ++l) {
-    ImDrawList& list = *data.CmdLists[l];
-    Saved& s = saved[static_cast<std::size_t>(l)];
-    triangle_boxes(list, s.boxes);
-    s.tags.reset(static_cast<std::size_t>(list.VtxBuffer.Size));
-    s.vertices.swap(list.VtxBuffer);
-    s.indices.swap(list.IdxBuffer);
-    s.commands = list.CmdBuffer;
-  }
-  const PixelRect screen{0, 0, framebuffer_width, framebuffer_height};
-  std::vector<ImDrawList*> lists;
-  // Without base vertices a list has fewer than 64 Ki vertices: one batch per pass.
-  unsigned batch = 0;
-  for (const PixelRect& wanted : rects) {
-    const PixelRect rect = intersection(wanted, screen);
-    if (rect.empty()) continue;
-    ++batch;
-    clear_background_in(background, rect, framebuffer_height);
-    lists.clear();
-    int total_indices = 0, total_vertices = 0;
-    for (int l = 0; l < data.CmdListsCount; ++l) {
-      ImDrawList& list = *data.CmdLists[l];
-      Saved& s = saved[static_cast<std::size_t>(l)];
-      list.VtxBuffer.resize(0);
-      list.IdxBuffer.resize(0);
-      for (int c = 0; c < list.CmdBuffer.Size; ++c) {
-        ImDrawCmd& cmd = list.CmdBuffer[c];
-        const ImDrawCmd& original = s.commands[c];
-        const PixelRect box = intersection(scissor_box(original.ClipRect, framebuffer_height), rect);
-        cmd.IdxOffset = static_cast<unsigned>(list.IdxBuffer.Size);
-        cmd.VtxOffset = 0;
-        cmd.ElemCount = 0;
-        cmd.ClipRect = ImVec4(0, 0, 0, 0);
-        if (box.empty() || original.UserCallback) continue;
-        const ImVec4 clip(static_cast<float>(box.x0), static_cast<float>(box.y0), static_cast<float>(box.x1),
-                          static_cast<float>(box.y1));
-        append_triangles_in(s.vertices, s.indices, original, s.boxes, clip, batch, 0, s.tags, list.VtxBuffer,
-                            list.IdxBuffer);
-        cmd.ElemCount = static_cast<unsigned>(list.IdxBuffer.Size) - cmd.IdxOffset;
-        if (cmd.ElemCount > 0) cmd.ClipRect = clip;
-      }
-      if (list.IdxBuffer.Size == 0) continue;
-      lists.push_back(&list);
-      total_indices += list.IdxBuffer.Size;
-      total_vertices += list.VtxBuffer.Size;
-    }
-    if (lists.empty()) continue;
-    ImDrawData pass = data;  // the lists with something to draw here
-    pass.CmdLists = lists.data();
-    pass.CmdListsCount = static_cast<int>(lists.size());
-    pass.TotalIdxCount = total_indices;
-    pass.TotalVtxCount = total_vertices;
-    ImGui_ImplOpenGL3_RenderDrawData(&pass);
-  }
-  for (int l = 0; l < data.CmdListsCount; ++l) {
-    ImDrawList& list = *data.CmdLists[l];
-    Saved& s = saved[static_cast<std::size_t>(l)];
-    list.VtxBuffer.swap(s.vertices);
-    list.IdxBuffer.swap(s.indices);
-    list.CmdBuffer.swap(s.commands);
-  }
-}
 
 const std::vector<PixelRect>& PartialRedraw::draw(ImDrawData& data, FieldRenderer& renderer, int framebuffer_width,
                                                   int framebuffer_height, bool full) {
   std::optional<std::vector<PixelRect>> damage;
   if (enabled_) {
     take_snapshot(data, renderer.background(), framebuffer_width, framebuffer_height, current_);
-    if (!full && !renderer.static_field()) damage = damage_between(last_, current_, ImGui::GetIO().Fonts->TexID);
+    // Each rectangle's commands need their own base vertex: without them (a GL before 3.2;
+    // the window's and the headless contexts are 3.3) the frame is drawn whole.
+    const bool base_vertices = ImGui::GetIO().BackendFlags & ImGuiBackendFlags_RendererHasVtxOffset;
+    if (!full && !renderer.static_field() && base_vertices)
+      damage = damage_between(last_, current_, ImGui::GetIO().Fonts->TexID);
     std::swap(last_, current_);
   }
   if (damage) {

@@ -13,8 +13,9 @@ namespace fieldlens::render {
 
 class FieldRenderer;
 
-// Needs the current GL context and ImGui's OpenGL3 backend; `data` is this frame's
-// ImGui::GetDrawData() (its clip rectangles are changed while drawing and restored).
+// Needs the current GL context and ImGui's OpenGL3 backend with base vertices
+// (ImGuiBackendFlags_RendererHasVtxOffset: GL 3.2 and later); `data` is this frame's
+// ImGui::GetDrawData(), read only.
 void draw_frame_in_rects(ImDrawData& data, const FieldBackground& background, int framebuffer_width,
                          int framebuffer_height, const std::vector<PixelRect>& rects);
 
