@@ -8,6 +8,9 @@ add_library(fieldlens_monitor STATIC
   compact_show.cpp
   timeline.cpp
   show_store.cpp
+  show_history.cpp
+  spill_chunk.cpp
+  spill_file.cpp
   rcg_reader.cpp
   rcg_writer.cpp
   log_summary.cpp
@@ -30,4 +33,8 @@ target_sources(fieldlens_monitor PRIVATE
   monitor_commands.cpp
   monitor_client.cpp
   server_probe.cpp
+  game_boundary.cpp
+  live_games.cpp
 )
+# Every layer above may make log strings safe for output (text/safe_text.h).
+target_link_libraries(fieldlens_monitor PUBLIC fieldlens_text)

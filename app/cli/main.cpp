@@ -1,10 +1,13 @@
 // fieldlens: the GUI by default, scriptable subcommands otherwise.
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
 #include <string>
 
 #include "app/cli/commands.h"
 #include "app/gui/huge_pages.h"
 #include "app/gui/launch_tuning.h"
+#include "text/safe_text.h"
 
 int main(int argc, char** argv) {
   using namespace fieldlens::cli;
@@ -17,14 +20,8 @@ int main(int argc, char** argv) {
   root.set_version_flag("--version", std::string("fieldlens ") + FIELDLENS_VERSION);
 
   GuiOptions gui;
-  root.add_option("log", gui.log_path, "Game log (.rcg or .rcg.gz) to open in the GUI");
-  root.add_option("--connect", gui.connect_host, "Connect live to rcssserver as a monitor")
-      ->expected(0, 1)
-      ->default_str("127.0.0.1:6000");
-  root.add_option("--monitor-version", gui.monitor_version,
-                  "Monitor protocol for --connect: 1, 2 (binary) or 3, 4, 5 (text)")
-      ->check(CLI::Range(1, 5))
-      ->capture_default_str();
+  MonitorStyleOptions monitor_style;
+  add_gui_options(root, gui, monitor_style);
 
   CommandRunner run;
   add_eval_command(root, run);
@@ -40,9 +37,20 @@ int main(int argc, char** argv) {
     const int code = root.exit(e);
     return code == 0 ? kExitOk : kExitBadUsage;
   }
-  if (run) return run();
+  if (run) {
+    // The commands report every fault themselves; this is the last line of defence, so that
+    // a fault they missed is a message and exit 1, never std::terminate's abort().
+    try {
+      return run();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "fieldlens: internal error: %s\n", text::terminal_safe(e.what()).c_str());
+      return kExitFailure;
+    }
+  }
+  if (const auto error = finish_gui_options(root, monitor_style, gui)) {
+    std::fprintf(stderr, "fieldlens: %s\n", error->c_str());
+    return kExitBadUsage;
+  }
   if (tuning.huge_pages) fieldlens::gui::restart_with_huge_pages(argv);  // the window's launch: returns when done once
-  gui.connect = root.count("--connect") > 0;
-  if (gui.connect && gui.connect_host.empty()) gui.connect_host = "127.0.0.1:6000";
   return run_gui(gui, tuning);
 }

@@ -66,6 +66,16 @@ void dispatch_requests(const view::UiRequests& requests, RequestTargets& t) {
     const std::string e = save_scene(t.session, t.view, *requests.save_scene);
     report(e.empty() ? "saved scene " + *requests.save_scene : e);
   }
+  if (requests.show_earlier_game && t.session.show_earlier_game(*requests.show_earlier_game)) {
+    t.view.current = 0;
+    t.view.playing = false;
+    forget_what_if(t.view);
+  }
+  if (requests.back_to_live) {
+    t.session.back_to_live();
+    t.view.follow_live = true;
+    forget_what_if(t.view);
+  }
   if (requests.disconnect) t.session.disconnect();
   if (requests.kick_off) t.session.send(monitor::format_dispstart());
   if (requests.drop_ball) drop_ball(t);

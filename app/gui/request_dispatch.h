@@ -1,7 +1,7 @@
 #pragma once
 // What the window does with the requests of a frame (menus, shortcuts) that reach the game
-// session: open a log or a scene, connect, apply the what-if edits, kick off, drop the ball,
-// record ... Kept out of the GLFW loop so tests run it headless; the window itself handles
+// session: open a log or a scene, connect, apply the what-if edits, an earlier game of this
+// run or back to the live one, kick off, drop the ball, record ... Kept out of the GLFW loop so tests run it headless; the window itself handles
 // only what needs it (full screen, quit, a screenshot of its back buffer).
 #include <string>
 

@@ -26,6 +26,7 @@ void report(const std::string& message) {
 // (together ~250 ms of this thread's CPU: libGL/LLVM loading, the GLX context, shaders).
 void start_game(GameSession& session, const WindowOptions& options, Settings& settings, const LaunchTrace& trace,
                 std::shared_ptr<LoopWaker> waker) {
+  session.set_auto_reconnect(options.auto_reconnect);
   session.on_loaded([waker, trace_startup = trace.on()] {
     LaunchTrace(trace_startup).step("log loaded", "loader thread");
     waker->wake();
@@ -70,6 +71,10 @@ int run_window(const WindowOptions& options) {
   std::string warning;
   Settings settings = load_settings(settings_file, &warning);
   report(warning);
+  if (options.window_width > 0 && options.window_height > 0) {
+    settings.window_width = options.window_width;
+    settings.window_height = options.window_height;
+  }
   GameSession session;
   const auto waker = std::make_shared<LoopWaker>();
   start_game(session, options, settings, trace, waker);

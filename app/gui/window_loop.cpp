@@ -10,6 +10,7 @@
 #include "backends/imgui_impl_opengl3.h"
 
 #include "app/gui/request_dispatch.h"
+#include "app/gui/scene_requests.h"
 #include "app/gui/screenshot.h"
 #include "app/gui/server_apply.h"
 #include "app/gui/x_error_handler.h"
@@ -81,6 +82,10 @@ bool WindowLoop::something_changed(double dt) {
     status_.server_offer = probe_->poll();
     if (status_.server_offer) changed = true;
   }
+  if (session_.follow_new_game()) {  // the server started a new game: the live view moves on
+    forget_what_if(view_);
+    changed = true;
+  }
   live_status_ = session_.status_line();
   if (live_status_ != status_.live_status) changed = true;
   if (auto e = session_.take_error()) {
@@ -97,6 +102,9 @@ void WindowLoop::update_status() {
   status_.live_status = live_status_;
   status_.source_label = session_.label();
   status_.recent_files = settings_.recent_files;
+  status_.earlier_games = session_.earlier_games();
+  status_.shown_earlier_game = session_.shown_earlier_game();
+  status_.can_go_back_to_live = session_.connected() && !session_.live();
   status_.decisions = decisions_.series();
   if (std::string reply = take_reply_line(session_); !reply.empty()) status_.server_reply = std::move(reply);
 }

@@ -13,6 +13,7 @@ fieldlens_monitor_logs_test(test_decoder_captures test_decoder_captures.cpp)
 fieldlens_monitor_logs_test(test_rcg_writer test_rcg_writer.cpp)
 fieldlens_monitor_logs_test(test_sexpr test_sexpr.cpp)
 fieldlens_monitor_logs_test(test_timeline test_timeline.cpp)
+fieldlens_monitor_logs_test(test_timeline_bound test_timeline_bound.cpp)
 fieldlens_monitor_logs_test(test_decoder_fast test_decoder_fast.cpp)
 fieldlens_monitor_logs_test(test_rcg_parallel test_rcg_parallel.cpp)
 fieldlens_monitor_logs_test(test_piece_crew test_piece_crew.cpp)
@@ -32,7 +33,10 @@ add_executable(test_monitor_live
   test_client_commands.cpp
   test_client_transport.cpp
   test_client_playback.cpp
+  test_client_faults.cpp
+  test_client_games.cpp
   test_capture_file.cpp
+  test_game_boundary.cpp
 )
 target_link_libraries(test_monitor_live PRIVATE fieldlens_loopback_server GTest::gtest_main
                       ZLIB::ZLIB fieldlens_warnings)
