@@ -64,124 +64,148 @@ void open_dialog(view::ViewState& view, view::UiRequests& requests, std::string&
   ImGui::End();
 }
 
+// File: logs, the games of this run, scenes, the screenshot, recording, quit.
+void file_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests) {
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open log...", "Ctrl+O")) view.show_open_dialog = true;
+    if (ImGui::BeginMenu("Recent", !status.recent_files.empty())) {
+      for (std::size_t i = 0; i < status.recent_files.size(); ++i) {
+        // Paths are bytes: shown safe, opened as they are; the index keeps two look-alikes apart.
+        const std::string& f = status.recent_files[i];
+        const std::string label = text::terminal_safe(f) + "###recent" + std::to_string(i);
+        if (ImGui::MenuItem(label.c_str())) requests.open_path = f;
+      }
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Recent games", !status.earlier_games.empty())) {  // of this run
+      for (std::size_t i = 0; i < status.earlier_games.size(); ++i) {
+        ImGui::PushID(static_cast<int>(i));  // two games may read the same
+        if (ImGui::MenuItem(status.earlier_games[i].c_str(), nullptr, status.shown_earlier_game == i))
+          requests.show_earlier_game = i;
+        ImGui::PopID();
+      }
+      if (status.can_go_back_to_live) {
+        ImGui::Separator();
+        if (ImGui::MenuItem("Back to live")) requests.back_to_live = true;
+      }
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::BeginMenu("New sandbox")) {  // both teams at kick-off, to edit from scratch
+      for (const char* l : kFormationNames)
+        for (const char* r : kFormationNames) {
+          const std::string label = std::string(l) + " vs " + r;
+          if (ImGui::MenuItem(label.c_str())) requests.open_sandbox = std::array<std::string, 2>{l, r};
+        }
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Open scene...")) view.show_open_scene_dialog = true;
+    if (ImGui::MenuItem("Save scene...")) view.show_save_scene_dialog = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save screenshot (PNG)")) requests.save_screenshot = "fieldlens-screenshot.png";
+    if (ImGui::MenuItem("Record live game", nullptr, status.recording, status.live)) requests.toggle_record = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit")) requests.quit = true;
+    ImGui::EndMenu();
+  }
+}
+
+// View > What-if: undo, redo and resets, each one undo step.
+void what_if_menu(view::ViewState& view) {
+  if (ImGui::BeginMenu("What-if")) {
+    view::WhatIfEditor& edit = view.what_if;
+    if (ImGui::MenuItem("Undo edit", "Ctrl+Z", false, edit.history().can_undo())) edit.undo();
+    if (ImGui::MenuItem("Redo edit", "Ctrl+Y", false, edit.history().can_redo())) edit.redo();
+    const bool selected_edited =
+        view.selected && edit.layer().is_edited(model::ObjectRef::of(*view.selected));
+    if (ImGui::MenuItem("Reset selected player", "Shift+Esc", false, selected_edited))
+      edit.reset(model::ObjectRef::of(*view.selected));
+    if (ImGui::MenuItem("Reset ball", nullptr, false, edit.layer().is_edited(model::ObjectRef::ball())))
+      edit.reset(model::ObjectRef::ball());
+    if (ImGui::MenuItem("Reset all edits", "Esc", false, !edit.empty())) edit.reset_all();
+    ImGui::EndMenu();
+  }
+}
+
+// View: the overlays, the panels, the camera, d unit and the what-if edits.
+void view_menu(view::ViewState& view) {
+  if (ImGui::BeginMenu("View")) {
+    for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) {
+      const auto overlay = static_cast<view::Overlay>(i);
+      const bool implemented = view::overlay_implemented(overlay);
+      std::string label(view::kOverlayNames[i]);
+      if (!implemented) label += " (not yet)";
+      bool on = view.overlays[overlay];
+      char key[8];
+      std::snprintf(key, sizeof key, "F%zu", 2 + i);
+      if (ImGui::MenuItem(label.c_str(), key, &on, implemented)) view.overlays.set(overlay, on);
+    }
+    ImGui::Separator();
+    ImGui::MenuItem("Stamina bars", "S", &view.show_stamina);
+    ImGui::MenuItem("View cones", "V", &view.show_view_cones);
+    ImGui::MenuItem("Offside lines", "O", &view.show_offside_lines);
+    ImGui::MenuItem("Inspector", nullptr, &view.show_inspector);
+    ImGui::MenuItem("Decision strip", nullptr, &view.show_decision_strip);
+    ImGui::MenuItem("Player types", "Ctrl+H", &view.show_player_types);
+    ImGui::MenuItem("Model parameters", nullptr, &view.show_model_panel);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Fit pitch", "I")) view.camera = view::fit(view.camera);
+    if (ImGui::MenuItem("Swap sides", "Ctrl+R", view.camera.swapped)) view.camera = view::swap_sides(view.camera);
+    float d_unit = static_cast<float>(view.params.d_unit);
+    ImGui::SetNextItemWidth(120);
+    if (ImGui::SliderFloat("d unit (m)", &d_unit, 0.1f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
+      view.params.d_unit = d_unit;
+    ImGui::Separator();
+    what_if_menu(view);
+    ImGui::EndMenu();
+  }
+}
+
+void server_menu(const view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests) {
+  if (ImGui::BeginMenu("Server")) {
+    if (ImGui::MenuItem("Connect to 127.0.0.1:6000", nullptr, false, !status.live)) requests.connect = true;
+    if (ImGui::MenuItem("Disconnect", nullptr, false, status.live)) requests.disconnect = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Kick off", "Ctrl+K", false, status.live)) requests.kick_off = true;
+    if (ImGui::MenuItem("Drop ball", nullptr, false, status.live)) requests.drop_ball = true;
+    ImGui::Separator();
+    // Only on request: players by (dispplayer ..), the ball by (move (ball) ..) or a drop ball.
+    if (ImGui::MenuItem("Apply what-if to server", nullptr, false, status.live && !view.what_if.empty()))
+      requests.apply_what_if = true;
+    ImGui::EndMenu();
+  }
+}
+
+// Right of the menus: the last server reply, back to live, the offer to connect.
+void menu_bar_notes(const view::FrameStatus& status, view::UiRequests& requests) {
+  if (!status.server_reply.empty()) {
+    ImGui::Separator();
+    ImGui::TextDisabled("%s", text::shortened(text::terminal_safe(status.server_reply), 200).c_str());  // server text
+  }
+  if (status.can_go_back_to_live) {
+    ImGui::Separator();
+    if (ImGui::SmallButton("an earlier game: back to live")) requests.back_to_live = true;
+  }
+  if (status.server_offer && !status.live) {
+    ImGui::Separator();
+    if (ImGui::SmallButton("A server answers on 127.0.0.1:6000: connect")) requests.connect = true;
+  }
+}
+
 }  // namespace
 
 float main_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests,
                 std::string& open_path_buffer, std::string& scene_path_buffer) {
   float height = 0;
   if (ImGui::BeginMainMenuBar()) {
-    if (ImGui::BeginMenu("File")) {
-      if (ImGui::MenuItem("Open log...", "Ctrl+O")) view.show_open_dialog = true;
-      if (ImGui::BeginMenu("Recent", !status.recent_files.empty())) {
-        for (std::size_t i = 0; i < status.recent_files.size(); ++i) {
-          // Paths are bytes: shown safe, opened as they are; the index keeps two look-alikes apart.
-          const std::string& f = status.recent_files[i];
-          const std::string label = text::terminal_safe(f) + "###recent" + std::to_string(i);
-          if (ImGui::MenuItem(label.c_str())) requests.open_path = f;
-        }
-        ImGui::EndMenu();
-      }
-      if (ImGui::BeginMenu("Recent games", !status.earlier_games.empty())) {  // of this run
-        for (std::size_t i = 0; i < status.earlier_games.size(); ++i) {
-          ImGui::PushID(static_cast<int>(i));  // two games may read the same
-          if (ImGui::MenuItem(status.earlier_games[i].c_str(), nullptr, status.shown_earlier_game == i))
-            requests.show_earlier_game = i;
-          ImGui::PopID();
-        }
-        if (status.can_go_back_to_live) {
-          ImGui::Separator();
-          if (ImGui::MenuItem("Back to live")) requests.back_to_live = true;
-        }
-        ImGui::EndMenu();
-      }
-      ImGui::Separator();
-      if (ImGui::BeginMenu("New sandbox")) {  // both teams at kick-off, to edit from scratch
-        for (const char* l : kFormationNames)
-          for (const char* r : kFormationNames) {
-            const std::string label = std::string(l) + " vs " + r;
-            if (ImGui::MenuItem(label.c_str())) requests.open_sandbox = std::array<std::string, 2>{l, r};
-          }
-        ImGui::EndMenu();
-      }
-      if (ImGui::MenuItem("Open scene...")) view.show_open_scene_dialog = true;
-      if (ImGui::MenuItem("Save scene...")) view.show_save_scene_dialog = true;
-      ImGui::Separator();
-      if (ImGui::MenuItem("Save screenshot (PNG)")) requests.save_screenshot = "fieldlens-screenshot.png";
-      if (ImGui::MenuItem("Record live game", nullptr, status.recording, status.live)) requests.toggle_record = true;
-      ImGui::Separator();
-      if (ImGui::MenuItem("Quit")) requests.quit = true;
-      ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu("View")) {
-      for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) {
-        const auto overlay = static_cast<view::Overlay>(i);
-        const bool implemented = view::overlay_implemented(overlay);
-        std::string label(view::kOverlayNames[i]);
-        if (!implemented) label += " (not yet)";
-        bool on = view.overlays[overlay];
-        char key[8];
-        std::snprintf(key, sizeof key, "F%zu", 2 + i);
-        if (ImGui::MenuItem(label.c_str(), key, &on, implemented)) view.overlays.set(overlay, on);
-      }
-      ImGui::Separator();
-      ImGui::MenuItem("Stamina bars", "S", &view.show_stamina);
-      ImGui::MenuItem("View cones", "V", &view.show_view_cones);
-      ImGui::MenuItem("Offside lines", "O", &view.show_offside_lines);
-      ImGui::MenuItem("Inspector", nullptr, &view.show_inspector);
-      ImGui::MenuItem("Decision strip", nullptr, &view.show_decision_strip);
-      ImGui::MenuItem("Player types", "Ctrl+H", &view.show_player_types);
-      ImGui::MenuItem("Model parameters", nullptr, &view.show_model_panel);
-      ImGui::Separator();
-      if (ImGui::MenuItem("Fit pitch", "I")) view.camera = view::fit(view.camera);
-      if (ImGui::MenuItem("Swap sides", "Ctrl+R", view.camera.swapped)) view.camera = view::swap_sides(view.camera);
-      float d_unit = static_cast<float>(view.params.d_unit);
-      ImGui::SetNextItemWidth(120);
-      if (ImGui::SliderFloat("d unit (m)", &d_unit, 0.1f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
-        view.params.d_unit = d_unit;
-      ImGui::Separator();
-      if (ImGui::BeginMenu("What-if")) {
-        view::WhatIfEditor& edit = view.what_if;
-        if (ImGui::MenuItem("Undo edit", "Ctrl+Z", false, edit.history().can_undo())) edit.undo();
-        if (ImGui::MenuItem("Redo edit", "Ctrl+Y", false, edit.history().can_redo())) edit.redo();
-        const bool selected_edited =
-            view.selected && edit.layer().is_edited(model::ObjectRef::of(*view.selected));
-        if (ImGui::MenuItem("Reset selected player", "Shift+Esc", false, selected_edited))
-          edit.reset(model::ObjectRef::of(*view.selected));
-        if (ImGui::MenuItem("Reset ball", nullptr, false, edit.layer().is_edited(model::ObjectRef::ball())))
-          edit.reset(model::ObjectRef::ball());
-        if (ImGui::MenuItem("Reset all edits", "Esc", false, !edit.empty())) edit.reset_all();
-        ImGui::EndMenu();
-      }
-      ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu("Server")) {
-      if (ImGui::MenuItem("Connect to 127.0.0.1:6000", nullptr, false, !status.live)) requests.connect = true;
-      if (ImGui::MenuItem("Disconnect", nullptr, false, status.live)) requests.disconnect = true;
-      ImGui::Separator();
-      if (ImGui::MenuItem("Kick off", "Ctrl+K", false, status.live)) requests.kick_off = true;
-      if (ImGui::MenuItem("Drop ball", nullptr, false, status.live)) requests.drop_ball = true;
-      ImGui::Separator();
-      // Only on request: players by (dispplayer ..), the ball by (move (ball) ..) or a drop ball.
-      if (ImGui::MenuItem("Apply what-if to server", nullptr, false, status.live && !view.what_if.empty()))
-        requests.apply_what_if = true;
-      ImGui::EndMenu();
-    }
+    file_menu(view, status, requests);
+    view_menu(view);
+    server_menu(view, status, requests);
     if (ImGui::BeginMenu("Help")) {
       ImGui::MenuItem("Shortcuts", "F1", &view.show_help);
       ImGui::EndMenu();
     }
-    if (!status.server_reply.empty()) {
-      ImGui::Separator();
-      ImGui::TextDisabled("%s", text::shortened(text::terminal_safe(status.server_reply), 200).c_str());  // server text
-    }
-    if (status.can_go_back_to_live) {
-      ImGui::Separator();
-      if (ImGui::SmallButton("an earlier game: back to live")) requests.back_to_live = true;
-    }
-    if (status.server_offer && !status.live) {
-      ImGui::Separator();
-      if (ImGui::SmallButton("A server answers on 127.0.0.1:6000: connect")) requests.connect = true;
-    }
+    menu_bar_notes(status, requests);
     height = ImGui::GetWindowSize().y;
     ImGui::EndMainMenuBar();
   }
