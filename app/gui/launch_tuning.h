@@ -40,5 +40,9 @@ LaunchTuning launch_tuning_from_environment();
 // The process-wide tunings every command shares (malloc's settings): main calls it once,
 // before any thread starts.
 void apply_process_tuning(const LaunchTuning& tuning);
+// The window's process-wide ones that must come before glfwInit (LP_NUM_THREADS, which Mesa
+// reads when the GL context is made, and the Compose cache, which glfwInit's X input method
+// reads): run_window calls it.
+void apply_window_tuning(const LaunchTuning& tuning);
 
 }  // namespace fieldlens::gui

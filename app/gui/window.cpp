@@ -79,7 +79,8 @@ int run_window(const WindowOptions& options) {
   const auto waker = std::make_shared<LoopWaker>();
   start_game(session, options, settings, trace, waker);
 
-  GlfwLibrary glfw(options.tuning, waker);
+  apply_window_tuning(options.tuning);  // before glfwInit and the GL context read them
+  GlfwLibrary glfw(waker);
   if (!glfw.ok()) return kWindowFailed;
   driver_preload.glfw_ready();
   trace.step("glfwInit");

@@ -4,12 +4,10 @@
 #include <GLFW/glfw3.h>
 
 #include <cstdio>
-#include <cstdlib>
 
 #include "imgui.h"
 #include "backends/imgui_impl_opengl3.h"
 
-#include "app/gui/compose_cache.h"
 
 namespace fieldlens::gui {
 
@@ -23,14 +21,8 @@ void LoopWaker::wake() {
   if (armed_) glfwPostEmptyEvent();
 }
 
-GlfwLibrary::GlfwLibrary(const LaunchTuning& tuning, std::shared_ptr<LoopWaker> waker) : waker_(std::move(waker)) {
+GlfwLibrary::GlfwLibrary(std::shared_ptr<LoopWaker> waker) : waker_(std::move(waker)) {
   glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "fieldlens: GLFW 0x%x: %s\n", code, text); });
-  // llvmpipe rasterises on this thread instead of handing each frame to its worker threads
-  // (read when the GL context is made; a user's own LP_NUM_THREADS wins): the window's
-  // playing frames are small, and the hand-offs cost more CPU than they share out
-  // (BENCHMARKS.md "App: window CPU, ImGui's X round trips and llvmpipe's threads").
-  if (tuning.llvmpipe_one_thread) setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
-  if (tuning.compose_cache) use_compose_cache();  // glfwInit's X input method reads the compiled Compose table
   ok_ = glfwInit() == GLFW_TRUE;
   if (ok_) waker_->arm(true);
 }

@@ -1,12 +1,10 @@
 #pragma once
 // The window's process-level setup as objects that undo themselves, declared in this order in
-// run_window so they go in the reverse one: GLFW (with the tunings that must come before
-// glfwInit), ImGui's context, then (gl_window.h) the window with its GL context, then ImGui's
-// OpenGL backend.
+// run_window so they go in the reverse one: GLFW, ImGui's context, then (gl_window.h) the
+// window with its GL context, then ImGui's OpenGL backend.
 #include <memory>
 #include <mutex>
 
-#include "app/gui/launch_tuning.h"
 
 namespace fieldlens::gui {
 
@@ -23,11 +21,10 @@ class LoopWaker {
   bool armed_ = false;
 };
 
-// glfwInit (after LP_NUM_THREADS and the Compose cache, as the tuning asks) to glfwTerminate;
-// arms `waker` in between.
+// glfwInit to glfwTerminate; arms `waker` in between.
 class GlfwLibrary {
  public:
-  GlfwLibrary(const LaunchTuning& tuning, std::shared_ptr<LoopWaker> waker);
+  explicit GlfwLibrary(std::shared_ptr<LoopWaker> waker);
   ~GlfwLibrary();
   GlfwLibrary(const GlfwLibrary&) = delete;
   GlfwLibrary& operator=(const GlfwLibrary&) = delete;
