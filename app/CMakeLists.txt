@@ -1,7 +1,11 @@
 # The fieldlens executable (GUI, headless renderer, CLI) and the app libraries under it:
 #   fieldlens_embedded  shaders/, assets/sample/, assets/formations/, assets/xg/ compiled in
 #   fieldlens_view      view state, field<->screen transforms, playback, picking (no GL)
-#   fieldlens_render    the frame (field layers, heatmap GPU pass, ImGui panels) + headless EGL
+#   fieldlens_render    the field (layers, heatmap GPU pass, caches, partial redraw), EGL context;
+#                       no ImGui window and nothing of app/ui
+#   fieldlens_ui        the ImGui panels around the field (menus, timeline, inspector, help ...)
+#   fieldlens_frame     the frame: the field and the panels, with the frame's input (shortcut
+#                       keys, the mouse over the field) between them; the headless renderer
 #   fieldlens_gui       the GLFW window and settings
 
 # ---- embedded files: regenerated when a file is added, removed or changed ----
@@ -46,14 +50,17 @@ add_library(fieldlens_view STATIC
   view/decision_series.cpp
   view/decision_strip.cpp
   view/what_if_apply.cpp
+  view/shortcuts.cpp
+  view/formations.cpp
+  view/decision_strip_owner.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded PRIVATE fieldlens_warnings)
 
-# ---- the frame: GL + ImGui, used by the window and the headless context ----
+# ---- the field: GL + ImGui draw lists, used by the frame and the headless context ----
 add_library(fieldlens_render STATIC
   render/gl.cpp
-  render/frame_renderer.cpp
+  render/field_renderer.cpp
   render/keep_freed_memory.cpp
   render/dirty_region.cpp
   render/partial_frame.cpp
@@ -70,6 +77,15 @@ add_library(fieldlens_render STATIC
   render/player_layers.cpp
   render/ghost_layer.cpp
   render/scoreboard_layer.cpp
+  headless/egl_context.cpp
+  headless/image.cpp
+)
+target_compile_definitions(fieldlens_render PUBLIC GL_GLEXT_PROTOTYPES)
+target_link_libraries(fieldlens_render PUBLIC fieldlens_view fieldlens_embedded PkgConfig::IMGUI
+                      OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS} PRIVATE fieldlens_warnings)
+
+# ---- the panels ----
+add_library(fieldlens_ui STATIC
   ui/main_menu.cpp
   ui/timeline_panel.cpp
   ui/inspector_panel.cpp
@@ -78,13 +94,18 @@ add_library(fieldlens_render STATIC
   ui/field_menu.cpp
   ui/model_params_panel.cpp
   ui/heatmap_tooltip.cpp
-  headless/egl_context.cpp
-  headless/headless_renderer.cpp
-  headless/image.cpp
 )
-target_compile_definitions(fieldlens_render PUBLIC GL_GLEXT_PROTOTYPES)
-target_link_libraries(fieldlens_render PUBLIC fieldlens_view fieldlens_embedded PkgConfig::IMGUI
-                      OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS} PRIVATE fieldlens_warnings)
+target_link_libraries(fieldlens_ui PUBLIC fieldlens_render PRIVATE fieldlens_warnings)
+
+# ---- the frame: field + panels + the frame's input; the headless renderer of it ----
+add_library(fieldlens_frame STATIC
+  frame/frame.cpp
+  frame/shown_world.cpp
+  frame/field_mouse.cpp
+  frame/shortcut_keys.cpp
+  headless/headless_renderer.cpp
+)
+target_link_libraries(fieldlens_frame PUBLIC fieldlens_ui PRIVATE fieldlens_warnings)
 
 # ---- the GLFW window ----
 add_library(fieldlens_gui STATIC
@@ -105,8 +126,15 @@ add_library(fieldlens_gui STATIC
   gui/driver_preload.cpp
   gui/compose_cache.cpp
   gui/shared_buffer_prefault.cpp
+  gui/launch_tuning.cpp
+  gui/launch_trace.cpp
+  gui/window_setup.cpp
+  gui/gl_window.cpp
+  gui/window_loop.cpp
+  gui/request_dispatch.cpp
+  gui/screenshot.cpp
 )
-target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor glfw nlohmann_json::nlohmann_json
+target_link_libraries(fieldlens_gui PUBLIC fieldlens_frame fieldlens_monitor glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)
 
 # ---- the commands' bodies, callable in-process (tests, the end-to-end fuzz) ----
@@ -127,7 +155,7 @@ set(FIELDLENS_CLI_LIBRARY_SOURCES
   cli/bench_analyse.cpp
 )
 add_library(fieldlens_cli STATIC ${FIELDLENS_CLI_LIBRARY_SOURCES})
-target_link_libraries(fieldlens_cli PUBLIC fieldlens_render fieldlens_scene fieldlens_monitor fieldlens_model
+target_link_libraries(fieldlens_cli PUBLIC fieldlens_frame fieldlens_scene fieldlens_monitor fieldlens_model
                       fieldlens_text CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE fieldlens_warnings)
 
 # ---- the executable: main, the GUI and any other command file ----
@@ -136,7 +164,7 @@ list(TRANSFORM FIELDLENS_CLI_LIBRARY_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}
 list(REMOVE_ITEM FIELDLENS_CLI_SOURCES ${FIELDLENS_CLI_LIBRARY_SOURCES})
 add_executable(fieldlens ${FIELDLENS_CLI_SOURCES})
 target_include_directories(fieldlens PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fieldlens PRIVATE fieldlens_cli fieldlens_gui fieldlens_render fieldlens_monitor fieldlens_model CLI11::CLI11
+target_link_libraries(fieldlens PRIVATE fieldlens_cli fieldlens_gui fieldlens_frame fieldlens_monitor fieldlens_model CLI11::CLI11
                       nlohmann_json::nlohmann_json fieldlens_warnings)
 target_compile_definitions(fieldlens PRIVATE FIELDLENS_VERSION="${PROJECT_VERSION}")
 

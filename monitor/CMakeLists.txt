@@ -33,10 +33,9 @@ target_sources(fieldlens_monitor PRIVATE
   udp_socket.cpp
   monitor_commands.cpp
   monitor_client.cpp
-  capture_file.cpp
+  server_probe.cpp
   game_boundary.cpp
   live_games.cpp
 )
-target_link_libraries(fieldlens_monitor PRIVATE nlohmann_json::nlohmann_json)
 # Every layer above may make log strings safe for output (text/safe_text.h).
 target_link_libraries(fieldlens_monitor PUBLIC fieldlens_text)

@@ -10,6 +10,9 @@
 namespace CLI {
 class App;
 }
+namespace fieldlens::gui {
+struct LaunchTuning;
+}
 
 namespace fieldlens::cli {
 
@@ -37,7 +40,7 @@ struct GuiOptions {
   bool auto_reconnect = true;               // after a silence, ask the server again
   int window_width = 0, window_height = 0;  // --geometry WxH; 0: the size saved last time
 };
-int run_gui(const GuiOptions& options);
+int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning);
 // The window options rcssmonitor users type (--server-host, --server-port, --auto-reconnect,
 // --geometry) beside fieldlens's own (--connect). finish_gui_options folds them into
 // `options` after parsing; it returns an error that names the option, or nothing.

@@ -6,10 +6,14 @@
 
 #include "app/cli/commands.h"
 #include "app/gui/huge_pages.h"
+#include "app/gui/launch_tuning.h"
 #include "text/safe_text.h"
 
 int main(int argc, char** argv) {
   using namespace fieldlens::cli;
+  // Read once; the window and every command see only this (app/gui/launch_tuning.h).
+  const fieldlens::gui::LaunchTuning tuning = fieldlens::gui::launch_tuning_from_environment();
+  fieldlens::gui::apply_process_tuning(tuning);
   CLI::App root{"fieldlens: visual debugger and field analyser for RoboCup Soccer Simulation 2D"};
   root.require_subcommand(0, 1);
   root.fallthrough(false);
@@ -48,6 +52,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fieldlens: %s\n", error->c_str());
     return kExitBadUsage;
   }
-  fieldlens::gui::restart_with_huge_pages(argv);  // the window's launch: returns when done once
-  return run_gui(gui);
+  if (tuning.huge_pages) fieldlens::gui::restart_with_huge_pages(argv);  // the window's launch: returns when done once
+  return run_gui(gui, tuning);
 }

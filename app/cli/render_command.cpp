@@ -100,7 +100,7 @@ int run_scene_render(const RenderOptions& o, view::ViewState view, int width, in
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(width, height, error);
   if (!renderer) return failure(err, "no headless OpenGL: " + error);
-  render::FrameStatus status;
+  view::FrameStatus status;
   status.source_label = o.scene_path;
   const headless::Image image = renderer->render(view, source, status, 3);
   if (!headless::write_png(o.out, image, error)) return failure(err, error);
@@ -176,13 +176,12 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   auto renderer = headless::HeadlessRenderer::create(width, height, error);
   if (!renderer) return failure(err, "no headless OpenGL: " + error);
   const auto source = std::make_shared<view::TimelineSource>(loaded.timeline);
-  render::FrameStatus status;
+  view::FrameStatus status;
   status.source_label = label;
   // The window's decision strip, with the whole log decided first (~80 ms a game).
   std::unique_ptr<view::DecisionSeries> decisions;
   if (const auto formations = render::formations_for(view); view.show_ui && formations) {
-    view::SeriesConfig config{*formations, {}};
-    config.params.d_unit = view.d_unit;
+    view::SeriesConfig config{*formations, view::model_params(view)};
     decisions = std::make_unique<view::DecisionSeries>(source, std::move(config));
     decisions->wait_for(source->size(), 600000);
     status.decisions = decisions.get();

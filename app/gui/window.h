@@ -1,7 +1,9 @@
 #pragma once
-// The GLFW window: the same FrameRenderer as headless, fed by GLFW input; redraws only
+// The GLFW window: the same frame::Frame as headless, fed by GLFW input; redraws only
 // when something changed (events, playback, new live shows).
 #include <string>
+
+#include "app/gui/launch_tuning.h"
 
 namespace fieldlens::gui {
 
@@ -12,15 +14,17 @@ struct WindowOptions {
   bool auto_reconnect = true;  // after a silence, ask the server again
   int window_width = 0, window_height = 0;  // > 0: this size instead of the saved one
   bool probe_server = true;  // offer to connect when a server answers on 127.0.0.1:6000
-  int exit_after_frames = 0; // > 0: quit after that many frames (benchmarks, smoke tests)
-  std::string screenshot_at_exit;  // with exit_after_frames: PNG of the last frame
-  bool autoplay = false;           // start playing (CPU measurements)
-  bool trace_startup = false;      // print when the first frame and the full log are on screen
-  bool exit_when_loaded = false;   // quit after the first frame that shows the whole log (launch benchmark)
-  bool trace_view = false;         // print the field's place, selection and play/pause changes (tests)
+  // The platform tunings and the measurement hooks: exit_after_frames (> 0: quit after that
+  // many frames), screenshot_at_exit (with it: a PNG of the last frame), autoplay, trace_startup
+  // (when the first frame and the full log are on screen), exit_when_loaded (quit after the first
+  // frame that shows the whole log), trace_view (the field's place, selection, play/pause).
+  LaunchTuning tuning;
 };
 
-// 0 on a normal close; 1 when no window could be made (message printed).
+inline constexpr int kWindowClosed = 0;      // a normal close
+inline constexpr int kWindowFailed = 1;      // no window could be made (GLFW, the window, its GL context)
+inline constexpr int kWindowHookFailed = 2;  // it ran, but the screenshot at exit could not be written
+
 int run_window(const WindowOptions& options);
 
 }  // namespace fieldlens::gui

@@ -2,7 +2,7 @@
 // Everything the layers under the players (pitch lines, heatmap legend and contours, zones,
 // arcs, gradient, trust) read when they draw. Paused, the static field cache holds their list;
 // when these inputs are the same as the last frame's, so would the list be, and the frame
-// keeps it instead of tessellating it again (FrameRenderer::draw).
+// keeps it instead of tessellating it again (FieldRenderer::draw_layers).
 #include <array>
 #include <optional>
 
@@ -27,7 +27,7 @@ struct CachedLayersInputs {
   view::OverlaySet overlays;
   view::OverlayOptions overlay_options;
   model::ModelParams params;  // with the view's d_unit
-  std::optional<std::array<model::Formation, 2>> formations;  // formations_for(view), none without
+  std::optional<view::FormationPair> formations;  // formations_for(view), none without
   std::optional<HeatmapInputs> heatmap;
   // ImGui's side: the list's anti-aliasing flags, font texture and full-screen clip rectangle.
   ImDrawListFlags draw_flags = 0;

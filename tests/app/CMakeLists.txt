@@ -1,10 +1,11 @@
 # Tests of app/: view logic without pixels, and headless (EGL surfaceless) frames.
-add_executable(app_view_tests field_transform_test.cpp playback_test.cpp timeline_marks_test.cpp)
+add_executable(app_view_tests field_transform_test.cpp playback_test.cpp timeline_marks_test.cpp shortcuts_test.cpp)
 target_link_libraries(app_view_tests PRIVATE fieldlens_view GTest::gtest_main fieldlens_warnings)
+target_compile_definitions(app_view_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(app_view_tests DISCOVERY_MODE PRE_TEST)
 
 # The decision strip's series (off the UI thread) against decide_all, and its columns.
-add_executable(app_decision_series_tests decision_series_test.cpp)
+add_executable(app_decision_series_tests decision_series_test.cpp decision_strip_owner_test.cpp)
 target_link_libraries(app_decision_series_tests PRIVATE fieldlens_view fieldlens_scene GTest::gtest_main
                       fieldlens_warnings)
 target_compile_definitions(app_decision_series_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
@@ -12,8 +13,8 @@ gtest_discover_tests(app_decision_series_tests DISCOVERY_MODE PRE_TEST)
 
 add_executable(app_render_tests headless_ui_test.cpp heatmap_gpu_test.cpp screenshot_test.cpp static_field_cache_test.cpp
                timeline_source_test.cpp overlay_geometry_test.cpp overlay_panel_test.cpp partial_redraw_test.cpp
-               player_marks_test.cpp heatmap_contour_paths_test.cpp)
-target_link_libraries(app_render_tests PRIVATE fieldlens_render GTest::gtest_main fieldlens_warnings)
+               player_marks_test.cpp heatmap_contour_paths_test.cpp frame_view_changed_test.cpp)
+target_link_libraries(app_render_tests PRIVATE fieldlens_frame GTest::gtest_main fieldlens_warnings)
 target_compile_definitions(app_render_tests PRIVATE
   FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
   FIELDLENS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
@@ -22,14 +23,16 @@ gtest_discover_tests(app_render_tests DISCOVERY_MODE PRE_TEST)
 
 add_executable(app_gui_tests settings_test.cpp game_session_test.cpp scene_requests_test.cpp huge_pages_test.cpp
                window_input_test.cpp driver_preload_test.cpp
-               compose_cache_test.cpp shared_buffer_prefault_test.cpp present_plan_test.cpp)
-target_compile_definitions(app_gui_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
+               compose_cache_test.cpp shared_buffer_prefault_test.cpp present_plan_test.cpp launch_tuning_test.cpp
+               request_dispatch_test.cpp)
+target_compile_definitions(app_gui_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
+                           FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(app_gui_tests PRIVATE fieldlens_gui fieldlens_loopback_server GTest::gtest_main fieldlens_warnings)
 gtest_discover_tests(app_gui_tests DISCOVERY_MODE PRE_TEST)
 
 # The CLI as a user runs it (spawns the fieldlens binary).
 add_executable(app_cli_tests render_command_test.cpp gui_options_test.cpp)
-target_link_libraries(app_cli_tests PRIVATE fieldlens_render GTest::gtest_main fieldlens_warnings)
+target_link_libraries(app_cli_tests PRIVATE fieldlens_frame GTest::gtest_main fieldlens_warnings)
 add_dependencies(app_cli_tests fieldlens)
 target_include_directories(app_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(app_cli_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
@@ -65,10 +68,10 @@ gtest_discover_tests(app_decide_fixture_tests DISCOVERY_MODE PRE_TEST)
 
 # What-if in the GUI: drags / wheel / Esc / undo over the timeline, headless; inspector numbers.
 add_executable(app_what_if_tests test_what_if.cpp)
-target_link_libraries(app_what_if_tests PRIVATE fieldlens_render fieldlens_scene GTest::gtest_main fieldlens_warnings)
+target_link_libraries(app_what_if_tests PRIVATE fieldlens_frame fieldlens_scene GTest::gtest_main fieldlens_warnings)
 gtest_discover_tests(app_what_if_tests DISCOVERY_MODE PRE_TEST)
 add_executable(app_what_if_cli_tests test_what_if_render.cpp)
-target_link_libraries(app_what_if_cli_tests PRIVATE fieldlens_render fieldlens_scene GTest::gtest_main fieldlens_warnings)
+target_link_libraries(app_what_if_cli_tests PRIVATE fieldlens_frame fieldlens_scene GTest::gtest_main fieldlens_warnings)
 add_dependencies(app_what_if_cli_tests fieldlens)
 target_compile_definitions(app_what_if_cli_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
                            FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -6,8 +6,9 @@
 #include <unistd.h>
 
 #include "app/gui/game_session.h"
-#include "monitor/capture_file.h"
 #include "monitor/game_boundary.h"
+#include "monitor/server_probe.h"
+#include "tests/support/capture_file.h"
 #include "monitor/rcg_reader.h"
 #include "tests/monitor/loopback_server.h"
 #include "tests/monitor/test_client_support.h"
@@ -222,6 +223,8 @@ TEST(GameSession, EarlierGameLabelsAreValidUtf8WhateverTheServerSent) {
   ASSERT_EQ(session.earlier_games().size(), 1u);
   EXPECT_EQ(session.earlier_games()[0], "NoCoach\uFFFD 0 - 0 NoCoachR, cycles 0..200 (299 shows)");
 }
+
+using monitor::ServerProbe;
 
 // Polls like the window's loop does (every few ms) until the probe gives its answer.
 bool poll_until_done(ServerProbe& probe, int give_up_ms) {

@@ -24,7 +24,7 @@
 #include <thread>
 #include <vector>
 
-#include "monitor/capture_file.h"
+#include "tests/support/capture_file.h"
 #include "monitor/message_decoder.h"
 #include "monitor/monitor_client.h"
 #include "monitor/timeline.h"

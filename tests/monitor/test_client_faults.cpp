@@ -21,7 +21,7 @@
 #include <algorithm>
 #include <map>
 
-#include "monitor/capture_file.h"
+#include "tests/support/capture_file.h"
 #include "monitor/game_boundary.h"
 #include "monitor/live_games.h"
 #include "monitor/message_decoder.h"

@@ -6,7 +6,7 @@
 
 #include <map>
 
-#include "monitor/capture_file.h"
+#include "tests/support/capture_file.h"
 #include "monitor/game_boundary.h"
 #include "monitor/live_games.h"
 #include "monitor/monitor_client.h"
