@@ -48,6 +48,7 @@ set(FIELDLENS_FIXTURES_DIR "${CMAKE_SOURCE_DIR}/../shared/fixtures" CACHE PATH "
 add_subdirectory(text)   # untrusted strings made safe for JSON, terminal, ImGui, file names
 add_subdirectory(model)
 add_subdirectory(monitor)
+add_subdirectory(agentlog)  # librcsc agents' debug logs and debug-server messages
 add_subdirectory(app)
 add_subdirectory(app/scene)  # what-if scene files: needs fieldlens_embedded from app/
 

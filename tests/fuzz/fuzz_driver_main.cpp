@@ -5,6 +5,7 @@
 // after `--log-prefixes` (for targets that load a whole log), into whole-log prefixes.
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -88,6 +89,26 @@ void seeds_from_capture(const std::string& path, std::vector<std::string>& seeds
   }
 }
 
+// Text files of agents (librcsc .log / .dcl, gzip'd): windows of about 4 KB cut at line
+// starts, from the start, the middle and the end, plus a few single lines.
+void seeds_from_text_gz(const std::string& path, std::vector<std::string>& seeds) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (f == nullptr) return;
+  std::string text;
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = gzread(f, buf, sizeof(buf))) > 0 && text.size() < (4u << 20)) text.append(buf, n);
+  gzclose(f);
+  for (const std::size_t from : {std::size_t{0}, text.size() / 3, text.size() / 2, text.size() * 9 / 10}) {
+    const std::size_t begin = from == 0 ? 0 : text.find('\n', from) + 1;
+    if (begin == 0 && from != 0) continue;
+    const std::size_t end = text.find('\n', std::min(text.size(), begin + 4096));
+    seeds.push_back(text.substr(begin, end == std::string::npos ? std::string::npos : end + 1 - begin));
+    const std::size_t line_end = text.find('\n', begin);
+    seeds.push_back(text.substr(begin, line_end == std::string::npos ? std::string::npos : line_end - begin));
+  }
+}
+
 void run(const std::string& input) {
   LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(input.data()), input.size());
 }
@@ -116,6 +137,8 @@ int main(int argc, char** argv) {
       if (std::filesystem::exists(p)) (log_prefixes ? prefixes_from_log : seeds_from_log)(arg, seeds);
     } else if (arg.size() > 7 && arg.substr(arg.size() - 7) == ".bin.gz") {
       if (std::filesystem::exists(p)) seeds_from_capture(arg, seeds);
+    } else if (arg.size() > 7 && (arg.substr(arg.size() - 7) == ".log.gz" || arg.substr(arg.size() - 7) == ".dcl.gz")) {
+      if (std::filesystem::exists(p)) seeds_from_text_gz(arg, seeds);
     } else if (std::filesystem::exists(p)) {
       seeds.push_back(read_all(p));
     }

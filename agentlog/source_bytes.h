@@ -1,0 +1,41 @@
+#pragma once
+// The bytes of one agent file: a plain file is mapped read-only (nothing copied), a .gz is
+// inflated once into memory. Readers keep offsets into these bytes, never the text as objects.
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace agentlog {
+
+class SourceBytes {
+ public:
+  SourceBytes() = default;
+  ~SourceBytes();
+  SourceBytes(SourceBytes&& other) noexcept;
+  SourceBytes& operator=(SourceBytes&& other) noexcept;
+  SourceBytes(const SourceBytes&) = delete;
+  SourceBytes& operator=(const SourceBytes&) = delete;
+
+  // A file (gzip when it starts with the gzip magic); on failure `error` says why and the
+  // result holds what could be read (a cut .gz keeps its inflated prefix).
+  static SourceBytes open(const std::string& path, std::string& error);
+  // Bytes handed in (tests, fuzz): copied.
+  static SourceBytes from_text(std::string_view text);
+
+  std::string_view view() const { return {data_, size_}; }
+  bool mapped() const { return map_ != nullptr; }
+  // Lets the kernel drop the resident pages of [offset, offset + length) of a mapped file (they
+  // stay in the page cache): a scan over 1.5 GB keeps resident memory small. No-op otherwise.
+  void release(std::size_t offset, std::size_t length) const;
+
+ private:
+  void reset();
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+  void* map_ = nullptr;  // mmap base when mapped
+  std::size_t map_size_ = 0;
+  std::unique_ptr<char[]> owned_;
+};
+
+}  // namespace agentlog
