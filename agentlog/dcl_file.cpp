@@ -58,7 +58,11 @@ void DclFile::index() {
     if (line.starts_with(kDebug)) {
       ++counts_.debug_lines;
       // Brackets are not a safe delimiter ("[Pass:11]" in a say): the message ends at the last ']'.
-      const auto close = line.rfind(']');
+      // A cut record (a live file, a damaged one) has no ']' at its end: never take a ']' of a
+      // say label inside it for the end.
+      std::string_view trimmed = line;
+      while (!trimmed.empty() && trimmed.back() == ' ') trimmed.remove_suffix(1);
+      const auto close = !trimmed.empty() && trimmed.back() == ']' ? trimmed.size() - 1 : std::string_view::npos;
       const auto message = close != std::string_view::npos && close >= kDebug.size()
                                ? line.substr(kDebug.size(), close - kDebug.size())
                                : std::string_view{};

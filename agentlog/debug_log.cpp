@@ -68,12 +68,24 @@ void DebugLog::index() {
         ++counts_.stray;
         ++current->lines;
         current->end = next;
+        issues_.add({name_, line_no, pos, "line without a 'CYCLE,STOPPED LEVEL TYPE' header: joined to the "
+                                          "message before it"});
       } else {
         ++counts_.stray;
         issues_.add({name_, line_no, pos, skipping ? "text without a time header after an out-of-order time: skipped"
                                                    : "line without a 'CYCLE,STOPPED LEVEL TYPE' header: skipped"});
       }
-    } else if (!have_time || header.time > last) {
+    } else if (header.time == last && current != nullptr) {
+      // Same time, other spelling ("5 ..." after "5,0 ..."): same entry.
+      ++counts_.indexed;
+      ++counts_.by_type[static_cast<unsigned char>(line[header.type_at]) & 0x7f];
+      current->levels |= header.level;
+      ++current->lines;
+      current->end = next;
+    } else if (!have_time || header.time.cycle > last.cycle ||
+               (header.time.cycle == last.cycle && header.time != last && current != nullptr)) {
+      // Within one cycle the stopped count may restart: before kick-off the agent counts
+      // 0,0 ... 0,N, and the kick-off decision is 0,0 again (observed). A new entry, kept.
       have_time = true;
       skipping = false;
       last = header.time;
@@ -83,13 +95,6 @@ void DebugLog::index() {
       prefix_len = line.find(' ') + 1;
       ++counts_.indexed;
       ++counts_.by_type[static_cast<unsigned char>(line[header.type_at]) & 0x7f];
-    } else if (header.time == last && current != nullptr) {
-      // Same time, other spelling ("5 ..." after "5,0 ..."): same entry.
-      ++counts_.indexed;
-      ++counts_.by_type[static_cast<unsigned char>(line[header.type_at]) & 0x7f];
-      current->levels |= header.level;
-      ++current->lines;
-      current->end = next;
     } else {
       if (!skipping)
         issues_.add({name_, line_no, pos,
@@ -115,6 +120,13 @@ std::span<const CycleEntry> DebugLog::cycle_entries(int cycle) const {
   auto hi = lo;
   while (hi != entries_.end() && hi->time.cycle == cycle) ++hi;
   return {lo, hi};
+}
+
+const CycleEntry* DebugLog::entry_for(LogTime time) const {
+  const auto entries = cycle_entries(time.cycle);
+  for (auto it = entries.rbegin(); it != entries.rend(); ++it)
+    if (it->time == time) return &*it;
+  return nullptr;
 }
 
 std::size_t DebugLog::entry_at(std::uint64_t offset) const {

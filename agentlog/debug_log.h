@@ -1,6 +1,7 @@
 #pragma once
-// A librcsc debug log (TEAM-UNUM.log), indexed on open: one entry per (cycle, stopped) with the
-// byte range of its lines and the OR of their levels. A cycle's messages and shapes are decoded
+// A librcsc debug log (TEAM-UNUM.log), indexed on open: one entry per run of lines with the same
+// (cycle, stopped), in file order (cycles never go back; the stopped count may), with the byte
+// range of its lines and the OR of their levels. A cycle's messages and shapes are decoded
 // only when asked. Memory: the mapped (or, for .gz, inflated) bytes plus ~48 bytes an entry.
 #include <cstdint>
 #include <span>
@@ -28,7 +29,7 @@ struct LogCounts {
   std::uint64_t lines = 0;        // every line, the last one even without '\n'
   std::uint64_t indexed = 0;      // lines with a header inside an entry
   std::uint64_t stray = 0;        // no valid header: joined to the previous message on decode
-  std::uint64_t out_of_order = 0; // a (cycle, stopped) not after the previous: not indexed
+  std::uint64_t out_of_order = 0; // a cycle before the previous one: not indexed until passed
   std::uint64_t by_type[128] = {};  // indexed lines by their type letter (ASCII)
 };
 
@@ -54,6 +55,9 @@ class DebugLog {
 
   // The entries of one cycle (every stopped step), in order.
   std::span<const CycleEntry> cycle_entries(int cycle) const;
+  // The entry of (cycle, stopped): the last one with that time (a cycle's stopped count
+  // restarts at kick-off, and the later run is the one the shows follow); null if none.
+  const CycleEntry* entry_for(LogTime time) const;
   // The entry holding byte `offset`, or entries().size().
   std::size_t entry_at(std::uint64_t offset) const;
   // Lines of one entry / of every stopped step of a cycle whose level & `levels` != 0.

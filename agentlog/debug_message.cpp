@@ -119,9 +119,9 @@ bool parse_self(const Node& t, DebugView& view) {
     view.self = self;
     return true;
   }
-  double v[8];
-  if (!integer(t.items[2], self.unum) || t.items.size() < 11 || !integer(t.items[3], self.player_type)) return false;
-  for (int i = 0; i < 7; ++i)
+  double v[6];
+  if (t.items.size() < 10 || !integer(t.items[2], self.unum) || !integer(t.items[3], self.player_type)) return false;
+  for (int i = 0; i < 6; ++i)
     if (!number(t.items[static_cast<std::size_t>(4 + i)], v[i])) return false;
   self.pos = {v[0], v[1]};
   self.vel = {v[2], v[3]};
@@ -323,7 +323,14 @@ DebugView parse_debug_message(std::string_view text) {
     if (pos >= text.size() || text[pos] == ')') break;
     const std::size_t start = pos;
     Node token;
-    if (parse_node(text, pos, token, 1)) {
+    // A token that is never closed swallows the rest, the message's own ')' included: then
+    // nothing is left after it, and it counts as unbalanced.
+    std::size_t after = pos;
+    const bool parsed = parse_node(text, after, token, 1);
+    std::size_t rest = after;
+    while (rest < text.size() && is_space(text[rest])) ++rest;
+    if (parsed && rest < text.size()) {
+      pos = after;
       if (!apply_token(token, view)) {
         const std::string_view name =
             token.kind == Node::Kind::List && !token.items.empty() ? token.items[0].text : std::string_view("?");

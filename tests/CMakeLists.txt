@@ -5,6 +5,7 @@ include(GoogleTest)
 # One folder per library under test; each adds its own executables.
 add_subdirectory(model)
 add_subdirectory(monitor)
+add_subdirectory(agentlog)
 add_subdirectory(app)
 add_subdirectory(benchmarks)
 add_subdirectory(fuzz)
