@@ -25,6 +25,7 @@ SourceBytes& SourceBytes::operator=(SourceBytes&& other) noexcept {
     map_ = std::exchange(other.map_, nullptr);
     map_size_ = std::exchange(other.map_size_, 0);
     owned_ = std::move(other.owned_);
+    if (map_ == nullptr && data_ != nullptr) data_ = owned_.data();  // a moved short string moves its bytes
   }
   return *this;
 }
@@ -33,17 +34,16 @@ void SourceBytes::reset() {
   if (map_ != nullptr) ::munmap(map_, map_size_);
   map_ = nullptr;
   map_size_ = 0;
-  owned_.reset();
+  owned_ = std::string();
   data_ = nullptr;
   size_ = 0;
 }
 
 SourceBytes SourceBytes::from_text(std::string_view text) {
   SourceBytes out;
-  out.owned_ = std::make_unique<char[]>(text.size() + 1);
-  std::memcpy(out.owned_.get(), text.data(), text.size());
-  out.data_ = out.owned_.get();
-  out.size_ = text.size();
+  out.owned_.assign(text);
+  out.data_ = out.owned_.data();
+  out.size_ = out.owned_.size();
   return out;
 }
 
@@ -121,12 +121,11 @@ SourceBytes SourceBytes::open(const std::string& path, std::string& error) {
   }
   const auto* bytes = static_cast<const unsigned char*>(map);
   if (size >= 2 && bytes[0] == 0x1f && bytes[1] == 0x8b) {
-    std::string text = inflate_all({static_cast<const char*>(map), size}, error);
+    out.owned_ = inflate_all({static_cast<const char*>(map), size}, error);
     ::munmap(map, size);
-    out.owned_ = std::make_unique<char[]>(text.size() + 1);
-    std::memcpy(out.owned_.get(), text.data(), text.size());
-    out.data_ = out.owned_.get();
-    out.size_ = text.size();
+    out.owned_.shrink_to_fit();
+    out.data_ = out.owned_.data();
+    out.size_ = out.owned_.size();
     return out;
   }
   ::madvise(map, size, MADV_SEQUENTIAL);

@@ -2,7 +2,6 @@
 // The bytes of one agent file: a plain file is mapped read-only (nothing copied), a .gz is
 // inflated once into memory. Readers keep offsets into these bytes, never the text as objects.
 #include <cstddef>
-#include <memory>
 #include <string>
 #include <string_view>
 
@@ -35,7 +34,7 @@ class SourceBytes {
   std::size_t size_ = 0;
   void* map_ = nullptr;  // mmap base when mapped
   std::size_t map_size_ = 0;
-  std::unique_ptr<char[]> owned_;
+  std::string owned_;  // inflated .gz or handed-in text
 };
 
 }  // namespace agentlog

@@ -119,9 +119,10 @@ set(FIELDLENS_CLI_LIBRARY_SOURCES
   cli/bench_app.cpp
   cli/bench_model.cpp
   cli/bench_monitor.cpp
+  cli/agentlog_command.cpp
 )
 add_library(fieldlens_cli STATIC ${FIELDLENS_CLI_LIBRARY_SOURCES})
-target_link_libraries(fieldlens_cli PUBLIC fieldlens_render fieldlens_scene fieldlens_monitor fieldlens_model
+target_link_libraries(fieldlens_cli PUBLIC fieldlens_render fieldlens_scene fieldlens_monitor fieldlens_agentlog fieldlens_model
                       fieldlens_text CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE fieldlens_warnings)
 
 # ---- the executable: main, the GUI and any other command file ----

@@ -26,6 +26,7 @@ void add_info_command(CLI::App& root, CommandRunner& run);
 void add_record_command(CLI::App& root, CommandRunner& run);
 void add_render_command(CLI::App& root, CommandRunner& run);
 void add_decide_command(CLI::App& root, CommandRunner& run);
+void add_agentlog_command(CLI::App& root, CommandRunner& run);
 
 // No subcommand: the GUI (or, without a display, one headless frame).
 struct GuiOptions {

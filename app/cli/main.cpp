@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add_record_command(root, run);
   add_render_command(root, run);
   add_decide_command(root, run);
+  add_agentlog_command(root, run);
 
   try {
     root.parse(argc, argv);

@@ -114,3 +114,10 @@ add_dependencies(app_cli_safe_output_tests fieldlens)
 target_compile_definitions(app_cli_safe_output_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
                            FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>" FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(app_cli_safe_output_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+
+# `fieldlens agentlog` in-process (fieldlens_cli) on the real game5_debug game.
+add_executable(app_agentlog_command_tests agentlog_command_test.cpp)
+target_link_libraries(app_agentlog_command_tests PRIVATE fieldlens_cli GTest::gtest_main ZLIB::ZLIB fieldlens_warnings)
+target_include_directories(app_agentlog_command_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(app_agentlog_command_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
+gtest_discover_tests(app_agentlog_command_tests DISCOVERY_MODE PRE_TEST)
