@@ -37,7 +37,7 @@ std::optional<model::Side> parse_side(const std::string& s) {
 
 std::string side_name(model::Side side) { return std::string(1, model::side_char(side)); }
 
-double rounded(double v) { return std::round(v * 1e4) / 1e4; }  // the .log's own 4 decimals
+double rounded(double v) { return std::round(v * 1e4) / 1e4 + 0.0; }  // 4 decimals as the .log; + 0.0: no "-0"
 
 // Faults of one file on `err`: the first few, then how many more. True when there were any.
 bool report_issues(const agentlog::IssueList& issues, std::ostream& err) {
@@ -96,7 +96,6 @@ Json xy(const model::Vec2& p) { return {{"x", rounded(p.x())}, {"y", rounded(p.y
 
 Json belief_json(const agentlog::DebugView& v) {
   Json j;
-  j["stopped"] = v.time.stopped;
   j["self"] = v.self ? Json{{"x", rounded(v.self->pos.x())}, {"y", rounded(v.self->pos.y())}, {"body", rounded(v.self->body)}}
                      : Json(nullptr);
   j["ball"] = v.ball ? xy(v.ball->pos) : Json(nullptr);

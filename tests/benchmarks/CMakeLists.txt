@@ -26,3 +26,11 @@ target_compile_definitions(monitor_load_benchmark PRIVATE
 add_executable(decide_benchmark decide_benchmark.cpp ${PROJECT_SOURCE_DIR}/app/cli/decision_json.cpp)
 target_include_directories(decide_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(decide_benchmark PRIVATE fieldlens_scene benchmark::benchmark fieldlens_warnings)
+
+# The agents' debug logs of a full game, all 22 players (~1.5 GB, built from game5_debug in a
+# temp dir): index, one cycle's decode, search across all.
+add_executable(agentlog_benchmark agentlog_benchmark.cpp)
+target_link_libraries(agentlog_benchmark PRIVATE fieldlens_agentlog benchmark::benchmark ZLIB::ZLIB
+                      fieldlens_warnings)
+target_include_directories(agentlog_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(agentlog_benchmark PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
