@@ -14,6 +14,7 @@ struct Node {
 };
 
 constexpr int kMaxDepth = 6;
+constexpr int kMaxResyncs = 32;
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
@@ -318,6 +319,7 @@ DebugView parse_debug_message(std::string_view text) {
     return view;
   }
   ++pos;
+  int resyncs = 0;
   while (pos < text.size()) {
     while (pos < text.size() && is_space(text[pos])) ++pos;
     if (pos >= text.size() || text[pos] == ')') break;
@@ -339,6 +341,11 @@ DebugView parse_debug_message(std::string_view text) {
       continue;
     }
     note_problem(view, start, "unbalanced token");
+    // Each resync may scan to the end again: a bounded number keeps a hostile 1 MB message linear.
+    if (++resyncs > kMaxResyncs) {
+      note_problem(view, start, "too many unbalanced tokens: the rest skipped");
+      break;
+    }
     // Resync at the next " (" after the bad token's start, as soccerwindow2 skips to the next '('.
     const std::size_t next = text.find(" (", start + 1);
     if (next == std::string_view::npos) break;

@@ -25,9 +25,11 @@ std::vector<int> search_log(const DebugLog& log, std::string_view needle, LevelM
     const CycleEntry& entry = entries[index];
     const auto line_start = text.rfind('\n', at);
     const std::size_t begin = line_start == std::string_view::npos ? 0 : line_start + 1;
+    const auto line_end = text.find('\n', at);
     LineHeader header;
     // A header-less line inside an entry is text joined to the message before it.
-    const bool has_header = parse_line_header(text.substr(begin, at - begin + needle.size()), header);
+    const bool has_header = parse_line_header(
+        text.substr(begin, (line_end == std::string_view::npos ? text.size() : line_end) - begin), header);
     const bool in_message = !has_header || (text[begin + header.type_at] == 'M' && at > begin + header.type_at + 1);
     if (!in_message || (has_header && (header.level & levels) == 0)) continue;
     if (cycles.empty() || cycles.back() != entry.time.cycle) cycles.push_back(entry.time.cycle);

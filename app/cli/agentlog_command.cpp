@@ -62,7 +62,7 @@ std::map<std::string, model::Side> team_sides(const std::vector<AgentFiles>& fil
         sides[teams[static_cast<std::size_t>(model::side_index(side))].name] = side;
   }
   for (const AgentFiles& f : files) {
-    if (sides.contains(f.team) || f.dcl_path.empty() || f.unum == agentlog::kCoachNumber) continue;
+    if (sides.contains(f.team) || f.dcl_path.empty()) continue;  // the coach's "(s l c)" names a side too
     if (const auto side = agentlog::side_from_dcl(agentlog::DclFile::open(f.dcl_path))) sides[f.team] = *side;
   }
   return sides;

@@ -155,3 +155,20 @@ TEST_F(AgentLogDamage, DamagedDclKeepsTheValidRecords) {
   EXPECT_TRUE(v.ball.has_value());  // what came after the bad token is kept
   EXPECT_FALSE(v.message.empty());
 }
+
+TEST_F(AgentLogDamage, HostileMessageKeepsWhatCameBeforeAndStops) {
+  const DclFile dcl = DclFile::from_bytes("d.dcl", SourceBytes::from_text(dcl_));
+  const std::string real(dcl.text(dcl.cycle_records(120)[0]));
+  // A megabyte of unclosed tokens after the ball: every resync would scan to the end again.
+  const std::size_t ball = real.find(" (b ");
+  const std::size_t after_ball = real.find("\"))", ball) + 3;  // past the ball's comment
+  ASSERT_GT(after_ball, ball);
+  std::string hostile = real.substr(0, after_ball);
+  while (hostile.size() < (1u << 20)) hostile += " (\"x";
+  const DebugView view = parse_debug_message(hostile);
+  EXPECT_TRUE(view.self.has_value());
+  EXPECT_TRUE(view.ball.has_value());
+  EXPECT_EQ(view.time, (LogTime{120, 0}));
+  EXPECT_LE(view.skipped_tokens, 40u);  // bounded resyncs, then one "the rest skipped"
+  EXPECT_FALSE(view.first_problem.empty());
+}

@@ -165,6 +165,8 @@ TEST(AgentLogFixture, LevelFilterAndSearch) {
   ASSERT_FALSE(expected.empty());
   EXPECT_EQ(search_log(log, needle), expected);
   EXPECT_TRUE(search_log(log, needle, 65536).empty());  // that text is at PASS level only
+  EXPECT_TRUE(search_log(log, "150,0 65536 M").empty());  // headers are not message text
+  EXPECT_TRUE(search_log(log, "#000000").empty());        // nor are shape colours
 }
 
 TEST(AgentLogFixture, EveryDclRecordIsReadAndAgreesWithTheFile) {
