@@ -1,6 +1,7 @@
 #pragma once
 // The bytes of one agent file: a plain file is mapped read-only (nothing copied), a .gz is
-// inflated once into memory. Readers keep offsets into these bytes, never the text as objects.
+// inflated once: into memory, or past kSpillAbove into an unlinked temp file that is mapped (a
+// full game's 65 MB a player then costs page cache, not resident memory). Readers keep offsets into these bytes, never the text as objects.
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -18,12 +19,13 @@ class SourceBytes {
 
   // A file (gzip when it starts with the gzip magic); on failure `error` says why and the
   // result holds what could be read (a cut .gz keeps its inflated prefix).
-  static SourceBytes open(const std::string& path, std::string& error);
+  static constexpr std::size_t kSpillAbove = std::size_t{32} << 20;
+  static SourceBytes open(const std::string& path, std::string& error, std::size_t spill_above = kSpillAbove);
   // Bytes handed in (tests, fuzz): copied.
   static SourceBytes from_text(std::string_view text);
 
   std::string_view view() const { return {data_, size_}; }
-  bool mapped() const { return map_ != nullptr; }
+  bool mapped() const { return map_ != nullptr; }  // a plain file or a spilled .gz
   // Lets the kernel drop the resident pages of [offset, offset + length) of a mapped file (they
   // stay in the page cache): a scan over 1.5 GB keeps resident memory small. No-op otherwise.
   void release(std::size_t offset, std::size_t length) const;

@@ -5,6 +5,9 @@
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 
 #include "agentlog/agent_files.h"
@@ -293,4 +296,30 @@ TEST(AgentLogFixture, FindsAndOpensTheDirectory) {
   std::size_t single = 0;
   for (std::size_t i = 0; i < logs.size(); ++i) single += search_log(*logs[i], "(updatePasser) no passer").size();
   EXPECT_EQ(hits.size(), single);
+}
+
+TEST(AgentLogFixture, BigGzipIsSpilledToAMappedTempFile) {
+  REQUIRE_FIXTURE();
+  const std::string path = fixture_dir() + "/HeliosR-2.log.gz";
+  const std::string expected = gunzip_file(path);
+  std::string error;
+  const SourceBytes small = SourceBytes::open(path, error);  // 3.3 MB: kept in memory
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_FALSE(small.mapped());
+  EXPECT_EQ(small.view(), expected);
+  const SourceBytes spilled = SourceBytes::open(path, error, 1 << 20);  // as a full game's would be
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_TRUE(spilled.mapped());
+  EXPECT_EQ(spilled.view(), expected);
+  // A cut .gz keeps its inflated prefix and says where it stopped.
+  std::ifstream in(path, std::ios::binary);
+  const std::string packed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto cut_path = std::filesystem::temp_directory_path() / "fieldlens_agentlog_cut.log.gz";
+  std::ofstream(cut_path, std::ios::binary) << packed.substr(0, packed.size() / 2);
+  const DebugLog cut = DebugLog::open(cut_path.string());
+  std::filesystem::remove(cut_path);
+  ASSERT_FALSE(cut.issues().empty());
+  EXPECT_NE(cut.issues().kept().back().what.find("gzip data cut after"), std::string::npos);
+  EXPECT_GT(cut.entries().size(), 100u);
+  EXPECT_EQ(std::string_view(expected).substr(0, cut.bytes().size()), cut.bytes());
 }
