@@ -26,7 +26,7 @@ void DebugLog::index() {
   const std::string_view text = bytes_.view();
   const char* const base = text.data();
   const std::size_t size = text.size();
-  constexpr std::size_t kReleaseEvery = std::size_t{16} << 20;
+  constexpr std::size_t kReleaseEvery = std::size_t{8} << 20;  // resident: ~2 windows a thread
   std::size_t released = 0;
   std::size_t pos = 0;
   std::uint64_t line_no = 0;
@@ -35,8 +35,13 @@ void DebugLog::index() {
   std::size_t prefix_len = 0;  // "C,S " of the current entry, for the fast same-key test
   const char* prefix = nullptr;
   CycleEntry* current = nullptr;
+  std::size_t prefetched = 0;
 
   while (pos < size) {
+    if (pos >= prefetched) {
+      bytes_.prefetch(prefetched, kReleaseEvery);
+      prefetched += kReleaseEvery;
+    }
     const char* nl = static_cast<const char*>(std::memchr(base + pos, '\n', size - pos));
     const std::size_t line_end = nl != nullptr ? static_cast<std::size_t>(nl - base) : size;
     const std::size_t next = nl != nullptr ? line_end + 1 : size;

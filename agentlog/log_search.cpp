@@ -12,37 +12,45 @@ std::vector<int> search_log(const DebugLog& log, std::string_view needle, LevelM
   const std::string_view text = log.bytes();
   if (needle.empty() || needle.find('\n') != std::string_view::npos) return cycles;
   const auto& entries = log.entries();
-  constexpr std::size_t kReleaseEvery = std::size_t{16} << 20;
-  std::size_t released = 0;
+  // 8 MB windows: their pages mapped in one call, dropped from resident memory once passed.
+  constexpr std::size_t kWindow = std::size_t{8} << 20;
   std::size_t pos = 0;
-  while (pos < text.size()) {
-    const void* hit = ::memmem(text.data() + pos, text.size() - pos, needle.data(), needle.size());
-    if (hit == nullptr) break;
-    const auto at = static_cast<std::size_t>(static_cast<const char*>(hit) - text.data());
-    const std::size_t index = log.entry_at(at);
-    pos = at + 1;
-    if (index >= entries.size()) continue;
-    const CycleEntry& entry = entries[index];
-    const auto line_start = text.rfind('\n', at);
-    const std::size_t begin = line_start == std::string_view::npos ? 0 : line_start + 1;
-    const auto line_end = text.find('\n', at);
-    LineHeader header;
-    // A header-less line inside an entry is text joined to the message before it.
-    const bool has_header = parse_line_header(
-        text.substr(begin, (line_end == std::string_view::npos ? text.size() : line_end) - begin), header);
-    const bool in_message = !has_header || (text[begin + header.type_at] == 'M' && at > begin + header.type_at + 1);
-    if (!in_message || (has_header && (header.level & levels) == 0)) continue;
-    if (cycles.empty() || cycles.back() != entry.time.cycle) cycles.push_back(entry.time.cycle);
-    // Nothing more to find in this cycle: go on after its last stopped step.
-    std::size_t skip = index;
-    while (skip + 1 < entries.size() && entries[skip + 1].time.cycle == entry.time.cycle) ++skip;
-    pos = std::max<std::size_t>(pos, static_cast<std::size_t>(entries[skip].end));
-    if (pos - released >= kReleaseEvery) {
-      log.source().release(released, pos - released);
-      released = pos / 4096 * 4096;
+  for (std::size_t window = 0; window < text.size() && pos < text.size(); window += kWindow) {
+    const std::size_t window_end = std::min(text.size(), window + kWindow);
+    if (pos >= window_end) continue;
+    log.source().prefetch(window, kWindow + needle.size());
+    // A match may start in this window and end in the next.
+    const std::size_t scan_end = std::min(text.size(), window_end + needle.size() - 1);
+    while (pos < window_end) {
+      const void* hit = ::memmem(text.data() + pos, scan_end - pos, needle.data(), needle.size());
+      if (hit == nullptr) {
+        pos = window_end;
+        break;
+      }
+      const auto at = static_cast<std::size_t>(static_cast<const char*>(hit) - text.data());
+      pos = at + 1;
+      const std::size_t index = log.entry_at(at);
+      if (index >= entries.size()) continue;
+      const CycleEntry& entry = entries[index];
+      const auto line_start = text.rfind('\n', at);
+      const std::size_t begin = line_start == std::string_view::npos ? 0 : line_start + 1;
+      const auto line_end = text.find('\n', at);
+      LineHeader header;
+      // A header-less line inside an entry is text joined to the message before it.
+      const bool has_header = parse_line_header(
+          text.substr(begin, (line_end == std::string_view::npos ? text.size() : line_end) - begin), header);
+      const bool in_message =
+          !has_header || (text[begin + header.type_at] == 'M' && at > begin + header.type_at + 1);
+      if (!in_message || (has_header && (header.level & levels) == 0)) continue;
+      if (cycles.empty() || cycles.back() != entry.time.cycle) cycles.push_back(entry.time.cycle);
+      // Nothing more to find in this cycle: go on after its last stopped step.
+      std::size_t skip = index;
+      while (skip + 1 < entries.size() && entries[skip + 1].time.cycle == entry.time.cycle) ++skip;
+      pos = std::max<std::size_t>(pos, static_cast<std::size_t>(entries[skip].end));
     }
+    if (window >= kWindow) log.source().release(window - kWindow, kWindow);
   }
-  log.source().release(released, text.size() - released);
+  log.source().release(0, text.size());
   return cycles;
 }
 

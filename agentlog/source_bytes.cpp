@@ -57,6 +57,19 @@ void SourceBytes::release(std::size_t offset, std::size_t length) const {
   if (end > begin) ::madvise(static_cast<char*>(map_) + begin, end - begin, MADV_DONTNEED);
 }
 
+void SourceBytes::prefetch(std::size_t offset, std::size_t length) const {
+#ifdef MADV_POPULATE_READ
+  if (map_ == nullptr || offset >= map_size_) return;
+  const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+  const std::size_t begin = offset / page * page;
+  const std::size_t end = std::min(map_size_, offset + length);
+  if (end > begin) ::madvise(static_cast<char*>(map_) + begin, end - begin, MADV_POPULATE_READ);
+#else
+  (void)offset;
+  (void)length;
+#endif
+}
+
 namespace {
 
 // Where inflated bytes go: memory up to `spill_above`, then an unlinked temp file (mapped at the

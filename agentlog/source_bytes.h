@@ -29,6 +29,9 @@ class SourceBytes {
   // Lets the kernel drop the resident pages of [offset, offset + length) of a mapped file (they
   // stay in the page cache): a scan over 1.5 GB keeps resident memory small. No-op otherwise.
   void release(std::size_t offset, std::size_t length) const;
+  // Maps the pages of [offset, offset + length) in one call (MADV_POPULATE_READ) instead of a
+  // page fault each 4 KB; a hint only, no-op where unsupported or not mapped.
+  void prefetch(std::size_t offset, std::size_t length) const;
 
  private:
   void reset();

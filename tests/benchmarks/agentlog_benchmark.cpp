@@ -3,6 +3,7 @@
 // dir, removed at exit. Measures: opening and indexing all 22 (a thread per core; target
 // <= 2 s on 2 cores, resident memory <= 150 MB), one player's messages and shapes of a cycle
 // (<= 2 ms), and a text search over all 22 (<= 1 s). Files are in the page cache (just written).
+// Also: the fixture's 22 .log.gz opened as they are (inflate + index).
 // Run: build/tests/benchmarks/agentlog_benchmark [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 #include <zlib.h>
@@ -228,6 +229,25 @@ void BM_SearchAllPlayersNoMatch(benchmark::State& state) {
   state.counters["rss_MB"] = status_mb("VmRSS:");
 }
 BENCHMARK(BM_SearchAllPlayersNoMatch)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+// The fixture's own 22 .log.gz (300 cycles, 73.7 MB unpacked): inflated into memory, indexed.
+void BM_OpenFixtureGzip(benchmark::State& state) {
+  std::vector<std::string> paths;
+  for (const char* team : {"HeliosL", "HeliosR"})
+    for (int unum = 1; unum <= 11; ++unum) paths.push_back(kFixture + "/" + team + "-" + std::to_string(unum) + ".log.gz");
+  if (!fs::exists(paths[0])) {
+    state.SkipWithError("game5_debug fixture absent");
+    return;
+  }
+  std::uint64_t bytes = 0;
+  for (auto _ : state) {
+    const auto logs = agentlog::open_logs(paths, static_cast<unsigned>(state.range(0)));
+    bytes = 0;
+    for (const auto& log : logs) bytes += log->bytes().size();
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
+}
+BENCHMARK(BM_OpenFixtureGzip)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
