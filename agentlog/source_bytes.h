@@ -1,6 +1,6 @@
 #pragma once
 // The bytes of one agent file: a plain file is mapped read-only (nothing copied), a .gz is
-// inflated once: into memory, or past kSpillAbove into an unlinked temp file that is mapped (a
+// inflated once: into memory, or past kSpillAbove (8 MB) into an unlinked temp file that is mapped (a
 // full game's 65 MB a player then costs page cache, not resident memory). Readers keep offsets into these bytes, never the text as objects.
 #include <cstddef>
 #include <string>
@@ -19,7 +19,7 @@ class SourceBytes {
 
   // A file (gzip when it starts with the gzip magic); on failure `error` says why and the
   // result holds what could be read (a cut .gz keeps its inflated prefix).
-  static constexpr std::size_t kSpillAbove = std::size_t{32} << 20;
+  static constexpr std::size_t kSpillAbove = std::size_t{8} << 20;  // a full game's .dcl is ~10 MB
   static SourceBytes open(const std::string& path, std::string& error, std::size_t spill_above = kSpillAbove);
   // Bytes handed in (tests, fuzz): copied.
   static SourceBytes from_text(std::string_view text);
