@@ -88,7 +88,8 @@ const Node* sub_list(const Node& token, std::size_t from, std::string_view name)
 
 std::string comment_of(const Node& token, std::size_t from) {
   const Node* c = sub_list(token, from, "c");
-  if (c != nullptr && c->items.size() >= 2 && c->items[1].kind == Node::Kind::Quoted) return std::string(c->items[1].text);
+  if (c != nullptr && c->items.size() >= 2 && c->items[1].kind == Node::Kind::Quoted)
+    return std::string(c->items[1].text);
   return {};
 }
 
@@ -161,7 +162,9 @@ bool parse_player(const Node& t, BeliefKind kind, DebugView& view) {
   p.pointing = angle_of(t, at + 2, "pt");
   p.comment = comment_of(t, at + 2);
   p.counts = parse_counts(p.comment);
-  auto& list = kind == BeliefKind::Teammate ? view.teammates : kind == BeliefKind::Opponent ? view.opponents : view.unknown;
+  auto& list = kind == BeliefKind::Teammate   ? view.teammates
+               : kind == BeliefKind::Opponent ? view.opponents
+                                              : view.unknown;
   list.push_back(std::move(p));
   return true;
 }

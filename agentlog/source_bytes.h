@@ -1,7 +1,8 @@
 #pragma once
 // The bytes of one agent file: a plain file is mapped read-only (nothing copied), a .gz is
-// inflated once: into memory, or past kSpillAbove (8 MB) into an unlinked temp file that is mapped (a
-// full game's 65 MB a player then costs page cache, not resident memory). Readers keep offsets into these bytes, never the text as objects.
+// inflated once: into memory, or past kSpillAbove (8 MB) into an unlinked temp file that is
+// mapped (a full game's 65 MB a player then costs page cache, not resident memory). Readers
+// keep offsets into these bytes, never the text as objects.
 #include <cstddef>
 #include <string>
 #include <string_view>

@@ -96,7 +96,9 @@ Json xy(const model::Vec2& p) { return {{"x", rounded(p.x())}, {"y", rounded(p.y
 
 Json belief_json(const agentlog::DebugView& v) {
   Json j;
-  j["self"] = v.self ? Json{{"x", rounded(v.self->pos.x())}, {"y", rounded(v.self->pos.y())}, {"body", rounded(v.self->body)}}
+  j["self"] = v.self ? Json{{"x", rounded(v.self->pos.x())},
+                            {"y", rounded(v.self->pos.y())},
+                            {"body", rounded(v.self->body)}}
                      : Json(nullptr);
   j["ball"] = v.ball ? xy(v.ball->pos) : Json(nullptr);
   for (const char* key : {"teammates", "opponents"}) {
@@ -122,14 +124,17 @@ struct Truth {
 
 Truth truth_and_error(const agentlog::DebugView& belief, const model::WorldState& world, model::Side side, int unum) {
   Truth t;
-  auto player_xy = [](const model::Player& p) { return Json{{"x", rounded(p.position.x())}, {"y", rounded(p.position.y())}}; };
+  auto player_xy = [](const model::Player& p) {
+    return Json{{"x", rounded(p.position.x())}, {"y", rounded(p.position.y())}};
+  };
   const model::Player& self = world.player(side, unum);
   t.truth["self"] = self.on_pitch() ? Json{{"x", rounded(self.position.x())}, {"y", rounded(self.position.y())},
                                            {"body", rounded(self.body_deg)}}
                                     : Json(nullptr);
   t.truth["ball"] = xy(world.ball.position);
   Json errors;
-  errors["self"] = belief.self && self.on_pitch() ? Json(rounded((belief.self->pos - self.position).norm())) : Json(nullptr);
+  errors["self"] =
+      belief.self && self.on_pitch() ? Json(rounded((belief.self->pos - self.position).norm())) : Json(nullptr);
   errors["ball"] = belief.ball ? Json(rounded((belief.ball->pos - world.ball.position).norm())) : Json(nullptr);
   for (const bool mates : {true, false}) {
     const model::Side their = mates ? side : model::opponent(side);
@@ -179,8 +184,8 @@ void print_messages_text(std::ostream& out, int cycle, const agentlog::CycleData
 void print_belief_text(std::ostream& out, const agentlog::DebugView& v) {
   print(out, "belief (stopped %d, server frame):\n", v.time.stopped);
   if (v.self)
-    print(out, "  self      (%.2f, %.2f) body %.1f  counts p%d v%d f%d\n", v.self->pos.x(), v.self->pos.y(), v.self->body,
-          v.self->counts.pos, v.self->counts.vel, v.self->counts.face);
+    print(out, "  self      (%.2f, %.2f) body %.1f  counts p%d v%d f%d\n", v.self->pos.x(), v.self->pos.y(),
+          v.self->body, v.self->counts.pos, v.self->counts.vel, v.self->counts.face);
   if (v.ball)
     print(out, "  ball      (%.2f, %.2f)  counts g%d r%d v%d\n", v.ball->pos.x(), v.ball->pos.y(), v.ball->counts.pos,
           v.ball->counts.rpos, v.ball->counts.vel);

@@ -234,7 +234,8 @@ BENCHMARK(BM_SearchAllPlayersNoMatch)->Unit(benchmark::kMillisecond)->Iterations
 void BM_OpenFixtureGzip(benchmark::State& state) {
   std::vector<std::string> paths;
   for (const char* team : {"HeliosL", "HeliosR"})
-    for (int unum = 1; unum <= 11; ++unum) paths.push_back(kFixture + "/" + team + "-" + std::to_string(unum) + ".log.gz");
+    for (int unum = 1; unum <= 11; ++unum)
+      paths.push_back(kFixture + "/" + team + "-" + std::to_string(unum) + ".log.gz");
   if (!fs::exists(paths[0])) {
     state.SkipWithError("game5_debug fixture absent");
     return;
