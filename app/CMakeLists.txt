@@ -1,5 +1,5 @@
 # The fieldlens executable (GUI, headless renderer, CLI) and the app libraries under it:
-#   fieldlens_embedded  shaders/, assets/sample/, assets/formations/ compiled in
+#   fieldlens_embedded  shaders/, assets/sample/, assets/formations/, assets/xg/ compiled in
 #   fieldlens_view      view state, field<->screen transforms, playback, picking (no GL)
 #   fieldlens_render    the frame (field layers, heatmap GPU pass, ImGui panels) + headless EGL
 #   fieldlens_gui       the GLFW window and settings
@@ -22,12 +22,15 @@ file(GLOB FIELDLENS_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders
      ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
 file(GLOB FIELDLENS_SAMPLE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/sample/*.rcg.gz)
 file(GLOB FIELDLENS_FORMATION_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/formations/*.json)
+file(GLOB FIELDLENS_XG_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/xg/*.json)
 fieldlens_embed(shaders ${FIELDLENS_SHADER_FILES})
 fieldlens_embed(samples ${FIELDLENS_SAMPLE_FILES})
 fieldlens_embed(formations ${FIELDLENS_FORMATION_FILES})
+fieldlens_embed(xg_models ${FIELDLENS_XG_FILES})
 
 add_library(fieldlens_embedded STATIC embed/embedded_files.cpp
-            ${FIELDLENS_EMBED_shaders} ${FIELDLENS_EMBED_samples} ${FIELDLENS_EMBED_formations})
+            ${FIELDLENS_EMBED_shaders} ${FIELDLENS_EMBED_samples} ${FIELDLENS_EMBED_formations}
+            ${FIELDLENS_EMBED_xg_models})
 target_include_directories(fieldlens_embedded PUBLIC ${PROJECT_SOURCE_DIR})
 
 # ---- view logic, no GL ----
@@ -110,6 +113,8 @@ target_link_libraries(fieldlens_gui PUBLIC fieldlens_render fieldlens_monitor gl
 set(FIELDLENS_CLI_LIBRARY_SOURCES
   cli/cli_output.cpp
   cli/info_command.cpp
+  cli/analyse_command.cpp
+  cli/analyse_rows.cpp
   cli/decide_command.cpp
   cli/decision_json.cpp
   cli/eval_command.cpp
@@ -119,6 +124,7 @@ set(FIELDLENS_CLI_LIBRARY_SOURCES
   cli/bench_app.cpp
   cli/bench_model.cpp
   cli/bench_monitor.cpp
+  cli/bench_analyse.cpp
   cli/agentlog_command.cpp
 )
 add_library(fieldlens_cli STATIC ${FIELDLENS_CLI_LIBRARY_SOURCES})
@@ -140,6 +146,7 @@ include(GNUInstallDirs)
 install(TARGETS fieldlens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${FIELDLENS_FORMATION_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/fieldlens/formations)
 install(FILES ${FIELDLENS_SAMPLE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/fieldlens/sample)
+install(FILES ${FIELDLENS_XG_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/fieldlens/xg)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/fieldlens.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/fieldlens.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)

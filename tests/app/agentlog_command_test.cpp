@@ -12,6 +12,7 @@
 
 #include "app/cli/agentlog_command.h"
 #include "app/cli/commands.h"
+#include "tests/support/in_process_command.h"
 
 using fieldlens::cli::AgentlogOptions;
 using fieldlens::cli::run_agentlog;
@@ -35,19 +36,7 @@ std::string gunzip(const std::string& path) {
   return text;
 }
 
-struct CommandRun {
-  int code = 0;
-  std::string out, err;
-};
-
-CommandRun run(const AgentlogOptions& o) {
-  std::ostringstream out, err;
-  CommandRun r;
-  r.code = run_agentlog(o, out, err);
-  r.out = out.str();
-  r.err = err.str();
-  return r;
-}
+fieldlens::test::CommandOutput run(const AgentlogOptions& o) { return fieldlens::test::run_command(o, run_agentlog); }
 
 std::set<std::string> keys(const Json& j) {
   std::set<std::string> k;
@@ -79,7 +68,7 @@ TEST(AgentlogCommand, JsonOfARightSidePlayerWithTheTruth) {
   o.unum = 10;
   o.cycle = 50;
   o.json = true;
-  const CommandRun r = run(o);
+  const fieldlens::test::CommandOutput r = run(o);
   ASSERT_EQ(r.code, 0) << r.err;
   const Json j = Json::parse(r.out);
   EXPECT_EQ(keys(j), (std::set<std::string>{"player", "cycle", "messages", "shapes", "belief", "truth", "error"}));
@@ -127,7 +116,7 @@ TEST(AgentlogCommand, SidesFromTheDclAndLevelFilter) {
   o.unum = 7;
   o.cycle = 120;
   o.json = true;
-  const CommandRun all = run(o);
+  const fieldlens::test::CommandOutput all = run(o);
   ASSERT_EQ(all.code, 0) << all.err;
   const Json ja = Json::parse(all.out);
   EXPECT_FALSE(ja.contains("truth"));  // no game log
@@ -140,7 +129,7 @@ TEST(AgentlogCommand, SidesFromTheDclAndLevelFilter) {
   EXPECT_EQ(run(o).code, fieldlens::cli::kExitBadUsage);
   o.levels = "all";
   o.side = "r";  // HeliosL is left: no such player among these files
-  const CommandRun missing = run(o);
+  const fieldlens::test::CommandOutput missing = run(o);
   EXPECT_EQ(missing.code, fieldlens::cli::kExitFailure);
   EXPECT_NE(missing.err.find("HeliosL=l"), std::string::npos);
 }
@@ -153,7 +142,7 @@ TEST(AgentlogCommand, TextOutput) {
   o.side = "r";
   o.unum = 4;
   o.cycle = 68;
-  const CommandRun r = run(o);
+  const fieldlens::test::CommandOutput r = run(o);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("player r 4 (HeliosR), cycle 68"), std::string::npos);
   EXPECT_NE(r.out.find("68,30 "), std::string::npos);  // the last stopped step of the foul
@@ -182,7 +171,7 @@ TEST(AgentlogCommand, GrepAcrossEveryPlayer) {
   o.paths = {kDir};
   o.grep = needle;
   o.json = true;
-  const CommandRun r = run(o);
+  const fieldlens::test::CommandOutput r = run(o);
   ASSERT_EQ(r.code, 0) << r.err;
   const Json j = Json::parse(r.out);
   ASSERT_EQ(j["matches"].size(), expected);
@@ -211,7 +200,7 @@ TEST(AgentlogCommand, DamagedLogGivesItsFaultsAndKeepsTheRest) {
   o.unum = 3;
   o.cycle = 150;
   o.json = true;
-  const CommandRun r = run(o);
+  const fieldlens::test::CommandOutput r = run(o);
   EXPECT_EQ(r.code, fieldlens::cli::kExitFailure);
   EXPECT_NE(r.err.find((dir / "HeliosR-3.log").string() + ":"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("(byte " + std::to_string(cut - 4) + ")"), std::string::npos) << r.err;
