@@ -11,6 +11,7 @@ target_link_libraries(fieldlens_capture_file PUBLIC ZLIB::ZLIB PRIVATE nlohmann_
 # One folder per library under test; each adds its own executables.
 add_subdirectory(model)
 add_subdirectory(monitor)
+add_subdirectory(agentlog)
 add_subdirectory(app)
 add_subdirectory(benchmarks)
 add_subdirectory(fuzz)
