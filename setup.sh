@@ -38,7 +38,8 @@ cmake --build build -j"$jobs"
 asan_targets=(model_tests model_real_game_tests model_what_if_tests model_shots_tests
   test_rcg_reader test_decoder_captures test_rcg_writer test_sexpr test_timeline test_decoder_fast
   test_rcg_parallel test_piece_crew test_gzip_whole test_binary_monitor test_packed_show_decoder
-  test_show_number_scan test_show_line_tokens test_timeline_bound test_monitor_live fuzz_sexpr_show fuzz_binary_monitor)
+  test_show_number_scan test_show_line_tokens test_timeline_bound test_monitor_live fuzz_sexpr_show fuzz_binary_monitor
+  text_tests test_agentlog fuzz_agent_log fuzz_debug_message)
 tsan_targets=(test_rcg_parallel test_piece_crew test_timeline test_timeline_bound)
 sanitized_tests() {  # folder, -fsanitize list, tests not to run (regex), targets...
   local dir=$1 sanitize=$2 skip=$3 start=$SECONDS
@@ -55,7 +56,7 @@ case "${1:-run}" in
   test)
     ctest --test-dir build --output-on-failure -j"$jobs"
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-      sanitized_tests build-asan address,undefined '^$' "${asan_targets[@]}"
+      sanitized_tests build-asan address,undefined '^fuzz_info$' "${asan_targets[@]}"
     TSAN_OPTIONS=halt_on_error=1 sanitized_tests build-tsan thread '^fuzz_' "${tsan_targets[@]}"
     ;;
   *)    echo "usage: $0 run|test" >&2; exit 2 ;;
