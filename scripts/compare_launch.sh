@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Launch of several fieldlens builds (or settings) to the whole log on screen, alternating
-# on one Xvfb so each gets the same machine load (BENCHMARKS.md "App: launch").
+# on one Xvfb so each gets the same machine load (94444cc:BENCHMARKS.md "App: launch").
 #   scripts/compare_launch.sh ROUNDS LOG NAME=COMMAND...
 # e.g. scripts/compare_launch.sh 4 ../shared/fixtures/game1_v6.rcg.gz before=../old/build/app/fieldlens \
 #        now=build/app/fieldlens "glfw-context=env FIELDLENS_GLFW_CONTEXT=1 build/app/fieldlens"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The window's launch time and CPU use under Xvfb (BENCHMARKS.md "App: frames").
+# The window's launch time and CPU use under Xvfb (94444cc:BENCHMARKS.md "App: frames").
 #   scripts/measure_gui.sh [BUILD_DIR] [LOG] [RUNS]
 # 1. launch: FIELDLENS_TRACE_STARTUP prints when the window, the first frame with shows and
 #    the whole log are on screen, measured from the process's own start time (/proc/self/stat).

@@ -8,7 +8,7 @@ start_own_xvfb() {
   trap 'stop_own_xvfb' EXIT
   # -noreset, as a desktop's X server with its other clients: otherwise this Xvfb resets
   # whenever its last client quits (xkbcomp again, 50-70 ms of CPU), just as the next run
-  # starts and waits to connect (BENCHMARKS.md "App: launch"). OWN_XVFB_RESET=1: as before.
+  # starts and waits to connect (94444cc:BENCHMARKS.md "App: launch"). OWN_XVFB_RESET=1: as before.
   local reset=-noreset
   [ "${OWN_XVFB_RESET:-0}" = 1 ] && reset=""
   Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp $reset 3>"$work/display" >"$work/xvfb.log" 2>&1 &

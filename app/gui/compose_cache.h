@@ -5,7 +5,7 @@
 // thread's CPU at launch on this VM) unless libX11 finds it compiled already. libX11 keeps
 // that cache in $XCOMPOSECACHE or ~/.compose-cache, but only for a user other than root, and
 // only when the directory exists: it never makes one. The window names one of its own under
-// the XDG cache directory, so a launch after the first reads the compiled table (BENCHMARKS.md
+// the XDG cache directory, so a launch after the first reads the compiled table (94444cc:BENCHMARKS.md
 // "App: launch, 2026-12-15 13:00-14:50"). Root (as CI and the measuring scripts run) gets no
 // cache from libX11 either way, except a system one in /var/cache/libx11/compose/.
 #include <optional>

@@ -5,7 +5,7 @@
 // on the main thread. When GLX later opens the same files the dynamic loader finds them loaded
 // (it matches files by device and inode; Mesa's *_dri.so are one file under many names).
 // Nothing depends on it: when a file is missing or fails to load, GLX loads what it needs
-// itself, as before (BENCHMARKS.md "App: launch"). On a display whose GLX is another
+// itself, as before (94444cc:BENCHMARKS.md "App: launch"). On a display whose GLX is another
 // vendor's (NVIDIA's, unless __GLX_VENDOR_LIBRARY_NAME names it) the load is wasted work on
 // that thread: which vendor serves the display is known only once GLX asks the X server.
 //

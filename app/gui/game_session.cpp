@@ -62,7 +62,7 @@ void GameSession::open_world(const model::WorldState& world, const model::FieldG
 
 bool GameSession::open_log(const std::string& path, std::string& error, unsigned parse_threads) {
   // Only the open is checked here; reading and parsing happen on the loader thread, so the
-  // window comes up meanwhile (launch time, BENCHMARKS.md "App: frames").
+  // window comes up meanwhile (launch time, 94444cc:BENCHMARKS.md "App: frames").
   std::optional<view::LogFile> file = view::LogFile::open(path, error);
   if (!file) return false;
   disconnect();

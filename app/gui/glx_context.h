@@ -3,7 +3,7 @@
 // (GLFW_NO_API). GLFW's own GLX path reads 13 attributes of every framebuffer config the
 // server offers (840 under Xvfb), each through GLVND with a getpid system call: 50-80 ms of
 // the main thread's CPU at launch. Here glXChooseFBConfig filters them and only the window's
-// own visual is looked for (BENCHMARKS.md "App: launch").
+// own visual is looked for (94444cc:BENCHMARKS.md "App: launch").
 #include <memory>
 #include <string>
 

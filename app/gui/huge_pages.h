@@ -3,7 +3,7 @@
 // (GLIBC_TUNABLES=glibc.malloc.hugetlb=1): page faults are dear on this VM (5-8 us each) and
 // a launch with game1 takes ~20,000 of them, most in memory that Mesa, LLVM and the log loader
 // malloc and touch once; with 2 MB pages half of them go, and 60-70 ms of the main thread's CPU
-// (BENCHMARKS.md "App: launch"). glibc reads its tunables only at exec, so the GUI starts itself
+// (94444cc:BENCHMARKS.md "App: launch"). glibc reads its tunables only at exec, so the GUI starts itself
 // again with them, once. GLIBC_TUNABLES=glibc.malloc.hugetlb=0 keeps 4 KB pages.
 #include <optional>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // FIELDLENS_TRACE_STARTUP=1 (LaunchTuning::trace_startup): the window's launch on stderr, one
 // line a step with the wall time since exec, the thread's CPU and how long it waited for a core
-// (BENCHMARKS.md "App: launch"), then when the first frame with shows and the whole log are on
+// (94444cc:BENCHMARKS.md "App: launch"), then when the first frame with shows and the whole log are on
 // screen. Off, it prints nothing and costs nothing.
 #include <cstddef>
 #include <string>

@@ -41,7 +41,7 @@ void apply_process_tuning(const LaunchTuning& tuning) {
 void apply_window_tuning(const LaunchTuning& tuning) {
   // llvmpipe rasterises on this thread instead of handing each frame to its worker threads
   // (a user's own LP_NUM_THREADS wins): the window's playing frames are small, and the
-  // hand-offs cost more CPU than they share out (BENCHMARKS.md "App: window CPU, ImGui's X
+  // hand-offs cost more CPU than they share out (94444cc:BENCHMARKS.md "App: window CPU, ImGui's X
   // round trips and llvmpipe's threads").
   if (tuning.llvmpipe_one_thread) setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   if (tuning.compose_cache) use_compose_cache();

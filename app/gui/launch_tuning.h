@@ -2,7 +2,7 @@
 // Every platform tuning of the window's launch and frames, and the measurement hooks, in one
 // struct read from the environment once, at the start of main (launch_tuning_from_environment),
 // and passed down; nothing else reads these switches. Each tuning is on by default and has a
-// switch that turns it off, so one can be measured against its absence (BENCHMARKS.md "App:
+// switch that turns it off, so one can be measured against its absence (94444cc:BENCHMARKS.md "App:
 // launch" and "App: window CPU" say what each bought on the machine it was measured on).
 // A switch is on when its variable's value starts with '1'.
 #include <functional>

@@ -5,7 +5,7 @@
 // one by one (a SysV shm mapping has no fault-around) by the first frame's rasterizing on the
 // window's thread: ~1,000 page faults, 5-8 ms of that thread's CPU right before the first
 // frame is on screen. A short thread maps them all in one madvise(MADV_POPULATE_WRITE) while
-// the window builds its first frame, on a core that is idle then (BENCHMARKS.md "App: launch,
+// the window builds its first frame, on a core that is idle then (94444cc:BENCHMARKS.md "App: launch,
 // 2026-12-15 13:00-14:50"). Only advice: where there is no such segment (another driver, no
 // MIT-SHM) or the kernel is older than 5.14, nothing happens.
 #include <cstdint>

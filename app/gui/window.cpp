@@ -39,7 +39,7 @@ void start_game(GameSession& session, const WindowOptions& options, Settings& se
     }
   } else if (!options.log_path.empty()) {
     // One parse thread: the second core is the loader's only while this thread makes the
-    // window; helper threads would take turns on this thread's core (BENCHMARKS.md "App: launch").
+    // window; helper threads would take turns on this thread's core (94444cc:BENCHMARKS.md "App: launch").
     if (session.open_log(options.log_path, error, 1)) {
       add_recent(settings, options.log_path);
     } else {

@@ -29,9 +29,9 @@ WindowLoop::WindowLoop(const WindowOptions& options, GameSession& session, Setti
       present_(window.glx(), window.window(), options.tuning.partial_redraw),
       view_trace_(options.tuning.trace_view) {
   // Measured under Xvfb/GLX: blitting the cached pitch into the back buffer costs ~1.5-2 ms
-  // of CPU a frame more than drawing it (BENCHMARKS.md "App: frames").
+  // of CPU a frame more than drawing it (94444cc:BENCHMARKS.md "App: frames").
   frame_.use_static_field_cache(false);
-  // Redraw only what changed where the presenter can show only that (BENCHMARKS.md "App:
+  // Redraw only what changed where the presenter can show only that (94444cc:BENCHMARKS.md "App:
   // window CPU, redraw only what changed").
   partial_.set_enabled(present_.partial());
   apply_settings(settings, view_);

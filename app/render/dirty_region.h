@@ -49,7 +49,7 @@ void take_snapshot(const ImDrawData& data, const FieldBackground& background, in
 // at most `max_rects` of them, or none at all when only a full redraw is safe. `font` is the
 // one texture whose content is known not to change between frames. 16: with llvmpipe on one
 // thread the pixels cost more than the triangles drawn again in a second rectangle (playing
-// at 1x: 8 rectangles 86 k pixels, 16 rectangles 43 k; BENCHMARKS.md "App: window CPU").
+// at 1x: 8 rectangles 86 k pixels, 16 rectangles 43 k; 94444cc:BENCHMARKS.md "App: window CPU").
 std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before, const FrameSnapshot& after,
                                                      ImTextureID font, std::size_t max_rects = 16);
 

@@ -8,7 +8,7 @@
 // with all the 64 MiB glibc gives one: here glibc advised huge pages only for the part a heap
 // started with, and with a 16 MiB pad the chunks after a big .gz's text lay in a part grown
 // later, faulted 4 KB at a time again (~3,000 faults; /proc/PID/smaps shows the "hg" flag
-// missing there). BENCHMARKS.md "App: launch, 2026-12-15 13:00-14:50". Process-wide and
+// missing there). 94444cc:BENCHMARKS.md "App: launch, 2026-12-15 13:00-14:50". Process-wide and
 // idempotent: main calls it once, before any thread starts, unless the launch tuning turns it
 // off (app/gui/launch_tuning.h, FIELDLENS_NO_KEEP_FREED_MEMORY=1).
 namespace fieldlens::render {

@@ -5,7 +5,7 @@
 // pitch lines' long anti-aliased triangles cost ~2.5 ms of CPU a frame; the copy into an
 // RGBA8 FBO (headless) is a memcpy. Into the GLX window's back buffer the same blit runs a
 // shader over every pixel and costs more than it saves, so the window does not use it
-// (FieldRenderer::use_static_field_cache; BENCHMARKS.md "App: frames"). The cache redraws itself whenever what it holds would look
+// (FieldRenderer::use_static_field_cache; 94444cc:BENCHMARKS.md "App: frames"). The cache redraws itself whenever what it holds would look
 // different: another framebuffer size, pitch rectangle or scale, or any vertex, index or clip
 // rectangle of the pitch lines' draw list, so it is exact by construction (the same GL calls
 // into a texture with the same pixels underneath).

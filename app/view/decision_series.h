@@ -53,7 +53,7 @@ std::string describe(const ShowDecision& decision);
 // thread reads entries below size() without locks. Holds the source so it outlives the worker.
 // A series made `held` computes nothing until resume(): the window holds its strip's series
 // while it launches, so the ~90 ms of decide_all do not compete with the log and the GL
-// context for the two cores (BENCHMARKS.md "App: launch").
+// context for the two cores (94444cc:BENCHMARKS.md "App: launch").
 class DecisionSeries {
  public:
   DecisionSeries(std::shared_ptr<const ShowSource> source, SeriesConfig config, bool held = false);
