@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -93,193 +94,248 @@ struct GameLog {
   }
 };
 
-int record(const RecordOptions& o) {
-  using Clock = std::chrono::steady_clock;
-  const monitor::EndpointParse endpoint = monitor::parse_endpoint(o.connect, 6000);
-  if (!endpoint.endpoint) {
-    std::fprintf(stderr, "fieldlens record: --connect: %s\n", safe(endpoint.error).c_str());
-    return kExitBadUsage;
-  }
-  if (o.out.empty()) {
-    std::fprintf(stderr, "fieldlens record: --out FILE.rcg[.gz] is required\n");
-    return kExitBadUsage;
-  }
-  if (o.cycles < 0 || o.timeout_s < 0 || !(o.silence_s > 0)) {
-    std::fprintf(stderr, "fieldlens record: --cycles and --timeout must not be negative, --silence must be positive\n");
-    return kExitBadUsage;
-  }
-  const bool split = o.split == "game";
+// Whatever is wrong with the options, named; nothing when they are fine.
+std::optional<std::string> usage_error(const RecordOptions& o, const monitor::EndpointParse& endpoint) {
+  if (!endpoint.endpoint) return "--connect: " + safe(endpoint.error);
+  if (o.out.empty()) return "--out FILE.rcg[.gz] is required";
+  if (o.cycles < 0 || o.timeout_s < 0 || !(o.silence_s > 0))
+    return "--cycles and --timeout must not be negative, --silence must be positive";
+  return std::nullopt;
+}
 
+// The end of the recording (time_over, N cycles of a game, a new game with --split never),
+// judged on the network thread as each show lands, so that nothing after it reaches the
+// timeline and the log ends exactly there. With --split game a new game starts the next.
+class EndWatch {
+ public:
+  EndWatch(const RecordOptions& options, std::shared_ptr<monitor::LiveGames> games)
+      : options_(options), games_(std::move(games)), checking_(games_->newest()) {}
+
+  // ---- network thread ----
+  std::optional<std::string> on_datagram(std::string_view datagram) {
+    if (ended()) return std::nullopt;
+    auto error = games_->apply(datagram);
+    for (const std::size_t n = checking_->size(); shows_checked_ < n; ++shows_checked_) {
+      const model::WorldState w = checking_->world(shows_checked_);
+      last_cycle_seen_ = w.cycle;
+      cycles_seen_.insert(w.cycle);
+      if (w.play_mode == model::PlayMode::TimeOver)
+        end(Stop::TimeOver);
+      else if (options_.cycles > 0 && cycles_seen_.size() >= static_cast<std::size_t>(options_.cycles))
+        end(Stop::Cycles);
+    }
+    last_cycle_ = last_cycle_seen_;
+    return error;
+  }
+  void on_new_game(const monitor::GameVerdict& verdict) {
+    if (ended()) return;
+    if (options_.split != "game") {
+      new_game_stop_ = "a new game started after cycle " + std::to_string(verdict.previous_cycle) + ": " +
+                       printable(verdict.reason) + "; stopping (--split never)";
+      end(Stop::NewGame);
+      return;
+    }
+    games_->begin_game(verdict);
+    checking_ = games_->newest();
+    cycles_seen_.clear();
+    shows_checked_ = 0;
+  }
+
+  // ---- any thread ----
+  bool ended() const { return ended_.load() >= 0; }
+  Stop stop() const { return static_cast<Stop>(ended_.load()); }
+  int last_cycle() const { return last_cycle_.load(); }
+  // Why a new game ended it (--split never); read once ended() says so.
+  const std::string& new_game_stop() const { return new_game_stop_; }
+
+ private:
+  void end(Stop why) { ended_ = static_cast<int>(why); }
+
+  const RecordOptions& options_;
+  std::shared_ptr<monitor::LiveGames> games_;
+  std::atomic<int> ended_{-1};
+  std::string new_game_stop_;  // written before ended_ is set
+  std::shared_ptr<const monitor::Timeline> checking_;
+  std::set<int> cycles_seen_;  // of the game being checked
+  std::size_t shows_checked_ = 0;
+  int last_cycle_seen_ = -1;
+  std::atomic<int> last_cycle_{-1};
+};
+
+// Ctrl+C (and a plain kill) end the recording, not the process: the file still gets its last
+// shows and the gzip trailer. The handlers before are back when this goes.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    struct sigaction action {};
+    action.sa_handler = on_sigint;
+    sigemptyset(&action.sa_mask);
+    g_interrupted = 0;
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  struct sigaction previous_int_ {}, previous_term_ {};
+};
+
+// The main thread's side: writes each game's log as it fills, says progress and waiting,
+// and finds out when to stop.
+class Recording {
+ public:
+  Recording(const RecordOptions& options, std::shared_ptr<monitor::LiveGames> games, const EndWatch& watch,
+            const monitor::MonitorClient& client, std::string where)
+      : options_(options), games_(std::move(games)), watch_(watch), client_(client), where_(std::move(where)),
+        log_{1, options.out, games_->newest(), nullptr} {}
+
+  bool open_first_log() { return log_.open(); }
+  void close_first_log() { log_.writer->close(); }
+
+  // Until a stop: every 20 ms, the logs written up to date and the connection watched.
+  Stop run() {
+    for (;;) {
+      if (g_interrupted) return Stop::Interrupted;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (!write_logs()) return Stop::Interrupted;  // (said; what was written is closed)
+      if (watch_.ended()) return watch_.stop();
+      if (const auto timeout = watch_connection()) return *timeout;
+    }
+  }
+
+  // After run(): the last log closed and what happened said; the exit code.
+  int finish(Stop stop) {
+    const bool finished = log_.finish() && !write_failed_;
+    const bool wrote = log_.writer && log_.writer->shows_written() > 0;
+    if (wrote || stop != Stop::Timeout) progress(true);
+    if (!finished) return kExitFailure;
+    switch (stop) {
+      case Stop::TimeOver: std::fprintf(stderr, "time_over: "); break;
+      case Stop::Cycles: std::fprintf(stderr, "%d cycles: ", options_.cycles); break;
+      case Stop::Interrupted: std::fprintf(stderr, "interrupted: "); break;
+      case Stop::NewGame: std::fprintf(stderr, "%s\n", watch_.new_game_stop().c_str()); break;
+      case Stop::Timeout: {
+        const monitor::ClientStatus st = client_.status();
+        std::fprintf(stderr, "fieldlens record: no server answered at %s within %g s (%s)\n", where_.c_str(),
+                     options_.timeout_s, st.last_error.empty() ? "no reply" : safe(st.last_error).c_str());
+        if (wrote) std::fprintf(stderr, "%s\n", log_.written().c_str());
+        return kExitFailure;
+      }
+    }
+    std::fprintf(stderr, "%s\n", log_.written().c_str());
+    return kExitOk;
+  }
+
+ private:
+  // The network thread moved on to the next game: this one is complete. Close its log and
+  // go on with the next game's. False on a write error.
+  bool write_logs() {
+    while (!write_failed_ && log_.number < games_->count()) {
+      if (!log_.finish()) {
+        write_failed_ = true;
+        break;
+      }
+      if (tty_) std::fprintf(stderr, "\r\033[K");
+      std::fprintf(stderr, "%s\n", log_.written().c_str());
+      const monitor::LiveGame next = games_->game(log_.number);
+      log_ = GameLog{log_.number + 1, monitor::numbered_log_path(options_.out, log_.number + 1), next.timeline, nullptr};
+      std::fprintf(stderr, "new game: %s; recording it to %s\n", printable(next.began_because).c_str(),
+                   safe(log_.path).c_str());
+    }
+    if (write_failed_ || !log_.sync()) write_failed_ = true;
+    return !write_failed_;
+  }
+
+  // Says "waiting for server" once it has been away a moment, and progress while connected;
+  // a stop when --timeout ran out.
+  std::optional<Stop> watch_connection() {
+    const monitor::ClientStatus st = client_.status();
+    const auto now = Clock::now();
+    if (st.state == monitor::ConnectionState::Connected) {
+      not_connected_since_ = now;
+      said_waiting_ = false;
+      if (now - last_progress_ > std::chrono::milliseconds(tty_ ? 200 : 2000)) {
+        progress(false);
+        last_progress_ = now;
+      }
+      return std::nullopt;
+    }
+    // A server that is there answers within milliseconds: say nothing for that.
+    if (!said_waiting_ && now - not_connected_since_ > std::chrono::milliseconds(300)) {
+      std::fprintf(stderr, "%swaiting for server at %s ...\n", tty_ ? "\r\033[K" : "", where_.c_str());
+      said_waiting_ = true;
+    }
+    if (options_.timeout_s > 0 && now - not_connected_since_ > std::chrono::duration<double>(options_.timeout_s))
+      return Stop::Timeout;
+    return std::nullopt;
+  }
+
+  void progress(bool final_line) const {
+    const monitor::ClientStatus st = client_.status();
+    const int cycle = watch_.last_cycle();
+    const std::string game = log_.number > 1 ? "game " + std::to_string(log_.number) + "  " : "";
+    const unsigned long long dropped = st.duplicates + st.late;
+    std::fprintf(stderr, "%s%scycle %s  shows %zu  datagrams %llu  bytes %llu%s%s%s", tty_ ? "\r\033[K" : "",
+                 game.c_str(), cycle < 0 ? "-" : std::to_string(cycle).c_str(),
+                 log_.writer ? log_.writer->shows_written() : 0, static_cast<unsigned long long>(st.datagrams),
+                 static_cast<unsigned long long>(st.bytes),
+                 dropped ? ("  dropped " + std::to_string(dropped)).c_str() : "",
+                 final_line ? "" : (st.compression ? "  [zlib]" : ""), final_line || !tty_ ? "\n" : "");
+    std::fflush(stderr);
+  }
+
+  using Clock = std::chrono::steady_clock;
+  const RecordOptions& options_;
+  std::shared_ptr<monitor::LiveGames> games_;
+  const EndWatch& watch_;
+  const monitor::MonitorClient& client_;
+  std::string where_;
+  GameLog log_;
+  const bool tty_ = ::isatty(STDERR_FILENO) != 0;
+  Clock::time_point not_connected_since_ = Clock::now();
+  Clock::time_point last_progress_{};
+  bool said_waiting_ = false;
+  bool write_failed_ = false;
+};
+
+int record(const RecordOptions& o) {
+  const monitor::EndpointParse endpoint = monitor::parse_endpoint(o.connect, 6000);
+  if (const auto error = usage_error(o, endpoint)) {
+    std::fprintf(stderr, "fieldlens record: %s\n", error->c_str());
+    return kExitBadUsage;
+  }
   // Two earlier games kept: the main thread takes each game's timeline when it sees it
   // begin, well before two more could.
   auto games = std::make_shared<monitor::LiveGames>(2);
-  GameLog log{1, o.out, games->newest(), nullptr};
-  if (!log.open()) return kExitFailure;
-
+  EndWatch watch(o, games);
   monitor::MonitorClientOptions client_options;
   client_options.server = *endpoint.endpoint;
   client_options.version = o.version;
   client_options.silence_threshold =
       std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(o.silence_s));
-  // The end (time_over, N cycles of a game, a new game with --split never) is judged on
-  // the network thread as each show lands, so that nothing after it reaches the timeline
-  // and the log ends exactly there.
-  std::atomic<int> ended{-1};    // a Stop once decided
-  std::string new_game_stop;     // written before `ended` is set, read after
-  std::shared_ptr<const monitor::Timeline> checking = games->newest();  // network thread only
-  std::set<int> cycles_seen;     // of the game being checked
-  std::size_t shows_checked = 0;
-  int last_cycle_seen = -1;
-  std::atomic<int> last_cycle{-1};
-  auto sink = [&](std::string_view datagram) -> std::optional<std::string> {
-    if (ended.load() >= 0) return std::nullopt;
-    auto error = games->apply(datagram);
-    for (const std::size_t n = checking->size(); shows_checked < n; ++shows_checked) {
-      const model::WorldState w = checking->world(shows_checked);
-      last_cycle_seen = w.cycle;
-      cycles_seen.insert(w.cycle);
-      if (w.play_mode == model::PlayMode::TimeOver)
-        ended = static_cast<int>(Stop::TimeOver);
-      else if (o.cycles > 0 && cycles_seen.size() >= static_cast<std::size_t>(o.cycles))
-        ended = static_cast<int>(Stop::Cycles);
-    }
-    last_cycle = last_cycle_seen;
-    return error;
-  };
-  auto on_new_game = [&](const monitor::GameVerdict& verdict) {
-    if (ended.load() >= 0) return;
-    if (!split) {
-      new_game_stop = "a new game started after cycle " + std::to_string(verdict.previous_cycle) + ": " +
-                      printable(verdict.reason) + "; stopping (--split never)";
-      ended = static_cast<int>(Stop::NewGame);
-      return;
-    }
-    games->begin_game(verdict);
-    checking = games->newest();
-    cycles_seen.clear();
-    shows_checked = 0;
-  };
-  monitor::MonitorClient client(client_options, sink, on_new_game);
-  const std::string where = monitor::to_string(*endpoint.endpoint);
+  monitor::MonitorClient client(
+      client_options, [&watch](std::string_view datagram) { return watch.on_datagram(datagram); },
+      [&watch](const monitor::GameVerdict& verdict) { watch.on_new_game(verdict); });
+  Recording recording(o, games, watch, client, monitor::to_string(*endpoint.endpoint));
+  if (!recording.open_first_log()) return kExitFailure;
 
-  // Ctrl+C (and a plain kill) end the recording, not the process: the file still gets
-  // its last shows and the gzip trailer.
-  struct sigaction action {}, previous_int{}, previous_term{};
-  action.sa_handler = on_sigint;
-  sigemptyset(&action.sa_mask);
-  g_interrupted = 0;
-  sigaction(SIGINT, &action, &previous_int);
-  sigaction(SIGTERM, &action, &previous_term);
-  auto restore_signals = [&] {
-    sigaction(SIGINT, &previous_int, nullptr);
-    sigaction(SIGTERM, &previous_term, nullptr);
-  };
-
-  if (!client.start()) {
-    std::fprintf(stderr, "fieldlens record: %s\n", safe(client.status().last_error).c_str());
-    restore_signals();
-    log.writer->close();
-    return kExitFailure;
-  }
-
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  auto not_connected_since = Clock::now();
-  auto last_progress = Clock::time_point{};
-  bool said_waiting = false;
-  bool write_failed = false;
   Stop stop = Stop::Interrupted;
-
-  auto progress = [&](bool final_line) {
-    const monitor::ClientStatus st = client.status();
-    const int cycle = last_cycle.load();
-    const std::string game = log.number > 1 ? "game " + std::to_string(log.number) + "  " : "";
-    const unsigned long long dropped = st.duplicates + st.late;
-    std::fprintf(stderr, "%s%scycle %s  shows %zu  datagrams %llu  bytes %llu%s%s%s", tty ? "\r\033[K" : "",
-                 game.c_str(), cycle < 0 ? "-" : std::to_string(cycle).c_str(),
-                 log.writer ? log.writer->shows_written() : 0, static_cast<unsigned long long>(st.datagrams),
-                 static_cast<unsigned long long>(st.bytes),
-                 dropped ? ("  dropped " + std::to_string(dropped)).c_str() : "",
-                 final_line ? "" : (st.compression ? "  [zlib]" : ""), final_line || !tty ? "\n" : "");
-    std::fflush(stderr);
-  };
-
-  for (;;) {
-    if (g_interrupted) {
-      stop = Stop::Interrupted;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    // The network thread moved on to the next game: this one is complete. Close its log
-    // and go on with the next game's.
-    while (!write_failed && log.number < games->count()) {
-      if (!log.finish()) {
-        write_failed = true;
-        break;
-      }
-      if (tty) std::fprintf(stderr, "\r\033[K");
-      std::fprintf(stderr, "%s\n", log.written().c_str());
-      const monitor::LiveGame next = games->game(log.number);
-      log = GameLog{log.number + 1, monitor::numbered_log_path(o.out, log.number + 1), next.timeline, nullptr};
-      std::fprintf(stderr, "new game: %s; recording it to %s\n", printable(next.began_because).c_str(),
-                   safe(log.path).c_str());
-    }
-    if (write_failed || !log.sync()) {
-      write_failed = true;
-      break;
-    }
-
-    if (const int end = ended.load(); end >= 0) {
-      stop = static_cast<Stop>(end);
-      break;
-    }
-
-    const monitor::ClientStatus st = client.status();
-    const auto now = Clock::now();
-    if (st.state == monitor::ConnectionState::Connected) {
-      not_connected_since = now;
-      said_waiting = false;
-    } else {
-      // A server that is there answers within milliseconds: say nothing for that.
-      if (!said_waiting && now - not_connected_since > std::chrono::milliseconds(300)) {
-        std::fprintf(stderr, "%swaiting for server at %s ...\n", tty ? "\r\033[K" : "",
-                     where.c_str());
-        said_waiting = true;
-      }
-      if (o.timeout_s > 0 &&
-          now - not_connected_since > std::chrono::duration<double>(o.timeout_s)) {
-        stop = Stop::Timeout;
-        break;
-      }
-    }
-    if (now - last_progress > std::chrono::milliseconds(tty ? 200 : 2000) &&
-        st.state == monitor::ConnectionState::Connected) {
-      progress(false);
-      last_progress = now;
-    }
-  }
-
-  client.stop();  // (dispbye)
-  restore_signals();
-  // (A write error was already said; what was written is closed all the same.)
-  const bool finished = log.finish() && !write_failed;
-  const bool wrote = log.writer && log.writer->shows_written() > 0;
-  if (wrote || stop != Stop::Timeout) progress(true);
-  if (!finished) return kExitFailure;
-  const monitor::ClientStatus st = client.status();
-  switch (stop) {
-    case Stop::TimeOver: std::fprintf(stderr, "time_over: "); break;
-    case Stop::Cycles: std::fprintf(stderr, "%d cycles: ", o.cycles); break;
-    case Stop::Interrupted: std::fprintf(stderr, "interrupted: "); break;
-    case Stop::NewGame: std::fprintf(stderr, "%s\n", new_game_stop.c_str()); break;
-    case Stop::Timeout:
-      std::fprintf(stderr, "fieldlens record: no server answered at %s within %g s (%s)\n",
-                   where.c_str(), o.timeout_s,
-                   st.last_error.empty() ? "no reply" : safe(st.last_error).c_str());
-      if (wrote) std::fprintf(stderr, "%s\n", log.written().c_str());
+  {
+    const InterruptGuard interrupts;
+    if (!client.start()) {
+      std::fprintf(stderr, "fieldlens record: %s\n", safe(client.status().last_error).c_str());
+      recording.close_first_log();
       return kExitFailure;
+    }
+    stop = recording.run();
+    client.stop();  // (dispbye)
   }
-  std::fprintf(stderr, "%s\n", log.written().c_str());
-  return kExitOk;
+  return recording.finish(stop);
 }
 
 }  // namespace
