@@ -105,113 +105,123 @@ void print_table(std::ostream& out, const model::WorldState& world, const model:
   }
 }
 
-}  // namespace
-
-int run_decide(const DecideOptions& o, std::ostream& out, std::ostream& err) {
+// What is wrong with the options, before any file is read; nothing when they are fine.
+std::optional<std::string> usage_problem(const DecideOptions& o) {
   const bool from_log = !o.log_path.empty(), from_scene = !o.scene_path.empty();
-  if (from_log == from_scene) return bad_usage(err, "give either a LOG or --scene FILE (one of them)");
-  if (from_scene && !o.cycle.empty())
-    return bad_usage(err, "--cycle applies to a log; a scene file holds one world");
-  if (from_scene && !o.save_scene.empty())
-    return bad_usage(err, "--save-scene applies to a log (a scene is saved already)");
-  if (from_log && o.cycle.empty()) return bad_usage(err, "--cycle N (or N.K) is required with a log");
-  if (o.shoot_threshold && (!std::isfinite(*o.shoot_threshold) || *o.shoot_threshold < 0))
-    return bad_usage(err, "--shoot-threshold must be a finite number >= 0");
-  if (o.d_unit && (!std::isfinite(*o.d_unit) || *o.d_unit <= 0))
-    return bad_usage(err, "--d-unit must be a finite number > 0");
-  if (o.press_radius && (!std::isfinite(*o.press_radius) || *o.press_radius < 0))
-    return bad_usage(err, "--press-radius must be a finite number >= 0");
-  if (o.trust_threshold && (!std::isfinite(*o.trust_threshold) || *o.trust_threshold < 0))
-    return bad_usage(err, "--trust-threshold must be a finite number >= 0");
+  if (from_log == from_scene) return "give either a LOG or --scene FILE (one of them)";
+  if (from_scene && !o.cycle.empty()) return "--cycle applies to a log; a scene file holds one world";
+  if (from_scene && !o.save_scene.empty()) return "--save-scene applies to a log (a scene is saved already)";
+  if (from_log && o.cycle.empty()) return "--cycle N (or N.K) is required with a log";
+  const auto negative = [](const std::optional<double>& v) { return v && (!std::isfinite(*v) || *v < 0); };
+  if (negative(o.shoot_threshold)) return "--shoot-threshold must be a finite number >= 0";
+  if (o.d_unit && (!std::isfinite(*o.d_unit) || *o.d_unit <= 0)) return "--d-unit must be a finite number > 0";
+  if (negative(o.press_radius)) return "--press-radius must be a finite number >= 0";
+  if (negative(o.trust_threshold)) return "--trust-threshold must be a finite number >= 0";
   for (const auto* f : {&o.formation_l, &o.formation_r})
     if (*f && !scene::embedded_formation(**f))
-      return bad_usage(err, std::string(f == &o.formation_l ? "--formation-l" : "--formation-r") + ": " +
-                       scene::embedded_formation(**f).error());
-  std::optional<CycleArg> cycle;
-  if (from_log) {
-    cycle = parse_cycle(o.cycle);
-    if (!cycle) return bad_usage(err, "--cycle: expected N or N.K (non-negative integers), not '" + o.cycle + "'");
-  }
+      return std::string(f == &o.formation_l ? "--formation-l" : "--formation-r") + ": " +
+             scene::embedded_formation(**f).error();
+  if (from_log && !parse_cycle(o.cycle))
+    return "--cycle: expected N or N.K (non-negative integers), not '" + o.cycle + "'";
+  return std::nullopt;
+}
 
-  Input in;
-  if (from_scene) {
-    auto loaded = scene::load_scene_file(o.scene_path);
-    if (!loaded) return failure(err, loaded.error());
-    const scene::Scene& s = *loaded;
-    in.world = s.edited_world();
-    in.field = s.field;
-    in.types = s.player_types;
-    in.params = s.params;
-    in.formation_l = s.formation_l;
-    in.formation_r = s.formation_r;
-    in.source = {{"scene", o.scene_path}, {"edits", s.what_if.edited_objects().size()}};
-  } else {
-    const monitor::LoadResult r = monitor::load_rcg_file(o.log_path);
-    const monitor::Timeline& t = *r.timeline;
-    int count = 0;
-    while (t.index_of(cycle->cycle, count)) ++count;
-    const int sub = cycle->sub_step.value_or(0);
-    const auto index = t.index_of(cycle->cycle, sub);
-    if (!index) {
-      if (r.error) return failure(err, o.log_path + ": " + r.error->message +
-                                  " (no show at cycle " + o.cycle + " before the fault)");
-      if (t.empty()) return failure(err, o.log_path + ": no shows in the log");
-      if (count > 0)
-        return bad_usage(err, "cycle " + std::to_string(cycle->cycle) + " has sub-steps 0.." +
-                         std::to_string(count - 1) + " only, not " + std::to_string(sub));
-      return bad_usage(err, "cycle " + std::to_string(cycle->cycle) + " is not in " + o.log_path +
-                       " (shows from cycle " + std::to_string(t.key(0).cycle) + " to " +
-                       std::to_string(t.key(t.size() - 1).cycle) + ")");
-    }
-    if (r.error)
-      print(err, "fieldlens decide: warning: %s: %s (the show asked for loaded before it)\n",
-            terminal_safe(o.log_path).c_str(), terminal_safe(r.error->message).c_str());
-    if (count > 1 && !cycle->sub_step)
-      print(err,
-            "fieldlens decide: cycle %d has %d shows (a stoppage); using sub-step 0, "
-            "pick one with --cycle %d.K\n",
-            cycle->cycle, count, cycle->cycle);
-    in.world = t.world(*index);
-    const monitor::GameParams gp = t.params();
-    in.field = gp.geometry;
-    in.types = gp.player_types;
-    in.source = {{"log", o.log_path}, {"cycle", cycle->cycle}, {"sub_step", sub},
-                 {"sub_steps", count}};
-    if (!o.save_scene.empty()) {
-      scene::Scene s = scene::scene_from_show(t, *index, o.log_path);
-      if (o.formation_l) s.formation_l = *o.formation_l;
-      if (o.formation_r) s.formation_r = *o.formation_r;
-      in.pending_scene = std::move(s);
-    }
+// The scene file's world, field, types, parameters and formations; an exit code if it fails.
+std::optional<int> read_scene(const DecideOptions& o, Input& in, std::ostream& err) {
+  auto loaded = scene::load_scene_file(o.scene_path);
+  if (!loaded) return failure(err, loaded.error());
+  const scene::Scene& s = *loaded;
+  in.world = s.edited_world();
+  in.field = s.field;
+  in.types = s.player_types;
+  in.params = s.params;
+  in.formation_l = s.formation_l;
+  in.formation_r = s.formation_r;
+  in.source = {{"scene", o.scene_path}, {"edits", s.what_if.edited_objects().size()}};
+  return std::nullopt;
+}
+
+// The log's show at --cycle N[.K] (and, with --save-scene, the scene to write of it); an exit
+// code when there is no such show.
+std::optional<int> read_log_show(const DecideOptions& o, Input& in, std::ostream& err) {
+  const CycleArg cycle = *parse_cycle(o.cycle);
+  const monitor::LoadResult r = monitor::load_rcg_file(o.log_path);
+  const monitor::Timeline& t = *r.timeline;
+  int count = 0;
+  while (t.index_of(cycle.cycle, count)) ++count;
+  const int sub = cycle.sub_step.value_or(0);
+  const auto index = t.index_of(cycle.cycle, sub);
+  if (!index) {
+    if (r.error) return failure(err, o.log_path + ": " + r.error->message + " (no show at cycle " + o.cycle +
+                                         " before the fault)");
+    if (t.empty()) return failure(err, o.log_path + ": no shows in the log");
+    if (count > 0)
+      return bad_usage(err, "cycle " + std::to_string(cycle.cycle) + " has sub-steps 0.." +
+                                std::to_string(count - 1) + " only, not " + std::to_string(sub));
+    return bad_usage(err, "cycle " + std::to_string(cycle.cycle) + " is not in " + o.log_path + " (shows from cycle " +
+                              std::to_string(t.key(0).cycle) + " to " + std::to_string(t.key(t.size() - 1).cycle) +
+                              ")");
   }
+  if (r.error)
+    print(err, "fieldlens decide: warning: %s: %s (the show asked for loaded before it)\n",
+          terminal_safe(o.log_path).c_str(), terminal_safe(r.error->message).c_str());
+  if (count > 1 && !cycle.sub_step)
+    print(err, "fieldlens decide: cycle %d has %d shows (a stoppage); using sub-step 0, pick one with --cycle %d.K\n",
+          cycle.cycle, count, cycle.cycle);
+  in.world = t.world(*index);
+  const monitor::GameParams gp = t.params();
+  in.field = gp.geometry;
+  in.types = gp.player_types;
+  in.source = {{"log", o.log_path}, {"cycle", cycle.cycle}, {"sub_step", sub}, {"sub_steps", count}};
+  if (!o.save_scene.empty()) {
+    scene::Scene s = scene::scene_from_show(t, *index, o.log_path);
+    if (o.formation_l) s.formation_l = *o.formation_l;
+    if (o.formation_r) s.formation_r = *o.formation_r;
+    in.pending_scene = std::move(s);
+  }
+  return std::nullopt;
+}
+
+// The command line's parameters and formations over the input's.
+void apply_options(const DecideOptions& o, Input& in) {
   if (o.shoot_threshold) in.params.shoot_threshold = *o.shoot_threshold;
   if (o.d_unit) in.params.d_unit = *o.d_unit;
   if (o.press_radius) in.params.press_radius = *o.press_radius;
   if (o.trust_threshold) in.params.trust_threshold = *o.trust_threshold;
   if (o.formation_l) in.formation_l = *o.formation_l;
   if (o.formation_r) in.formation_r = *o.formation_r;
+}
 
+nlohmann::json decided_json(const Input& in, const model::WorldDecisions& decisions) {
+  nlohmann::json decided = decisions_to_json(in.world, decisions, in.field, in.types, in.params);
+  decided["source"] = in.source;
+  if (in.source.contains("sub_step")) decided["sub_step"] = in.source["sub_step"];
+  decided["params"] = {{"shoot_threshold", in.params.shoot_threshold},
+                       {"d_unit", in.params.d_unit},
+                       {"press_radius", in.params.press_radius},
+                       {"trust_threshold", in.params.trust_threshold}};
+  decided["formations"] = {{"l", in.formation_l}, {"r", in.formation_r}};
+  return decided;
+}
+
+}  // namespace
+
+int run_decide(const DecideOptions& o, std::ostream& out, std::ostream& err) {
+  if (const auto problem = usage_problem(o)) return bad_usage(err, *problem);
+  Input in;
+  if (const auto failed = o.scene_path.empty() ? read_log_show(o, in, err) : read_scene(o, in, err)) return *failed;
+  apply_options(o, in);
   if (in.pending_scene) {
     in.pending_scene->params = in.params;
     const std::string error = scene::save_scene_file(*in.pending_scene, o.save_scene);
     if (!error.empty()) return failure(err, error);
   }
-
   const auto fl = scene::embedded_formation(in.formation_l);
   const auto fr = scene::embedded_formation(in.formation_r);
   if (!fl) return failure(err, "formation l: " + fl.error());
   if (!fr) return failure(err, "formation r: " + fr.error());
-  const model::WorldDecisions decisions =
-      model::decide_all(in.world, in.field, in.types, {*fl, *fr}, in.params);
-  nlohmann::json decided = decisions_to_json(in.world, decisions, in.field, in.types, in.params);
-  decided["source"] = in.source;
-  if (in.source.contains("sub_step")) decided["sub_step"] = in.source["sub_step"];
-  decided["params"] = {{"shoot_threshold", in.params.shoot_threshold},
-                   {"d_unit", in.params.d_unit},
-                   {"press_radius", in.params.press_radius},
-                   {"trust_threshold", in.params.trust_threshold}};
-  decided["formations"] = {{"l", in.formation_l}, {"r", in.formation_r}};
-
+  const model::WorldDecisions decisions = model::decide_all(in.world, in.field, in.types, {*fl, *fr}, in.params);
+  const nlohmann::json decided = decided_json(in, decisions);
   if (o.json) {
     out << text::json_dump(decided) << "\n";
     out.flush();
