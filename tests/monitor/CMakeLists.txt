@@ -25,6 +25,9 @@ fieldlens_monitor_logs_test(test_show_line_tokens test_show_line_tokens.cpp)
 
 # ---- live monitor client (monitor live helper) ----
 add_library(fieldlens_loopback_server STATIC loopback_server.cpp)
+if(NOT FIELDLENS_SANITIZE)
+  target_compile_options(fieldlens_loopback_server PRIVATE -O3)  # the live benchmarks' peer
+endif()
 target_link_libraries(fieldlens_loopback_server PUBLIC fieldlens_monitor fieldlens_capture_file PRIVATE fieldlens_warnings)
 target_compile_definitions(fieldlens_loopback_server PUBLIC
                            FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
