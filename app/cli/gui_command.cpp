@@ -10,8 +10,10 @@
 
 #include "app/cli/commands.h"
 #include "app/gui/launch_tuning.h"
+#include "app/gui/settings.h"
 #include "app/gui/window.h"
 #include "app/headless/headless_renderer.h"
+#include "app/view/decision_strip_owner.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
 #include "text/safe_text.h"
@@ -55,9 +57,20 @@ int headless_first_frame(const GuiOptions& options) {
     return kExitFailure;
   }
   const view::TimelineSource source(loaded.timeline);
+  // What the window would open with: the user's settings (the analysis on by default), the
+  // ball holder selected, the decision strip filled.
   view::ViewState view;
+  std::string warning;
+  gui::apply_settings(gui::load_settings(gui::settings_path(), &warning), view);
+  if (!warning.empty()) std::fprintf(stderr, "fieldlens: %s\n", terminal_safe(warning).c_str());
+  view::DecisionStripOwner decisions;
+  decisions.update(loaded.timeline, view, /*loading=*/false);
   view::FrameStatus status;
   status.source_label = label;
+  if (const view::DecisionSeries* series = decisions.series()) {
+    series->wait_for(source.size(), 10000);  // a whole game is ~80 ms
+    status.decisions = series;
+  }
   const headless::Image image = renderer->render(view, source, status, 3);
   if (!headless::write_png(out.string(), image, error)) {
     std::fprintf(stderr, "fieldlens: no display, and %s\n", terminal_safe(error).c_str());

@@ -85,7 +85,7 @@ Settings settings_from_json(const std::string& text, std::string* warning) {
   s.d_unit = std::clamp(field(j, "d_unit", s.d_unit, w), 0.01, 100.0);
   if (auto o = j.find("overlays"); o != j.end() && o->is_object())
     for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i)
-      s.overlays.on[i] = field(*o, std::string(view::kOverlayNames[i]).c_str(), false, w);
+      s.overlays.on[i] = field(*o, std::string(view::kOverlayNames[i]).c_str(), s.overlays.on[i], w);
   if (auto o = j.find("overlay_options"); o != j.end() && o->is_object()) {
     view::OverlayOptions& out = s.overlay_options;
     const std::string field_name = field(*o, "heatmap_field", std::string("shooting"), w);
@@ -138,6 +138,8 @@ void apply_settings(const Settings& settings, view::ViewState& view) {
   view.params.d_unit = settings.d_unit;
   view.overlay_options = settings.overlay_options;
   view.show_model_panel = settings.show_model_panel;
+  view.auto_select = true;
+  view.auto_select_side.reset();
 }
 
 void remember_view(const view::ViewState& view, int window_width, int window_height, Settings& settings) {

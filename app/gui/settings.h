@@ -14,7 +14,7 @@ struct Settings {
   int window_height = 800;
   bool show_stamina = false;
   bool show_inspector = true;
-  view::OverlaySet overlays;
+  view::OverlaySet overlays = view::opening_overlays();  // an overlay the file does not name keeps its default
   double d_unit = 1.0;
   view::OverlayOptions overlay_options;
   bool show_model_panel = false;
@@ -29,7 +29,8 @@ Settings load_settings(const std::filesystem::path& path, std::string* warning =
 bool save_settings(const std::filesystem::path& path, const Settings& settings, std::string* error = nullptr);
 void add_recent(Settings& settings, const std::string& path);
 
-// What the view starts with from the settings, and what the settings keep of it when the
+// What the view starts with from the settings (and the ball holder selected: auto-select of
+// the player nearest the ball, the opening state like the first show, not a saved choice), and what the settings keep of it when the
 // window closes (with the window's size, unless it is not known: width or height 0).
 void apply_settings(const Settings& settings, view::ViewState& view);
 void remember_view(const view::ViewState& view, int window_width, int window_height, Settings& settings);

@@ -10,6 +10,12 @@ std::optional<Overlay> overlay_from_name(std::string_view name) {
 
 bool overlay_implemented(Overlay overlay) { return overlay != Overlay::Count; }
 
+OverlaySet opening_overlays() {
+  OverlaySet set;
+  for (const Overlay o : {Overlay::Heatmap, Overlay::Arcs, Overlay::Decisions}) set.set(o, true);
+  return set;
+}
+
 namespace {
 
 bool same_formation(const model::Formation& a, const model::Formation& b) {

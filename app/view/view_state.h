@@ -28,6 +28,10 @@ struct OverlaySet {
   bool operator==(const OverlaySet&) const = default;
 };
 
+// What fieldlens opens with before the user chose (the settings keep the choice): the
+// analysis on, the heatmap (the ball holder's S), the arcs and the decisions.
+OverlaySet opening_overlays();
+
 inline constexpr std::array<double, 7> kSpeeds = {0.25, 0.5, 1, 2, 4, 8, 16};
 
 // The two sides' formations (by side_index) of an opened scene or sandbox, comparable.

@@ -89,12 +89,44 @@ TEST(NoDisplay, TheDefaultSaysSoInOneLineAndWritesTheSamplesFirstFrame) {
   const auto dir = out_dir() / "runtime";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const CliRun r = run_env("env -u DISPLAY -u WAYLAND_DISPLAY XDG_RUNTIME_DIR=" + dir.string(), "");
+  const CliRun r = run_env("env -u DISPLAY -u WAYLAND_DISPLAY XDG_CONFIG_HOME=" + (dir / "config").string() +
+                               " XDG_RUNTIME_DIR=" + dir.string(), "");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find((dir / "fieldlens-frame.png").string()), std::string::npos) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "fieldlens-frame.png"));
+}
+
+// The no-display frame opens as the window does: with the analysis (heatmap, arcs,
+// decisions) on by default, and off once the user's settings say so.
+TEST(NoDisplay, TheFirstFrameShowsTheAnalysisUnlessTheSettingsTurnItOff) {
+  const auto dir = out_dir() / "analysis";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "config" / "fieldlens");
+  const auto frame_with = [&](const std::string& config) {
+    const CliRun r = run_env("env -u DISPLAY -u WAYLAND_DISPLAY XDG_RUNTIME_DIR=" + dir.string() +
+                                 " XDG_CONFIG_HOME=" + config, "");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    fieldlens::headless::Image image;
+    std::string error;
+    EXPECT_TRUE(fieldlens::headless::read_png((dir / "fieldlens-frame.png").string(), image, error)) << error;
+    return image;
+  };
+  const auto first_run = frame_with((dir / "no-config").string());
+  {
+    std::FILE* f = std::fopen((dir / "config" / "fieldlens" / "settings.json").c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(R"({"overlays": {"heatmap": false, "arcs": false, "decisions": false}})", f);
+    std::fclose(f);
+  }
+  const auto turned_off = frame_with((dir / "config").string());
+  ASSERT_EQ(first_run.width, turned_off.width);
+  ASSERT_EQ(first_run.height, turned_off.height);
+  const auto diff = fieldlens::headless::compare_images(turned_off, first_run, 30);
+  // The heatmap alone colours most of the pitch.
+  EXPECT_GT(diff.differing, static_cast<long>(first_run.width) * first_run.height / 5)
+      << "the default frame barely differs from the one without analysis";
 }
 
 TEST(NoDisplay, ALogWithoutShowsFails) {

@@ -87,6 +87,31 @@ TEST(Settings, LivesUnderXdgConfigHomeAndSavesThere) {
   std::filesystem::remove_all(dir);
 }
 
+// A first run (no file, or a file from before the overlays were saved) opens with the
+// analysis on and the ball holder selected; a user who turned an overlay off keeps that.
+TEST(Settings, TheAnalysisIsOnUntilTheUserTurnsItOff) {
+  const Settings first = settings_from_json("{}");
+  EXPECT_TRUE(first.overlays[view::Overlay::Heatmap]);
+  EXPECT_TRUE(first.overlays[view::Overlay::Arcs]);
+  EXPECT_TRUE(first.overlays[view::Overlay::Decisions]);
+  EXPECT_FALSE(first.overlays[view::Overlay::Zones]);
+  EXPECT_EQ(load_settings("/nonexistent/fieldlens/settings.json").overlays, view::opening_overlays());
+  view::ViewState opened;
+  apply_settings(first, opened);
+  EXPECT_TRUE(opened.auto_select);
+  EXPECT_EQ(opened.overlays, view::opening_overlays());
+
+  Settings off = first;
+  off.overlays = view::OverlaySet{};
+  const Settings reread = settings_from_json(settings_to_json(off));
+  EXPECT_EQ(reread.overlays, view::OverlaySet{}) << settings_to_json(off);
+  // A file that names only some overlays: those it names as it says, the others default.
+  const Settings partial = settings_from_json(R"({"overlays": {"heatmap": false, "zones": true}})");
+  EXPECT_FALSE(partial.overlays[view::Overlay::Heatmap]);
+  EXPECT_TRUE(partial.overlays[view::Overlay::Zones]);
+  EXPECT_TRUE(partial.overlays[view::Overlay::Arcs]);
+}
+
 // What the window starts its view with and keeps of it at close: the same fields both ways,
 // and the window's size only when known.
 TEST(Settings, TheViewStartsFromThemAndTheyKeepTheViewAtClose) {

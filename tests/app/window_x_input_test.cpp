@@ -145,7 +145,8 @@ TEST_F(WindowXInput, AClickSelectsAPlayerAndSpacePlays) {
   WindowSays says;
   ASSERT_TRUE(says.until(window, 20, [&] { return says.field && says.playing; }))
       << "the window did not draw a frame; it said:\n" << says.all;
-  EXPECT_EQ(says.selected, "none");
+  // It opens with the ball holder selected (auto-select of the player nearest the ball).
+  EXPECT_NE(says.selected, "none") << "the window said:\n" << says.all;
   EXPECT_FALSE(*says.playing);
 
   // The window's place on the root window (no window manager here: normally 0, 0).
@@ -163,9 +164,9 @@ TEST_F(WindowXInput, AClickSelectsAPlayerAndSpacePlays) {
   }
 
   // A loaded machine may be slow to map, lay out and settle the window: the click is tried
-  // again (at the field's latest place) until the window says it selected something.
+  // again (at the field's latest place) until the window says it selected that player.
   std::optional<Target> target;
-  for (int attempt = 0; attempt < 5 && says.selected == "none"; ++attempt) {
+  for (int attempt = 0; attempt < 5 && !(target && says.selected == name_of(target->player)); ++attempt) {
     says.until(window, 0.05, [] { return false; });  // take any newer layout first
     target = lonely_player(*says.field);
     ASSERT_TRUE(target) << "no player of the sample's first show inside the field";
@@ -179,7 +180,7 @@ TEST_F(WindowXInput, AClickSelectsAPlayerAndSpacePlays) {
     XTestFakeButtonEvent(display, 1, True, CurrentTime);
     XTestFakeButtonEvent(display, 1, False, CurrentTime);
     XFlush(display);
-    says.until(window, 1.5, [&] { return says.selected != "none"; });
+    says.until(window, 1.5, [&] { return says.selected == name_of(target->player); });
   }
   ASSERT_TRUE(target);
   EXPECT_EQ(says.selected, name_of(target->player)) << "the window said:\n" << says.all;
