@@ -94,6 +94,7 @@ add_library(fieldlens_ui STATIC
   ui/field_menu.cpp
   ui/model_params_panel.cpp
   ui/heatmap_tooltip.cpp
+  ui/side_panel.cpp
 )
 target_link_libraries(fieldlens_ui PUBLIC fieldlens_render PRIVATE fieldlens_warnings)
 

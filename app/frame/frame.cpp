@@ -24,7 +24,8 @@ view::UiRequests Frame::draw(view::ViewState& view, const view::ShowSource& sour
   lay_out(view, status, requests);
   handle_input(view, source, requests, field);
   // Before anything reads the parameters, so an edit shows in the frame that made it.
-  if (view.show_ui && view.show_model_panel) ui::model_params_panel(view);
+  const auto& [x, y, w, h] = side_panel_rect_;
+  if (view.show_ui) ui::side_panel(view, {x, y, w, h}, shown_.world(), field, types);
   field_.draw({shown_.world(), shown_.recorded(), field, types, view, field_viewport_, status.live_status, size > 0});
   draw_panels(view, source, status, field, types);
 
@@ -32,14 +33,18 @@ view::UiRequests Frame::draw(view::ViewState& view, const view::ShowSource& sour
   return requests;
 }
 
-// The menu bar on top, the timeline (and the decision strip) at the bottom, the field between.
+// The menu bar on top, the timeline (and the decision strip) at the bottom, the side panel
+// docked right between them, the field in what is left: no panel covers it.
 void Frame::lay_out(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests) {
   const ImGuiIO& io = ImGui::GetIO();
   float top = 0, bottom = 0;
   if (view.show_ui) top = ui::main_menu(view, status, requests, open_path_buffer_, scene_path_buffer_);
   const bool strip = view.show_ui && view.show_decision_strip && status.decisions;
   if (view.show_ui) bottom = ui::kTimelineHeight + (strip ? ui::kDecisionStripHeight : 0.0f);
-  field_viewport_ = view::Viewport{{0.0, top}, {io.DisplaySize.x, std::max(1.0f, io.DisplaySize.y - top - bottom)}};
+  const float height = std::max(1.0f, io.DisplaySize.y - top - bottom);
+  const float side = ui::side_panel_width(view, io.DisplaySize.x);
+  side_panel_rect_ = {io.DisplaySize.x - side, top, side, height};
+  field_viewport_ = view::Viewport{{0.0, top}, {std::max(1.0f, io.DisplaySize.x - side), height}};
 }
 
 void Frame::handle_input(view::ViewState& view, const view::ShowSource& source, view::UiRequests& requests,
@@ -62,7 +67,6 @@ void Frame::draw_panels(view::ViewState& view, const view::ShowSource& source, c
     const ui::ScrubberRect r = ui::timeline_panel(view, source, marks, status);
     scrubber_rect_ = {r.x, r.y, r.width, r.height};
     decision_strip_rect_ = {r.strip.x, r.strip.y, r.strip.width, r.strip.height};
-    if (view.show_inspector && view.selected) ui::inspector_panel(view, shown_.world(), field, types);
     if (view.show_player_types) ui::player_types_panel(view, types);
     if (view.show_help) ui::help_panel(view);
     if (const auto& heatmap = field_.last_heatmap_inputs()) {

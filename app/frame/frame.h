@@ -22,7 +22,8 @@ class Frame {
 
   render::FieldRenderer& field() { return field_; }
   const render::FieldRenderer& field() const { return field_; }
-  // The field's viewport of the last frame (below the menu, above the timeline).
+  // The field's viewport of the last frame (below the menu, above the timeline, left of the
+  // side panel).
   const view::Viewport& field_viewport() const { return field_viewport_; }
   // The world drawn last, what-if edits applied (empty world when the source was empty).
   const model::WorldState& world() const { return shown_.world(); }
@@ -34,6 +35,8 @@ class Frame {
   const std::array<float, 4>& scrubber_rect() const { return scrubber_rect_; }
   // Where the decision strip was drawn last (zero size when none): x, y, width, height.
   const std::array<float, 4>& decision_strip_rect() const { return decision_strip_rect_; }
+  // Where the side panel was drawn last (zero width when hidden): x, y, width, height.
+  const std::array<float, 4>& side_panel_rect() const { return side_panel_rect_; }
 
   // The field renderer's, for the hosts and tests that reach them through the frame.
   const render::HeatmapRenderer* heatmap() const { return field_.heatmap(); }
@@ -61,6 +64,7 @@ class Frame {
   bool view_changed_ = false;
   std::array<float, 4> scrubber_rect_{};
   std::array<float, 4> decision_strip_rect_{};
+  std::array<float, 4> side_panel_rect_{};
   std::string open_path_buffer_;
   std::string scene_path_buffer_ = "fieldlens-scene.json";
 };

@@ -29,6 +29,7 @@ std::string settings_to_json(const Settings& s) {
   j["window"] = {{"width", s.window_width}, {"height", s.window_height}};
   j["show_stamina"] = s.show_stamina;
   j["show_inspector"] = s.show_inspector;
+  j["side_panel"] = {{"shown", s.show_side_panel}, {"width", s.side_panel_width}};
   j["d_unit"] = s.d_unit;
   nlohmann::json overlays = nlohmann::json::object();
   for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i)
@@ -82,6 +83,10 @@ Settings settings_from_json(const std::string& text, std::string* warning) {
   }
   s.show_stamina = field(j, "show_stamina", s.show_stamina, w);
   s.show_inspector = field(j, "show_inspector", s.show_inspector, w);
+  if (auto side = j.find("side_panel"); side != j.end() && side->is_object()) {
+    s.show_side_panel = field(*side, "shown", s.show_side_panel, w);
+    s.side_panel_width = std::clamp(field(*side, "width", s.side_panel_width, w), 100.0, 4096.0);
+  }
   s.d_unit = std::clamp(field(j, "d_unit", s.d_unit, w), 0.01, 100.0);
   if (auto o = j.find("overlays"); o != j.end() && o->is_object())
     for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i)
@@ -134,6 +139,8 @@ bool save_settings(const std::filesystem::path& path, const Settings& settings, 
 void apply_settings(const Settings& settings, view::ViewState& view) {
   view.show_stamina = settings.show_stamina;
   view.show_inspector = settings.show_inspector;
+  view.show_side_panel = settings.show_side_panel;
+  view.side_panel_width = settings.side_panel_width;
   view.overlays = settings.overlays;
   view.params.d_unit = settings.d_unit;
   view.overlay_options = settings.overlay_options;
@@ -149,6 +156,8 @@ void remember_view(const view::ViewState& view, int window_width, int window_hei
   }
   settings.show_stamina = view.show_stamina;
   settings.show_inspector = view.show_inspector;
+  settings.show_side_panel = view.show_side_panel;
+  settings.side_panel_width = view.side_panel_width;
   settings.overlays = view.overlays;
   settings.d_unit = view.params.d_unit;
   settings.overlay_options = view.overlay_options;

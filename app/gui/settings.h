@@ -14,6 +14,8 @@ struct Settings {
   int window_height = 800;
   bool show_stamina = false;
   bool show_inspector = true;
+  bool show_side_panel = true;
+  double side_panel_width = 320;
   view::OverlaySet overlays = view::opening_overlays();  // an overlay the file does not name keeps its default
   double d_unit = 1.0;
   view::OverlayOptions overlay_options;

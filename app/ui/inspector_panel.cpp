@@ -44,18 +44,22 @@ void model_section(const view::ViewState& view, const model::WorldState& world, 
 
 }  // namespace
 
-void inspector_panel(view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
-                     const model::PlayerTypes& types) {
-  if (!view.selected || view.selected->unum < 1 || view.selected->unum > model::kMaxPlayersPerSide) return;
+void inspector_section(view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
+                       const model::PlayerTypes& types) {
+  if (!view.selected || view.selected->unum < 1 || view.selected->unum > model::kMaxPlayersPerSide) {
+    ImGui::TextDisabled("no player selected: click one, or A for the ball holder");
+    return;
+  }
   const model::Player& p = world.player(view.selected->side, view.selected->unum);
   const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10, 30), ImGuiCond_Always, ImVec2(1, 0));
-  ImGui::SetNextWindowSize(ImVec2(std::min(300.0f, io.DisplaySize.x * 0.4f), 0), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.85f);
-  bool open = true;
-  char title[64];
-  std::snprintf(title, sizeof title, "Player %c%d###inspector", model::side_char(p.side), p.unum);
-  if (ImGui::Begin(title, &open, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove)) {
+  ImGui::Text("Player %c%d%s", model::side_char(p.side), p.unum, view.auto_select ? "  (following the ball)" : "");
+  ImGui::SameLine(std::max(0.0f, ImGui::GetContentRegionMax().x - ImGui::CalcTextSize("unselect").x - 8));
+  if (ImGui::SmallButton("unselect")) {
+    view.selected.reset();
+    view.auto_select = false;
+    return;
+  }
+  {
     if (!p.on_pitch()) {
       ImGui::TextDisabled("not on the pitch");
     } else {
@@ -108,8 +112,6 @@ void inspector_panel(view::ViewState& view, const model::WorldState& world, cons
       }
     }
   }
-  ImGui::End();
-  if (!open) view.selected.reset();
 }
 
 }  // namespace fieldlens::ui

@@ -144,6 +144,7 @@ void view_menu(view::ViewState& view) {
     ImGui::MenuItem("Stamina bars", "S", &view.show_stamina);
     ImGui::MenuItem("View cones", "V", &view.show_view_cones);
     ImGui::MenuItem("Offside lines", "O", &view.show_offside_lines);
+    ImGui::MenuItem("Side panel", "F9", &view.show_side_panel);
     ImGui::MenuItem("Inspector", nullptr, &view.show_inspector);
     ImGui::MenuItem("Decision strip", nullptr, &view.show_decision_strip);
     ImGui::MenuItem("Player types", "Ctrl+H", &view.show_player_types);

@@ -101,18 +101,12 @@ void overlay_section(view::ViewState& view) {
 
 }  // namespace
 
-void model_params_panel(view::ViewState& view) {
-  ImGui::SetNextWindowPos(ImVec2(10, 30), ImGuiCond_Appearing);
-  ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_Appearing);
-  ImGui::SetNextWindowBgAlpha(0.85f);
-  if (ImGui::Begin("Model parameters", &view.show_model_panel, ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::PushItemWidth(150);
-    model_section(view);
-    ImGui::Separator();
-    overlay_section(view);
-    ImGui::PopItemWidth();
-  }
-  ImGui::End();
+void model_params_section(view::ViewState& view) {
+  ImGui::PushItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x * 0.45f));
+  model_section(view);
+  ImGui::Separator();
+  overlay_section(view);
+  ImGui::PopItemWidth();
 }
 
 }  // namespace fieldlens::ui

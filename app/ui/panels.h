@@ -32,9 +32,23 @@ struct ScrubberRect {
 };
 ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& source,
                      const std::vector<view::TimelineMark>& marks, const view::FrameStatus& status);
+// The panel docked right of the pitch, from under the menu to the timeline: its sections one
+// under the other (side_panel.cpp lists them: a new panel adds a row there), resized by
+// dragging its left edge, hidden by F9. side_panel_width: what it takes of a display that
+// wide (0 when hidden); the field gets the rest.
+inline constexpr float kSidePanelMinWidth = 220.0f;
+inline constexpr float kSidePanelMaxShare = 0.4f;  // of the display's width
+inline constexpr float kSplitterWidth = 6.0f;
+float side_panel_width(const view::ViewState& view, float display_width);
+struct PanelRect {
+  float x = 0, y = 0, width = 0, height = 0;
+};
+void side_panel(view::ViewState& view, const PanelRect& rect, const model::WorldState& world,
+                const model::FieldGeometry& field, const model::PlayerTypes& types);
+// The side panel's sections, drawn inside it.
 // The selected player of `world` (the edited world), with the model's numbers for it.
-void inspector_panel(view::ViewState& view, const model::WorldState& world,
-                     const model::FieldGeometry& field, const model::PlayerTypes& types);
+void inspector_section(view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
+                       const model::PlayerTypes& types);
 void player_types_panel(view::ViewState& view, const model::PlayerTypes& types);
 // The field's right-click popup (open it with ImGui::OpenPopup(kFieldMenuId)): add the
 // lowest free unum of either side at the click, remove the player under it. Edits go
@@ -49,7 +63,7 @@ void field_menu(view::ViewState& view, const model::WorldState& world, const Fie
 void help_panel(view::ViewState& view);
 // The model's parameters and the overlays' options (View > Model parameters): every overlay
 // follows the values at once.
-void model_params_panel(view::ViewState& view);
+void model_params_section(view::ViewState& view);
 // Under the cursor over the field, with the heatmap on: the value there and its d, alpha,
 // xi, from the model at that exact point (not read back from the texture).
 void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTransform& transform,

@@ -53,11 +53,11 @@ void swap(Context& c, int) { c.view.camera = swap_sides(c.view.camera); }
 void toggle(Context& c, int which) {
   bool ViewState::*const flags[] = {&ViewState::show_stamina, &ViewState::show_view_cones,
                                     &ViewState::show_offside_lines, &ViewState::show_player_types,
-                                    &ViewState::show_help};
+                                    &ViewState::show_help, &ViewState::show_side_panel};
   bool& flag = c.view.*flags[which];
   flag = !flag;
 }
-enum Toggle { kStamina, kViewCones, kOffside, kPlayerTypes, kHelp };
+enum Toggle { kStamina, kViewCones, kOffside, kPlayerTypes, kHelp, kSidePanel };
 void overlay(Context& c, int index) {
   const auto o = static_cast<Overlay>(index);
   if (overlay_implemented(o)) c.view.overlays.set(o, !c.view.overlays[o]);
@@ -126,6 +126,7 @@ std::vector<Shortcut> make_shortcuts() {
        {{plain(k::letter('S')), toggle, kStamina}, {key(k::letter('V')), toggle, kViewCones},
         {plain(o), toggle, kOffside}}},
       {"F2 .. F7", "overlays: heatmap, arcs, gradient, decisions, zones, trust", overlay_bindings()},
+      {"F9", "side panel (inspector, model parameters): show / hide", {{key(k::function_key(9)), toggle, kSidePanel}}},
       {"Ctrl+O", "open a log", {{ctrl(o), open_log}}},
       {"F11", "full screen", {{key(k::kF11), full_screen}}},
       {"Ctrl+H", "player-type table", {{ctrl(k::letter('H')), toggle, kPlayerTypes}}},

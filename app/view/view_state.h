@@ -58,7 +58,9 @@ struct DrawnView {
   bool show_stamina = false;
   bool show_view_cones = false;    // V
   bool show_offside_lines = false; // O
-  bool show_inspector = true;
+  bool show_inspector = true;      // the side panel's sections (app/ui/side_panel.cpp)
+  bool show_side_panel = true;     // F9: the panel docked right of the pitch
+  double side_panel_width = 320;   // pixels; dragged at its left edge, clamped where drawn
   bool show_decision_strip = true;  // under the scrubber, when the host computes the series
   bool show_player_types = false;
   bool show_help = false;
@@ -69,7 +71,7 @@ struct DrawnView {
   std::optional<FormationPair> formations;
   OverlayOptions overlay_options;  // heatmap field, scale, opacity, contours, arrow spacing
   model::ModelParams params;       // every overlay's model parameters (d_unit: metres per unit of d)
-  bool show_model_panel = false;
+  bool show_model_panel = false;   // the side panel's "Model parameters" section
 
   bool operator==(const DrawnView&) const = default;
 };

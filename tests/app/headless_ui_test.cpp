@@ -81,6 +81,54 @@ TEST_F(HeadlessUi, ClickingAPlayerSelectsItAndClickingGrassUnselects) {
   EXPECT_FALSE(view_.selected);
 }
 
+// The side panel docks right of the pitch: the field's viewport ends where the panel starts,
+// dragging the panel's left edge widens it (the field narrows with it), F9 hides it and the
+// field takes the whole width.
+TEST_F(HeadlessUi, TheSidePanelDocksBesideTheFieldResizesByItsEdgeAndF9HidesIt) {
+  const auto& panel = renderer_->renderer().side_panel_rect();
+  const auto field_right = [&] {
+    const view::Viewport& v = renderer_->renderer().field_viewport();
+    return v.origin.x() + v.size.x();
+  };
+  ASSERT_GT(panel[2], ui::kSidePanelMinWidth - 1);
+  EXPECT_NEAR(panel[0] + panel[2], 1280, 0.5);
+  EXPECT_NEAR(field_right(), panel[0], 0.5);
+  EXPECT_GT(panel[3], 300);  // from the menu down to the timeline
+
+  const double before = view_.side_panel_width;
+  const float edge = panel[0], middle = panel[1] + panel[3] / 2;
+  move_mouse(edge, middle);
+  renderer_->io().MouseDown[0] = true;
+  idle();
+  for (int i = 1; i <= 4; ++i) move_mouse(edge - 25.0 * i, middle);
+  renderer_->io().MouseDown[0] = false;
+  idle();
+  EXPECT_NEAR(view_.side_panel_width, before + 100, 1);
+  EXPECT_NEAR(field_right(), 1280 - (before + 100), 1);
+  EXPECT_FALSE(view_.selected);  // the drag was the splitter's, not the field's
+
+  press(view::keys::function_key(9));
+  EXPECT_FALSE(view_.show_side_panel);
+  EXPECT_EQ(panel[2], 0);
+  EXPECT_NEAR(field_right(), 1280, 0.5);
+  press(view::keys::function_key(9));
+  EXPECT_TRUE(view_.show_side_panel);
+  EXPECT_NEAR(field_right(), 1280 - (before + 100), 1);
+}
+
+// Picking follows the docked viewport: with a wide panel, the player drawn at the narrowed
+// field's place is the one a click there selects.
+TEST_F(HeadlessUi, AClickSelectsThePlayerWhereTheNarrowedFieldDrawsIt) {
+  view_.side_panel_width = 500;
+  idle(2);
+  ASSERT_NEAR(renderer_->renderer().field_viewport().size.x(), 780, 0.5);
+  const model::Vec2 r5 = transform().to_screen(source_->world(0).player(model::Side::Right, 5).position);
+  ASSERT_LT(r5.x(), 780);
+  click(r5.x(), r5.y());
+  ASSERT_TRUE(view_.selected);
+  EXPECT_EQ(*view_.selected, (model::PlayerRef{model::Side::Right, 5}));
+}
+
 TEST_F(HeadlessUi, ViewKeysToggleConesOffsideOverlaysZoomAndTeamAutoSelect) {
   press(view::keys::letter('V'));
   EXPECT_TRUE(view_.show_view_cones);

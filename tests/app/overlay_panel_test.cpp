@@ -40,16 +40,17 @@ class OverlayPanel : public ::testing::Test {
     renderer_->io().MouseDown[0] = false;
     idle();
   }
-  // The centre of the panel's first widget (the xi triangle-rule checkbox's box).
+  // The centre of the section's first widget (the xi triangle-rule checkbox's box): in the
+  // side panel, under the "Model parameters" header (the inspector's section is hidden).
   ImVec2 first_checkbox() {
     renderer_->io();  // makes the renderer's ImGui context current
-    const ImGuiWindow* panel = ImGui::FindWindowByName("Model parameters");
+    const ImGuiWindow* panel = ImGui::FindWindowByName("##side_panel");
     EXPECT_NE(panel, nullptr);
     if (!panel) return {};
     const ImGuiStyle& style = ImGui::GetStyle();
     const float box = ImGui::GetFrameHeight();
     return ImVec2(panel->Pos.x + style.WindowPadding.x + box / 2,
-                  panel->Pos.y + panel->TitleBarHeight() + style.WindowPadding.y + box / 2);
+                  panel->Pos.y + style.WindowPadding.y + box + style.ItemSpacing.y + box / 2);
   }
 
   std::unique_ptr<view::WorldListSource> source_;

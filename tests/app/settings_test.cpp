@@ -16,6 +16,8 @@ TEST(Settings, RoundTripsThroughJson) {
   s.show_stamina = true;
   s.overlays.set(view::Overlay::Heatmap, true);
   s.d_unit = 5;
+  s.show_side_panel = false;
+  s.side_panel_width = 450;
   add_recent(s, "/logs/a.rcg.gz");
   add_recent(s, "/logs/b.rcg");
   add_recent(s, "/logs/a.rcg.gz");  // moves to the front, no duplicate
@@ -122,8 +124,12 @@ TEST(Settings, TheViewStartsFromThemAndTheyKeepTheViewAtClose) {
   s.d_unit = 4;
   s.overlay_options.opacity = 0.3;
   s.show_model_panel = true;
+  s.show_side_panel = false;
+  s.side_panel_width = 410;
   view::ViewState view;
   apply_settings(s, view);
+  EXPECT_FALSE(view.show_side_panel);
+  EXPECT_DOUBLE_EQ(view.side_panel_width, 410);
   EXPECT_TRUE(view.show_stamina);
   EXPECT_FALSE(view.show_inspector);
   EXPECT_TRUE(view.overlays[view::Overlay::Zones]);

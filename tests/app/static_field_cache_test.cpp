@@ -85,6 +85,7 @@ TEST_F(StaticFieldCache, SamePixelsAsDrawingThePitchEachFrameAndRedrawnOnlyWhenT
 // grid, which turns to the other side when the ball changes hands).
 TEST_F(StaticFieldCache, PlayingTheHeatmapLaysItUnderTheCachedOverlays) {
   view::ViewState a;
+  a.show_side_panel = false;  // the whole field's width
   for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) a.overlays.on[i] = true;
   a.selected = model::PlayerRef{model::Side::Left, 9};
   a.playing = true;  // the renderer does not advance playback itself: the shows are set below
@@ -100,8 +101,9 @@ TEST_F(StaticFieldCache, PlayingTheHeatmapLaysItUnderTheCachedOverlays) {
     defender_changes += now != defending;
     defending = now;
     // The premultiplied cache rounds to 8 bits once more than the direct blend; only where a
-    // moving line crosses a cached one is the order (so the blend) different.
-    EXPECT_LT(pixels_off_uncached(a), kFramePixels / 1000) << "show " << i;
+    // moving line crosses a cached one is the order (so the blend) different. 0.2 %: the
+    // whole field shows now (the inspector floated over a corner of it before the docked layout).
+    EXPECT_LT(pixels_off_uncached(a), kFramePixels / 500) << "show " << i;
   }
   EXPECT_LT(defender_changes, 3);
   EXPECT_EQ(cached->renderer().static_field()->redraws(), before + defender_changes);

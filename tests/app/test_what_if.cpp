@@ -154,6 +154,23 @@ TEST_F(WhatIfUi, DraggingADefenderMovesItInTheLayerAndTheModelFollowsOnTheEdited
   EXPECT_EQ(*renderer_->renderer().last_heatmap_inputs(), *inputs_after);
 }
 
+// The drag follows the docked layout: with a wide side panel the field is narrower, and the
+// dragged player lands on the field point under the cursor in that field.
+TEST_F(WhatIfUi, ADragLandsWhereTheNarrowedFieldSays) {
+  view_.side_panel_width = 500;
+  idle(2);
+  ASSERT_NEAR(renderer_->renderer().field_viewport().size.x(), 780, 0.5);
+  const model::Vec2 a = recorded().player(kR5.side, kR5.unum).position;
+  const model::Vec2 b{20, -12};
+  drag(a, b);
+  const model::WhatIfLayer& layer = view_.what_if.layer();
+  ASSERT_EQ(layer.players.size(), 1u);
+  EXPECT_EQ(layer.players[0].player, kR5);
+  ASSERT_TRUE(layer.players[0].position);
+  EXPECT_NEAR(layer.players[0].position->x(), b.x(), 0.1);
+  EXPECT_NEAR(layer.players[0].position->y(), b.y(), 0.1);
+}
+
 TEST_F(WhatIfUi, TheEditFollowsTheCurrentShowAndTheWheelTurnsADraggedPlayer) {
   const model::Vec2 a = recorded().player(kL9.side, kL9.unum).position;
   drag(a + kGrabL9, model::Vec2{30, -10} + kGrabL9, 4, 2.0f);  // two wheel notches mid-drag
