@@ -8,7 +8,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "app/gui/settings.h"
 #include "app/headless/headless_renderer.h"
+#include "app/view/decision_strip_owner.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
 
@@ -41,7 +43,7 @@ void check_golden(const std::string& name, const headless::Image& actual) {
   ASSERT_TRUE(headless::read_png(golden.string(), expected, error))
       << error << " (regenerate with FIELDLENS_UPDATE_GOLDENS=1)";
   const headless::ImageDiff diff = headless::compare_images(expected, actual, kChannelTolerance);
-  const long allowed = static_cast<long>(kMaxDifferingShare * kWidth * kHeight);
+  const long allowed = static_cast<long>(kMaxDifferingShare * actual.width * actual.height);
   if (diff.differing > allowed) {
     const std::filesystem::path dir = FIELDLENS_TEST_OUTPUT_DIR;
     const std::string actual_path = (dir / (name + ".actual.png")).string();
@@ -88,6 +90,35 @@ TEST(Screenshot, SampleGame) {
                                     {"sample_1100_arcs", 1100, false, false, std::nullopt, true},
                                     {"sample_1100_model", 1100, false, false, model::PlayerRef{model::Side::Left, 6}, false, true},
                                 });
+}
+
+// What a first run of `fieldlens` shows, at the window's default size: the settings' defaults
+// (heatmap, arcs, decisions; the ball holder auto-selected), the side panel with the inspector
+// beside the pitch, the decision strip filled under the timeline.
+TEST(Screenshot, TheDefaultWindowFrame) {
+  const monitor::LoadResult sample = view::load_sample();
+  ASSERT_FALSE(sample.timeline->empty()) << (sample.error ? sample.error->message : "");
+  const gui::Settings defaults;
+  std::string error;
+  auto renderer = headless::HeadlessRenderer::create(defaults.window_width, defaults.window_height, error);
+  if (!renderer) GTEST_SKIP() << "no headless EGL here: " << error;
+  view::ViewState view;
+  gui::apply_settings(defaults, view);
+  ASSERT_TRUE(view.overlays[view::Overlay::Heatmap]);
+  ASSERT_TRUE(view.show_side_panel);
+  view::DecisionStripOwner decisions;
+  decisions.update(sample.timeline, view, /*loading=*/false);
+  ASSERT_NE(decisions.series(), nullptr) << "no embedded formation";
+  const view::TimelineSource source(sample.timeline);
+  ASSERT_TRUE(decisions.series()->wait_for(source.size(), 20000));
+  view::FrameStatus status;
+  status.source_label = "golden";
+  status.decisions = decisions.series();
+  const headless::Image frame = renderer->render(view, source, status, 3);
+  ASSERT_TRUE(view.selected) << "auto-select picked no ball holder";
+  ASSERT_TRUE(renderer->renderer().last_heatmap_inputs()) << "no heatmap drawn";
+  EXPECT_GT(renderer->renderer().side_panel_rect()[2], 0);
+  check_golden("sample_default_window", frame);
 }
 
 // Each analysis overlay alone, the Defensive field, and all of them together, on the
