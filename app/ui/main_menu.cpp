@@ -8,6 +8,7 @@
 #include "imgui.h"
 
 #include "app/ui/panels.h"
+#include "app/view/shortcuts.h"
 #include "app/view/playback.h"
 #include "text/safe_text.h"
 
@@ -102,7 +103,7 @@ void file_menu(view::ViewState& view, const view::FrameStatus& status, view::UiR
     if (ImGui::MenuItem("Open scene...")) view.show_open_scene_dialog = true;
     if (ImGui::MenuItem("Save scene...")) view.show_save_scene_dialog = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Save screenshot (PNG)")) requests.save_screenshot = "fieldlens-screenshot.png";
+    if (ImGui::MenuItem("Save screenshot (PNG)", "Ctrl+S")) requests.save_screenshot = std::string(view::kScreenshotFile);
     if (ImGui::MenuItem("Record live game", nullptr, status.recording, status.live)) requests.toggle_record = true;
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) requests.quit = true;

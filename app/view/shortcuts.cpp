@@ -63,6 +63,7 @@ void overlay(Context& c, int index) {
   if (overlay_implemented(o)) c.view.overlays.set(o, !c.view.overlays[o]);
 }
 void open_log(Context& c, int) { c.view.show_open_dialog = true; }
+void save_screenshot(Context& c, int) { c.requests.save_screenshot = std::string(kScreenshotFile); }
 void full_screen(Context& c, int) { c.requests.toggle_full_screen = true; }
 void kick_off(Context& c, int) { c.requests.kick_off = true; }
 void back_to_live(Context& c, int) {
@@ -128,6 +129,7 @@ std::vector<Shortcut> make_shortcuts() {
       {"F2 .. F7", "overlays: heatmap, arcs, gradient, decisions, zones, trust", overlay_bindings()},
       {"F9", "side panel (inspector, model parameters): show / hide", {{key(k::function_key(9)), toggle, kSidePanel}}},
       {"Ctrl+O", "open a log", {{ctrl(o), open_log}}},
+      {"Ctrl+S", "save a screenshot (fieldlens-screenshot.png)", {{ctrl(k::letter('S')), save_screenshot}}},
       {"F11", "full screen", {{key(k::kF11), full_screen}}},
       {"Ctrl+H", "player-type table", {{ctrl(k::letter('H')), toggle, kPlayerTypes}}},
       {"Ctrl+K", "kick off (live)", {{ctrl(k::letter('K')), kick_off}}},

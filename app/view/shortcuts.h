@@ -15,6 +15,9 @@
 
 namespace fieldlens::view {
 
+// Where Ctrl+S and File > Save screenshot write the window's frame (the working folder).
+inline constexpr const char* kScreenshotFile = "fieldlens-screenshot.png";
+
 // A modifier a binding needs held, needs released, or does not look at.
 enum class Held : unsigned char { Either, Up, Down };
 

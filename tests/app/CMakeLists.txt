@@ -88,7 +88,7 @@ gtest_discover_tests(app_server_apply_tests DISCOVERY_MODE PRE_TEST)
 pkg_check_modules(XTST IMPORTED_TARGET xtst)
 if(XTST_FOUND)
   add_executable(app_window_x_tests window_x_input_test.cpp)
-  target_link_libraries(app_window_x_tests PRIVATE fieldlens_view PkgConfig::XTST X11::X11 GTest::gtest_main
+  target_link_libraries(app_window_x_tests PRIVATE fieldlens_frame PkgConfig::XTST X11::X11 GTest::gtest_main
                         fieldlens_warnings)
   add_dependencies(app_window_x_tests fieldlens)
   target_compile_definitions(app_window_x_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"

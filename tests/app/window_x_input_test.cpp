@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 
 #include "child_process.h"
 
+#include "app/headless/image.h"
 #include "app/view/field_transform.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
@@ -281,6 +283,54 @@ TEST_F(WindowXInput, TheOpenBoxTakesTypedUtf8TextAndADeadKey) {
   EXPECT_NE(says.all.find("cannot open " + path), std::string::npos) << "the window said:\n" << says.all;
 
   window.stop();
+}
+
+// Ctrl+S saves the window's frame, and it is the frame `fieldlens render --ui` draws of the
+// same state (the sample's first show, L1 selected, the default overlays), within the
+// goldens' tolerance (the window's GLX and render's EGL are both llvmpipe here).
+TEST_F(WindowXInput, CtrlSSavesWhatRenderDrawsOfTheSameState) {
+  start_display("window_x_ctrl_s_config");
+  if (IsSkipped() || HasFatalFailure()) return;
+  const std::filesystem::path shot = std::filesystem::current_path() / "fieldlens-screenshot.png";
+  std::filesystem::remove(shot);
+  Child window;
+  ASSERT_TRUE(window.start({FIELDLENS_BINARY}, 2,
+                           {"DISPLAY=" + display_name, "XDG_CONFIG_HOME=" + config.string(), "FIELDLENS_TRACE_VIEW=1"}));
+  WindowSays says;
+  ASSERT_TRUE(says.until(window, 20, [&] { return says.field && says.playing; }))
+      << "the window did not draw a frame; it said:\n" << says.all;
+  XTestFakeMotionEvent(display, -1, 5, 790, CurrentTime);  // keyboard focus; off the pitch (no tooltip)
+  XFlush(display);
+  says.until(window, 0.2, [] { return false; });
+  const auto key = [&](KeySym sym) { return XKeysymToKeycode(display, sym); };
+  const auto hold = [&](std::vector<KeySym> syms, auto done) {
+    for (const KeySym s : syms) XTestFakeKeyEvent(display, key(s), True, CurrentTime);
+    XFlush(display);
+    says.until(window, 10, done);
+    for (auto it = syms.rbegin(); it != syms.rend(); ++it) XTestFakeKeyEvent(display, key(*it), False, CurrentTime);
+    XFlush(display);
+  };
+  hold({XK_1}, [&] { return says.selected == "l1"; });
+  ASSERT_EQ(says.selected, "l1") << "the window said:\n" << says.all;
+  hold({XK_Control_L, XK_s}, [&] { return says.all.find("fieldlens: saved") != std::string::npos; });
+  ASSERT_NE(says.all.find("fieldlens: saved"), std::string::npos) << "Ctrl+S saved nothing; the window said:\n" << says.all;
+  window.stop();
+
+  const std::filesystem::path rendered = std::filesystem::path(FIELDLENS_TEST_OUTPUT_DIR) / "ctrl_s_render.png";
+  const std::string command = std::string(FIELDLENS_BINARY) +
+                              " render --sample --cycle 1000 --ui --size 1280x800 --overlays heatmap,arcs,decisions"
+                              " --select l1 --out " + rendered.string() + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  headless::Image saved, expected;
+  std::string error;
+  ASSERT_TRUE(headless::read_png(shot.string(), saved, error)) << error;
+  ASSERT_TRUE(headless::read_png(rendered.string(), expected, error)) << error;
+  ASSERT_EQ(saved.width, expected.width);
+  ASSERT_EQ(saved.height, expected.height);
+  const headless::ImageDiff diff = headless::compare_images(expected, saved, 8);
+  EXPECT_LE(diff.differing, static_cast<long>(0.003 * saved.width * saved.height))
+      << "the saved frame differs from render's: " << shot << " vs " << rendered;
+  if (!HasFailure()) std::filesystem::remove(shot);
 }
 
 }  // namespace
