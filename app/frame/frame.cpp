@@ -38,7 +38,7 @@ view::UiRequests Frame::draw(view::ViewState& view, const view::ShowSource& sour
 void Frame::lay_out(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests) {
   const ImGuiIO& io = ImGui::GetIO();
   float top = 0, bottom = 0;
-  if (view.show_ui) top = ui::main_menu(view, status, requests, open_path_buffer_, scene_path_buffer_);
+  if (view.show_ui) top = ui::main_menu(view, status, requests, open_path_buffer_, scene_path_buffer_, open_browsers_);
   const bool strip = view.show_ui && view.show_decision_strip && status.decisions;
   if (view.show_ui) bottom = ui::kTimelineHeight + (strip ? ui::kDecisionStripHeight : 0.0f);
   const float height = std::max(1.0f, io.DisplaySize.y - top - bottom);

@@ -10,6 +10,7 @@
 #include "app/frame/field_mouse.h"
 #include "app/frame/shown_world.h"
 #include "app/render/field_renderer.h"
+#include "app/ui/panels.h"
 #include "app/view/frame_status.h"
 #include "app/view/show_source.h"
 #include "app/view/view_state.h"
@@ -66,6 +67,7 @@ class Frame {
   std::array<float, 4> decision_strip_rect_{};
   std::array<float, 4> side_panel_rect_{};
   std::string open_path_buffer_;
+  ui::OpenBrowsers open_browsers_;
   std::string scene_path_buffer_ = "fieldlens-scene.json";
 };
 

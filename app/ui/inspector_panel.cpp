@@ -47,7 +47,9 @@ void model_section(const view::ViewState& view, const model::WorldState& world, 
 void inspector_section(view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
                        const model::PlayerTypes& types) {
   if (!view.selected || view.selected->unum < 1 || view.selected->unum > model::kMaxPlayersPerSide) {
-    ImGui::TextDisabled("no player selected: click one, or A for the ball holder");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("no player selected: click one, or A for the ball holder");
+    ImGui::PopStyleColor();
     return;
   }
   const model::Player& p = world.player(view.selected->side, view.selected->unum);

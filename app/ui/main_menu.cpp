@@ -3,11 +3,13 @@
 #include <array>
 #include <optional>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "imgui.h"
 
 #include "app/ui/panels.h"
+#include "app/view/file_browser.h"
 #include "app/view/shortcuts.h"
 #include "app/view/playback.h"
 #include "text/safe_text.h"
@@ -42,25 +44,105 @@ void path_dialog(const char* title, const char* prompt, const char* action, bool
 
 const char* const kFormationNames[] = {"4-4-2", "4-3-3"};  // assets/formations
 
-void open_dialog(view::ViewState& view, view::UiRequests& requests, std::string& path) {
-  if (!view.show_open_dialog) return;
-  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+// Shown safe (names are bytes), each a row of its own; a click on a folder goes in, on a
+// file puts its real path in the field (a double click opens it).
+void folder_entries(view::BrowserState& browser, bool& open, std::string& path, std::optional<std::string>& result) {
+  const float footer = ImGui::GetFrameHeightWithSpacing();
+  if (ImGui::BeginChild("##entries", ImVec2(0, -footer), true)) {
+    std::optional<std::filesystem::path> go_into;
+    for (std::size_t i = 0; i < browser.listing.entries.size(); ++i) {
+      const view::BrowserEntry& e = browser.listing.entries[i];
+      const std::filesystem::path full = browser.folder / e.name;
+      ImGui::PushID(static_cast<int>(i));
+      const bool chosen = !e.folder && path == full.string();
+      if (ImGui::Selectable("##entry", chosen, ImGuiSelectableFlags_AllowDoubleClick)) {
+        if (e.folder) {
+          go_into = full;
+        } else {
+          path = full.string();
+          if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+            result = path;
+            open = false;
+          }
+        }
+      }
+      ImGui::SameLine(ImGui::GetStyle().WindowPadding.x);
+      const std::string label = text::terminal_safe(e.name) + (e.folder ? "/" : "");
+      ImGui::TextUnformatted(label.c_str());
+      ImGui::PopID();
+    }
+    if (browser.listing.entries.empty()) ImGui::TextDisabled("(nothing to open here)");
+    if (go_into) {
+      browser.folder = *go_into;
+      browser.stale = true;
+    }
+  }
+  ImGui::EndChild();
+}
+
+// File > Open (logs) and Open what-if scene: a small browser (folders, the filter, the recent
+// folders) over a path field that still takes a typed path (Enter opens it).
+struct BrowseDialog {
+  const char* title;
+  const char* prompt;
+  view::FileFilter filter;
+};
+void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStatus& status, std::string& path,
+                   view::BrowserState& browser, std::optional<std::string>& result) {
+  if (!open) {
+    browser.stale = true;  // read again when it opens next
+    return;
+  }
+  if (browser.folder.empty()) {
+    std::error_code ec;
+    browser.folder = std::filesystem::current_path(ec);
+  }
+  if (browser.stale) {
+    browser.listing = view::list_folder(browser.folder, dialog.filter);
+    browser.stale = false;
+  }
+  ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_Appearing);
   ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x / 2, 120), ImGuiCond_Appearing, ImVec2(0.5f, 0));
-  if (ImGui::Begin("Open game log", &view.show_open_dialog, ImGuiWindowFlags_NoCollapse)) {
+  if (ImGui::Begin(dialog.title, &open, ImGuiWindowFlags_NoCollapse)) {
     char buffer[1024];
     path.copy(buffer, sizeof buffer - 1);
     buffer[std::min(path.size(), sizeof buffer - 1)] = '\0';
-    ImGui::TextUnformatted("Path of a .rcg or .rcg.gz:");
+    ImGui::TextUnformatted(dialog.prompt);
     ImGui::SetNextItemWidth(-1);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
     path = buffer;
-    if ((enter || ImGui::Button("Open")) && !path.empty()) {
-      requests.open_path = path;
-      view.show_open_dialog = false;
+    if (ImGui::Button("Up")) {
+      browser.folder = view::parent_folder(browser.folder);
+      browser.stale = true;
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) view.show_open_dialog = false;
+    const std::vector<std::string> recent = view::recent_folders(status.recent_files);
+    ImGui::SetNextItemWidth(-1);
+    const std::string shown_folder = text::terminal_safe(browser.folder.string());
+    if (ImGui::BeginCombo("##folder", shown_folder.c_str())) {
+      if (recent.empty()) ImGui::TextDisabled("(no recent folders yet)");
+      for (std::size_t i = 0; i < recent.size(); ++i) {
+        ImGui::PushID(static_cast<int>(i));
+        if (ImGui::Selectable("##recent")) {
+          browser.folder = recent[i];
+          browser.stale = true;
+        }
+        ImGui::SameLine(ImGui::GetStyle().WindowPadding.x);
+        ImGui::TextUnformatted(text::terminal_safe(recent[i]).c_str());
+        ImGui::PopID();
+      }
+      ImGui::EndCombo();
+    }
+    if (!browser.listing.error.empty())
+      ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", text::terminal_safe(browser.listing.error).c_str());
+    folder_entries(browser, open, path, result);
+    if ((enter || ImGui::Button("Open")) && !path.empty()) {
+      result = path;
+      open = false;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) open = false;
   }
   ImGui::End();
 }
@@ -103,7 +185,8 @@ void file_menu(view::ViewState& view, const view::FrameStatus& status, view::UiR
     if (ImGui::MenuItem("Open scene...")) view.show_open_scene_dialog = true;
     if (ImGui::MenuItem("Save scene...")) view.show_save_scene_dialog = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Save screenshot (PNG)", "Ctrl+S")) requests.save_screenshot = std::string(view::kScreenshotFile);
+    if (ImGui::MenuItem("Save screenshot (PNG)", "Ctrl+S"))
+      requests.save_screenshot = std::string(view::kScreenshotFile);
     if (ImGui::MenuItem("Record live game", nullptr, status.recording, status.live)) requests.toggle_record = true;
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) requests.quit = true;
@@ -197,7 +280,7 @@ void menu_bar_notes(const view::FrameStatus& status, view::UiRequests& requests)
 }  // namespace
 
 float main_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests,
-                std::string& open_path_buffer, std::string& scene_path_buffer) {
+                std::string& open_path_buffer, std::string& scene_path_buffer, OpenBrowsers& browsers) {
   float height = 0;
   if (ImGui::BeginMainMenuBar()) {
     file_menu(view, status, requests);
@@ -211,9 +294,10 @@ float main_menu(view::ViewState& view, const view::FrameStatus& status, view::Ui
     height = ImGui::GetWindowSize().y;
     ImGui::EndMainMenuBar();
   }
-  open_dialog(view, requests, open_path_buffer);
-  path_dialog("Open what-if scene", "Path of a scene .json:", "Open", view.show_open_scene_dialog, scene_path_buffer,
-              requests.open_scene);
+  browse_dialog({"Open game log", "Path of a .rcg or .rcg.gz:", view::FileFilter::GameLogs}, view.show_open_dialog,
+                status, open_path_buffer, browsers.logs, requests.open_path);
+  browse_dialog({"Open what-if scene", "Path of a scene .json:", view::FileFilter::Scenes}, view.show_open_scene_dialog,
+                status, scene_path_buffer, browsers.scenes, requests.open_scene);
   path_dialog("Save what-if scene", "Save the shown world, its edits, d unit, formations and selection to:", "Save",
               view.show_save_scene_dialog, scene_path_buffer, requests.save_scene);
   return height;

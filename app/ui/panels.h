@@ -6,6 +6,7 @@
 
 #include "app/render/heatmap_inputs.h"
 #include "app/view/field_transform.h"
+#include "app/view/file_browser.h"
 #include "app/view/frame_status.h"
 #include "app/view/show_source.h"
 #include "app/view/view_state.h"
@@ -15,8 +16,13 @@
 namespace fieldlens::ui {
 
 // The main menu bar; returns its height in pixels.
+// File > Open (logs) and Open what-if scene are small file browsers (app/view/file_browser.h)
+// over the typed path; their folders and listings live here between frames.
+struct OpenBrowsers {
+  view::BrowserState logs, scenes;
+};
 float main_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests,
-                std::string& open_path_buffer, std::string& scene_path_buffer);
+                std::string& open_path_buffer, std::string& scene_path_buffer, OpenBrowsers& browsers);
 // The timeline strip at the bottom: play/pause, speed, scrubber with goal and play-mode
 // marks and, when the host computes status.decisions, the decision strip under it
 // (possession, the holder's decision, its S over the game with shots and goals marked;

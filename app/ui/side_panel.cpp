@@ -69,7 +69,9 @@ void side_panel(view::ViewState& view, const PanelRect& rect, const model::World
   ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y));
   ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height));
   ImGui::SetNextWindowBgAlpha(1.0f);  // docked: nothing of the field shows through
-  if (ImGui::Begin("##side_panel", nullptr, kFixed)) {
+  // The scrollbar always there: one that appears only once the content overflows comes a frame
+  // late, after the window may have stopped drawing (redraw only what changed).
+  if (ImGui::Begin("##side_panel", nullptr, kFixed | ImGuiWindowFlags_AlwaysVerticalScrollbar)) {
     SectionContext context{view, world, field, types};
     bool any = false;
     for (const Section& s : kSections) {
