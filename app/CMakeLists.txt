@@ -51,6 +51,7 @@ add_library(fieldlens_view STATIC
   view/decision_strip.cpp
   view/what_if_apply.cpp
   view/shortcuts.cpp
+  view/file_browser.cpp
   view/formations.cpp
   view/decision_strip_owner.cpp
 )
@@ -94,6 +95,7 @@ add_library(fieldlens_ui STATIC
   ui/field_menu.cpp
   ui/model_params_panel.cpp
   ui/heatmap_tooltip.cpp
+  ui/side_panel.cpp
 )
 target_link_libraries(fieldlens_ui PUBLIC fieldlens_render PRIVATE fieldlens_warnings)
 

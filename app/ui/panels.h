@@ -6,6 +6,7 @@
 
 #include "app/render/heatmap_inputs.h"
 #include "app/view/field_transform.h"
+#include "app/view/file_browser.h"
 #include "app/view/frame_status.h"
 #include "app/view/show_source.h"
 #include "app/view/view_state.h"
@@ -15,8 +16,13 @@
 namespace fieldlens::ui {
 
 // The main menu bar; returns its height in pixels.
+// File > Open (logs) and Open what-if scene are small file browsers (app/view/file_browser.h)
+// over the typed path; their folders and listings live here between frames.
+struct OpenBrowsers {
+  view::BrowserState logs, scenes;
+};
 float main_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests,
-                std::string& open_path_buffer, std::string& scene_path_buffer);
+                std::string& open_path_buffer, std::string& scene_path_buffer, OpenBrowsers& browsers);
 // The timeline strip at the bottom: play/pause, speed, scrubber with goal and play-mode
 // marks and, when the host computes status.decisions, the decision strip under it
 // (possession, the holder's decision, its S over the game with shots and goals marked;
@@ -32,9 +38,23 @@ struct ScrubberRect {
 };
 ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& source,
                      const std::vector<view::TimelineMark>& marks, const view::FrameStatus& status);
+// The panel docked right of the pitch, from under the menu to the timeline: its sections one
+// under the other (side_panel.cpp lists them: a new panel adds a row there), resized by
+// dragging its left edge, hidden by F9. side_panel_width: what it takes of a display that
+// wide (0 when hidden); the field gets the rest.
+inline constexpr float kSidePanelMinWidth = 220.0f;
+inline constexpr float kSidePanelMaxShare = 0.4f;  // of the display's width
+inline constexpr float kSplitterWidth = 6.0f;
+float side_panel_width(const view::ViewState& view, float display_width);
+struct PanelRect {
+  float x = 0, y = 0, width = 0, height = 0;
+};
+void side_panel(view::ViewState& view, const PanelRect& rect, const model::WorldState& world,
+                const model::FieldGeometry& field, const model::PlayerTypes& types);
+// The side panel's sections, drawn inside it.
 // The selected player of `world` (the edited world), with the model's numbers for it.
-void inspector_panel(view::ViewState& view, const model::WorldState& world,
-                     const model::FieldGeometry& field, const model::PlayerTypes& types);
+void inspector_section(view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
+                       const model::PlayerTypes& types);
 void player_types_panel(view::ViewState& view, const model::PlayerTypes& types);
 // The field's right-click popup (open it with ImGui::OpenPopup(kFieldMenuId)): add the
 // lowest free unum of either side at the click, remove the player under it. Edits go
@@ -49,7 +69,7 @@ void field_menu(view::ViewState& view, const model::WorldState& world, const Fie
 void help_panel(view::ViewState& view);
 // The model's parameters and the overlays' options (View > Model parameters): every overlay
 // follows the values at once.
-void model_params_panel(view::ViewState& view);
+void model_params_section(view::ViewState& view);
 // Under the cursor over the field, with the heatmap on: the value there and its d, alpha,
 // xi, from the model at that exact point (not read back from the texture).
 void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTransform& transform,

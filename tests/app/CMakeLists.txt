@@ -1,5 +1,6 @@
 # Tests of app/: view logic without pixels, and headless (EGL surfaceless) frames.
-add_executable(app_view_tests field_transform_test.cpp playback_test.cpp timeline_marks_test.cpp shortcuts_test.cpp)
+add_executable(app_view_tests field_transform_test.cpp playback_test.cpp timeline_marks_test.cpp shortcuts_test.cpp
+               file_browser_test.cpp)
 target_link_libraries(app_view_tests PRIVATE fieldlens_view GTest::gtest_main fieldlens_warnings)
 target_compile_definitions(app_view_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(app_view_tests DISCOVERY_MODE PRE_TEST)
@@ -14,7 +15,7 @@ gtest_discover_tests(app_decision_series_tests DISCOVERY_MODE PRE_TEST)
 add_executable(app_render_tests headless_ui_test.cpp heatmap_gpu_test.cpp screenshot_test.cpp static_field_cache_test.cpp
                timeline_source_test.cpp overlay_geometry_test.cpp overlay_panel_test.cpp partial_redraw_test.cpp
                player_marks_test.cpp heatmap_contour_paths_test.cpp frame_view_changed_test.cpp)
-target_link_libraries(app_render_tests PRIVATE fieldlens_frame GTest::gtest_main fieldlens_warnings)
+target_link_libraries(app_render_tests PRIVATE fieldlens_frame fieldlens_gui GTest::gtest_main fieldlens_warnings)
 target_compile_definitions(app_render_tests PRIVATE
   FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
   FIELDLENS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
@@ -88,7 +89,7 @@ gtest_discover_tests(app_server_apply_tests DISCOVERY_MODE PRE_TEST)
 pkg_check_modules(XTST IMPORTED_TARGET xtst)
 if(XTST_FOUND)
   add_executable(app_window_x_tests window_x_input_test.cpp)
-  target_link_libraries(app_window_x_tests PRIVATE fieldlens_view PkgConfig::XTST X11::X11 GTest::gtest_main
+  target_link_libraries(app_window_x_tests PRIVATE fieldlens_frame PkgConfig::XTST X11::X11 GTest::gtest_main
                         fieldlens_warnings)
   add_dependencies(app_window_x_tests fieldlens)
   target_compile_definitions(app_window_x_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"

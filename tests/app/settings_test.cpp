@@ -16,6 +16,8 @@ TEST(Settings, RoundTripsThroughJson) {
   s.show_stamina = true;
   s.overlays.set(view::Overlay::Heatmap, true);
   s.d_unit = 5;
+  s.show_side_panel = false;
+  s.side_panel_width = 450;
   add_recent(s, "/logs/a.rcg.gz");
   add_recent(s, "/logs/b.rcg");
   add_recent(s, "/logs/a.rcg.gz");  // moves to the front, no duplicate
@@ -87,6 +89,31 @@ TEST(Settings, LivesUnderXdgConfigHomeAndSavesThere) {
   std::filesystem::remove_all(dir);
 }
 
+// A first run (no file, or a file from before the overlays were saved) opens with the
+// analysis on and the ball holder selected; a user who turned an overlay off keeps that.
+TEST(Settings, TheAnalysisIsOnUntilTheUserTurnsItOff) {
+  const Settings first = settings_from_json("{}");
+  EXPECT_TRUE(first.overlays[view::Overlay::Heatmap]);
+  EXPECT_TRUE(first.overlays[view::Overlay::Arcs]);
+  EXPECT_TRUE(first.overlays[view::Overlay::Decisions]);
+  EXPECT_FALSE(first.overlays[view::Overlay::Zones]);
+  EXPECT_EQ(load_settings("/nonexistent/fieldlens/settings.json").overlays, view::opening_overlays());
+  view::ViewState opened;
+  apply_settings(first, opened);
+  EXPECT_TRUE(opened.auto_select);
+  EXPECT_EQ(opened.overlays, view::opening_overlays());
+
+  Settings off = first;
+  off.overlays = view::OverlaySet{};
+  const Settings reread = settings_from_json(settings_to_json(off));
+  EXPECT_EQ(reread.overlays, view::OverlaySet{}) << settings_to_json(off);
+  // A file that names only some overlays: those it names as it says, the others default.
+  const Settings partial = settings_from_json(R"({"overlays": {"heatmap": false, "zones": true}})");
+  EXPECT_FALSE(partial.overlays[view::Overlay::Heatmap]);
+  EXPECT_TRUE(partial.overlays[view::Overlay::Zones]);
+  EXPECT_TRUE(partial.overlays[view::Overlay::Arcs]);
+}
+
 // What the window starts its view with and keeps of it at close: the same fields both ways,
 // and the window's size only when known.
 TEST(Settings, TheViewStartsFromThemAndTheyKeepTheViewAtClose) {
@@ -97,8 +124,12 @@ TEST(Settings, TheViewStartsFromThemAndTheyKeepTheViewAtClose) {
   s.d_unit = 4;
   s.overlay_options.opacity = 0.3;
   s.show_model_panel = true;
+  s.show_side_panel = false;
+  s.side_panel_width = 410;
   view::ViewState view;
   apply_settings(s, view);
+  EXPECT_FALSE(view.show_side_panel);
+  EXPECT_DOUBLE_EQ(view.side_panel_width, 410);
   EXPECT_TRUE(view.show_stamina);
   EXPECT_FALSE(view.show_inspector);
   EXPECT_TRUE(view.overlays[view::Overlay::Zones]);
