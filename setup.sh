@@ -35,7 +35,7 @@ cmake --build build -j"$jobs"
 
 # The sanitizer builds of `test` (README, "Tests"): their own folders, only the suites that
 # cover untrusted input and threads, so the whole test command stays well under 15 minutes.
-asan_targets=(model_tests model_real_game_tests model_what_if_tests model_shots_tests
+asan_targets=(model_real_game_tests model_shots_tests
   test_rcg_reader test_decoder_captures test_rcg_writer test_sexpr test_timeline test_decoder_fast
   test_rcg_parallel test_piece_crew test_gzip_whole test_binary_monitor test_packed_show_decoder
   test_show_number_scan test_show_line_tokens test_timeline_bound test_monitor_live fuzz_sexpr_show fuzz_binary_monitor
@@ -57,7 +57,11 @@ case "${1:-run}" in
     ctest --test-dir build --output-on-failure -j"$jobs"
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       sanitized_tests build-asan address,undefined '^fuzz_info$' "${asan_targets[@]}"
-    TSAN_OPTIONS=halt_on_error=1 sanitized_tests build-tsan thread '^fuzz_' "${tsan_targets[@]}"
+    # Under TSan only the tests where threads meet: the spill and fault-matrix tests are
+    # single-threaded and take most of its time.
+    TSAN_OPTIONS=halt_on_error=1 sanitized_tests build-tsan thread \
+      '^fuzz_|TimelineBound\.(Spilled|ABoundSet|MemoryStays|AnUnwritable|DamagedSpilled|ADiskThat|MessagesPast)|RcgParallel\.(Cut|Corrupted)' \
+      "${tsan_targets[@]}"
     ;;
   *)    echo "usage: $0 run|test" >&2; exit 2 ;;
 esac

@@ -68,94 +68,120 @@ int bad_usage(std::ostream& err, const std::string& message) {
   return kExitBadUsage;
 }
 
+// What is wrong with the numbers, or nothing.
+std::optional<std::string> usage_problem(const EvalOptions& o) {
+  if (!std::isfinite(o.x) || !std::isfinite(o.y)) return "--x and --y must be finite";
+  if (!(o.side.size() == 1 && model::side_from_char(o.side[0]))) return "--side must be l or r, not '" + o.side + "'";
+  if (!std::isfinite(o.f) || !std::isfinite(o.f_max) || o.f < 0 || o.f_max <= 0)
+    return "--f must be >= 0 and --fmax > 0 (finite)";
+  if (o.f > o.f_max) return "--f must not exceed --fmax";
+  if (!std::isfinite(o.d_unit) || o.d_unit <= 0) return "--d-unit must be > 0";
+  if (!std::isfinite(o.press_radius) || o.press_radius < 0) return "--press-radius must be >= 0";
+  if (o.xi && *o.xi < 0) return "--xi must be >= 0";
+  return std::nullopt;
+}
+
+// The model's numbers at the point, for the side's attacked and own goals.
+struct PointEvaluation {
+  model::Side side = model::Side::Left;
+  std::optional<model::Interference> interference;  // with --opponents
+  int xi = 0;
+  double goal_x = 0, d = 0, alpha = 0, s = 0;
+  double own_x = 0, own_d = 0, own_alpha = 0, defensive = 0;
+  model::Vec2 grad = model::Vec2::Zero();
+  Eigen::Vector2d pair = Eigen::Vector2d::Zero();
+};
+
+PointEvaluation evaluate(const EvalOptions& o, model::Side side, std::optional<model::Interference> interference) {
+  const model::FieldGeometry field;
+  const model::Vec2 point(o.x, o.y);
+  PointEvaluation e;
+  e.side = side;
+  e.interference = std::move(interference);
+  e.xi = e.interference ? e.interference->xi() : o.xi.value_or(0);
+  e.goal_x = model::attacked_goal_x(field, side);
+  e.d = model::goal_line_distance(o.x, e.goal_x, o.d_unit);
+  e.alpha = model::visual_angle(point, model::goal_posts(field, e.goal_x));
+  e.s = model::shooting_success(e.d, e.alpha, o.f, o.f_max, e.xi);
+  e.own_x = model::own_goal_x(field, side);
+  e.own_d = model::goal_line_distance(o.x, e.own_x, o.d_unit);
+  e.own_alpha = model::visual_angle(point, model::goal_posts(field, e.own_x));
+  e.defensive = model::defensive(e.own_d, e.own_alpha);
+  e.grad = model::field_gradient(point, field, e.own_x, o.d_unit);
+  e.pair = model::paper_gradient(e.own_d, e.own_alpha);
+  return e;
+}
+
+nlohmann::json to_json(const EvalOptions& o, const PointEvaluation& e) {
+  nlohmann::json result = {
+      {"x", o.x},
+      {"y", o.y},
+      {"side", std::string(1, model::side_char(e.side))},
+      {"goal_x", e.goal_x},
+      {"d", e.d},
+      {"alpha", e.alpha},
+      {"xi", e.xi},
+      {"f", o.f},
+      {"fmax", o.f_max},
+      {"shooting_success", e.s},
+      {"own_goal_x", e.own_x},
+      {"defensive_d", e.own_d},
+      {"defensive_alpha", e.own_alpha},
+      {"defensive", e.defensive},
+      {"field_gradient", {e.grad.x(), e.grad.y()}},
+      {"paper_gradient", {e.pair.x(), e.pair.y()}},
+      {"d_unit", o.d_unit},
+      {"press_radius", o.press_radius},
+  };
+  if (e.interference) {
+    result["xi_in_triangle"] = e.interference->in_triangle;
+    result["xi_pressing"] = e.interference->pressing;
+  }
+  return result;
+}
+
+void print_text(std::ostream& out, const EvalOptions& o, const PointEvaluation& e) {
+  print(out, "point            (%g, %g), side %c attacks the goal at x = %g\n", o.x, o.y, model::side_char(e.side),
+        e.goal_x);
+  print(out, "d                %.6g (d_unit %g m)\n", e.d, o.d_unit);
+  print(out, "alpha            %.6g rad (%.4g deg)\n", e.alpha, e.alpha * 180 / M_PI);
+  if (e.interference)
+    print(out, "xi               %d (%d in the shot triangle, %d within %g m)\n", e.xi, e.interference->in_triangle,
+          e.interference->pressing, o.press_radius);
+  else
+    print(out, "xi               %d\n", e.xi);
+  print(out, "f / f_max        %g / %g\n", o.f, o.f_max);
+  print(out, "Shooting_Success %.6g\n", e.s);
+  print(out, "own goal         x = %g: d %.6g, alpha %.6g\n", e.own_x, e.own_d, e.own_alpha);
+  print(out, "Defensive        %.6g\n", e.defensive);
+  print(out, "grad D (field)   (%.6g, %.6g) per metre\n", e.grad.x(), e.grad.y());
+  print(out, "grad D (paper)   dD/dd %.6g, dD/dalpha %.6g\n", e.pair.x(), e.pair.y());
+}
+
 }  // namespace
 
 int run_eval(const EvalOptions& o, std::ostream& out, std::ostream& err) {
-  if (!std::isfinite(o.x) || !std::isfinite(o.y)) return bad_usage(err, "--x and --y must be finite");
-  const auto side = o.side.size() == 1 ? model::side_from_char(o.side[0]) : std::nullopt;
-  if (!side) return bad_usage(err, "--side must be l or r, not '" + o.side + "'");
-  if (!std::isfinite(o.f) || !std::isfinite(o.f_max) || o.f < 0 || o.f_max <= 0)
-    return bad_usage(err, "--f must be >= 0 and --fmax > 0 (finite)");
-  if (o.f > o.f_max) return bad_usage(err, "--f must not exceed --fmax");
-  if (!std::isfinite(o.d_unit) || o.d_unit <= 0) return bad_usage(err, "--d-unit must be > 0");
-  if (!std::isfinite(o.press_radius) || o.press_radius < 0)
-    return bad_usage(err, "--press-radius must be >= 0");
-  if (o.xi && *o.xi < 0) return bad_usage(err, "--xi must be >= 0");
-
-  model::ModelParams params;
-  params.d_unit = o.d_unit;
-  params.press_radius = o.press_radius;
-  const model::FieldGeometry field;
-  const model::Vec2 point(o.x, o.y);
-
+  if (const auto problem = usage_problem(o)) return bad_usage(err, *problem);
+  const model::Side side = *model::side_from_char(o.side[0]);
   std::optional<model::Interference> interference;
-  int xi = o.xi.value_or(0);
   if (o.opponents) {
     std::string error;
     const auto opponents = parse_opponents(*o.opponents, error);
     if (!opponents) return bad_usage(err, error);
-    const double goal_x = model::attacked_goal_x(field, *side);
-    interference = model::interference(point, model::goal_posts(field, goal_x), *opponents, params);
-    xi = interference->xi();
+    model::ModelParams params;
+    params.d_unit = o.d_unit;
+    params.press_radius = o.press_radius;
+    const model::FieldGeometry field;
+    interference = model::interference(model::Vec2(o.x, o.y),
+                                       model::goal_posts(field, model::attacked_goal_x(field, side)), *opponents, params);
   }
-
-  const double goal_x = model::attacked_goal_x(field, *side);
-  const double d = model::goal_line_distance(o.x, goal_x, o.d_unit);
-  const double alpha = model::visual_angle(point, model::goal_posts(field, goal_x));
-  const double s = model::shooting_success(d, alpha, o.f, o.f_max, xi);
-
-  const double own_x = model::own_goal_x(field, *side);
-  const double own_d = model::goal_line_distance(o.x, own_x, o.d_unit);
-  const double own_alpha = model::visual_angle(point, model::goal_posts(field, own_x));
-  const double defensive = model::defensive(own_d, own_alpha);
-  const model::Vec2 grad = model::field_gradient(point, field, own_x, o.d_unit);
-  const Eigen::Vector2d pair = model::paper_gradient(own_d, own_alpha);
-
+  const PointEvaluation e = evaluate(o, side, std::move(interference));
   if (o.json) {
-    nlohmann::json result = {
-        {"x", o.x},
-        {"y", o.y},
-        {"side", std::string(1, model::side_char(*side))},
-        {"goal_x", goal_x},
-        {"d", d},
-        {"alpha", alpha},
-        {"xi", xi},
-        {"f", o.f},
-        {"fmax", o.f_max},
-        {"shooting_success", s},
-        {"own_goal_x", own_x},
-        {"defensive_d", own_d},
-        {"defensive_alpha", own_alpha},
-        {"defensive", defensive},
-        {"field_gradient", {grad.x(), grad.y()}},
-        {"paper_gradient", {pair.x(), pair.y()}},
-        {"d_unit", o.d_unit},
-        {"press_radius", o.press_radius},
-    };
-    if (interference) {
-      result["xi_in_triangle"] = interference->in_triangle;
-      result["xi_pressing"] = interference->pressing;
-    }
-    out << text::json_dump(result) << "\n";
+    out << text::json_dump(to_json(o, e)) << "\n";
     out.flush();
-    return kExitOk;
+  } else {
+    print_text(out, o, e);
   }
-
-  print(out, "point            (%g, %g), side %c attacks the goal at x = %g\n", o.x, o.y,
-        model::side_char(*side), goal_x);
-  print(out, "d                %.6g (d_unit %g m)\n", d, o.d_unit);
-  print(out, "alpha            %.6g rad (%.4g deg)\n", alpha, alpha * 180 / M_PI);
-  if (interference)
-    print(out, "xi               %d (%d in the shot triangle, %d within %g m)\n", xi,
-          interference->in_triangle, interference->pressing, o.press_radius);
-  else
-    print(out, "xi               %d\n", xi);
-  print(out, "f / f_max        %g / %g\n", o.f, o.f_max);
-  print(out, "Shooting_Success %.6g\n", s);
-  print(out, "own goal         x = %g: d %.6g, alpha %.6g\n", own_x, own_d, own_alpha);
-  print(out, "Defensive        %.6g\n", defensive);
-  print(out, "grad D (field)   (%.6g, %.6g) per metre\n", grad.x(), grad.y());
-  print(out, "grad D (paper)   dD/dd %.6g, dD/dalpha %.6g\n", pair.x(), pair.y());
   return kExitOk;
 }
 

@@ -108,70 +108,60 @@ int run_scene_render(const RenderOptions& o, view::ViewState view, int width, in
   return kExitOk;
 }
 
-}  // namespace
 
-int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
-  const bool scene = !o.scene_path.empty();
-  if (!scene && o.sample == !o.log_path.empty())
-    return bad_usage(err, "give a LOG, --sample or --scene FILE.json (exactly one)");
-  if (!scene && o.cycle.has_value() == !o.cycles.empty())
-    return bad_usage(err, "give --cycle N or --cycles A:B:STEP (exactly one)");
-  if (o.cycle && o.out.empty()) return bad_usage(err, "--cycle needs --out FILE.png");
-  if (!o.cycles.empty() && o.out_dir.empty()) return bad_usage(err, "--cycles needs --out-dir DIR");
-  int width = 0, height = 0;
-  if (!parse_size(o.size, width, height)) return bad_usage(err, "--size must be WxH (16..8192), got '" + o.size + "'");
-  int first = 0, last = 0, step = 1;
-  if (!o.cycles.empty() && !parse_series(o.cycles, first, last, step))
-    return bad_usage(err, "--cycles must be A:B or A:B:STEP with A <= B and STEP > 0, got '" + o.cycles + "'");
-
-  view::ViewState view;
+// The view the options ask for (UI, stamina, overlays, selection); an error naming the option.
+std::optional<std::string> view_from_options(const RenderOptions& o, view::ViewState& view, std::ostream& err) {
   view.show_ui = o.ui && !o.no_ui;
   view.show_stamina = o.stamina;
-  if (!o.overlays.empty()) {
-    std::stringstream list(o.overlays);
-    std::string name;
-    while (std::getline(list, name, ',')) {
-      if (name.empty()) continue;
-      const auto overlay = view::overlay_from_name(name);
-      if (!overlay) return bad_usage(err, "unknown overlay '" + name + "'; valid: " + valid_overlays());
-      if (!view::overlay_implemented(*overlay))
-        print(err, "fieldlens render: warning: overlay '%s' is not implemented yet; drawing without it\n",
-              terminal_safe(name).c_str());
-      view.overlays.set(*overlay, true);
-    }
+  std::stringstream list(o.overlays);
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    if (name.empty()) continue;
+    const auto overlay = view::overlay_from_name(name);
+    if (!overlay) return "unknown overlay '" + name + "'; valid: " + valid_overlays();
+    if (!view::overlay_implemented(*overlay))
+      print(err, "fieldlens render: warning: overlay '%s' is not implemented yet; drawing without it\n",
+            terminal_safe(name).c_str());
+    view.overlays.set(*overlay, true);
   }
   if (!o.select.empty()) {
     view.selected = parse_player(o.select);
-    if (!view.selected) return bad_usage(err, "--select must be l1..l11 or r1..r11, got '" + o.select + "'");
+    if (!view.selected) return "--select must be l1..l11 or r1..r11, got '" + o.select + "'";
   }
-  if (scene) return run_scene_render(o, std::move(view), width, height, out, err);
+  return std::nullopt;
+}
 
-  const monitor::LoadResult loaded = o.sample ? view::load_sample() : monitor::load_rcg_file(o.log_path);
-  const std::string label = o.sample ? view::sample_name() : o.log_path;
-  if (loaded.error)
-    print(err, "fieldlens render: %s: %s%s\n", terminal_safe(label).c_str(),
-          terminal_safe(loaded.error->message).c_str(),
-          loaded.timeline->empty() ? "" : " (keeping the shows read before it)");
-  const monitor::Timeline& timeline = *loaded.timeline;
-  if (timeline.empty()) return failure(err, label + " has no shows");
+struct Frames {
+  std::vector<std::pair<int, std::size_t>> shows;  // (cycle, show index)
+  int first = 0, last = 0, step = 1;                // --cycles
+};
 
-  std::vector<std::pair<int, std::size_t>> frames;  // (cycle, show index)
+// The shows to draw, from --cycle or --cycles; an exit code when none is in the log.
+std::optional<int> shows_to_draw(const RenderOptions& o, const monitor::Timeline& timeline, const std::string& label,
+                                 Frames& frames, std::ostream& err) {
   const auto index_of = [&](int cycle) -> std::optional<std::size_t> { return timeline.index_of(cycle, 0); };
   if (o.cycle) {
     const auto index = index_of(*o.cycle);
-    if (!index) return bad_usage(err, "cycle " + std::to_string(*o.cycle) + " is not in " + label + " (" +
-                                 view::describe_range(timeline) + ")");
-    frames.emplace_back(*o.cycle, *index);
-  } else {
-    for (int c = first; c <= last; c += step)
-      if (const auto index = index_of(c)) frames.emplace_back(c, *index);
-    if (frames.empty())
-      return bad_usage(err, "no cycle of " + o.cycles + " is in " + label + " (" + view::describe_range(timeline) + ")");
-    std::error_code ec;
-    std::filesystem::create_directories(o.out_dir, ec);
-    if (ec) return failure(err, "cannot create " + o.out_dir + ": " + ec.message());
+    if (!index)
+      return bad_usage(err, "cycle " + std::to_string(*o.cycle) + " is not in " + label + " (" +
+                                view::describe_range(timeline) + ")");
+    frames.shows.emplace_back(*o.cycle, *index);
+    return std::nullopt;
   }
+  for (int c = frames.first; c <= frames.last; c += frames.step)
+    if (const auto index = index_of(c)) frames.shows.emplace_back(c, *index);
+  if (frames.shows.empty())
+    return bad_usage(err, "no cycle of " + o.cycles + " is in " + label + " (" + view::describe_range(timeline) + ")");
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) return failure(err, "cannot create " + o.out_dir + ": " + ec.message());
+  return std::nullopt;
+}
 
+// Draws each show to its PNG (a progress bar for a series); the exit code.
+int draw_frames(const RenderOptions& o, view::ViewState view, const monitor::LoadResult& loaded,
+                const std::string& label, const Frames& frames, int width, int height, std::ostream& out,
+                std::ostream& err) {
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(width, height, error);
   if (!renderer) return failure(err, "no headless OpenGL: " + error);
@@ -187,7 +177,7 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     status.decisions = decisions.get();
   }
   std::size_t done = 0;
-  for (const auto& [cycle, index] : frames) {
+  for (const auto& [cycle, index] : frames.shows) {
     view.current = index;
     const headless::Image image = renderer->render(view, *source, status, 3);
     std::string path = o.out;
@@ -202,10 +192,39 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     }
     ++done;
     if (o.cycle) print(out, "%s\n", terminal_safe(path).c_str());
-    else progress_bar(err, done, frames.size(), cycle);
+    else progress_bar(err, done, frames.shows.size(), cycle);
   }
   if (!o.cycle) print(out, "%zu frames in %s\n", done, terminal_safe(o.out_dir).c_str());
   return kExitOk;
+}
+
+}  // namespace
+
+int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
+  const bool scene = !o.scene_path.empty();
+  if (!scene && o.sample == !o.log_path.empty())
+    return bad_usage(err, "give a LOG, --sample or --scene FILE.json (exactly one)");
+  if (!scene && o.cycle.has_value() == !o.cycles.empty())
+    return bad_usage(err, "give --cycle N or --cycles A:B:STEP (exactly one)");
+  if (o.cycle && o.out.empty()) return bad_usage(err, "--cycle needs --out FILE.png");
+  if (!o.cycles.empty() && o.out_dir.empty()) return bad_usage(err, "--cycles needs --out-dir DIR");
+  int width = 0, height = 0;
+  if (!parse_size(o.size, width, height)) return bad_usage(err, "--size must be WxH (16..8192), got '" + o.size + "'");
+  Frames frames;
+  if (!o.cycles.empty() && !parse_series(o.cycles, frames.first, frames.last, frames.step))
+    return bad_usage(err, "--cycles must be A:B or A:B:STEP with A <= B and STEP > 0, got '" + o.cycles + "'");
+  view::ViewState view;
+  if (const auto problem = view_from_options(o, view, err)) return bad_usage(err, *problem);
+  if (scene) return run_scene_render(o, std::move(view), width, height, out, err);
+
+  const monitor::LoadResult loaded = o.sample ? view::load_sample() : monitor::load_rcg_file(o.log_path);
+  const std::string label = o.sample ? view::sample_name() : o.log_path;
+  if (loaded.error)
+    print(err, "fieldlens render: %s: %s%s\n", terminal_safe(label).c_str(), terminal_safe(loaded.error->message).c_str(),
+          loaded.timeline->empty() ? "" : " (keeping the shows read before it)");
+  if (loaded.timeline->empty()) return failure(err, label + " has no shows");
+  if (const auto failed = shows_to_draw(o, *loaded.timeline, label, frames, err)) return *failed;
+  return draw_frames(o, std::move(view), loaded, label, frames, width, height, out, err);
 }
 
 void add_render_command(CLI::App& root, CommandRunner& run) {
