@@ -4,6 +4,12 @@
 start_own_xvfb() {
   work=$(mktemp -d)
   export XDG_CONFIG_HOME="$work/config"
+  # A fresh config gives fieldlens's first-run defaults (the analysis on); WINDOW_SETTINGS=FILE
+  # measures with that settings file instead (e.g. the overlays off).
+  if [ -n "${WINDOW_SETTINGS:-}" ]; then
+    mkdir -p "$XDG_CONFIG_HOME/fieldlens"
+    cp "$WINDOW_SETTINGS" "$XDG_CONFIG_HOME/fieldlens/settings.json"
+  fi
   xvfb_pid=""
   trap 'stop_own_xvfb' EXIT
   # -noreset, as a desktop's X server with its other clients: otherwise this Xvfb resets
