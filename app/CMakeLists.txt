@@ -54,6 +54,7 @@ add_library(fieldlens_view STATIC
   view/file_browser.cpp
   view/formations.cpp
   view/decision_strip_owner.cpp
+  view/referee_commands.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded PRIVATE fieldlens_warnings)
@@ -96,6 +97,7 @@ add_library(fieldlens_ui STATIC
   ui/model_params_panel.cpp
   ui/heatmap_tooltip.cpp
   ui/side_panel.cpp
+  ui/referee_menu.cpp
 )
 target_link_libraries(fieldlens_ui PUBLIC fieldlens_render PRIVATE fieldlens_warnings)
 
@@ -115,6 +117,7 @@ add_library(fieldlens_gui STATIC
   gui/game_session.cpp
   gui/scene_requests.cpp
   gui/server_apply.cpp
+  gui/referee_reply.cpp
   gui/window.cpp
   gui/sub_buffer_present.cpp
   gui/present_plan.cpp

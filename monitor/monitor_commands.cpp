@@ -59,6 +59,12 @@ std::optional<std::string> format_free_kick(double x, double y, model::Side side
   return dispfoul(x, y, static_cast<int>(side));
 }
 
+std::optional<std::string> format_card(model::Side side, int unum, Card card) {
+  if (unum < 1 || unum > 11) return std::nullopt;
+  return "(dispcard " + std::to_string(static_cast<int>(side)) + " " + std::to_string(unum) +
+         (card == Card::Yellow ? " yellow)" : " red)");
+}
+
 std::optional<std::string> format_move_player(model::Side side, int unum, double x, double y,
                                               double angle_deg) {
   if (unum < 1 || unum > 11 || !finite(x, y) || !std::isfinite(angle_deg)) return std::nullopt;

@@ -23,6 +23,9 @@ std::optional<std::string> format_free_kick(double x, double y, model::Side side
 // the server does not clamp it either). nullopt for unum outside 1..11 or non-finite input.
 std::optional<std::string> format_move_player(model::Side side, int unum, double x, double y,
                                               double angle_deg);
+enum class Card { Yellow, Red };
+// "(dispcard side unum yellow|red)", side 1 / -1; nullopt for unum outside 1..11.
+std::optional<std::string> format_card(model::Side side, int unum, Card card);
 // Coach mode only: "(move (ball) x y)" in metres.
 std::optional<std::string> format_move_ball(double x, double y);
 // "(compression N)", N in 0..9 turns zlib on, a negative N turns it off; nullopt for N > 9.

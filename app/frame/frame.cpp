@@ -27,7 +27,7 @@ view::UiRequests Frame::draw(view::ViewState& view, const view::ShowSource& sour
   const auto& [x, y, w, h] = side_panel_rect_;
   if (view.show_ui) ui::side_panel(view, {x, y, w, h}, shown_.world(), field, types);
   field_.draw({shown_.world(), shown_.recorded(), field, types, view, field_viewport_, status.live_status, size > 0});
-  draw_panels(view, source, status, field, types);
+  draw_panels(view, source, status, field, types, requests);
 
   view_changed_ = !(static_cast<const view::DrawnView&>(view) == before) || view.what_if.revision() != what_if_before;
   return requests;
@@ -59,7 +59,8 @@ void Frame::handle_input(view::ViewState& view, const view::ShowSource& source, 
 }
 
 void Frame::draw_panels(view::ViewState& view, const view::ShowSource& source, const view::FrameStatus& status,
-                        const model::FieldGeometry& field, const model::PlayerTypes& types) {
+                        const model::FieldGeometry& field, const model::PlayerTypes& types,
+                        view::UiRequests& requests) {
   scrubber_rect_ = {};
   decision_strip_rect_ = {};
   if (view.show_ui) {
@@ -74,7 +75,7 @@ void Frame::draw_panels(view::ViewState& view, const view::ShowSource& source, c
       ui::heatmap_tooltip(*heatmap, transform, field_viewport_, view.what_if.dragging().has_value());
     }
   }
-  ui::field_menu(view, shown_.world(), mouse_.menu_target());
+  ui::field_menu(view, shown_.world(), mouse_.menu_target(), status.live ? &requests : nullptr);
 }
 
 }  // namespace fieldlens::frame

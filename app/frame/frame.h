@@ -56,7 +56,7 @@ class Frame {
   void handle_input(view::ViewState& view, const view::ShowSource& source, view::UiRequests& requests,
                     const model::FieldGeometry& field);
   void draw_panels(view::ViewState& view, const view::ShowSource& source, const view::FrameStatus& status,
-                   const model::FieldGeometry& field, const model::PlayerTypes& types);
+                   const model::FieldGeometry& field, const model::PlayerTypes& types, view::UiRequests& requests);
 
   render::FieldRenderer field_;
   ShownWorld shown_;

@@ -79,6 +79,10 @@ void dispatch_requests(const view::UiRequests& requests, RequestTargets& t) {
   if (requests.disconnect) t.session.disconnect();
   if (requests.kick_off) t.session.send(monitor::format_dispstart());
   if (requests.drop_ball) drop_ball(t);
+  if (requests.referee_command && t.referee) {
+    t.status.server_reply = t.referee->send(t.session, *requests.referee_command);
+    report(t.status.server_reply);
+  }
   if (requests.toggle_record) toggle_record(t.session);
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/gui/game_session.h"
+#include "app/gui/referee_reply.h"
 #include "app/gui/settings.h"
 #include "app/view/frame_status.h"
 #include "app/view/view_state.h"
@@ -21,6 +22,7 @@ struct RequestTargets {
   const model::WorldState& shown;    // the frame's world, edits applied (apply what-if, drop ball)
   std::string connect_host = "127.0.0.1:6000";
   int monitor_version = 5;
+  RefereeWatch* referee = nullptr;   // the pitch menu's referee calls and their replies
 };
 
 // Each in the order the requests struct lists them; failures are reported on stderr

@@ -107,6 +107,7 @@ void WindowLoop::update_status() {
   status_.can_go_back_to_live = session_.connected() && !session_.live();
   status_.decisions = decisions_.series();
   if (std::string reply = take_reply_line(session_); !reply.empty()) status_.server_reply = std::move(reply);
+  if (std::string calls = referee_.take_line(session_); !calls.empty()) status_.server_reply = std::move(calls);
 }
 
 view::UiRequests WindowLoop::draw_frame() {
@@ -163,7 +164,7 @@ void WindowLoop::save_screenshot(const std::string& path, bool has_pixels, int w
 void WindowLoop::handle(const view::UiRequests& requests) {
   RequestTargets targets{session_, view_, settings_, status_, frame_.world(),
                          options_.connect_host.empty() ? "127.0.0.1:6000" : options_.connect_host,
-                         options_.monitor_version};
+                         options_.monitor_version, &referee_};
   dispatch_requests(requests, targets);
   if (requests.toggle_full_screen) window_.toggle_full_screen();
   if (requests.quit || last_frame_) glfwSetWindowShouldClose(window_.window(), GLFW_TRUE);

@@ -8,6 +8,7 @@
 
 #include "app/frame/frame.h"
 #include "app/gui/game_session.h"
+#include "app/gui/referee_reply.h"
 #include "app/gui/gl_window.h"
 #include "app/gui/launch_trace.h"
 #include "app/gui/settings.h"
@@ -59,6 +60,7 @@ class WindowLoop {
   render::PartialRedraw partial_;
   view::ViewState view_;
   view::FrameStatus status_;
+  RefereeWatch referee_;  // the pitch menu's referee calls, their replies to the menu bar
   view::DecisionStripOwner decisions_;  // the strip's series, in step with the timeline and the model
   std::optional<monitor::ServerProbe> probe_;  // offers to connect to a server on 127.0.0.1:6000
   ViewTrace view_trace_;

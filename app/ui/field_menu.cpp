@@ -18,7 +18,8 @@ std::optional<int> lowest_free_unum(const model::WorldState& world, model::Side 
 
 }  // namespace
 
-void field_menu(view::ViewState& view, const model::WorldState& world, const FieldMenuTarget& target) {
+void field_menu(view::ViewState& view, const model::WorldState& world, const FieldMenuTarget& target,
+                view::UiRequests* requests) {
   if (!ImGui::BeginPopup(kFieldMenuId)) return;
   char label[64];
   for (const model::Side side : {model::Side::Left, model::Side::Right}) {
@@ -39,6 +40,7 @@ void field_menu(view::ViewState& view, const model::WorldState& world, const Fie
     if (ImGui::MenuItem(label, "Delete") && view.what_if.remove(*target.player) && view.selected == target.player)
       view.selected.reset();
   }
+  if (requests) referee_menu_items(target, view.selected, *requests);
   ImGui::Separator();
   ImGui::TextDisabled("at (%.1f, %.1f)", target.at.x(), target.at.y());
   ImGui::EndPopup();

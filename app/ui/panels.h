@@ -64,7 +64,11 @@ struct FieldMenuTarget {
   model::Vec2 at = model::Vec2::Zero();  // field point of the click
   std::optional<model::PlayerRef> player;  // under the click
 };
-void field_menu(view::ViewState& view, const model::WorldState& world, const FieldMenuTarget& target);
+// Live (`requests` set), it also holds the referee controls (referee_menu_items).
+void field_menu(view::ViewState& view, const model::WorldState& world, const FieldMenuTarget& target,
+                view::UiRequests* requests = nullptr);
+void referee_menu_items(const FieldMenuTarget& target, const std::optional<model::PlayerRef>& selected,
+                        view::UiRequests& requests);
 // F1: every row of the shortcut table (app/view/shortcuts.h).
 void help_panel(view::ViewState& view);
 // The model's parameters and the overlays' options (View > Model parameters): every overlay

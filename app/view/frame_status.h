@@ -43,6 +43,7 @@ struct UiRequests {
   bool kick_off = false;
   bool drop_ball = false;
   bool apply_what_if = false;  // send the what-if edits to the live server
+  std::optional<std::string> referee_command;  // a drop ball, free kick or card for the live server
   bool toggle_record = false;
   bool toggle_full_screen = false;  // F11
   bool quit = false;
@@ -50,7 +51,7 @@ struct UiRequests {
   bool back_to_live = false;
   bool any() const {
     return open_path || save_screenshot || open_sandbox || open_scene || save_scene || connect ||
-           disconnect || kick_off || drop_ball || apply_what_if || toggle_record || toggle_full_screen || quit ||
+           disconnect || kick_off || drop_ball || apply_what_if || referee_command || toggle_record || toggle_full_screen || quit ||
            show_earlier_game || back_to_live;
   }
 };

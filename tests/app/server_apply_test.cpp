@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <functional>
 #include <thread>
 
+#include "app/gui/referee_reply.h"
 #include "app/gui/server_apply.h"
+#include "app/view/referee_commands.h"
 #include "app/view/what_if_apply.h"
 #include "loopback_server.h"
 #include "scene.h"
@@ -102,6 +106,104 @@ INSTANTIATE_TEST_SUITE_P(Games, ApplyToLoopback,
                          ::testing::Values(Game{"game3_commands_monitor_v3.bin.gz", true},
                                            Game{"game4_nocoach_commands_monitor_v5.bin.gz", false}),
                          [](const auto& info) { return info.param.coach ? "CoachMode" : "NoCoachMode"; });
+
+TEST(RefereeCommands, DropBallFreeKicksAndCards) {
+  using view::RefereeCall;
+  const model::PlayerRef l5{Side::Left, 5};
+  EXPECT_EQ(view::referee_command(RefereeCall::DropBall, {-10, -10}, l5), "(dispfoul -160 -160 0)");
+  EXPECT_EQ(view::referee_command(RefereeCall::FreeKickLeft, {0, 0}, std::nullopt), "(dispfoul 0 0 1)");
+  EXPECT_EQ(view::referee_command(RefereeCall::FreeKickRight, {20, 10}, std::nullopt), "(dispfoul 320 160 -1)");
+  EXPECT_EQ(view::referee_command(RefereeCall::YellowCard, {0, 0}, l5), "(dispcard 1 5 yellow)");
+  EXPECT_EQ(view::referee_command(RefereeCall::RedCard, {0, 0}, model::PlayerRef{Side::Right, 6}), "(dispcard -1 6 red)");
+  EXPECT_FALSE(view::referee_command(RefereeCall::RedCard, {0, 0}, std::nullopt));  // cards need a player
+  EXPECT_FALSE(view::referee_command(RefereeCall::DropBall, {std::nan(""), 0}, std::nullopt));
+  EXPECT_FALSE(monitor::format_card(Side::Left, 12, monitor::Card::Yellow));
+}
+
+// game3's referee commands made from the pitch menu's calls, each sent when the capture
+// reaches the show its recorder sent it after: the datagrams are the recorder's, byte for
+// byte (.tx.jsonl), and the menu bar's line shows the referee calls the server answered with.
+TEST(RefereeOnLoopback, Game3sCommandsAndTheServersReplies) {
+  const auto path = monitor::testing::fixture_path("game3_commands_monitor_v3.bin.gz");
+  const auto tx_path = monitor::testing::fixture_path("game3_commands_monitor_v3.tx.jsonl.gz");
+  if (!path || !tx_path) GTEST_SKIP() << "fixture game3_commands_monitor_v3 not found under FIELDLENS_FIXTURES_DIR";
+  monitor::CaptureLoad load = monitor::load_capture(*path);
+  ASSERT_FALSE(load.error) << load.error.value_or("");
+  std::string error;
+  const std::vector<monitor::CaptureSend> sends = monitor::load_capture_sends(*tx_path, &error);
+  ASSERT_FALSE(sends.empty()) << error;
+  using view::RefereeCall;
+  struct Action {
+    int cycle;
+    RefereeCall call;
+    model::Vec2 at;
+    std::optional<model::PlayerRef> player;
+    const char* reply;
+  };
+  const std::vector<Action> actions = {
+      {200, RefereeCall::FreeKickLeft, {0, 0}, std::nullopt, "server: (referee foul_r) (referee free_kick_l)"},
+      {300, RefereeCall::FreeKickRight, {20, 10}, std::nullopt, "server: (referee foul_l) (referee free_kick_r)"},
+      {400, RefereeCall::DropBall, {-10, -10}, std::nullopt, "server: (referee drop_ball) (referee play_on)"},
+      {450, RefereeCall::DropBall, {125, 125}, std::nullopt, "server: (referee drop_ball) (referee play_on)"},
+      {500, RefereeCall::YellowCard, {0, 0}, model::PlayerRef{Side::Left, 5}, "server: (referee yellow_card_l_5)"},
+      {550, RefereeCall::YellowCard, {0, 0}, model::PlayerRef{Side::Left, 5},
+       "server: (referee yellow_card_l_5) (referee red_card_l_5)"},
+      {600, RefereeCall::RedCard, {0, 0}, model::PlayerRef{Side::Right, 6}, "server: (referee red_card_r_6)"},
+  };
+  // Where the capture holds each answer: the first referee call of that cycle.
+  std::vector<std::size_t> answer_at;
+  for (const Action& a : actions) {
+    const std::string prefix = "(msg " + std::to_string(a.cycle) + " 1 \"(referee ";
+    std::size_t i = 0;
+    while (i < load.records.size() && load.records[i].bytes.rfind(prefix, 0) != 0) ++i;
+    ASSERT_LT(i, load.records.size()) << prefix;
+    answer_at.push_back(i);
+  }
+  load.records.resize(answer_at.back() + 40);
+  monitor::testing::LoopbackServer server(load.records, {50});  // 50x the recorded spacing: no burst to drop
+  server.pause_at(answer_at[0]);
+  ASSERT_TRUE(server.start());
+  gui::GameSession session;
+  ASSERT_TRUE(session.connect("127.0.0.1:" + std::to_string(server.init_endpoint().port), error)) << error;
+  gui::RefereeWatch watch;
+  const auto newest_cycle = [&] {
+    const monitor::Timeline& t = session.timeline();
+    return t.empty() ? -1 : t.key(t.size() - 1).cycle;
+  };
+  const auto wait_until = [](const std::function<bool()>& done) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (!done() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return done();
+  };
+  for (std::size_t k = 0; k < actions.size(); ++k) {
+    const Action& a = actions[k];
+    SCOPED_TRACE(a.cycle);
+    ASSERT_TRUE(server.wait_for_sent(answer_at[k], std::chrono::seconds(20)));
+    ASSERT_TRUE(wait_until([&] { return newest_cycle() == a.cycle; })) << "at cycle " << newest_cycle();
+    const auto command = view::referee_command(a.call, a.at, a.player);
+    ASSERT_TRUE(command);
+    EXPECT_EQ(watch.send(session, *command), "sent " + *command);
+    server.resume_until(k + 1 < actions.size() ? answer_at[k + 1] : load.records.size());
+    std::string line;  // the calls of every take_line, under one "server: "
+    ASSERT_TRUE(wait_until([&] {
+      const std::string l = watch.take_line(session);
+      if (!l.empty()) line += line.empty() ? l : l.substr(std::string("server:").size());
+      return !watch.watching();
+    }));
+    EXPECT_EQ(line, a.reply);
+  }
+  ASSERT_TRUE(server.wait_for_received(
+      [&](const std::vector<monitor::testing::ReceivedCommand>& r) { return r.size() >= actions.size() + 1; },
+      std::chrono::seconds(20)));
+  session.disconnect();
+  std::vector<std::string> sent, recorded;
+  for (const auto& r : server.received())
+    if (r.text.rfind("(dispfoul", 0) == 0 || r.text.rfind("(dispcard", 0) == 0) sent.push_back(r.text);
+  for (const monitor::CaptureSend& s : sends)
+    if (s.data.rfind("(dispfoul", 0) == 0 || s.data.rfind("(dispcard", 0) == 0) recorded.push_back(s.data);
+  EXPECT_EQ(sent, recorded);
+  EXPECT_EQ(gui::RefereeWatch().send(session, "(dispfoul 0 0 0)"), "referee: not connected to a server");
+}
 
 TEST(ApplyToServer, NotConnectedSendsNothing) {
   gui::GameSession session;

@@ -78,6 +78,13 @@ void LoopbackServer::resume() {
   if (next_ < records_.size()) t_origin_ = records_[next_].t;
 }
 
+void LoopbackServer::resume_until(std::size_t n) {
+  std::lock_guard lock(mutex_);
+  pause_at_ = n;
+  started_ = Clock::now();
+  if (next_ < records_.size()) t_origin_ = records_[next_].t;
+}
+
 void LoopbackServer::restart() {
   std::lock_guard lock(mutex_);
   pause_at_ = SIZE_MAX;

@@ -51,6 +51,7 @@ class LoopbackServer {
   // Go silent once `n` records are out (the client stays registered).
   void pause_at(std::size_t n);
   void resume();   // carry on from the same dedicated port
+  void resume_until(std::size_t n);  // resume(), silent again once `n` records are out
   void restart();  // forget the client, close the dedicated port; a new dispinit opens a
                    // new one, the init datagrams go again, then the rest of the capture
   // Like restart(), but the next dispinit meets a new server playing `records` from the
