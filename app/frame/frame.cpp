@@ -22,7 +22,7 @@ view::UiRequests Frame::draw(view::ViewState& view, const view::ShowSource& sour
   if (size > 0) view.current = std::min(view.current, size - 1);
 
   lay_out(view, status, requests);
-  handle_input(view, source, requests, field);
+  handle_input(view, source, requests, field, status.live);
   // Before anything reads the parameters, so an edit shows in the frame that made it.
   const auto& [x, y, w, h] = side_panel_rect_;
   if (view.show_ui) ui::side_panel(view, {x, y, w, h}, shown_.world(), field, types);
@@ -48,8 +48,8 @@ void Frame::lay_out(view::ViewState& view, const view::FrameStatus& status, view
 }
 
 void Frame::handle_input(view::ViewState& view, const view::ShowSource& source, view::UiRequests& requests,
-                         const model::FieldGeometry& field) {
-  view::ShortcutContext keys{view, source, requests, field_viewport_, shown_.world()};
+                         const model::FieldGeometry& field, bool live) {
+  view::ShortcutContext keys{view, source, requests, field_viewport_, shown_.world(), live};
   handle_shortcut_keys(keys);
   shown_.fetch(source, view.current);
   shown_.apply_what_if(view);

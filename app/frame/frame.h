@@ -54,7 +54,7 @@ class Frame {
  private:
   void lay_out(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests);
   void handle_input(view::ViewState& view, const view::ShowSource& source, view::UiRequests& requests,
-                    const model::FieldGeometry& field);
+                    const model::FieldGeometry& field, bool live);
   void draw_panels(view::ViewState& view, const view::ShowSource& source, const view::FrameStatus& status,
                    const model::FieldGeometry& field, const model::PlayerTypes& types, view::UiRequests& requests);
 

@@ -115,21 +115,23 @@ ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& sourc
     if (ImGui::Button(view.playing ? "Pause" : "Play ", ImVec2(52, 0)) && size > 1) {
       if (!view.playing && view.current + 1 >= size) view.current = 0;
       view.playing = !view.playing;
+      view.reverse = false;
     }
     ImGui::SameLine();
     if (ImGui::ArrowButton("##back", ImGuiDir_Left)) view::step(view, -1, size);
     ImGui::SameLine();
     if (ImGui::ArrowButton("##fwd", ImGuiDir_Right)) view::step(view, 1, size);
     ImGui::SameLine();
-    ImGui::Text("%gx", view.speed());
+    ImGui::Text("%s%gx", view.reverse ? "-" : "", view.speed());
     ImGui::SameLine();
     const int cycle = size ? source.cycle(view.current) : 0;
     ImGui::Text("show %zu/%zu  cycle %d", size ? view.current + 1 : 0, size, cycle);
     if (status.live) {
       ImGui::SameLine();
       const bool at_live = view.follow_live;
-      if (ImGui::Button(at_live ? "LIVE" : "go live (Ctrl+L)")) {
+      if (ImGui::Button(at_live ? "LIVE" : view.live_frozen ? "frozen (Space: live)" : "go live (Ctrl+L)")) {
         view.follow_live = true;
+        view.live_frozen = false;
         if (size) view.current = size - 1;
       }
     }
@@ -144,6 +146,11 @@ ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& sourc
     rect = ScrubberRect{origin.x, origin.y, width, height, {}};
     ImDrawList& draw = *ImGui::GetWindowDrawList();
     draw.AddRectFilled(origin, ImVec2(origin.x + width, origin.y + height), IM_COL32(50, 50, 56, 255), 3.0f);
+    if (const auto loop = view::clamped_loop(view.loop, size)) {  // the loop's range, under the marks
+      const float x0 = static_cast<float>(view::scrub_x(loop->first, origin.x, width, size));
+      const float x1 = static_cast<float>(view::scrub_x(loop->last, origin.x, width, size));
+      draw.AddRectFilled(ImVec2(x0, origin.y), ImVec2(std::max(x1, x0 + 2.0f), origin.y + height), IM_COL32(240, 200, 60, 110));
+    }
     for (const view::TimelineMark& m : marks) {
       const float x = static_cast<float>(view::scrub_x(m.show_index, origin.x, width, size));
       if (m.kind == view::TimelineMark::Kind::Goal)
@@ -156,7 +163,9 @@ ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& sourc
       draw.AddRectFilled(ImVec2(origin.x, origin.y + height - 3), ImVec2(x, origin.y + height), IM_COL32(90, 160, 255, 255));
       draw.AddCircleFilled(ImVec2(x, origin.y + height / 2), 6.0f, IM_COL32(230, 230, 240, 255));
     }
-    if (ImGui::IsItemActive() && size) {
+    if (io.KeyShift && ImGui::IsItemClicked() && size) {  // Shift+click: the loop's nearer end
+      view.loop = view::loop_with_nearer_end(view.loop, view.current, view::scrub_index(io.MousePos.x, origin.x, width, size));
+    } else if (ImGui::IsItemActive() && size && !io.KeyShift) {
       view.playing = false;
       view::seek(view, view::scrub_index(io.MousePos.x, origin.x, width, size), size);
     }

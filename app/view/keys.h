@@ -6,6 +6,8 @@ namespace fieldlens::view::keys {
 
 inline constexpr int kSpace = 32;
 inline constexpr int kMinus = 45;
+inline constexpr int kLeftBracket = 91;   // [
+inline constexpr int kRightBracket = 93;  // ]
 inline constexpr int kDigit0 = 48;  // '0'..'9' = 48..57
 inline constexpr int kRight = 262;
 inline constexpr int kLeft = 263;

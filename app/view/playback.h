@@ -13,8 +13,8 @@ namespace fieldlens::view {
 
 inline constexpr double kShowsPerSecond = 10.0;  // rcssserver: 100 ms per cycle
 
-// Advances `view.current` by dt seconds of playback; stops at the end. Returns true when
-// the index changed.
+// Advances `view.current` by dt seconds of playback, backwards when view.reverse; stops at the
+// end (the first show backwards), or wraps inside view.loop. Returns true when the index changed.
 bool advance_playback(ViewState& view, double dt_seconds, std::size_t size);
 // While playing: seconds until advance_playback next moves to a new show (the window sleeps
 // that long, so 1x draws 10 frames a second and nothing in between); nullopt when paused.
@@ -29,6 +29,14 @@ double scrub_x(std::size_t index, double bar_x, double bar_width, std::size_t si
 std::optional<std::size_t> next_goal(const std::vector<TimelineMark>& marks, std::size_t current);
 std::optional<std::size_t> previous_goal(const std::vector<TimelineMark>& marks, std::size_t current);
 void change_speed(ViewState& view, int delta_steps);
+// The loop cut to a source of `size` shows; none when it lies past the end or there is none.
+std::optional<LoopRange> clamped_loop(const std::optional<LoopRange>& loop, std::size_t size);
+// [ / ]: the loop with its first (end = false) or last show moved to `index`; the other end
+// stays (none yet: the first or the last show), pushed along when it would cross.
+LoopRange loop_with_end(const std::optional<LoopRange>& loop, std::size_t index, bool end, std::size_t size);
+// Shift+click on the scrubber at `index`: the loop's nearer end moves there; with no loop,
+// the loop spans the current show and `index`.
+LoopRange loop_with_nearer_end(const std::optional<LoopRange>& loop, std::size_t current, std::size_t index);
 // Game clock of a cycle as rcssmonitor shows it: "mm:ss" at 10 cycles a second.
 std::string game_clock(int cycle);
 

@@ -8,12 +8,38 @@ namespace {
 
 using Context = ShortcutContext;
 
+// Live, Space at the live edge freezes the view on the show there while the timeline goes on
+// filling (time-shift); Space again goes back to the live edge.
 void play_pause(Context& c, int) {
   ViewState& v = c.view;
   const std::size_t size = c.source.size();
-  if (!v.playing && size > 0 && v.current + 1 >= size) v.current = 0;  // replay
+  if (c.live && (v.live_frozen || v.follow_live || v.current + 1 >= size)) {
+    v.playing = false;
+    v.live_frozen = !v.live_frozen;
+    v.follow_live = !v.live_frozen;
+    if (v.follow_live && size > 0) v.current = size - 1;
+    return;
+  }
+  v.reverse = false;
+  if (!v.playing && size > 0 && v.current + 1 >= size && !clamped_loop(v.loop, size)) v.current = 0;  // replay
   v.playing = !v.playing && size > 1;
 }
+// Shift+Space: play backwards (again: pause); from the first show it starts at the last.
+void play_backwards(Context& c, int) {
+  ViewState& v = c.view;
+  const std::size_t size = c.source.size();
+  if (v.playing && v.reverse) {
+    v.playing = false;
+    return;
+  }
+  if (size > 0 && v.current == 0 && !clamped_loop(v.loop, size)) v.current = size - 1;
+  v.reverse = true;
+  v.playing = size > 1;
+  v.follow_live = false;
+  v.live_frozen = false;
+}
+void loop_end(Context& c, int end) { c.view.loop = loop_with_end(c.view.loop, c.view.current, end != 0, c.source.size()); }
+void clear_loop(Context& c, int) { c.view.loop.reset(); }
 void step_by(Context& c, int delta) { step(c.view, delta, c.source.size()); }
 void first_show(Context& c, int) { seek(c.view, 0, c.source.size()); }
 void last_show(Context& c, int) {
@@ -68,6 +94,7 @@ void full_screen(Context& c, int) { c.requests.toggle_full_screen = true; }
 void kick_off(Context& c, int) { c.requests.kick_off = true; }
 void back_to_live(Context& c, int) {
   c.view.follow_live = true;
+  c.view.live_frozen = false;
   if (c.source.size() > 0) c.view.current = c.source.size() - 1;
 }
 void reset_all_edits(Context& c, int) { c.view.what_if.reset_all(); }
@@ -108,11 +135,15 @@ std::vector<Shortcut> make_shortcuts() {
   namespace k = keys;
   const int l = k::letter('L'), r = k::letter('R'), z = k::letter('Z'), o = k::letter('O');
   return {
-      {"Space", "play / pause", {{key(k::kSpace), play_pause}}},
+      {"Space", "play / pause (live, at the live edge: freeze the view while recording goes on; again: back to live)",
+       {{{k::kSpace, Held::Either, Held::Up}, play_pause}}},
+      {"Shift+Space", "play backwards / pause", {{{k::kSpace, Held::Either, Held::Down}, play_backwards}}},
+      {"[ / ] / Backspace", "loop: from / to the current show; clear (Shift+click on the timeline: the nearer end)",
+       {{key(k::kLeftBracket), loop_end, 0}, {key(k::kRightBracket), loop_end, 1}, {key(k::kBackspace), clear_loop}}},
       {"Left / Right (Ctrl: 10 shows)", "step",
        {{plain(k::kLeft), step_by, -1}, {ctrl(k::kLeft), step_by, -10}, {plain(k::kRight), step_by, 1},
         {ctrl(k::kRight), step_by, 10}}},
-      {"Home / End", "first / last show", {{key(k::kHome), first_show}, {key(k::kEnd), last_show}}},
+      {"Home / End", "first / last show (live: End goes back to live)", {{key(k::kHome), first_show}, {key(k::kEnd), last_show}}},
       {"G / Ctrl+G", "next / previous goal", {{plain(k::letter('G')), goal, 1}, {ctrl(k::letter('G')), goal, -1}}},
       {"Ctrl+Up / Ctrl+Down", "faster / slower (0.25x .. 16x)", {{ctrl(k::kUp), speed, 1}, {ctrl(k::kDown), speed, -1}}},
       {"click, 1..9, 0, - (Ctrl: right team)", "select a player (unum 1..11)", unum_bindings()},

@@ -35,6 +35,7 @@ struct ShortcutContext {
   UiRequests& requests;
   const Viewport& field_viewport;  // this frame's (zooming about its centre)
   const model::WorldState& world;  // the shown world, edits applied (Delete)
+  bool live = false;               // the source is a live connection (Space freezes the live edge)
 };
 
 struct KeyBinding {

@@ -34,6 +34,12 @@ OverlaySet opening_overlays();
 
 inline constexpr std::array<double, 7> kSpeeds = {0.25, 0.5, 1, 2, 4, 8, 16};
 
+// A loop over the shows [first, last] (indices of the source), set from the timeline.
+struct LoopRange {
+  std::size_t first = 0, last = 0;
+  bool operator==(const LoopRange&) const = default;
+};
+
 // The two sides' formations (by side_index) of an opened scene or sandbox, comparable.
 struct FormationPair : std::array<model::Formation, 2> {
   FormationPair() = default;
@@ -48,6 +54,9 @@ struct DrawnView {
   FieldCamera camera;
   std::size_t current = 0;         // show index in the source
   bool playing = false;
+  bool reverse = false;            // Shift+Space: playing backwards, at the same speeds
+  std::optional<LoopRange> loop;   // playing wraps inside it
+  bool live_frozen = false;        // live: Space at the live edge froze the view (recording goes on)
   int speed_step = 2;              // index into kSpeeds: 1x
   bool follow_live = true;         // live: stay on the newest show until the user scrubs back
   std::optional<model::PlayerRef> selected;

@@ -92,7 +92,7 @@ class ShortcutActions : public ::testing::Test {
     const KeyBinding* b = binding_for(key, ctrl, shift);
     if (!b) return false;
     const model::WorldState world = source_->world(view_.current);
-    ShortcutContext context{view_, *source_, requests_, viewport_, world};
+    ShortcutContext context{view_, *source_, requests_, viewport_, world, live_};
     b->action(context, b->arg);
     return true;
   }
@@ -101,6 +101,7 @@ class ShortcutActions : public ::testing::Test {
   ViewState view_;
   UiRequests requests_;
   Viewport viewport_{{0, 20}, {1280, 700}};
+  bool live_ = false;
 };
 
 TEST_F(ShortcutActions, ArrowsStepOneShowAndTenWithCtrl) {
@@ -151,6 +152,61 @@ TEST_F(ShortcutActions, ShiftEscResetsTheSelectedPlayerAndEscEverything) {
   EXPECT_TRUE(view_.what_if.layer().is_edited(model::ObjectRef::of(model::PlayerRef{model::Side::Left, 5})));
   ASSERT_TRUE(press(keys::kEscape));
   EXPECT_TRUE(view_.what_if.empty());
+}
+
+TEST_F(ShortcutActions, ShiftSpacePlaysBackwardsAndSpaceForwards) {
+  view_.current = 10;
+  ASSERT_TRUE(press(keys::kSpace, false, /*shift=*/true));
+  EXPECT_TRUE(view_.playing);
+  EXPECT_TRUE(view_.reverse);
+  ASSERT_TRUE(press(keys::kSpace, false, true));  // again: pause
+  EXPECT_FALSE(view_.playing);
+  ASSERT_TRUE(press(keys::kSpace));
+  EXPECT_TRUE(view_.playing);
+  EXPECT_FALSE(view_.reverse);
+  // From the first show, backwards starts at the last.
+  view_.playing = false;
+  view_.current = 0;
+  ASSERT_TRUE(press(keys::kSpace, false, true));
+  EXPECT_EQ(view_.current, 29u);
+}
+
+TEST_F(ShortcutActions, BracketsSetTheLoopAndBackspaceClearsIt) {
+  view_.current = 5;
+  ASSERT_TRUE(press(keys::kLeftBracket));
+  view_.current = 12;
+  ASSERT_TRUE(press(keys::kRightBracket));
+  EXPECT_EQ(view_.loop, (LoopRange{5, 12}));
+  ASSERT_TRUE(press(keys::kBackspace));
+  EXPECT_FALSE(view_.loop);
+}
+
+// Live: Space at the live edge freezes the view on that show (follow_live off, so new shows
+// no longer move it); Space again, or End, goes back to the live edge.
+TEST_F(ShortcutActions, SpaceAtTheLiveEdgeFreezesAndSpaceOrEndGoesBackToLive) {
+  live_ = true;
+  view_.current = 29;
+  view_.follow_live = true;
+  ASSERT_TRUE(press(keys::kSpace));
+  EXPECT_TRUE(view_.live_frozen);
+  EXPECT_FALSE(view_.follow_live);
+  EXPECT_FALSE(view_.playing);
+  EXPECT_EQ(view_.current, 29u);
+  view_.current = 20;  // the live edge moved on meanwhile: back to it
+  ASSERT_TRUE(press(keys::kSpace));
+  EXPECT_FALSE(view_.live_frozen);
+  EXPECT_TRUE(view_.follow_live);
+  EXPECT_EQ(view_.current, 29u);
+  ASSERT_TRUE(press(keys::kSpace));
+  ASSERT_TRUE(press(keys::kEnd));
+  EXPECT_FALSE(view_.live_frozen);
+  EXPECT_TRUE(view_.follow_live);
+  // Scrubbed back (not at the edge, not frozen): Space plays from there, as for a log.
+  view_.follow_live = false;
+  view_.current = 3;
+  ASSERT_TRUE(press(keys::kSpace));
+  EXPECT_TRUE(view_.playing);
+  EXPECT_EQ(view_.current, 3u);
 }
 
 }  // namespace
