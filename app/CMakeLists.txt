@@ -54,6 +54,8 @@ add_library(fieldlens_view STATIC
   view/file_browser.cpp
   view/formations.cpp
   view/decision_strip_owner.cpp
+  view/measure_tool.cpp
+  view/trails.cpp
   view/referee_commands.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
@@ -97,6 +99,8 @@ add_library(fieldlens_ui STATIC
   ui/model_params_panel.cpp
   ui/heatmap_tooltip.cpp
   ui/side_panel.cpp
+  ui/measure_overlay.cpp
+  ui/trails_overlay.cpp
   ui/referee_menu.cpp
 )
 target_link_libraries(fieldlens_ui PUBLIC fieldlens_render PRIVATE fieldlens_warnings)
@@ -107,6 +111,7 @@ add_library(fieldlens_frame STATIC
   frame/shown_world.cpp
   frame/field_mouse.cpp
   frame/shortcut_keys.cpp
+  frame/trail_cache.cpp
   headless/headless_renderer.cpp
 )
 target_link_libraries(fieldlens_frame PUBLIC fieldlens_ui PRIVATE fieldlens_warnings)

@@ -14,6 +14,24 @@ model::Vec2 to_vec(ImVec2 v) { return {v.x, v.y}; }
 
 }  // namespace
 
+// Shift+right drag draws the measuring line (instead of panning); the line stays until the
+// next click on the pitch. True while the gesture has the mouse.
+bool FieldMouse::measure(view::ViewState& view, const view::FieldTransform& t, const model::Vec2& mouse,
+                         bool over_field) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool any_click = ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
+                         ImGui::IsMouseClicked(ImGuiMouseButton_Middle);
+  if (over_field && any_click) view.measure.reset();
+  if (over_field && io.KeyShift && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+    measuring_ = true;
+    view.measure = view::MeasureLine{t.to_field(mouse), t.to_field(mouse)};
+  }
+  if (!measuring_) return false;
+  if (!io.MouseDown[ImGuiMouseButton_Right]) measuring_ = false;
+  else if (view.measure) view.measure->to = t.to_field(mouse);
+  return true;
+}
+
 void FieldMouse::handle(view::ViewState& view, const model::FieldGeometry& field, const view::Viewport& viewport,
                         const model::WorldState& world) {
   const ImGuiIO& io = ImGui::GetIO();
@@ -25,6 +43,7 @@ void FieldMouse::handle(view::ViewState& view, const model::FieldGeometry& field
   if (edit.dragging() && io.MouseWheel != 0.0f) edit.rotate(15.0 * io.MouseWheel);
   else if (over_field && io.MouseWheel != 0.0f)
     view.camera = view::zoom_about(view.camera, viewport, field, mouse, std::pow(1.15, io.MouseWheel));
+  if (measure(view, t, mouse, over_field)) return;
   if (over_field && (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ImGui::IsMouseClicked(ImGuiMouseButton_Middle)))
     dragging_field_ = true;
   if (!io.MouseDown[ImGuiMouseButton_Right] && !io.MouseDown[ImGuiMouseButton_Middle]) dragging_field_ = false;

@@ -1,6 +1,6 @@
 #pragma once
 // The mouse over the field: the wheel zooms about the cursor (turns a dragged player's body),
-// a right or middle drag pans, a right click opens the field menu, a left click selects the
+// a right or middle drag pans, a Shift+right drag measures, a right click opens the field menu, a left click selects the
 // player under it and a left drag moves a player or the ball in the what-if layer.
 #include <optional>
 
@@ -21,7 +21,10 @@ class FieldMouse {
   ui::FieldMenuTarget menu_target() const { return {field_menu_at_, field_menu_player_}; }
 
  private:
+  bool measure(view::ViewState& view, const view::FieldTransform& t, const model::Vec2& mouse, bool over_field);
+
   bool dragging_field_ = false;
+  bool measuring_ = false;    // Shift+right drag in progress
   bool press_moved_ = false;  // the left button moved since it went down
   model::Vec2 field_menu_at_ = model::Vec2::Zero();
   std::optional<model::PlayerRef> field_menu_player_;

@@ -76,6 +76,15 @@ void Frame::draw_panels(view::ViewState& view, const view::ShowSource& source, c
     }
   }
   ui::field_menu(view, shown_.world(), mouse_.menu_target(), status.live ? &requests : nullptr);
+  if (view.overlays[view::Overlay::Trails])
+    ui::trails_overlay(trails_.get(source, view), view::FieldTransform(field_viewport_, field, view.camera),
+                       field_viewport_);
+  if (view.measure) {
+    const view::MeasureReadout r =
+        view::measure(*view.measure, source.motion_params(), shown_.world(), types, view.selected);
+    ui::measure_overlay(*view.measure, view::measure_text(r), view::FieldTransform(field_viewport_, field, view.camera),
+                        field_viewport_);
+  }
 }
 
 }  // namespace fieldlens::frame

@@ -9,6 +9,7 @@
 
 #include "app/frame/field_mouse.h"
 #include "app/frame/shown_world.h"
+#include "app/frame/trail_cache.h"
 #include "app/render/field_renderer.h"
 #include "app/ui/panels.h"
 #include "app/view/frame_status.h"
@@ -60,6 +61,7 @@ class Frame {
 
   render::FieldRenderer field_;
   ShownWorld shown_;
+  TrailCache trails_;
   FieldMouse mouse_;
   view::Viewport field_viewport_;
   bool view_changed_ = false;

@@ -220,10 +220,11 @@ void view_menu(view::ViewState& view) {
       std::string label(view::kOverlayNames[i]);
       if (!implemented) label += " (not yet)";
       bool on = view.overlays[overlay];
-      char key[8];
-      std::snprintf(key, sizeof key, "F%zu", 2 + i);
-      if (ImGui::MenuItem(label.c_str(), key, &on, implemented)) view.overlays.set(overlay, on);
+      if (ImGui::MenuItem(label.c_str(), view::overlay_key(overlay).c_str(), &on, implemented))
+        view.overlays.set(overlay, on);
     }
+    ImGui::SetNextItemWidth(120);
+    ImGui::SliderInt("trail cycles", &view.overlay_options.trail_length, 5, 300);
     ImGui::Separator();
     ImGui::MenuItem("Stamina bars", "S", &view.show_stamina);
     ImGui::MenuItem("View cones", "V", &view.show_view_cones);

@@ -9,6 +9,7 @@
 #include "app/view/file_browser.h"
 #include "app/view/frame_status.h"
 #include "app/view/show_source.h"
+#include "app/view/trails.h"
 #include "app/view/view_state.h"
 #include "model/player_type.h"
 #include "model/world_state.h"
@@ -69,6 +70,11 @@ void field_menu(view::ViewState& view, const model::WorldState& world, const Fie
                 view::UiRequests* requests = nullptr);
 void referee_menu_items(const FieldMenuTarget& target, const std::optional<model::PlayerRef>& selected,
                         view::UiRequests& requests);
+// The trails overlay (view::trails): the ball's white, the selected player's pink, fading.
+void trails_overlay(const view::Trails& trails, const view::FieldTransform& transform, const view::Viewport& viewport);
+// The measuring tool's line (view.measure) and its readout (view::measure_text), over the pitch.
+void measure_overlay(const view::MeasureLine& line, const std::vector<std::string>& text,
+                     const view::FieldTransform& transform, const view::Viewport& viewport);
 // F1: every row of the shortcut table (app/view/shortcuts.h).
 void help_panel(view::ViewState& view);
 // The model's parameters and the overlays' options (View > Model parameters): every overlay

@@ -16,6 +16,7 @@ struct OverlayOptions {
   double opacity = 0.85;    // of the heatmap over the grass
   std::vector<double> contour_levels = {0.01, 0.1};  // the shoot threshold is always drawn too
   double gradient_spacing = 5.0;                     // metres between the gradient grid's arrows
+  int trail_length = 50;                             // cycles the trails overlay reaches back
   bool operator==(const OverlayOptions&) const = default;
 };
 

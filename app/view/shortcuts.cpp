@@ -124,10 +124,11 @@ std::vector<KeyBinding> unum_bindings() {  // 1..9, 0, - select unum 1..11 (Ctrl
   return out;
 }
 
-std::vector<KeyBinding> overlay_bindings() {  // F2..F7: the overlays in the View menu's order
+std::vector<KeyBinding> overlay_bindings() {  // F2..F7: the model's overlays in the View menu's order
   std::vector<KeyBinding> out;
+  int f = 2;
   for (std::size_t i = 0; i < kOverlayNames.size(); ++i)
-    out.push_back({key(keys::function_key(2 + static_cast<int>(i))), overlay, static_cast<int>(i)});
+    if (static_cast<Overlay>(i) != Overlay::Trails) out.push_back({key(keys::function_key(f++)), overlay, static_cast<int>(i)});
   return out;
 }
 
@@ -151,6 +152,7 @@ std::vector<Shortcut> make_shortcuts() {
        {{key(k::letter('A')), auto_select, 0}, {plain(l), auto_select, 1}, {plain(r), auto_select, 2}}},
       {"U", "unselect", {{key(k::letter('U')), unselect}}},
       {"wheel / right or middle drag", "zoom about the cursor / pan", {}},
+      {"Shift+right drag", "measure: distance, direction, the ball's travel, the selected player's run there", {}},
       {"I / Z / X", "fit the pitch / zoom in / zoom out",
        {{key(k::letter('I')), fit_pitch}, {plain(z), zoom, 1}, {plain(k::letter('X')), zoom, -1}}},
       {"Ctrl+R", "swap sides", {{ctrl(r), swap}}},
@@ -158,6 +160,8 @@ std::vector<Shortcut> make_shortcuts() {
        {{plain(k::letter('S')), toggle, kStamina}, {key(k::letter('V')), toggle, kViewCones},
         {plain(o), toggle, kOffside}}},
       {"F2 .. F7", "overlays: heatmap, arcs, gradient, decisions, zones, trust", overlay_bindings()},
+      {"T", "trails: the ball's and the selected player's last cycles (length: View menu)",
+       {{plain(k::letter('T')), overlay, static_cast<int>(Overlay::Trails)}}},
       {"F9", "side panel (inspector, model parameters): show / hide", {{key(k::function_key(9)), toggle, kSidePanel}}},
       {"Ctrl+O", "open a log", {{ctrl(o), open_log}}},
       {"Ctrl+S", "save a screenshot (fieldlens-screenshot.png)", {{ctrl(k::letter('S')), save_screenshot}}},
@@ -193,6 +197,14 @@ const KeyBinding* binding_for(int key, bool ctrl, bool shift) {
     for (const KeyBinding& b : s.bindings)
       if (b.chord.key == key && matches(b.chord, ctrl, shift)) return &b;
   return nullptr;
+}
+
+std::string overlay_key(Overlay overlay) {
+  if (overlay == Overlay::Trails) return "T";
+  const int index = static_cast<int>(overlay);
+  std::string name = "F";  // appended: g++ 12 warns (-Wrestrict) on operator+ here
+  name.append(std::to_string(2 + index - (index > static_cast<int>(Overlay::Trails) ? 1 : 0)));
+  return name;
 }
 
 std::string markdown_key_table() {

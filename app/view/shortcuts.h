@@ -56,6 +56,9 @@ const std::vector<Shortcut>& shortcuts();
 // The binding that fires for `key` with those modifiers, if any (no two can: a test checks).
 const KeyBinding* binding_for(int key, bool ctrl, bool shift);
 
+// The key that toggles an overlay, as the View menu shows it: "F2" .. "F7", "T" for trails.
+std::string overlay_key(Overlay overlay);
+
 // README's key table: the header, the separator and one "| keys | help |" line per row.
 std::string markdown_key_table();
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "model/field_geometry.h"
+#include "model/measure.h"
 #include "model/player_type.h"
 #include "model/world_state.h"
 
@@ -27,6 +28,8 @@ class ShowSource {
   virtual std::vector<TimelineMark> marks() const = 0;
   virtual model::FieldGeometry geometry() const = 0;
   virtual model::PlayerTypes player_types() const = 0;
+  // The server's ball and dash parameters the measuring tool uses (defaults: none known).
+  virtual model::MotionParams motion_params() const { return {}; }
   // Changes whenever the contents change (a live append); cheap to call every frame.
   virtual std::size_t revision() const { return size(); }
 };

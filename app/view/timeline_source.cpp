@@ -14,6 +14,9 @@ int TimelineSource::cycle(std::size_t index) const { return timeline_->key(index
 std::vector<TimelineMark> TimelineSource::marks() const { return timeline_marks(*timeline_); }
 model::FieldGeometry TimelineSource::geometry() const { return timeline_->geometry(); }
 model::PlayerTypes TimelineSource::player_types() const { return timeline_->player_types(); }
+model::MotionParams TimelineSource::motion_params() const {
+  return model::motion_params_from(timeline_->params().server);
+}
 
 std::vector<TimelineMark> timeline_marks(const monitor::Timeline& timeline) {
   std::vector<TimelineMark> marks;

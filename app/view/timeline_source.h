@@ -16,6 +16,7 @@ class TimelineSource final : public ShowSource {
   std::vector<TimelineMark> marks() const override;
   model::FieldGeometry geometry() const override;
   model::PlayerTypes player_types() const override;
+  model::MotionParams motion_params() const override;
   const monitor::Timeline& timeline() const { return *timeline_; }
 
  private:

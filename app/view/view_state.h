@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "app/view/field_transform.h"
+#include "app/view/measure_tool.h"
 #include "app/view/overlay_options.h"
 #include "app/view/what_if_editor.h"
 #include "model/formation.h"
@@ -15,9 +16,9 @@
 namespace fieldlens::view {
 
 // The overlays' names as the CLI and the View menu spell them, in drawing order.
-enum class Overlay : int { Heatmap, Arcs, Gradient, Decisions, Zones, Trust, Count };
+enum class Overlay : int { Heatmap, Arcs, Gradient, Decisions, Zones, Trust, Trails, Count };
 inline constexpr std::array<std::string_view, static_cast<int>(Overlay::Count)> kOverlayNames = {
-    "heatmap", "arcs", "gradient", "decisions", "zones", "trust"};
+    "heatmap", "arcs", "gradient", "decisions", "zones", "trust", "trails"};
 std::optional<Overlay> overlay_from_name(std::string_view name);
 bool overlay_implemented(Overlay overlay);
 
@@ -81,6 +82,7 @@ struct DrawnView {
   OverlayOptions overlay_options;  // heatmap field, scale, opacity, contours, arrow spacing
   model::ModelParams params;       // every overlay's model parameters (d_unit: metres per unit of d)
   bool show_model_panel = false;   // the side panel's "Model parameters" section
+  std::optional<MeasureLine> measure;  // Shift+right drag; shown until the next click on the pitch
 
   bool operator==(const DrawnView&) const = default;
 };

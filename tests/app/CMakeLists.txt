@@ -38,7 +38,8 @@ add_dependencies(app_cli_tests fieldlens)
 target_include_directories(app_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(app_cli_tests PRIVATE FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>"
                            FIELDLENS_VERSION="${PROJECT_VERSION}"
-                           FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+                           FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                           FIELDLENS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(app_cli_tests DISCOVERY_MODE PRE_TEST)
 
 # What-if scene files (fieldlens_scene): round trips, errors by JSON path, corrupt text.

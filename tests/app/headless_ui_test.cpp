@@ -269,5 +269,33 @@ TEST_F(HeadlessUi, WheelZoomsAboutTheCursorAndIFits) {
   EXPECT_DOUBLE_EQ(view_.camera.zoom, 1.0);
 }
 
+// Shift+right drag measures instead of panning: the line runs from the press to the cursor,
+// stays after the release (no field menu), and the next click on the pitch clears it.
+TEST_F(HeadlessUi, ShiftRightDragMeasuresAndTheNextClickClearsIt) {
+  const view::FieldCamera camera = view_.camera;
+  ImGuiIO& io = renderer_->io();
+  const model::Vec2 a = transform().to_screen({-10, 5}), b = transform().to_screen({10, -5});
+  move_mouse(a.x(), a.y());
+  io.KeyShift = true;
+  io.MouseDown[1] = true;
+  idle();
+  for (int i = 1; i <= 4; ++i) move_mouse(a.x() + (b.x() - a.x()) * i / 4, a.y() + (b.y() - a.y()) * i / 4);
+  io.MouseDown[1] = false;
+  idle();
+  io.KeyShift = false;
+  idle();
+  ASSERT_TRUE(view_.measure);
+  const double pixel = 1.5 / transform().to_screen_length(1.0);  // ImGui snaps the cursor to whole pixels
+  EXPECT_NEAR(view_.measure->from.x(), -10, pixel);
+  EXPECT_NEAR(view_.measure->from.y(), 5, pixel);
+  EXPECT_NEAR(view_.measure->to.x(), 10, pixel);
+  EXPECT_NEAR(view_.measure->to.y(), -5, pixel);
+  EXPECT_EQ(view_.camera, camera);  // no pan
+  EXPECT_FALSE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));  // no field menu
+  const model::Vec2 grass = transform().to_screen({0, 30});
+  click(grass.x(), grass.y());
+  EXPECT_FALSE(view_.measure);
+}
+
 }  // namespace
 }  // namespace fieldlens

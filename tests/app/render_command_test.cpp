@@ -65,6 +65,28 @@ TEST(RenderCommand, EveryOverlayRendersAtTheAskedSize) {
   EXPECT_EQ(image.height, 200);
 }
 
+// `--overlays trails` draws the window's trails: the same picture as the trails golden, which
+// the same frame without them does not match.
+TEST(RenderCommand, TrailsHeadlessAreTheWindowsTrails) {
+  const std::string golden_path = std::string(FIELDLENS_GOLDEN_DIR) + "/tools_1137_trails.png";
+  fieldlens::headless::Image golden;
+  std::string error;
+  ASSERT_TRUE(fieldlens::headless::read_png(golden_path, golden, error)) << error;
+  const auto differing = [&](const std::string& overlays) {
+    const auto png = out_dir() / "trails.png";
+    std::filesystem::remove(png);
+    const CliRun r = run("render --sample --cycle 1137 --size 640x400 --select r9 --no-ui " + overlays + " --out " +
+                         png.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    fieldlens::headless::Image image;
+    EXPECT_TRUE(fieldlens::headless::read_png(png.string(), image, error)) << error;
+    return fieldlens::headless::compare_images(golden, image, 8).differing;
+  };
+  const long allowed = static_cast<long>(0.003 * 640 * 400);  // the screenshot goldens' share
+  EXPECT_LE(differing("--overlays trails"), allowed) << "differs from " << golden_path;
+  EXPECT_GT(differing(""), allowed) << "without trails the frame matches the trails golden";
+}
+
 TEST(RenderCommand, SeriesWritesOneFramePerStep) {
   const auto dir = out_dir() / "series";
   std::filesystem::remove_all(dir);

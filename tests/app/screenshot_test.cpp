@@ -156,6 +156,33 @@ TEST(Screenshot, EachOverlayAloneAndAllTogether) {
   shot("overlay_1135_all", {O::Heatmap, O::Arcs, O::Gradient, O::Decisions, O::Zones, O::Trust});
 }
 
+// The everyday tools on the sample's attack: the trails of the ball and the right side's 9
+// over the last 50 cycles; the measuring line with its readout, and the loop on the timeline.
+TEST(Screenshot, TrailsMeasureAndLoop) {
+  const monitor::LoadResult sample = view::load_sample();
+  ASSERT_FALSE(sample.timeline->empty()) << (sample.error ? sample.error->message : "");
+  std::string error;
+  auto renderer = headless::HeadlessRenderer::create(kWidth, kHeight, error);
+  if (!renderer) GTEST_SKIP() << "no headless EGL here: " << error;
+  const view::TimelineSource source(sample.timeline);
+  view::FrameStatus status;
+  status.source_label = "golden";
+  const auto index = sample.timeline->index_of(1137);
+  ASSERT_TRUE(index);
+  view::ViewState view;
+  view.current = *index;
+  view.show_ui = false;
+  view.selected = model::PlayerRef{model::Side::Right, 9};
+  view.overlays.set(view::Overlay::Trails, true);  // the default length (50), as `render` draws it
+  check_golden("tools_1137_trails", renderer->render(view, source, status, 3));
+  view.overlays.set(view::Overlay::Trails, false);
+  view.show_ui = true;
+  view.show_side_panel = false;  // the pitch at the frame's width, the readout beside the line
+  view.measure = view::MeasureLine{{-20, 10}, {5, -8}};
+  view.loop = view::LoopRange{*index - 60, *index + 20};
+  check_golden("tools_1137_measure_loop", renderer->render(view, source, status, 3));
+}
+
 TEST(Screenshot, FixtureGame4) {
   const std::filesystem::path log = std::filesystem::path(FIELDLENS_FIXTURES_DIR) / "game4_short_v6.rcg.gz";
   if (!std::filesystem::exists(log)) GTEST_SKIP() << "fixture absent: " << log;

@@ -209,5 +209,16 @@ TEST_F(ShortcutActions, SpaceAtTheLiveEdgeFreezesAndSpaceOrEndGoesBackToLive) {
   EXPECT_EQ(view_.current, 3u);
 }
 
+TEST_F(ShortcutActions, TTogglesTheTrailsAndTheModelOverlaysKeepF2ToF7) {
+  ASSERT_TRUE(press(keys::letter('T')));
+  EXPECT_TRUE(view_.overlays[Overlay::Trails]);
+  EXPECT_EQ(overlay_key(Overlay::Trails), "T");
+  EXPECT_EQ(overlay_key(Overlay::Heatmap), "F2");
+  EXPECT_EQ(overlay_key(Overlay::Trust), "F7");
+  ASSERT_TRUE(press(keys::function_key(7)));
+  EXPECT_TRUE(view_.overlays[Overlay::Trust]);
+  EXPECT_FALSE(press(keys::function_key(8)));
+}
+
 }  // namespace
 }  // namespace fieldlens::view
