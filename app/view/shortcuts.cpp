@@ -174,7 +174,9 @@ std::vector<Shortcut> make_shortcuts() {
       {"Esc / Shift+Esc", "what-if: reset all edits / the selected player's",
        {{{k::kEscape, Held::Either, Held::Up}, reset_all_edits}, {{k::kEscape, Held::Either, Held::Down}, reset_selected}}},
       {"Ctrl+Z / Ctrl+Y", "what-if: undo / redo an edit", {{ctrl(z), undo}, {ctrl(k::letter('Y')), redo}}},
-      {"right click", "what-if: add a player at the cursor, or remove the one under it", {}},
+      {"right click", "what-if: add a player at the cursor, or remove the one under it; live: drop ball, free kick "
+                      "left / right there, yellow / red card to the selected player",
+       {}},
       {"Delete", "what-if: take the selected player off the pitch", {{key(k::kDelete), take_off}}},
   };
 }

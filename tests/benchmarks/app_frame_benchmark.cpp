@@ -18,7 +18,7 @@ double process_cpu_seconds() {
          static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
 }
 
-void frame(benchmark::State& state, bool ui, bool heatmap, bool playing = false) {
+void frame(benchmark::State& state, bool ui, bool heatmap, bool playing = false, bool trails = false) {
   std::string error;
   auto renderer = fieldlens::headless::HeadlessRenderer::create(1280, 800, error);
   if (!renderer) {
@@ -31,6 +31,10 @@ void frame(benchmark::State& state, bool ui, bool heatmap, bool playing = false)
   view.show_ui = ui;
   view.overlays.set(fieldlens::view::Overlay::Heatmap, heatmap);
   view.playing = playing;  // the heatmap drops to its 0.2 m grid while playing
+  if (trails) {  // a new show every frame: the trails are read again each time (50 cycles)
+    view.overlays.set(fieldlens::view::Overlay::Trails, true);
+    view.selected = model::PlayerRef{model::Side::Right, 9};
+  }
   fieldlens::view::FrameStatus status;
   for (int i = 0; i < 5; ++i) renderer->frame(view, source, status);
   const double cpu0 = process_cpu_seconds();
@@ -51,6 +55,8 @@ BENCHMARK(BM_FrameFieldOnly)->Unit(benchmark::kMillisecond)->Iterations(200);
 void BM_FrameFullUiHeatmapPlaying(benchmark::State& s) { frame(s, true, true, true); }
 BENCHMARK(BM_FrameFullUiHeatmap)->Unit(benchmark::kMillisecond)->Iterations(100);
 BENCHMARK(BM_FrameFullUiHeatmapPlaying)->Unit(benchmark::kMillisecond)->Iterations(100);
+void BM_FrameFullUiTrails(benchmark::State& s) { frame(s, true, false, false, true); }
+BENCHMARK(BM_FrameFullUiTrails)->Unit(benchmark::kMillisecond)->Iterations(200)->Repetitions(3)->ReportAggregatesOnly();
 
 }  // namespace
 
