@@ -40,7 +40,8 @@ std::string settings_to_json(const Settings& s) {
                           {"log_scale", o.log_scale},
                           {"opacity", o.opacity},
                           {"contour_levels", o.contour_levels},
-                          {"gradient_spacing", o.gradient_spacing}};
+                          {"gradient_spacing", o.gradient_spacing},
+                          {"trail_length", o.trail_length}};
   j["show_model_panel"] = s.show_model_panel;
   // JSON holds UTF-8 only: a path that is not (a Latin-1 file name) cannot round-trip, so
   // it is left out rather than saved as a different, U+FFFD-repaired path.
@@ -98,6 +99,7 @@ Settings settings_from_json(const std::string& text, std::string* warning) {
     out.log_scale = field(*o, "log_scale", out.log_scale, w);
     out.opacity = std::clamp(field(*o, "opacity", out.opacity, w), 0.0, 1.0);
     out.gradient_spacing = std::clamp(field(*o, "gradient_spacing", out.gradient_spacing, w), 1.0, 20.0);
+    out.trail_length = std::clamp(field(*o, "trail_length", out.trail_length, w), 5, 300);  // the View menu's range
     if (auto l = o->find("contour_levels"); l != o->end() && l->is_array()) {
       out.contour_levels.clear();
       for (const auto& v : *l)

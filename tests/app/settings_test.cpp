@@ -34,15 +34,17 @@ TEST(Settings, OverlayOptionsRoundTripAndOddValuesAreClamped) {
   s.overlay_options.opacity = 0.5;
   s.overlay_options.contour_levels = {0.002, 0.05, 0.2};
   s.overlay_options.gradient_spacing = 8;
+  s.overlay_options.trail_length = 120;
   s.show_model_panel = true;
   std::string warning;
   EXPECT_EQ(settings_from_json(settings_to_json(s), &warning), s);
   EXPECT_TRUE(warning.empty());
   const Settings odd = settings_from_json(
-      R"({"overlay_options": {"opacity": 7, "gradient_spacing": 0, "contour_levels": [0.1, "x", 3, -1], "log_scale": "yes"}})",
+      R"({"overlay_options": {"opacity": 7, "gradient_spacing": 0, "contour_levels": [0.1, "x", 3, -1], "log_scale": "yes", "trail_length": 100000}})",
       &warning);
   EXPECT_DOUBLE_EQ(odd.overlay_options.opacity, 1.0);
   EXPECT_DOUBLE_EQ(odd.overlay_options.gradient_spacing, 1.0);
+  EXPECT_EQ(odd.overlay_options.trail_length, 300);
   EXPECT_EQ(odd.overlay_options.contour_levels, std::vector<double>{0.1});
   EXPECT_TRUE(odd.overlay_options.log_scale);  // the default: "yes" is not a bool
   EXPECT_FALSE(warning.empty());
