@@ -1,6 +1,7 @@
 // The window's requests that reach the game session, run headless: a log opened (recent
 // files, the view back to its start, the what-if edits gone), a bad path changing nothing, the
-// sandbox and a saved scene, and kick off / drop ball reaching a live (loopback) server.
+// sandbox and a saved scene, and kick off / drop ball / a referee call reaching a live
+// (loopback) server.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -20,7 +21,7 @@ class RequestDispatch : public ::testing::Test {
  protected:
   void SetUp() override { session_.open_sample(); }
   void dispatch(const view::UiRequests& requests) {
-    RequestTargets targets{session_, view_, settings_, status_, shown_, connect_host_};
+    RequestTargets targets{session_, view_, settings_, status_, shown_, connect_host_, 5, &referee_};
     dispatch_requests(requests, targets);
   }
   void edit_something() {
@@ -37,6 +38,7 @@ class RequestDispatch : public ::testing::Test {
   view::FrameStatus status_;
   model::WorldState shown_ = testing::attack_scene();
   std::string connect_host_ = "127.0.0.1:6000";
+  RefereeWatch referee_;
 };
 
 TEST_F(RequestDispatch, OpeningALogStartsItFromTheTopWithoutTheOldEdits) {
@@ -84,7 +86,14 @@ TEST_F(RequestDispatch, TheSandboxOpensAndItsSceneIsSaved) {
   EXPECT_GT(fs::file_size(out), 0u);
 }
 
-TEST_F(RequestDispatch, ConnectThenKickOffAndDropBallReachTheServer) {
+TEST_F(RequestDispatch, ARefereeCallWithoutAServerSaysSo) {
+  view::UiRequests r;
+  r.referee_command = "(dispfoul 0 0 -1)";
+  dispatch(r);
+  EXPECT_EQ(status_.server_reply, "referee: not connected to a server");
+}
+
+TEST_F(RequestDispatch, ConnectThenKickOffDropBallAndARefereeCallReachTheServer) {
   const auto path = monitor::testing::fixture_path("game4_nocoach_commands_monitor_v5.bin.gz");
   if (!path) GTEST_SKIP() << "fixture game4_nocoach_commands_monitor_v5.bin.gz not found under FIELDLENS_FIXTURES_DIR";
   monitor::CaptureLoad load = monitor::load_capture(*path);
@@ -108,17 +117,20 @@ TEST_F(RequestDispatch, ConnectThenKickOffAndDropBallReachTheServer) {
   view::UiRequests r;
   r.kick_off = true;
   r.drop_ball = true;
+  r.referee_command = "(dispfoul 0 0 -1)";  // game4's free kick for the right side at the centre
   shown_.ball.position = {10, 5};
   dispatch(r);
+  EXPECT_EQ(status_.server_reply, "sent (dispfoul 0 0 -1)");
   ASSERT_TRUE(server.wait_for_received(
-      [&](const std::vector<monitor::testing::ReceivedCommand>& got) { return got.size() >= before + 2; },
+      [&](const std::vector<monitor::testing::ReceivedCommand>& got) { return got.size() >= before + 3; },
       std::chrono::seconds(20)));
   session_.disconnect();
   const auto received = server.received();
   std::vector<std::string> sent;
   for (std::size_t i = before; i < received.size(); ++i)
     if (received[i].text.rfind("(dispbye)", 0) != 0) sent.push_back(received[i].text);
-  EXPECT_EQ(sent, (std::vector<std::string>{std::string("(dispstart)") + '\0', std::string("(dispfoul 160 80 0)") + '\0'}));
+  EXPECT_EQ(sent, (std::vector<std::string>{std::string("(dispstart)") + '\0', std::string("(dispfoul 160 80 0)") + '\0',
+                                            std::string("(dispfoul 0 0 -1)") + '\0'}));
 }
 
 }  // namespace
