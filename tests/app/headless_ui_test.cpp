@@ -230,6 +230,23 @@ TEST_F(HeadlessUi, DraggingTheScrubberSeeks) {
   EXPECT_FALSE(view_.playing);
 }
 
+// Shift+click on the scrubber sets the loop (from the current show, then its nearer end)
+// without seeking.
+TEST_F(HeadlessUi, ShiftClickOnTheScrubberSetsTheLoop) {
+  const auto [x, y, w, h] = renderer_->renderer().scrubber_rect();
+  ASSERT_GT(w, 100.0f);
+  view_.current = 10;
+  renderer_->io().KeyShift = true;
+  click(x + 0.5 * w, y + h / 2);
+  const std::size_t mid = view::scrub_index(x + 0.5 * w, x, w, source_->size());
+  EXPECT_EQ(view_.loop, (view::LoopRange{10, mid}));
+  click(x + 0.3 * w, y + h / 2);  // nearer the first end than the last
+  const std::size_t third = view::scrub_index(x + 0.3 * w, x, w, source_->size());
+  renderer_->io().KeyShift = false;
+  EXPECT_EQ(view_.loop, (view::LoopRange{third, mid}));
+  EXPECT_EQ(view_.current, 10u);  // no seek
+}
+
 TEST_F(HeadlessUi, TheDecisionStripSitsUnderTheScrubberAndAClickSeeks) {
   EXPECT_EQ(renderer_->renderer().decision_strip_rect()[2], 0.0f);  // no series from the host: no strip
   const double field_height = renderer_->renderer().field_viewport().size.y();
