@@ -14,6 +14,8 @@ add_library(fieldlens_monitor STATIC
   rcg_reader.cpp
   rcg_writer.cpp
   log_summary.cpp
+  show_cycles.cpp
+  mapped_file.cpp
   fast_show.cpp
   log_block_decoder.cpp
   piece_crew.cpp

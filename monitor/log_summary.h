@@ -6,6 +6,7 @@
 #include <string>
 
 #include "model/team.h"
+#include "monitor/show_cycles.h"
 #include "monitor/timeline.h"
 
 namespace monitor {
@@ -18,8 +19,12 @@ struct LogSummary {
   int first_cycle = 0, last_cycle = 0;
   std::map<std::string, int> play_modes;  // name -> times the game entered it
   int left_goals = 0, right_goals = 0;    // goal_l / goal_r play modes
+  bool operator==(const LogSummary&) const = default;
 };
 
 LogSummary summarize(const Timeline& timeline);
+// The same from a timeline whose shows were counted, not stored (scan_rcg_file): the teams
+// and play modes from `timeline`, the shows from `shows`.
+LogSummary summarize(const Timeline& timeline, const ShowCycles& shows);
 
 }  // namespace monitor

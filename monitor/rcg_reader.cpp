@@ -18,6 +18,7 @@
 #include "monitor/gzip_whole.h"
 #include "monitor/binary_log_reader.h"
 #include "monitor/log_block_decoder.h"
+#include "monitor/mapped_file.h"
 #include "monitor/message_decoder.h"
 #include "monitor/piece_crew.h"
 
@@ -30,11 +31,13 @@ constexpr std::size_t kMinPartBytes = 64 << 10;
 // A load on one thread reports progress this often.
 constexpr std::size_t kProgressStep = 1 << 20;
 
-// Cuts the unpacked text into lines and applies each; stops at the first fault.
+// Cuts the unpacked text into lines and applies each; stops at the first fault. With
+// `cycles` (one thread only), a show line in the log's layout is counted there instead of
+// decoded, and every show the timeline takes is counted there too.
 class LineFeeder {
  public:
-  LineFeeder(Timeline& timeline, LoadResult& result, unsigned threads)
-      : timeline_(timeline), result_(result), threads_(std::max(1u, threads)) {}
+  LineFeeder(Timeline& timeline, LoadResult& result, unsigned threads, ShowCycles* cycles = nullptr)
+      : timeline_(timeline), result_(result), threads_(cycles ? 1u : std::max(1u, threads)), cycles_(cycles) {}
 
   // Feeds more text; false once a fault was recorded.
   bool feed(std::string_view bytes) {
@@ -101,6 +104,7 @@ class LineFeeder {
     if (failed()) return false;
     if (binary_) {
       if (!binary_->finish()) result_.error = binary_->error();
+      if (cycles_) *cycles_ = show_cycles(timeline_);
       return !failed();
     }
     if (!pending_.empty()) {
@@ -179,14 +183,31 @@ class LineFeeder {
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line_no_ == 1) return header(line, start);
     if (line.empty()) return true;
-    if (line.starts_with("(show ") && timeline_.append_show_line(line)) return true;
+    const std::size_t shows_before = cycles_ ? timeline_.size() : 0;
+    if (line.starts_with("(show ")) {
+      if (cycles_) {
+        if (const std::optional<int> cycle = log_show_cycle(line)) {
+          cycles_->add(*cycle);
+          return true;
+        }
+      }
+      if (timeline_.append_show_line(line)) {
+        count_new_show(shows_before);
+        return true;
+      }
+    }
     const DecodeOutcome out = apply_datagram(line, timeline_);
     if (out.kind == DecodeOutcome::Error) {
       fail(start, "line " + std::to_string(line_no_) + " (byte " + std::to_string(start) +
                       "): " + out.detail);
       return false;
     }
+    count_new_show(shows_before);
     return true;
+  }
+
+  void count_new_show(std::size_t shows_before) {
+    if (cycles_ && timeline_.size() > shows_before) cycles_->add(timeline_.key(timeline_.size() - 1).cycle);
   }
 
   bool header(std::string_view line, std::uint64_t start) {
@@ -208,6 +229,7 @@ class LineFeeder {
   Timeline& timeline_;
   LoadResult& result_;
   unsigned threads_;
+  ShowCycles* cycles_;
   std::unique_ptr<PieceCrew> crew_;  // the helper threads, started with the first big block
   std::function<void(std::uint64_t)> report_;
   std::unique_ptr<BinaryLogReader> binary_;  // set once the first bytes say binary (v1, ULG2, ULG3)
@@ -445,8 +467,8 @@ constexpr double kInflateShare = 0.35;
 // threads share it out once; progress is reported as the loading thread advances, mapped
 // from text bytes into `stored_total` with the first `stored_before` already done.
 void parse_whole_text(std::string_view text, std::uint64_t stored_before, std::uint64_t stored_total,
-                      LoadResult& result, unsigned threads, const Progress& progress) {
-  LineFeeder feeder(*result.timeline, result, threads);
+                      LoadResult& result, unsigned threads, const Progress& progress, ShowCycles* cycles) {
+  LineFeeder feeder(*result.timeline, result, threads, cycles);
   if (progress && !text.empty())
     feeder.on_progress([&](std::uint64_t done) {
       const double share = static_cast<double>(std::min<std::uint64_t>(done, text.size())) / text.size();
@@ -457,10 +479,9 @@ void parse_whole_text(std::string_view text, std::uint64_t stored_before, std::u
   result.text_bytes = feeder.offset();
 }
 
-}  // namespace
-
-LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline> timeline,
-                               const Progress& progress, unsigned threads) {
+// load_rcg_bytes_into, and with `cycles` scan_rcg_file's reading.
+LoadResult load_bytes(std::string_view bytes, std::shared_ptr<Timeline> timeline, const Progress& progress,
+                      unsigned threads, ShowCycles* cycles) {
   const auto t0 = std::chrono::steady_clock::now();
   LoadResult result;
   result.timeline = timeline ? std::move(timeline) : std::make_shared<Timeline>();
@@ -469,13 +490,13 @@ LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline>
     if (const std::optional<InflatedText> text = inflate_gzip_whole(bytes)) {
       const auto inflated = static_cast<std::uint64_t>(kInflateShare * static_cast<double>(bytes.size()));
       if (progress) progress(inflated, bytes.size());
-      parse_whole_text(text->view(), inflated, bytes.size(), result, threads_to_use(threads), progress);
+      parse_whole_text(text->view(), inflated, bytes.size(), result, threads_to_use(threads), progress, cycles);
       result.gzip = true;
       result.seconds = seconds_since(t0);
       return result;
     }
   } else {
-    parse_whole_text(bytes, 0, bytes.size(), result, threads_to_use(threads), progress);
+    parse_whole_text(bytes, 0, bytes.size(), result, threads_to_use(threads), progress, cycles);
     result.seconds = seconds_since(t0);
     return result;
   }
@@ -489,8 +510,16 @@ LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline>
     if (progress) progress(at, total);
     if (!ok) break;
   } while (at < bytes.size());
+  if (cycles) *cycles = show_cycles(*result.timeline);  // the fault path decodes every show
   result.seconds = seconds_since(t0);
   return result;
+}
+
+}  // namespace
+
+LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline> timeline,
+                               const Progress& progress, unsigned threads) {
+  return load_bytes(bytes, std::move(timeline), progress, threads, nullptr);
 }
 
 LoadResult load_rcg_bytes(std::string_view bytes, const Progress& progress, unsigned threads) {
@@ -547,6 +576,19 @@ LoadResult load_rcg_file(const std::string& path, const Progress& progress, unsi
   }
   std::fclose(f);
   result.seconds = seconds_since(t0);
+  return result;
+}
+
+LoadResult scan_rcg_file(const std::string& path, ShowCycles& cycles, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  cycles = {};
+  if (const std::optional<MappedFile> file = MappedFile::open(path)) {
+    LoadResult result = load_bytes(file->bytes(), nullptr, progress, 1, &cycles);
+    result.seconds = seconds_since(t0);
+    return result;
+  }
+  LoadResult result = load_rcg_file(path, progress);  // a pipe, an empty or unreadable file
+  cycles = show_cycles(*result.timeline);
   return result;
 }
 

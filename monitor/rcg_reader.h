@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "monitor/show_cycles.h"
 #include "monitor/timeline.h"
 
 namespace monitor {
@@ -41,5 +42,12 @@ LoadResult load_rcg_bytes(std::string_view bytes, const Progress& progress = {},
 // Appends into an existing timeline (e.g. one the GUI already shows).
 LoadResult load_rcg_bytes_into(std::string_view bytes, std::shared_ptr<Timeline> timeline,
                                const Progress& progress = {}, unsigned threads = 0);
+
+// `fieldlens info`'s reading: the lines as load_rcg_file reads them, and the same faults,
+// except that a show line in the log's own layout (log_show_cycle) is read for its cycle
+// only, into `cycles`, and not decoded: a fault inside its positions goes unseen. The
+// timeline gets the rest (params, play modes, teams, messages, any other show), and
+// `cycles` counts every show. The file is mapped, not copied, and read on one thread.
+LoadResult scan_rcg_file(const std::string& path, ShowCycles& cycles, const Progress& progress = {});
 
 }  // namespace monitor

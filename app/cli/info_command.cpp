@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "app/cli/cli_output.h"
@@ -45,7 +46,7 @@ nlohmann::json info_json(const monitor::LogSummary& s, const monitor::LoadResult
 }
 
 void print_info_text(std::ostream& out, const monitor::LogSummary& s, const monitor::LoadResult& r,
-                     const std::string& path) {
+                     const std::string& path, bool shows_decoded) {
   print(out, "log:        %s (ULG%d%s)\n", terminal_safe(path).c_str(), r.log_version, r.gzip ? ", gzip" : "");
   print(out, "teams:      %s vs %s\n", s.left_team.empty() ? "(none)" : terminal_safe(s.left_team).c_str(),
         s.right_team.empty() ? "(none)" : terminal_safe(s.right_team).c_str());
@@ -62,9 +63,13 @@ void print_info_text(std::ostream& out, const monitor::LogSummary& s, const moni
     sep = ", ";
   }
   const double s_or_tiny = std::max(r.seconds, 1e-9);
-  print(out, "\nloaded in:  %.3f s (%.1f MB of text, %.0f MB/s, %.0f shows/s; timeline %.1f MB)\n",
-        r.seconds, r.text_bytes / 1e6, r.text_bytes / 1e6 / s_or_tiny, s.shows / s_or_tiny,
-        r.timeline->memory_bytes() / 1e6);
+  print(out, "\nloaded in:  %.3f s (%.1f MB of text, %.0f MB/s, %.0f shows/s; ", r.seconds, r.text_bytes / 1e6,
+        r.text_bytes / 1e6 / s_or_tiny, s.shows / s_or_tiny);
+  if (shows_decoded) {
+    print(out, "timeline %.1f MB)\n", r.timeline->memory_bytes() / 1e6);
+  } else {
+    print(out, "shows counted, not decoded: --full decodes them)\n");
+  }
 }
 
 int run_info(const InfoOptions& o, std::ostream& out, std::ostream& err) {
@@ -79,19 +84,24 @@ int run_info(const InfoOptions& o, std::ostream& out, std::ostream& err) {
       print(err, "\rloading %s: %3d%%", terminal_safe(o.log_path).c_str(), percent);
     };
   }
-  const monitor::LoadResult r = monitor::load_rcg_file(o.log_path, progress);
+  monitor::ShowCycles cycles;
+  const monitor::LoadResult r =
+      o.full ? monitor::load_rcg_file(o.log_path, progress) : monitor::scan_rcg_file(o.log_path, cycles, progress);
+  if (o.full) cycles = monitor::show_cycles(*r.timeline);
   if (last_percent >= 0) print(err, "\r\033[K");
   if (r.error && r.error->line == 0 && r.timeline->empty() && r.log_version == 0) {
     print(err, "fieldlens info: %s\n", terminal_safe(r.error->message).c_str());
     return kExitFailure;
   }
   // A fault part-way: report what loaded before it, then the fault, and fail.
-  const monitor::LogSummary s = monitor::summarize(*r.timeline);
+  const monitor::LogSummary s = monitor::summarize(*r.timeline, cycles);
+  std::ostringstream buffer;  // written in one go, not a write() per field
   if (o.json) {
-    out << text::json_dump(info_json(s, r), 2) << "\n";
+    buffer << text::json_dump(info_json(s, r), 2) << "\n";
   } else {
-    print_info_text(out, s, r, o.log_path);
+    print_info_text(buffer, s, r, o.log_path, o.full);
   }
+  out << buffer.str();
   out.flush();
   if (r.error) {
     print(err, "fieldlens info: %s: %s (what loaded before it is shown above)\n",
@@ -107,6 +117,9 @@ void add_info_command(CLI::App& root, CommandRunner& run) {
       "info", "Summarise a game log (.rcg / .rcg.gz): teams, score, shows, play modes, goals");
   cmd->add_option("log", options->log_path, "Game log, text ULG4/5/6, plain or gzip")->required();
   cmd->add_flag("--json", options->json, "Print the summary as JSON");
+  cmd->add_flag("--full", options->full,
+                "Decode every show into the timeline, as the window does, and report its memory "
+                "(without it the shows are counted by their cycles)");
   cmd->callback([&run, options] {
     run = [options] {
       options->progress = ::isatty(STDERR_FILENO) != 0;

@@ -158,4 +158,37 @@ TEST_F(CommandFuzz, DamagedLogsGiveJsonOrAClearErrorInEveryCommand) {
   RecordProperty("rendered", rendered);
 }
 
+// `info` counts the shows by their cycles; `info --full` decodes them: on the real logs,
+// and on copies cut short, they print the same summary (the text's last line aside, which
+// gives the time and, with --full, the timeline's memory) and the same fault.
+TEST_F(CommandFuzz, InfoPrintsWhatItsFullDecodePrints) {
+  std::mt19937_64 rng(14);
+  for (const Source& source : sources_) {
+    for (int k = 0; k < 4; ++k) {
+      const std::string log = (dir_ / (source.name + "_info.rcg")).string();
+      const std::size_t keep = k == 0 ? source.text.size() : source.text.size() / 2 + rng() % (source.text.size() / 2);
+      std::ofstream(log, std::ios::binary | std::ios::trunc) << source.text.substr(0, keep);
+      const std::string what = source.name + " cut at " + std::to_string(keep);
+      for (const bool as_json : {true, false}) {
+        fieldlens::cli::InfoOptions counted{log, as_json}, decoded{log, as_json};
+        decoded.full = true;
+        Output a = run_command(counted, fieldlens::cli::run_info);
+        Output b = run_command(decoded, fieldlens::cli::run_info);
+        EXPECT_EQ(a.code, b.code) << what;
+        EXPECT_EQ(a.err, b.err) << what;
+        if (as_json) {
+          json ja = json::parse(a.out), jb = json::parse(b.out);
+          ja.erase("load_seconds");
+          jb.erase("load_seconds");
+          EXPECT_EQ(ja, jb) << what;
+        } else {
+          a.out.erase(a.out.find("\nloaded in:"));
+          b.out.erase(b.out.find("\nloaded in:"));
+          EXPECT_EQ(a.out, b.out) << what;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
