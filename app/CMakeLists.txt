@@ -51,6 +51,7 @@ add_library(fieldlens_view STATIC
   view/decision_strip.cpp
   view/what_if_apply.cpp
   view/shortcuts.cpp
+  view/menu_hints.cpp
   view/file_browser.cpp
   view/formations.cpp
   view/decision_strip_owner.cpp

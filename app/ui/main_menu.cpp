@@ -10,6 +10,7 @@
 
 #include "app/ui/panels.h"
 #include "app/view/file_browser.h"
+#include "app/view/menu_hints.h"
 #include "app/view/shortcuts.h"
 #include "app/view/playback.h"
 #include "text/safe_text.h"
@@ -43,6 +44,9 @@ void path_dialog(const char* title, const char* prompt, const char* action, bool
 }
 
 const char* const kFormationNames[] = {"4-4-2", "4-3-3"};  // assets/formations
+
+// A menu item's key hint, from the shortcut table (app/view/menu_hints.h).
+std::string hint(view::MenuCommand command, int arg = 0) { return view::menu_key_hint(command, arg); }
 
 // Shown safe (names are bytes), each a row of its own; a click on a folder goes in, on a
 // file puts its real path in the field (a double click opens it).
@@ -150,7 +154,7 @@ void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStat
 // File: logs, the games of this run, scenes, the screenshot, recording, quit.
 void file_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests) {
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open log...", "Ctrl+O")) view.show_open_dialog = true;
+    if (ImGui::MenuItem("Open log...", hint(view::MenuCommand::OpenLog).c_str())) view.show_open_dialog = true;
     if (ImGui::BeginMenu("Recent", !status.recent_files.empty())) {
       for (std::size_t i = 0; i < status.recent_files.size(); ++i) {
         // Paths are bytes: shown safe, opened as they are; the index keeps two look-alikes apart.
@@ -185,7 +189,7 @@ void file_menu(view::ViewState& view, const view::FrameStatus& status, view::UiR
     if (ImGui::MenuItem("Open scene...")) view.show_open_scene_dialog = true;
     if (ImGui::MenuItem("Save scene...")) view.show_save_scene_dialog = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Save screenshot (PNG)", "Ctrl+S"))
+    if (ImGui::MenuItem("Save screenshot (PNG)", hint(view::MenuCommand::SaveScreenshot).c_str()))
       requests.save_screenshot = std::string(view::kScreenshotFile);
     if (ImGui::MenuItem("Record live game", nullptr, status.recording, status.live)) requests.toggle_record = true;
     ImGui::Separator();
@@ -198,15 +202,15 @@ void file_menu(view::ViewState& view, const view::FrameStatus& status, view::UiR
 void what_if_menu(view::ViewState& view) {
   if (ImGui::BeginMenu("What-if")) {
     view::WhatIfEditor& edit = view.what_if;
-    if (ImGui::MenuItem("Undo edit", "Ctrl+Z", false, edit.history().can_undo())) edit.undo();
-    if (ImGui::MenuItem("Redo edit", "Ctrl+Y", false, edit.history().can_redo())) edit.redo();
+    if (ImGui::MenuItem("Undo edit", hint(view::MenuCommand::UndoEdit).c_str(), false, edit.history().can_undo())) edit.undo();
+    if (ImGui::MenuItem("Redo edit", hint(view::MenuCommand::RedoEdit).c_str(), false, edit.history().can_redo())) edit.redo();
     const bool selected_edited =
         view.selected && edit.layer().is_edited(model::ObjectRef::of(*view.selected));
-    if (ImGui::MenuItem("Reset selected player", "Shift+Esc", false, selected_edited))
+    if (ImGui::MenuItem("Reset selected player", hint(view::MenuCommand::ResetSelected).c_str(), false, selected_edited))
       edit.reset(model::ObjectRef::of(*view.selected));
     if (ImGui::MenuItem("Reset ball", nullptr, false, edit.layer().is_edited(model::ObjectRef::ball())))
       edit.reset(model::ObjectRef::ball());
-    if (ImGui::MenuItem("Reset all edits", "Esc", false, !edit.empty())) edit.reset_all();
+    if (ImGui::MenuItem("Reset all edits", hint(view::MenuCommand::ResetAllEdits).c_str(), false, !edit.empty())) edit.reset_all();
     ImGui::EndMenu();
   }
 }
@@ -220,22 +224,21 @@ void view_menu(view::ViewState& view) {
       std::string label(view::kOverlayNames[i]);
       if (!implemented) label += " (not yet)";
       bool on = view.overlays[overlay];
-      char key[8];
-      std::snprintf(key, sizeof key, "F%zu", 2 + i);
-      if (ImGui::MenuItem(label.c_str(), key, &on, implemented)) view.overlays.set(overlay, on);
+      const std::string key = hint(view::MenuCommand::Overlay, static_cast<int>(i));
+      if (ImGui::MenuItem(label.c_str(), key.c_str(), &on, implemented)) view.overlays.set(overlay, on);
     }
     ImGui::Separator();
-    ImGui::MenuItem("Stamina bars", "S", &view.show_stamina);
-    ImGui::MenuItem("View cones", "V", &view.show_view_cones);
-    ImGui::MenuItem("Offside lines", "O", &view.show_offside_lines);
-    ImGui::MenuItem("Side panel", "F9", &view.show_side_panel);
+    ImGui::MenuItem("Stamina bars", hint(view::MenuCommand::StaminaBars).c_str(), &view.show_stamina);
+    ImGui::MenuItem("View cones", hint(view::MenuCommand::ViewCones).c_str(), &view.show_view_cones);
+    ImGui::MenuItem("Offside lines", hint(view::MenuCommand::OffsideLines).c_str(), &view.show_offside_lines);
+    ImGui::MenuItem("Side panel", hint(view::MenuCommand::SidePanel).c_str(), &view.show_side_panel);
     ImGui::MenuItem("Inspector", nullptr, &view.show_inspector);
     ImGui::MenuItem("Decision strip", nullptr, &view.show_decision_strip);
-    ImGui::MenuItem("Player types", "Ctrl+H", &view.show_player_types);
+    ImGui::MenuItem("Player types", hint(view::MenuCommand::PlayerTypes).c_str(), &view.show_player_types);
     ImGui::MenuItem("Model parameters", nullptr, &view.show_model_panel);
     ImGui::Separator();
-    if (ImGui::MenuItem("Fit pitch", "I")) view.camera = view::fit(view.camera);
-    if (ImGui::MenuItem("Swap sides", "Ctrl+R", view.camera.swapped)) view.camera = view::swap_sides(view.camera);
+    if (ImGui::MenuItem("Fit pitch", hint(view::MenuCommand::FitPitch).c_str())) view.camera = view::fit(view.camera);
+    if (ImGui::MenuItem("Swap sides", hint(view::MenuCommand::SwapSides).c_str(), view.camera.swapped)) view.camera = view::swap_sides(view.camera);
     float d_unit = static_cast<float>(view.params.d_unit);
     ImGui::SetNextItemWidth(120);
     if (ImGui::SliderFloat("d unit (m)", &d_unit, 0.1f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
@@ -251,7 +254,7 @@ void server_menu(const view::ViewState& view, const view::FrameStatus& status, v
     if (ImGui::MenuItem("Connect to 127.0.0.1:6000", nullptr, false, !status.live)) requests.connect = true;
     if (ImGui::MenuItem("Disconnect", nullptr, false, status.live)) requests.disconnect = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Kick off", "Ctrl+K", false, status.live)) requests.kick_off = true;
+    if (ImGui::MenuItem("Kick off", hint(view::MenuCommand::KickOff).c_str(), false, status.live)) requests.kick_off = true;
     if (ImGui::MenuItem("Drop ball", nullptr, false, status.live)) requests.drop_ball = true;
     ImGui::Separator();
     // Only on request: players by (dispplayer ..), the ball by (move (ball) ..) or a drop ball.
@@ -287,7 +290,7 @@ float main_menu(view::ViewState& view, const view::FrameStatus& status, view::Ui
     view_menu(view);
     server_menu(view, status, requests);
     if (ImGui::BeginMenu("Help")) {
-      ImGui::MenuItem("Shortcuts", "F1", &view.show_help);
+      ImGui::MenuItem("Shortcuts", hint(view::MenuCommand::Help).c_str(), &view.show_help);
       ImGui::EndMenu();
     }
     menu_bar_notes(status, requests);

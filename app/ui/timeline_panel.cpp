@@ -10,6 +10,7 @@
 #include "app/render/field_layers.h"
 #include "app/ui/panels.h"
 #include "app/view/decision_strip.h"
+#include "app/view/menu_hints.h"
 #include "app/view/playback.h"
 #include "text/safe_text.h"
 
@@ -128,7 +129,8 @@ ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& sourc
     if (status.live) {
       ImGui::SameLine();
       const bool at_live = view.follow_live;
-      if (ImGui::Button(at_live ? "LIVE" : "go live (Ctrl+L)")) {
+      const std::string go_live = "go live (" + view::menu_key_hint(view::MenuCommand::BackToLive) + ")";
+      if (ImGui::Button(at_live ? "LIVE" : go_live.c_str())) {
         view.follow_live = true;
         if (size) view.current = size - 1;
       }

@@ -170,4 +170,38 @@ std::string markdown_key_table() {
   return out;
 }
 
+const KeyBinding* binding_for_command(MenuCommand command, int arg) {
+  struct Does {
+    void (*action)(Context&, int);
+    int arg;
+  };
+  const auto does = [arg](MenuCommand c) -> Does {
+    switch (c) {
+      case MenuCommand::OpenLog: return {open_log, 0};
+      case MenuCommand::SaveScreenshot: return {save_screenshot, 0};
+      case MenuCommand::Overlay: return {overlay, arg};
+      case MenuCommand::StaminaBars: return {toggle, kStamina};
+      case MenuCommand::ViewCones: return {toggle, kViewCones};
+      case MenuCommand::OffsideLines: return {toggle, kOffside};
+      case MenuCommand::SidePanel: return {toggle, kSidePanel};
+      case MenuCommand::PlayerTypes: return {toggle, kPlayerTypes};
+      case MenuCommand::FitPitch: return {fit_pitch, 0};
+      case MenuCommand::SwapSides: return {swap, 0};
+      case MenuCommand::UndoEdit: return {undo, 0};
+      case MenuCommand::RedoEdit: return {redo, 0};
+      case MenuCommand::ResetSelected: return {reset_selected, 0};
+      case MenuCommand::ResetAllEdits: return {reset_all_edits, 0};
+      case MenuCommand::KickOff: return {kick_off, 0};
+      case MenuCommand::BackToLive: return {back_to_live, 0};
+      case MenuCommand::Help: return {toggle, kHelp};
+    }
+    return {nullptr, 0};
+  };
+  const Does want = does(command);
+  for (const Shortcut& s : shortcuts())
+    for (const KeyBinding& b : s.bindings)
+      if (b.action == want.action && b.arg == want.arg) return &b;
+  return nullptr;
+}
+
 }  // namespace fieldlens::view

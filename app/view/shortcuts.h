@@ -58,4 +58,13 @@ const KeyBinding* binding_for(int key, bool ctrl, bool shift);
 // README's key table: the header, the separator and one "| keys | help |" line per row.
 std::string markdown_key_table();
 
+// What a menu item does that a key does too: the item's key hint is that key's binding
+// (app/view/menu_hints.h), so the menus and the table cannot drift apart.
+enum class MenuCommand {
+  OpenLog, SaveScreenshot, Overlay /* arg: the overlay's index */, StaminaBars, ViewCones, OffsideLines,
+  SidePanel, PlayerTypes, FitPitch, SwapSides, UndoEdit, RedoEdit, ResetSelected, ResetAllEdits, KickOff, BackToLive, Help
+};
+// The binding that does `command` (the first in the table's order), nullptr if no key does.
+const KeyBinding* binding_for_command(MenuCommand command, int arg = 0);
+
 }  // namespace fieldlens::view
