@@ -53,6 +53,7 @@ add_library(fieldlens_view STATIC
   view/shortcuts.cpp
   view/menu_hints.cpp
   view/file_browser.cpp
+  view/save_dialog.cpp
   view/formations.cpp
   view/decision_strip_owner.cpp
 )
@@ -89,6 +90,7 @@ target_link_libraries(fieldlens_render PUBLIC fieldlens_view fieldlens_embedded 
 # ---- the panels ----
 add_library(fieldlens_ui STATIC
   ui/main_menu.cpp
+  ui/save_scene_dialog.cpp
   ui/timeline_panel.cpp
   ui/inspector_panel.cpp
   ui/player_types_panel.cpp

@@ -18,31 +18,6 @@
 namespace fieldlens::ui {
 namespace {
 
-// A path input like the open-log dialog: Enter or `action` puts the path into `result`.
-void path_dialog(const char* title, const char* prompt, const char* action, bool& open, std::string& path,
-                 std::optional<std::string>& result) {
-  if (!open) return;
-  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x / 2, 120), ImGuiCond_Appearing, ImVec2(0.5f, 0));
-  if (ImGui::Begin(title, &open, ImGuiWindowFlags_NoCollapse)) {
-    char buffer[1024];
-    path.copy(buffer, sizeof buffer - 1);
-    buffer[std::min(path.size(), sizeof buffer - 1)] = '\0';
-    ImGui::TextUnformatted(prompt);
-    ImGui::SetNextItemWidth(-1);
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter = ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
-    path = buffer;
-    if ((enter || ImGui::Button(action)) && !path.empty()) {
-      result = path;
-      open = false;
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) open = false;
-  }
-  ImGui::End();
-}
-
 const char* const kFormationNames[] = {"4-4-2", "4-3-3"};  // assets/formations
 
 // A menu item's key hint, from the shortcut table (app/view/menu_hints.h).
@@ -301,8 +276,7 @@ float main_menu(view::ViewState& view, const view::FrameStatus& status, view::Ui
                 status, open_path_buffer, browsers.logs, requests.open_path);
   browse_dialog({"Open what-if scene", "Path of a scene .json:", view::FileFilter::Scenes}, view.show_open_scene_dialog,
                 status, scene_path_buffer, browsers.scenes, requests.open_scene);
-  path_dialog("Save what-if scene", "Save the shown world, its edits, d unit, formations and selection to:", "Save",
-              view.show_save_scene_dialog, scene_path_buffer, requests.save_scene);
+  save_scene_dialog(view.show_save_scene_dialog, browsers.scene_save, requests.save_scene);
   return height;
 }
 

@@ -8,6 +8,7 @@
 #include "app/view/field_transform.h"
 #include "app/view/file_browser.h"
 #include "app/view/frame_status.h"
+#include "app/view/save_dialog.h"
 #include "app/view/show_source.h"
 #include "app/view/view_state.h"
 #include "model/player_type.h"
@@ -20,7 +21,16 @@ namespace fieldlens::ui {
 // over the typed path; their folders and listings live here between frames.
 struct OpenBrowsers {
   view::BrowserState logs, scenes;
+  view::SaveDialogState scene_save = [] {  // File > Save scene (save_scene_dialog.cpp)
+    view::SaveDialogState s;
+    s.name = "fieldlens-scene.json";
+    return s;
+  }();
 };
+// File > Save scene: the file browser in its save mode (app/view/save_dialog.h): the folders,
+// the .json files, a name field, and a question before a file is written over. A chosen
+// path goes into `result`.
+void save_scene_dialog(bool& open, view::SaveDialogState& state, std::optional<std::string>& result);
 float main_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests,
                 std::string& open_path_buffer, std::string& scene_path_buffer, OpenBrowsers& browsers);
 // The timeline strip at the bottom: play/pause, speed, scrubber with goal and play-mode

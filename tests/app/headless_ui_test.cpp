@@ -2,7 +2,11 @@
 // press keys, drag the scrubber; checks the resulting view state.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "imgui.h"
 
@@ -211,6 +215,40 @@ TEST_F(HeadlessUi, KeysStepJumpAndSelect) {
     std::string error;
     headless::write_png(std::getenv("FIELDLENS_UI_TEST_PNG"), renderer_->read_pixels(), error);
   }
+}
+
+// File > Save scene in the window: Enter saves the name field's file in the folder shown;
+// when that file exists, Enter asks first and saves nothing.
+TEST_F(HeadlessUi, SaveSceneSavesTheNamedFileAndAsksBeforeWritingOverIt) {
+  const std::filesystem::path before = std::filesystem::current_path();
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("fieldlens_save_ui_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::filesystem::current_path(dir);  // the dialog opens in the working folder
+  const auto enter = [&] {
+    renderer_->io().KeysDown[view::keys::kEnter] = true;
+    view::UiRequests r = renderer_->frame(view_, *source_, status_);
+    renderer_->io().KeysDown[view::keys::kEnter] = false;
+    idle();
+    return r.save_scene;
+  };
+  view_.show_save_scene_dialog = true;
+  idle(3);
+  EXPECT_EQ(enter(), (dir / "fieldlens-scene.json").string());
+  EXPECT_FALSE(view_.show_save_scene_dialog);
+
+  std::ofstream(dir / "fieldlens-scene.json") << "{}";
+  view_.show_save_scene_dialog = true;
+  idle(3);
+  EXPECT_EQ(enter(), std::nullopt);
+  EXPECT_TRUE(view_.show_save_scene_dialog);  // asking "write over it?"
+  if (std::getenv("FIELDLENS_UI_TEST_PNG")) {
+    std::string error;
+    headless::write_png(std::string(std::getenv("FIELDLENS_UI_TEST_PNG")) + ".save.png", renderer_->read_pixels(),
+                        error);
+  }
+  std::filesystem::current_path(before);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_F(HeadlessUi, DraggingTheScrubberSeeks) {
