@@ -51,7 +51,9 @@ add_library(fieldlens_view STATIC
   view/decision_strip.cpp
   view/what_if_apply.cpp
   view/shortcuts.cpp
+  view/menu_hints.cpp
   view/file_browser.cpp
+  view/save_dialog.cpp
   view/formations.cpp
   view/decision_strip_owner.cpp
   view/measure_tool.cpp
@@ -91,6 +93,7 @@ target_link_libraries(fieldlens_render PUBLIC fieldlens_view fieldlens_embedded 
 # ---- the panels ----
 add_library(fieldlens_ui STATIC
   ui/main_menu.cpp
+  ui/save_scene_dialog.cpp
   ui/timeline_panel.cpp
   ui/inspector_panel.cpp
   ui/player_types_panel.cpp

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/view/keys.h"
+#include "app/view/menu_hints.h"
 #include "app/view/shortcuts.h"
 #include "scene.h"
 
@@ -212,9 +213,9 @@ TEST_F(ShortcutActions, SpaceAtTheLiveEdgeFreezesAndSpaceOrEndGoesBackToLive) {
 TEST_F(ShortcutActions, TTogglesTheTrailsAndTheModelOverlaysKeepF2ToF7) {
   ASSERT_TRUE(press(keys::letter('T')));
   EXPECT_TRUE(view_.overlays[Overlay::Trails]);
-  EXPECT_EQ(overlay_key(Overlay::Trails), "T");
-  EXPECT_EQ(overlay_key(Overlay::Heatmap), "F2");
-  EXPECT_EQ(overlay_key(Overlay::Trust), "F7");
+  EXPECT_EQ(menu_key_hint(MenuCommand::Overlay, static_cast<int>(Overlay::Trails)), "T");
+  EXPECT_EQ(menu_key_hint(MenuCommand::Overlay, static_cast<int>(Overlay::Heatmap)), "F2");
+  EXPECT_EQ(menu_key_hint(MenuCommand::Overlay, static_cast<int>(Overlay::Trust)), "F7");
   ASSERT_TRUE(press(keys::function_key(7)));
   EXPECT_TRUE(view_.overlays[Overlay::Trust]);
   EXPECT_FALSE(press(keys::function_key(8)));
