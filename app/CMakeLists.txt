@@ -1,5 +1,6 @@
 # The fieldlens executable (GUI, headless renderer, CLI) and the app libraries under it:
 #   fieldlens_embedded  shaders/, assets/sample/, assets/formations/, assets/xg/ compiled in
+#   fieldlens_analysis  the shots of logs and their calibration (`analyse`, the Analysis panel)
 #   fieldlens_view      view state, field<->screen transforms, playback, picking (no GL)
 #   fieldlens_render    the field (layers, heatmap GPU pass, caches, partial redraw), EGL context;
 #                       no ImGui window and nothing of app/ui
@@ -37,6 +38,12 @@ add_library(fieldlens_embedded STATIC embed/embedded_files.cpp
             ${FIELDLENS_EMBED_xg_models})
 target_include_directories(fieldlens_embedded PUBLIC ${PROJECT_SOURCE_DIR})
 
+# ---- the shots of game logs and their summary: `fieldlens analyse` and the Analysis panel ----
+add_library(fieldlens_analysis STATIC analysis/shot_rows.cpp analysis/log_analysis.cpp)
+target_include_directories(fieldlens_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fieldlens_analysis PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded
+                      PRIVATE fieldlens_warnings)
+
 # ---- view logic, no GL ----
 add_library(fieldlens_view STATIC
   view/field_transform.cpp
@@ -56,7 +63,7 @@ add_library(fieldlens_view STATIC
   view/decision_strip_owner.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded PRIVATE fieldlens_warnings)
+target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded fieldlens_analysis PRIVATE fieldlens_warnings)
 
 # ---- the field: GL + ImGui draw lists, used by the frame and the headless context ----
 add_library(fieldlens_render STATIC
@@ -144,7 +151,6 @@ set(FIELDLENS_CLI_LIBRARY_SOURCES
   cli/cli_output.cpp
   cli/info_command.cpp
   cli/analyse_command.cpp
-  cli/analyse_rows.cpp
   cli/decide_command.cpp
   cli/decision_json.cpp
   cli/eval_command.cpp

@@ -1,27 +1,20 @@
-// `fieldlens analyse`: shots of many logs on a thread pool, the calibration, JSON / CSV / text.
+// `fieldlens analyse`: the options, the progress bar and the output (JSON / CSV / text) around
+// app/analysis/log_analysis.h, which the window's Analysis panel shares.
 #include "app/cli/analyse_command.h"
 
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
-#include "app/embed/embedded_files.h"
-#include "monitor/log_summary.h"
-#include "monitor/rcg_reader.h"
-#include "monitor/shot_reading.h"
 #include "text/safe_json.h"
 #include "text/safe_text.h"
 
@@ -31,30 +24,12 @@ using text::terminal_safe;
 
 namespace {
 
-bool is_log_name(const std::string& name) {
-  const auto ends = [&](std::string_view s) { return name.size() >= s.size() && name.ends_with(s); };
-  return ends(".rcg") || ends(".rcg.gz");
-}
-
-// The logs named, folders searched (recursively), sorted; a path that is neither is an error.
+// The logs named, folders searched; each input that is neither printed as an error.
 std::vector<std::string> list_logs(const std::vector<std::string>& inputs, std::ostream& err, bool& failed) {
-  std::vector<std::string> files;
-  for (const std::string& in : inputs) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(in, ec)) {
-      for (auto it = std::filesystem::recursive_directory_iterator(in, ec);
-           !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
-        if (it->is_regular_file(ec) && is_log_name(it->path().filename().string())) files.push_back(it->path().string());
-      if (ec) print(err, "fieldlens analyse: %s: %s\n", terminal_safe(in).c_str(), terminal_safe(ec.message()).c_str()), failed = true;
-    } else if (std::filesystem::exists(in, ec)) {
-      files.push_back(in);
-    } else {
-      print(err, "fieldlens analyse: %s: no such file or folder\n", terminal_safe(in).c_str());
-      failed = true;
-    }
-  }
-  std::sort(files.begin(), files.end());
-  files.erase(std::unique(files.begin(), files.end()), files.end());
+  std::vector<std::string> errors;
+  std::vector<std::string> files = analysis::list_logs(inputs, errors);
+  for (const std::string& e : errors) print(err, "fieldlens analyse: %s\n", terminal_safe(e).c_str());
+  failed = failed || !errors.empty();
   return files;
 }
 
@@ -72,32 +47,7 @@ bool parse_shard(const std::string& text, unsigned& k, unsigned& n) {
   }
 }
 
-struct GameResult {
-  GameRow game;
-  std::vector<ShotRow> rows;
-  std::string error;  // the log's fault, "" when it loaded whole
-  bool analysed = false;
-};
-
-GameResult analyse_log(const std::string& path, const model::ModelParams& params, const model::XgModel* xg,
-                       unsigned load_threads) {
-  GameResult r;
-  r.game.file = path;
-  const monitor::LoadResult loaded = monitor::load_rcg_file(path, {}, load_threads);
-  if (loaded.error) r.error = loaded.error->message;
-  if (loaded.timeline->empty()) return r;
-  r.analysed = true;
-  const monitor::LogSummary summary = monitor::summarize(*loaded.timeline);
-  r.game.left_team = summary.left_team, r.game.right_team = summary.right_team;
-  r.game.left_score = summary.left_score, r.game.right_score = summary.right_score;
-  r.game.known_teams = true;
-  for (const model::Shot& s : monitor::read_shots(*loaded.timeline, params).shots) {
-    r.rows.push_back(shot_row(s, path, params.d_unit, xg));
-    ++r.game.shots;
-    r.game.goals += r.rows.back().goal ? 1 : 0;
-  }
-  return r;
-}
+using analysis::GameResult;
 
 class ProgressBar {
  public:
@@ -132,32 +82,13 @@ std::vector<GameResult> analyse_logs(const std::vector<std::string>& files, cons
                                      const model::XgModel* xg, std::ostream& err) {
   model::ModelParams params;
   params.d_unit = o.d_unit;
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned jobs = std::clamp<unsigned>(o.jobs ? o.jobs : cores, 1, std::max<std::size_t>(files.size(), 1));
-  // Files in parallel first; a lone file (or fewer files than cores) parses on the rest.
-  const unsigned load_threads = std::max(1u, cores / jobs);
-  std::vector<GameResult> results(files.size());
   ProgressBar bar(err, o.progress, files.size());
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < files.size();) {
-      try {
-        results[i] = analyse_log(files[i], params, xg, load_threads);
-      } catch (const std::exception& e) {
-        results[i] = GameResult{};
-        results[i].game.file = files[i];
-        results[i].error = e.what();
-      }
-      if (!results[i].error.empty())
-        bar.say("fieldlens analyse: " + terminal_safe(files[i]) + ": " + terminal_safe(results[i].error) +
-                (results[i].analysed ? " (the shows before it were analysed)" : " (skipped)"));
-      bar.done_one(results[i].rows.size());
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < jobs; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  std::vector<GameResult> results = analysis::analyse_logs(files, params, xg, o.jobs, [&](const GameResult& r) {
+    if (!r.error.empty())
+      bar.say("fieldlens analyse: " + terminal_safe(r.game.file) + ": " + terminal_safe(r.error) +
+              (r.analysed ? " (the shows before it were analysed)" : " (skipped)"));
+    bar.done_one(r.rows.size());
+  });
   bar.finish();
   return results;
 }
@@ -195,23 +126,6 @@ void print_text(std::ostream& out, const std::vector<GameRow>& games, const mode
 }
 
 }  // namespace
-
-std::optional<model::XgModel> bundled_xg_model() {
-  const auto text = embedded::find(embedded::xg_models(), "default.json");
-  if (!text) return std::nullopt;
-  return model::parse_xg_model(*text);
-}
-
-model::Calibration summarise(const std::vector<ShotRow>& rows) {
-  std::map<std::string, int> game_ids;
-  for (const ShotRow& r : rows) game_ids.emplace(r.file, 0);
-  int id = 0;
-  for (auto& [file, n] : game_ids) n = id++;
-  std::vector<model::ShotSample> samples;
-  samples.reserve(rows.size());
-  for (const ShotRow& r : rows) samples.push_back(shot_sample(r, game_ids[r.file]));
-  return model::calibrate(samples);
-}
 
 nlohmann::json summary_json(const model::Calibration& c) {
   nlohmann::json j;

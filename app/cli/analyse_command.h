@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/analyse_rows.h"
+#include "app/analysis/log_analysis.h"
 #include "model/calibration.h"
 #include "model/xg_model.h"
 
@@ -26,22 +26,20 @@ struct AnalyseOptions {
   bool progress = false;              // a progress bar on `err` (the CLI: when stderr is a tty)
 };
 
-struct GameRow {
-  std::string file;
-  std::string left_team, right_team;
-  int left_score = 0, right_score = 0;
-  bool known_teams = false;  // false for games read back from CSV
-  int shots = 0, goals = 0;
-};
+// The pieces the window shares (app/analysis/log_analysis.h).
+using analysis::GameRow;
+using analysis::ShotRow;
+using analysis::bundled_xg_model;
+using analysis::summarise;
+using analysis::kCsvHeader;
+using analysis::parse_csv;
+using analysis::shot_row;
+using analysis::sort_rows;
+using analysis::write_csv;
 
-// The summary of `rows` (sorted with sort_rows; each distinct file is one game).
-model::Calibration summarise(const std::vector<ShotRow>& rows);
 nlohmann::json summary_json(const model::Calibration& c);
 nlohmann::json analyse_json(const std::vector<GameRow>& games, const std::vector<ShotRow>& rows,
                             const model::Calibration& summary, double d_unit);
-
-// The bundled xG model (assets/xg/default.json), if this build has one.
-std::optional<model::XgModel> bundled_xg_model();
 
 // Output on `out`, progress and per-log faults on `err`; the exit code (commands.h): 1 when
 // any log or CSV failed (the others are still analysed and reported).

@@ -13,7 +13,7 @@
 #include "model/shots.h"
 #include "model/xg_model.h"
 
-namespace fieldlens::cli {
+namespace fieldlens::analysis {
 
 struct ShotRow {
   std::string file;
@@ -44,4 +44,4 @@ void write_csv(std::ostream& out, const std::vector<ShotRow>& rows);  // header 
 // which line and why.
 std::optional<std::vector<ShotRow>> parse_csv(std::string_view text, std::string* error);
 
-}  // namespace fieldlens::cli
+}  // namespace fieldlens::analysis

@@ -1,11 +1,11 @@
-#include "app/cli/analyse_rows.h"
+#include "app/analysis/shot_rows.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <ostream>
 
-namespace fieldlens::cli {
+namespace fieldlens::analysis {
 
 const char* const kCsvHeader =
     "file,cycle,side,unum,x,y,d,alpha,xi,f,fmax,s,xg,outcome,goal,"
@@ -177,4 +177,4 @@ std::optional<std::vector<ShotRow>> parse_csv(std::string_view text, std::string
   return rows;
 }
 
-}  // namespace fieldlens::cli
+}  // namespace fieldlens::analysis
