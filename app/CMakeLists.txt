@@ -61,6 +61,7 @@ add_library(fieldlens_view STATIC
   view/file_browser.cpp
   view/formations.cpp
   view/decision_strip_owner.cpp
+  view/shot_analysis.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded fieldlens_analysis PRIVATE fieldlens_warnings)

@@ -87,6 +87,7 @@ ShotRow shot_row(const model::Shot& shot, const std::string& file, double d_unit
   r.goalie_shooter_m = shot.goalie.to_shooter;
   r.open_angle = shot.goalie.open_angle;
   r.d_unit = d_unit;
+  r.show = shot.kick.show_index;
   if (xg) r.xg = model::xg_probability(*xg, shot_sample(r, 0));
   return r;
 }

@@ -29,6 +29,9 @@ struct ShotRow {
   // The rest of the calibration's inputs.
   double goal_line_m = 0, distance_m = 0, goalie_line_m = 0, goalie_shooter_m = 0, open_angle = 0;
   double d_unit = 1;
+  // Where the kick is in its log's timeline (the window jumps there); not in the CSV or the
+  // JSON: 0 in rows read back from CSV.
+  std::size_t show = 0;
 };
 
 ShotRow shot_row(const model::Shot& shot, const std::string& file, double d_unit, const model::XgModel* xg);

@@ -119,9 +119,11 @@ target_compile_definitions(app_cli_safe_output_tests PRIVATE FIELDLENS_FIXTURES_
                            FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>" FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(app_cli_safe_output_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
 
-# `fieldlens analyse` in-process over the corpus: JSON, CSV and shards agree.
-add_executable(app_analyse_tests analyse_command_test.cpp)
+# `fieldlens analyse` in-process over the corpus: JSON, CSV and shards agree; the Analysis
+# panel's holder finds what it finds.
+add_executable(app_analyse_tests analyse_command_test.cpp shot_analysis_test.cpp)
 target_link_libraries(app_analyse_tests PRIVATE fieldlens_cli GTest::gtest_main fieldlens_warnings)
+target_include_directories(app_analyse_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(app_analyse_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
                            FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(app_analyse_tests DISCOVERY_MODE PRE_TEST)
