@@ -62,6 +62,8 @@ add_library(fieldlens_view STATIC
   view/formations.cpp
   view/decision_strip_owner.cpp
   view/shot_analysis.cpp
+  view/shot_jump.cpp
+  view/shot_marks.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded fieldlens_analysis PRIVATE fieldlens_warnings)
@@ -104,6 +106,7 @@ add_library(fieldlens_ui STATIC
   ui/model_params_panel.cpp
   ui/heatmap_tooltip.cpp
   ui/side_panel.cpp
+  ui/analysis_panel.cpp
 )
 target_link_libraries(fieldlens_ui PUBLIC fieldlens_render PRIVATE fieldlens_warnings)
 
@@ -142,6 +145,7 @@ add_library(fieldlens_gui STATIC
   gui/gl_window.cpp
   gui/window_loop.cpp
   gui/request_dispatch.cpp
+  gui/analysis_requests.cpp
   gui/screenshot.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_frame fieldlens_monitor glfw nlohmann_json::nlohmann_json

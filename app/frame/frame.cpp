@@ -25,7 +25,7 @@ view::UiRequests Frame::draw(view::ViewState& view, const view::ShowSource& sour
   handle_input(view, source, requests, field);
   // Before anything reads the parameters, so an edit shows in the frame that made it.
   const auto& [x, y, w, h] = side_panel_rect_;
-  if (view.show_ui) ui::side_panel(view, {x, y, w, h}, shown_.world(), field, types);
+  if (view.show_ui) ui::side_panel(view, {x, y, w, h}, shown_.world(), field, types, status, requests);
   field_.draw({shown_.world(), shown_.recorded(), field, types, view, field_viewport_, status.live_status, size > 0});
   draw_panels(view, source, status, field, types);
 

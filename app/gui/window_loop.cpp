@@ -9,6 +9,7 @@
 #include "imgui.h"
 #include "backends/imgui_impl_opengl3.h"
 
+#include "app/gui/analysis_requests.h"
 #include "app/gui/request_dispatch.h"
 #include "app/gui/scene_requests.h"
 #include "app/gui/screenshot.h"
@@ -44,7 +45,7 @@ bool WindowLoop::closing() const { return glfwWindowShouldClose(window_.window()
 double WindowLoop::wait_timeout() const {
   double timeout = 0.5;
   if (const auto next = view::seconds_to_next_show(view_)) timeout = *next;
-  if (session_.live() || session_.loading() || decisions_.filling(session_.source().size()) ||
+  if (session_.live() || session_.loading() || decisions_.filling(session_.source().size()) || analysis_.running() ||
       (probe_ && !probe_->done()))
     timeout = std::min(timeout, 0.05);
   if (settle_frames_ > 0 || options_.tuning.exit_after_frames > 0 || window_.input().wants_frame()) timeout = 0;
@@ -78,6 +79,11 @@ bool WindowLoop::something_changed(double dt) {
   }
   // Held while a log loads: resumed once the whole log is on screen (launch time).
   if (decisions_.update(session_.shared_timeline(), view_, session_.loading())) changed = true;
+  // The shots of the whole log once it is in (none of a live game, which is still growing).
+  if (analysis_.update(session_.shared_timeline(), session_.label(), view_.params.d_unit,
+                       session_.loading() || session_.live()))
+    changed = true;
+  if (carry_out_pending_jump(pending_jump_, session_, view_)) changed = true;
   if (probe_ && !probe_->done()) {
     status_.server_offer = probe_->poll();
     if (status_.server_offer) changed = true;
@@ -106,6 +112,7 @@ void WindowLoop::update_status() {
   status_.shown_earlier_game = session_.shown_earlier_game();
   status_.can_go_back_to_live = session_.connected() && !session_.live();
   status_.decisions = decisions_.series();
+  status_.analysis = &analysis_;
   if (std::string reply = take_reply_line(session_); !reply.empty()) status_.server_reply = std::move(reply);
 }
 
@@ -165,6 +172,7 @@ void WindowLoop::handle(const view::UiRequests& requests) {
                          options_.connect_host.empty() ? "127.0.0.1:6000" : options_.connect_host,
                          options_.monitor_version};
   dispatch_requests(requests, targets);
+  dispatch_analysis_requests(requests, targets, {analysis_, pending_jump_});
   if (requests.toggle_full_screen) window_.toggle_full_screen();
   if (requests.quit || last_frame_) glfwSetWindowShouldClose(window_.window(), GLFW_TRUE);
 }

@@ -18,6 +18,7 @@
 #include "app/render/partial_frame.h"
 #include "app/view/decision_strip_owner.h"
 #include "app/view/frame_status.h"
+#include "app/view/shot_analysis.h"
 #include "app/view/view_state.h"
 
 namespace fieldlens::gui {
@@ -60,6 +61,8 @@ class WindowLoop {
   view::ViewState view_;
   view::FrameStatus status_;
   view::DecisionStripOwner decisions_;  // the strip's series, in step with the timeline and the model
+  view::ShotAnalysis analysis_;          // the Analysis panel's and the strip's shots
+  std::optional<view::ShotJump> pending_jump_;  // a shot clicked in a log still loading
   std::optional<monitor::ServerProbe> probe_;  // offers to connect to a server on 127.0.0.1:6000
   ViewTrace view_trace_;
   std::string live_status_;

@@ -86,6 +86,8 @@ struct BrowseDialog {
   const char* title;
   const char* prompt;
   view::FileFilter filter;
+  bool folder = false;  // choosing a folder (the one shown, or a log typed or clicked in it)
+  const char* action = "Open";
 };
 void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStatus& status, std::string& path,
                    view::BrowserState& browser, std::optional<std::string>& result) {
@@ -100,6 +102,7 @@ void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStat
   if (browser.stale) {
     browser.listing = view::list_folder(browser.folder, dialog.filter);
     browser.stale = false;
+    if (dialog.folder) path = browser.folder.string();  // the folder gone into is the choice
   }
   ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_Appearing);
   ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x / 2, 120), ImGuiCond_Appearing, ImVec2(0.5f, 0));
@@ -137,7 +140,7 @@ void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStat
     if (!browser.listing.error.empty())
       ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", text::terminal_safe(browser.listing.error).c_str());
     folder_entries(browser, open, path, result);
-    if ((enter || ImGui::Button("Open")) && !path.empty()) {
+    if ((enter || ImGui::Button(dialog.action)) && !path.empty()) {
       result = path;
       open = false;
     }
@@ -151,6 +154,7 @@ void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStat
 void file_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests) {
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open log...", "Ctrl+O")) view.show_open_dialog = true;
+    if (ImGui::MenuItem("Analyse folder...")) view.show_analyse_folder_dialog = true;
     if (ImGui::BeginMenu("Recent", !status.recent_files.empty())) {
       for (std::size_t i = 0; i < status.recent_files.size(); ++i) {
         // Paths are bytes: shown safe, opened as they are; the index keeps two look-alikes apart.
@@ -233,6 +237,7 @@ void view_menu(view::ViewState& view) {
     ImGui::MenuItem("Decision strip", nullptr, &view.show_decision_strip);
     ImGui::MenuItem("Player types", "Ctrl+H", &view.show_player_types);
     ImGui::MenuItem("Model parameters", nullptr, &view.show_model_panel);
+    ImGui::MenuItem("Analysis", nullptr, &view.show_analysis_panel);
     ImGui::Separator();
     if (ImGui::MenuItem("Fit pitch", "I")) view.camera = view::fit(view.camera);
     if (ImGui::MenuItem("Swap sides", "Ctrl+R", view.camera.swapped)) view.camera = view::swap_sides(view.camera);
@@ -296,6 +301,9 @@ float main_menu(view::ViewState& view, const view::FrameStatus& status, view::Ui
   }
   browse_dialog({"Open game log", "Path of a .rcg or .rcg.gz:", view::FileFilter::GameLogs}, view.show_open_dialog,
                 status, open_path_buffer, browsers.logs, requests.open_path);
+  browse_dialog({"Analyse folder", "The logs of this folder (and those under it), or one log:",
+                 view::FileFilter::GameLogs, true, "Analyse"},
+                view.show_analyse_folder_dialog, status, browsers.analyse_path, browsers.analyse, requests.analyse_folder);
   browse_dialog({"Open what-if scene", "Path of a scene .json:", view::FileFilter::Scenes}, view.show_open_scene_dialog,
                 status, scene_path_buffer, browsers.scenes, requests.open_scene);
   path_dialog("Save what-if scene", "Save the shown world, its edits, d unit, formations and selection to:", "Save",

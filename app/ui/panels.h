@@ -20,6 +20,8 @@ namespace fieldlens::ui {
 // over the typed path; their folders and listings live here between frames.
 struct OpenBrowsers {
   view::BrowserState logs, scenes;
+  view::BrowserState analyse;  // File > Analyse folder
+  std::string analyse_path;
 };
 float main_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests,
                 std::string& open_path_buffer, std::string& scene_path_buffer, OpenBrowsers& browsers);
@@ -50,7 +52,8 @@ struct PanelRect {
   float x = 0, y = 0, width = 0, height = 0;
 };
 void side_panel(view::ViewState& view, const PanelRect& rect, const model::WorldState& world,
-                const model::FieldGeometry& field, const model::PlayerTypes& types);
+                const model::FieldGeometry& field, const model::PlayerTypes& types, const view::FrameStatus& status,
+                view::UiRequests& requests);
 // The side panel's sections, drawn inside it.
 // The selected player of `world` (the edited world), with the model's numbers for it.
 void inspector_section(view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
@@ -70,6 +73,17 @@ void help_panel(view::ViewState& view);
 // The model's parameters and the overlays' options (View > Model parameters): every overlay
 // follows the values at once.
 void model_params_section(view::ViewState& view);
+// View > Analysis panel: status.analysis's shots (a click: requests.show_shot), the summary,
+// the fitted d_unit with Apply, the baselines, the reliability diagram and the S distribution.
+void analysis_section(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests);
+// Where the last frame drew the first shot row it drew (screen pixels; rows 0 when none): for
+// the headless tests that click a shot.
+struct ShotListLayout {
+  float x = 0, y = 0, width = 0, row_height = 0;
+  int first_row = 0;
+  std::size_t rows = 0;
+};
+const ShotListLayout& shot_list_layout();
 // Under the cursor over the field, with the heatmap on: the value there and its d, alpha,
 // xi, from the model at that exact point (not read back from the texture).
 void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTransform& transform,

@@ -14,6 +14,8 @@ struct SectionContext {
   const model::WorldState& world;
   const model::FieldGeometry& field;
   const model::PlayerTypes& types;
+  const view::FrameStatus& status;
+  view::UiRequests& requests;
 };
 
 // One row per section, in the order they are drawn; `shown` is the View menu's flag for it.
@@ -27,6 +29,8 @@ constexpr Section kSections[] = {
     {"Inspector", &view::ViewState::show_inspector,
      [](SectionContext& c) { inspector_section(c.view, c.world, c.field, c.types); }},
     {"Model parameters", &view::ViewState::show_model_panel, [](SectionContext& c) { model_params_section(c.view); }},
+    {"Analysis", &view::ViewState::show_analysis_panel,
+     [](SectionContext& c) { analysis_section(c.view, c.status, c.requests); }},
 };
 
 constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
@@ -64,7 +68,8 @@ float side_panel_width(const view::ViewState& view, float display_width) {
 }
 
 void side_panel(view::ViewState& view, const PanelRect& rect, const model::WorldState& world,
-                const model::FieldGeometry& field, const model::PlayerTypes& types) {
+                const model::FieldGeometry& field, const model::PlayerTypes& types, const view::FrameStatus& status,
+                view::UiRequests& requests) {
   if (rect.width <= 0 || rect.height <= 0) return;
   ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y));
   ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height));
@@ -72,7 +77,7 @@ void side_panel(view::ViewState& view, const PanelRect& rect, const model::World
   // The scrollbar always there: one that appears only once the content overflows comes a frame
   // late, after the window may have stopped drawing (redraw only what changed).
   if (ImGui::Begin("##side_panel", nullptr, kFixed | ImGuiWindowFlags_AlwaysVerticalScrollbar)) {
-    SectionContext context{view, world, field, types};
+    SectionContext context{view, world, field, types, status, requests};
     bool any = false;
     for (const Section& s : kSections) {
       if (!(view.*s.shown)) continue;
@@ -80,7 +85,7 @@ void side_panel(view::ViewState& view, const PanelRect& rect, const model::World
       ImGui::SetNextItemOpen(true, ImGuiCond_Appearing);
       if (ImGui::CollapsingHeader(s.title, &(view.*s.shown))) s.draw(context);
     }
-    if (!any) ImGui::TextDisabled("View menu: Inspector, Model parameters\nF9 hides this panel");
+    if (!any) ImGui::TextDisabled("View menu: Inspector, Model parameters, Analysis\nF9 hides this panel");
   }
   ImGui::End();
   splitter(view, rect);

@@ -11,6 +11,7 @@
 #include "app/ui/panels.h"
 #include "app/view/decision_strip.h"
 #include "app/view/playback.h"
+#include "app/view/shot_marks.h"
 #include "text/safe_text.h"
 
 namespace fieldlens::ui {
@@ -30,11 +31,27 @@ ImU32 action_colour(model::OffensiveAction action) {
   return IM_COL32(150, 150, 160, 255);
 }
 
+// The Analysis panel's shots of the open log along the strip's bottom edge: a goal as an
+// orange dot, any other shot as a blue triangle.
+void shot_marks(const view::FrameStatus& status, const view::ShowSource& source, float x0, float width, float bottom) {
+  if (!status.analysis) return;
+  const auto result = status.analysis->open_log();
+  if (!result) return;
+  ImDrawList& draw = *ImGui::GetWindowDrawList();
+  for (const view::ShotMark& m : view::shot_marks(*result, source)) {
+    const float x = static_cast<float>(view::scrub_x(m.show, x0, width, source.size()));
+    if (m.goal) draw.AddCircleFilled(ImVec2(x, bottom - 4.0f), 3.5f, IM_COL32(255, 170, 40, 255));
+    else draw.AddTriangleFilled(ImVec2(x, bottom - 7.0f), ImVec2(x - 3.0f, bottom - 1.0f), ImVec2(x + 3.0f, bottom - 1.0f),
+                                IM_COL32(120, 170, 230, 255));
+  }
+}
+
 // Rows from the top: possession, decision, then the plot of S (log scale) with the shoot
 // threshold dotted, played shots (the ball heading into a goal) as white ticks, the model's
-// shoot decisions as red triangles and goals as lines across it.
+// shoot decisions as red triangles and goals as lines across it; the analysed shots at the
+// bottom (shot_marks).
 StripRect decision_strip(view::ViewState& view, const view::ShowSource& source, const view::DecisionSeries& series,
-                         const std::vector<view::TimelineMark>& marks, float width) {
+                         const std::vector<view::TimelineMark>& marks, float width, const view::FrameStatus& status) {
   const ImGuiIO& io = ImGui::GetIO();
   const std::size_t size = source.size();
   const ImVec2 o = ImGui::GetCursorScreenPos();
@@ -83,6 +100,7 @@ StripRect decision_strip(view::ViewState& view, const view::ShowSource& source, 
     const float x = static_cast<float>(view::scrub_x(m.show_index, o.x, width, size));
     draw.AddLine(ImVec2(x, plot_top), ImVec2(x, plot_bottom), IM_COL32(255, 90, 60, 255), 2.0f);
   }
+  shot_marks(status, source, o.x, width, plot_bottom);
   if (size) {
     const float x = static_cast<float>(view::scrub_x(view.current, o.x, width, size));
     draw.AddLine(ImVec2(x, o.y), ImVec2(x, plot_bottom), IM_COL32(230, 230, 240, 160), 1.0f);
@@ -167,7 +185,7 @@ ScrubberRect timeline_panel(view::ViewState& view, const view::ShowSource& sourc
         if (std::abs(view::scrub_x(m.show_index, origin.x, width, size) - io.MousePos.x) < 3) label = &m.label;
       ImGui::SetTooltip("cycle %d%s%s", source.cycle(i), label ? "  " : "", label ? label->c_str() : "");
     }
-    if (strip) rect.strip = decision_strip(view, source, *status.decisions, marks, width);
+    if (strip) rect.strip = decision_strip(view, source, *status.decisions, marks, width, status);
   }
   ImGui::End();
   return rect;

@@ -8,9 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "model/player.h"
+
 namespace fieldlens::view {
 
 class DecisionSeries;
+class ShotAnalysis;
 
 // What the host (window, headless) tells the UI about itself.
 struct FrameStatus {
@@ -29,6 +32,19 @@ struct FrameStatus {
   // (none: no strip). Computed by the host off the UI thread; read here only.
   const DecisionSeries* decisions = nullptr;
   std::string server_reply;  // the last apply report or server reply, for the menu bar
+  // The Analysis panel's shots and summary (app/view/shot_analysis.h), owned by the host.
+  const ShotAnalysis* analysis = nullptr;
+};
+
+// The Analysis panel's click on a shot: its log, the kick's show and cycle there, the shooter
+// (app/view/shot_jump.h carries it out).
+struct ShotJump {
+  std::string file;       // the shot's log (the open log's label for its own shots)
+  std::size_t show = 0;   // the kick's show in that log's timeline
+  int cycle = 0;
+  model::PlayerRef shooter;
+  bool heatmap = true;    // turn the heatmap on (the shooter's S field)
+  bool operator==(const ShotJump&) const = default;
 };
 
 // What the user asked the host to do this frame (menus, shortcuts).
@@ -48,10 +64,12 @@ struct UiRequests {
   bool quit = false;
   std::optional<std::size_t> show_earlier_game;  // an index of FrameStatus::earlier_games
   bool back_to_live = false;
+  std::optional<ShotJump> show_shot;          // the Analysis panel's click on a shot
+  std::optional<std::string> analyse_folder;  // File > Analyse folder
   bool any() const {
     return open_path || save_screenshot || open_sandbox || open_scene || save_scene || connect ||
            disconnect || kick_off || drop_ball || apply_what_if || toggle_record || toggle_full_screen || quit ||
-           show_earlier_game || back_to_live;
+           show_earlier_game || back_to_live || show_shot || analyse_folder;
   }
 };
 

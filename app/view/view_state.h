@@ -72,6 +72,9 @@ struct DrawnView {
   OverlayOptions overlay_options;  // heatmap field, scale, opacity, contours, arrow spacing
   model::ModelParams params;       // every overlay's model parameters (d_unit: metres per unit of d)
   bool show_model_panel = false;   // the side panel's "Model parameters" section
+  bool show_analysis_panel = false;  // the side panel's "Analysis" section (shots, S against goals)
+  bool analysis_shows_folder = true;  // it shows File > Analyse folder's logs when there are some
+  bool show_analyse_folder_dialog = false;
 
   bool operator==(const DrawnView&) const = default;
 };

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "app/gui/analysis_requests.h"
 #include "app/gui/request_dispatch.h"
 #include "tests/monitor/loopback_server.h"
 #include "scene.h"
@@ -54,6 +55,40 @@ TEST_F(RequestDispatch, OpeningALogStartsItFromTheTopWithoutTheOldEdits) {
   EXPECT_TRUE(view_.what_if.empty());
   ASSERT_FALSE(settings_.recent_files.empty());
   EXPECT_EQ(settings_.recent_files.front(), log.string());
+}
+
+// The Analysis panel's click on a shot of another log (a folder's): that log opens, and the
+// jump waits until the loading log holds the kick; File > Analyse folder starts its analysis.
+TEST_F(RequestDispatch, AShotOfAnotherLogOpensItAndTheJumpWaitsForTheKick) {
+  const fs::path log = fs::path(FIELDLENS_FIXTURES_DIR) / "game4_short_v6.rcg.gz";
+  if (!fs::exists(log)) GTEST_SKIP() << "fixture missing: " << log;
+  view::ShotAnalysis analysis;
+  std::optional<view::ShotJump> pending;
+  view::UiRequests r;
+  r.show_shot = view::ShotJump{log.string(), 0, 150, {model::Side::Left, 10}, true};
+  r.analyse_folder = log.string();
+  RequestTargets targets{session_, view_, settings_, status_, shown_, connect_host_};
+  dispatch_analysis_requests(r, targets, {analysis, pending});
+  EXPECT_EQ(session_.label(), log.string());
+  EXPECT_TRUE(view_.show_analysis_panel);
+  for (int i = 0; i < 2000 && pending; ++i) {
+    carry_out_pending_jump(pending, session_, view_);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_FALSE(pending) << "the jump never happened";
+  ASSERT_LT(view_.current, session_.source().size());
+  EXPECT_EQ(session_.source().cycle(view_.current), 150);
+  EXPECT_EQ(view_.selected, (model::PlayerRef{model::Side::Left, 10}));
+  EXPECT_TRUE(view_.overlays[view::Overlay::Heatmap]);
+  ASSERT_TRUE(analysis.wait(20000));
+  ASSERT_NE(analysis.folder(), nullptr);
+  EXPECT_EQ(analysis.folder()->games.size(), 1u);
+
+  // A jump to a cycle the log does not hold is dropped once it has loaded.
+  pending = view::ShotJump{log.string(), 0, 999999, {model::Side::Left, 10}, true};
+  EXPECT_FALSE(carry_out_pending_jump(pending, session_, view_));
+  EXPECT_FALSE(pending);
+  EXPECT_EQ(session_.source().cycle(view_.current), 150);
 }
 
 TEST_F(RequestDispatch, ALogThatCannotBeOpenedChangesNothing) {

@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/analyse_command.h"
+#include "app/view/shot_jump.h"
+#include "app/view/shot_marks.h"
+#include "app/view/timeline_source.h"
 #include "monitor/rcg_reader.h"
 #include "tests/support/in_process_command.h"
 
@@ -109,6 +112,56 @@ TEST(ShotAnalysis, AFolderIsAnalysedAsAnalyseDoesWithItsFailuresListed) {
   EXPECT_NE(held->failures[0].find("c_not_a_log.rcg"), std::string::npos) << held->failures[0];
   expect_same_shots(*held, analyse({folder.string()}, /*expected_code=*/1));
   EXPECT_EQ(holder.open_log(), nullptr);  // the open log's analysis is apart
+}
+
+// The decision strip marks each shot of the open log at its kick's show, goals apart; the
+// panel's click on a shot puts the timeline there with the shooter selected and the heatmap on.
+TEST(ShotAnalysis, TheStripMarksTheShotsAtTheirCyclesAndAJumpGoesThere) {
+  const std::string log = kCorpus + "/corpus01_v6.rcg.gz";
+  if (!std::filesystem::exists(log)) GTEST_SKIP() << "corpus fixture missing: " << log;
+  const monitor::LoadResult loaded = monitor::load_rcg_file(log);
+  view::ShotAnalysis holder;
+  holder.update(loaded.timeline, log, 1.0, false);
+  ASSERT_TRUE(holder.wait(20000));
+  const auto held = holder.open_log();
+  ASSERT_NE(held, nullptr);
+  const view::TimelineSource source(loaded.timeline);
+  const std::vector<view::ShotMark> marks = view::shot_marks(*held, source);
+  ASSERT_EQ(marks.size(), held->rows.size());
+  int goals = 0;
+  for (std::size_t i = 0; i < marks.size(); ++i) {
+    EXPECT_EQ(source.cycle(marks[i].show), held->rows[i].cycle);
+    EXPECT_EQ(marks[i].show, held->rows[i].show);
+    EXPECT_EQ(marks[i].goal, held->rows[i].outcome == "goal");
+    goals += marks[i].goal;
+  }
+  EXPECT_EQ(goals, 7);
+  // A source that does not hold the kicks (another, shorter game): no marks.
+  const view::WorldListSource other({loaded.timeline->world(0)}, {}, {});
+  EXPECT_TRUE(view::shot_marks(*held, other).empty());
+
+  const analysis::ShotRow& r = held->rows.back();
+  const view::ShotJump jump{log, r.show, r.cycle, {r.side == 'l' ? model::Side::Left : model::Side::Right, r.unum}};
+  view::ViewState view;
+  view.playing = true;
+  view.auto_select = true;
+  ASSERT_TRUE(view::jump_to_shot(view, source, jump));
+  EXPECT_EQ(view.current, r.show);
+  EXPECT_FALSE(view.playing);
+  EXPECT_FALSE(view.auto_select);
+  EXPECT_EQ(view.selected, jump.shooter);
+  EXPECT_TRUE(view.overlays[view::Overlay::Heatmap]);
+  // A show index that is not the cycle's (a row read back from CSV holds 0): found by cycle.
+  view::ShotJump by_cycle = jump;
+  by_cycle.show = 0;
+  const auto found = view::shot_show(source, by_cycle);
+  ASSERT_TRUE(found);
+  EXPECT_EQ(source.cycle(*found), r.cycle);
+  EXPECT_LE(*found, r.show);  // the cycle's first show
+  by_cycle.cycle = 999999;
+  view::ViewState untouched;
+  EXPECT_FALSE(view::jump_to_shot(untouched, source, by_cycle));
+  EXPECT_EQ(untouched.current, 0u);
 }
 
 }  // namespace
