@@ -42,6 +42,7 @@ std::string settings_to_json(const Settings& s) {
                           {"contour_levels", o.contour_levels},
                           {"gradient_spacing", o.gradient_spacing}};
   j["show_model_panel"] = s.show_model_panel;
+  j["show_analysis_panel"] = s.show_analysis_panel;
   // JSON holds UTF-8 only: a path that is not (a Latin-1 file name) cannot round-trip, so
   // it is left out rather than saved as a different, U+FFFD-repaired path.
   nlohmann::json recent = nlohmann::json::array();
@@ -106,6 +107,7 @@ Settings settings_from_json(const std::string& text, std::string* warning) {
     }
   }
   s.show_model_panel = field(j, "show_model_panel", s.show_model_panel, w);
+  s.show_analysis_panel = field(j, "show_analysis_panel", s.show_analysis_panel, w);
   if (auto r = j.find("recent_files"); r != j.end() && r->is_array())
     for (const auto& f : *r)
       if (f.is_string() && s.recent_files.size() < kMaxRecent) s.recent_files.push_back(f.get<std::string>());
@@ -145,6 +147,7 @@ void apply_settings(const Settings& settings, view::ViewState& view) {
   view.params.d_unit = settings.d_unit;
   view.overlay_options = settings.overlay_options;
   view.show_model_panel = settings.show_model_panel;
+  view.show_analysis_panel = settings.show_analysis_panel;
   view.auto_select = true;
   view.auto_select_side.reset();
 }
@@ -162,6 +165,7 @@ void remember_view(const view::ViewState& view, int window_width, int window_hei
   settings.d_unit = view.params.d_unit;
   settings.overlay_options = view.overlay_options;
   settings.show_model_panel = view.show_model_panel;
+  settings.show_analysis_panel = view.show_analysis_panel;
 }
 
 void add_recent(Settings& settings, const std::string& path) {

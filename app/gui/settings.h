@@ -20,6 +20,7 @@ struct Settings {
   double d_unit = 1.0;
   view::OverlayOptions overlay_options;
   bool show_model_panel = false;
+  bool show_analysis_panel = false;
   std::vector<std::string> recent_files;  // newest first, at most kMaxRecent
   bool operator==(const Settings&) const = default;
 };

@@ -35,6 +35,7 @@ TEST(Settings, OverlayOptionsRoundTripAndOddValuesAreClamped) {
   s.overlay_options.contour_levels = {0.002, 0.05, 0.2};
   s.overlay_options.gradient_spacing = 8;
   s.show_model_panel = true;
+  s.show_analysis_panel = true;
   std::string warning;
   EXPECT_EQ(settings_from_json(settings_to_json(s), &warning), s);
   EXPECT_TRUE(warning.empty());
@@ -124,6 +125,7 @@ TEST(Settings, TheViewStartsFromThemAndTheyKeepTheViewAtClose) {
   s.d_unit = 4;
   s.overlay_options.opacity = 0.3;
   s.show_model_panel = true;
+  s.show_analysis_panel = true;
   s.show_side_panel = false;
   s.side_panel_width = 410;
   view::ViewState view;
@@ -136,6 +138,7 @@ TEST(Settings, TheViewStartsFromThemAndTheyKeepTheViewAtClose) {
   EXPECT_DOUBLE_EQ(view.params.d_unit, 4);
   EXPECT_DOUBLE_EQ(view.overlay_options.opacity, 0.3);
   EXPECT_TRUE(view.show_model_panel);
+  EXPECT_TRUE(view.show_analysis_panel);
 
   Settings kept;
   remember_view(view, 0, 700, kept);  // size unknown: the settings keep theirs
