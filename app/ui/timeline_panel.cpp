@@ -32,18 +32,23 @@ ImU32 action_colour(model::OffensiveAction action) {
 }
 
 // The Analysis panel's shots of the open log along the strip's bottom edge: a goal as an
-// orange dot, any other shot as a blue triangle.
-void shot_marks(const view::FrameStatus& status, const view::ShowSource& source, float x0, float width, float bottom) {
-  if (!status.analysis) return;
+// orange dot, any other shot as a blue triangle. Returns the hover text of the shot within 3
+// pixels of `mouse_x`, if any.
+std::string shot_marks(const view::FrameStatus& status, const view::ShowSource& source, float x0, float width,
+                       float bottom, float mouse_x) {
+  if (!status.analysis) return {};
   const auto result = status.analysis->open_log();
-  if (!result) return;
+  if (!result) return {};
   ImDrawList& draw = *ImGui::GetWindowDrawList();
+  std::string hovered;
   for (const view::ShotMark& m : view::shot_marks(*result, source)) {
     const float x = static_cast<float>(view::scrub_x(m.show, x0, width, source.size()));
     if (m.goal) draw.AddCircleFilled(ImVec2(x, bottom - 4.0f), 3.5f, IM_COL32(255, 170, 40, 255));
     else draw.AddTriangleFilled(ImVec2(x, bottom - 7.0f), ImVec2(x - 3.0f, bottom - 1.0f), ImVec2(x + 3.0f, bottom - 1.0f),
                                 IM_COL32(120, 170, 230, 255));
+    if (std::abs(x - mouse_x) < 3.0f) hovered = view::shot_mark_text(result->rows[m.row]);
   }
+  return hovered;
 }
 
 // Rows from the top: possession, decision, then the plot of S (log scale) with the shoot
@@ -100,14 +105,15 @@ StripRect decision_strip(view::ViewState& view, const view::ShowSource& source, 
     const float x = static_cast<float>(view::scrub_x(m.show_index, o.x, width, size));
     draw.AddLine(ImVec2(x, plot_top), ImVec2(x, plot_bottom), IM_COL32(255, 90, 60, 255), 2.0f);
   }
-  shot_marks(status, source, o.x, width, plot_bottom);
+  const std::string shot = shot_marks(status, source, o.x, width, plot_bottom, io.MousePos.x);
   if (size) {
     const float x = static_cast<float>(view::scrub_x(view.current, o.x, width, size));
     draw.AddLine(ImVec2(x, o.y), ImVec2(x, plot_bottom), IM_COL32(230, 230, 240, 160), 1.0f);
   }
   if (ImGui::IsItemHovered() && size) {
     const std::size_t i = view::scrub_index(io.MousePos.x, o.x, width, size);
-    ImGui::SetTooltip("%s", view::strip_hover_text(series, source, i).c_str());
+    ImGui::SetTooltip("%s%s%s", view::strip_hover_text(series, source, i).c_str(), shot.empty() ? "" : "\n",
+                      text::terminal_safe(shot).c_str());
   }
   if (ImGui::IsItemActive() && size) {
     view.playing = false;

@@ -133,8 +133,13 @@ TEST(ShotAnalysis, TheStripMarksTheShotsAtTheirCyclesAndAJumpGoesThere) {
     EXPECT_EQ(source.cycle(marks[i].show), held->rows[i].cycle);
     EXPECT_EQ(marks[i].show, held->rows[i].show);
     EXPECT_EQ(marks[i].goal, held->rows[i].outcome == "goal");
+    EXPECT_EQ(marks[i].row, i);
     goals += marks[i].goal;
   }
+  const analysis::ShotRow& first = held->rows[0];  // 574 r9, d 1.2, saved (the panel's golden)
+  EXPECT_EQ(view::shot_mark_text(first).rfind("shot " + std::string(1, first.side) + std::to_string(first.unum), 0), 0u)
+      << view::shot_mark_text(first);
+  EXPECT_NE(view::shot_mark_text(first).find(first.outcome), std::string::npos);
   EXPECT_EQ(goals, 7);
   // A source that does not hold the kicks (another, shorter game): no marks.
   const view::WorldListSource other({loaded.timeline->world(0)}, {}, {});
