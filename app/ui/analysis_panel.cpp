@@ -18,7 +18,7 @@
 namespace fieldlens::ui {
 namespace {
 
-ShotListLayout g_shot_list;  // the last frame's, for tests (shot_list_layout())
+AnalysisPanelLayout g_layout;  // the last frame's, for tests (analysis_panel_layout())
 
 constexpr ImU32 kGoal = IM_COL32(255, 170, 40, 255), kNoGoal = IM_COL32(120, 170, 230, 255);
 constexpr double kLogLo = -5.0;  // the reliability bins' range: 1e-5 .. 1
@@ -65,6 +65,9 @@ void summary(view::ViewState& view, const view::AnalysisResult& r) {
   if (std::isfinite(c.fit.d_unit) && c.fit.d_unit > 0) {
     ImGui::SameLine();
     if (ImGui::SmallButton("Apply")) view.params.d_unit = c.fit.d_unit;
+    const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+    g_layout.apply = true;
+    g_layout.apply_x = (min.x + max.x) / 2, g_layout.apply_y = (min.y + max.y) / 2;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("every overlay's d unit set to the fitted %.3f m", c.fit.d_unit);
     if (c.fit.d_unit >= 999) note("(the search's upper bound: S fits best with d all but ignored)");
   }
@@ -194,7 +197,6 @@ void shot_list(const view::ViewState& view, const view::AnalysisResult& r, view:
   const int columns = folder ? 8 : 7;
   const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_SizingFixedFit;
-  g_shot_list = {};
   const float rows_height = ImGui::GetTextLineHeightWithSpacing() * 10.5f;
   if (!ImGui::BeginTable("##shots", columns, flags, ImVec2(0, rows_height))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
@@ -215,9 +217,10 @@ void shot_list(const view::ViewState& view, const view::AnalysisResult& r, view:
       const bool here = !folder && view.current == s.show;
       if (ImGui::Selectable(label, here, ImGuiSelectableFlags_SpanAllColumns))
         requests.show_shot = view::ShotJump{s.file, s.show, s.cycle, {s.side == 'r' ? model::Side::Right : model::Side::Left, s.unum}, true};
-      if (g_shot_list.rows == 0 || i < g_shot_list.first_row) {
+      if (g_layout.rows == 0 || i < g_layout.first_row) {
         const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
-        g_shot_list = {min.x, min.y, max.x - min.x, max.y - min.y, i, r.rows.size()};
+        g_layout.x = min.x, g_layout.y = min.y, g_layout.width = max.x - min.x, g_layout.row_height = max.y - min.y;
+        g_layout.first_row = i, g_layout.rows = r.rows.size();
       }
       ImGui::PopID();
       shot_cells(s, folder);
@@ -228,10 +231,10 @@ void shot_list(const view::ViewState& view, const view::AnalysisResult& r, view:
 
 }  // namespace
 
-const ShotListLayout& shot_list_layout() { return g_shot_list; }
+const AnalysisPanelLayout& analysis_panel_layout() { return g_layout; }
 
 void analysis_section(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests) {
-  g_shot_list = {};
+  g_layout = {};
   if (!status.analysis) {
     ImGui::TextDisabled("no analysis here");
     return;

@@ -76,14 +76,16 @@ void model_params_section(view::ViewState& view);
 // View > Analysis panel: status.analysis's shots (a click: requests.show_shot), the summary,
 // the fitted d_unit with Apply, the baselines, the reliability diagram and the S distribution.
 void analysis_section(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests);
-// Where the last frame drew the first shot row it drew (screen pixels; rows 0 when none): for
-// the headless tests that click a shot.
-struct ShotListLayout {
+// Where the last frame drew the first shot row it drew and the Apply button (screen pixels;
+// rows 0 / no apply when not drawn): for the headless tests that click them.
+struct AnalysisPanelLayout {
   float x = 0, y = 0, width = 0, row_height = 0;
   int first_row = 0;
   std::size_t rows = 0;
+  bool apply = false;
+  float apply_x = 0, apply_y = 0;  // the button's centre
 };
-const ShotListLayout& shot_list_layout();
+const AnalysisPanelLayout& analysis_panel_layout();
 // Under the cursor over the field, with the heatmap on: the value there and its d, alpha,
 // xi, from the model at that exact point (not read back from the texture).
 void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTransform& transform,

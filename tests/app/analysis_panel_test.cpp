@@ -97,7 +97,7 @@ TEST_F(AnalysisPanel, ThePanelWithItsReliabilityDiagramMatchesTheGolden) {
 TEST_F(AnalysisPanel, AClickOnAShotAsksForTheJumpToItsKick) {
   idle();
   idle();
-  const ui::ShotListLayout& rows = ui::shot_list_layout();
+  const ui::AnalysisPanelLayout& rows = ui::analysis_panel_layout();
   ASSERT_GT(rows.rows, 0u) << "no shot row drawn";
   const auto held = analysis_.open_log();
   const analysis::ShotRow& shot = held->rows[static_cast<std::size_t>(rows.first_row)];
@@ -123,6 +123,54 @@ TEST_F(AnalysisPanel, AClickOnAShotAsksForTheJumpToItsKick) {
   EXPECT_EQ(view_.selected, jump.shooter);
   EXPECT_TRUE(view_.overlays[view::Overlay::Heatmap]);
   EXPECT_TRUE(renderer_->renderer().last_heatmap_inputs()) << "the heatmap was not drawn";
+}
+
+// Apply puts the fitted d_unit into the parameters every overlay reads.
+TEST_F(AnalysisPanel, ApplySetsEveryOverlaysDUnitToTheFittedOne) {
+  idle();
+  idle();
+  const ui::AnalysisPanelLayout& layout = ui::analysis_panel_layout();
+  ASSERT_TRUE(layout.apply) << "no Apply button drawn";
+  const double fitted = analysis_.open_log()->summary.fit.d_unit;
+  ASSERT_NE(fitted, view_.params.d_unit);
+  ImGuiIO& io = renderer_->io();
+  io.MousePos = ImVec2(layout.apply_x, layout.apply_y);
+  idle();
+  io.MouseDown[0] = true;
+  idle();
+  io.MouseDown[0] = false;
+  idle();
+  EXPECT_EQ(view_.params.d_unit, fitted);
+  EXPECT_EQ(view::model_params(view_).d_unit, fitted);
+}
+
+// File > Analyse folder: the browser opens on the working folder, and Enter (or Analyse)
+// asks for that folder's analysis.
+TEST_F(AnalysisPanel, AnalyseFolderAsksForTheFolderTheBrowserShows) {
+  view_.show_analyse_folder_dialog = true;
+  idle();
+  idle();
+  // A click into the path field (the dialog: 560 wide, centred, 120 from the top; the field
+  // under the title bar and the prompt line), then Enter.
+  ImGuiIO& io = renderer_->io();
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float title = ImGui::GetFontSize() + 2 * style.FramePadding.y;
+  const float field_y = 120 + title + style.WindowPadding.y + ImGui::GetTextLineHeightWithSpacing() +
+                        ImGui::GetFrameHeight() / 2;
+  io.MousePos = ImVec2(kWidth / 2.0f, field_y);
+  idle();
+  io.MouseDown[0] = true;
+  idle();
+  io.MouseDown[0] = false;
+  idle();
+  io.KeysDown[io.KeyMap[ImGuiKey_Enter]] = true;
+  view::UiRequests requests;
+  for (int i = 0; i < 3 && !requests.analyse_folder; ++i) requests = idle();
+  io.KeysDown[io.KeyMap[ImGuiKey_Enter]] = false;
+  idle();
+  ASSERT_TRUE(requests.analyse_folder) << "dialog open: " << view_.show_analyse_folder_dialog;
+  EXPECT_EQ(*requests.analyse_folder, std::filesystem::current_path().string());
+  EXPECT_FALSE(view_.show_analyse_folder_dialog);
 }
 
 }  // namespace
