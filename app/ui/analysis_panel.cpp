@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 #include "imgui.h"
 
@@ -166,9 +167,16 @@ void s_distribution(const view::AnalysisResult& r) {
   draw.AddText(ImVec2(o.x + width - 24, o.y + 1), IM_COL32(200, 200, 210, 160), "1");
 }
 
+// The log's file name without its folder and .rcg[.gz], so the row keeps room for the rest.
 std::string short_name(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
-  return text::terminal_safe(slash == std::string::npos ? path : path.substr(slash + 1));
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  for (const std::string_view ext : {".rcg.gz", ".rcg"})
+    if (name.size() > ext.size() && name.ends_with(ext)) {
+      name.resize(name.size() - ext.size());
+      break;
+    }
+  return text::terminal_safe(name);
 }
 
 void shot_cells(const analysis::ShotRow& s, bool folder) {
@@ -195,8 +203,9 @@ void shot_cells(const analysis::ShotRow& s, bool folder) {
 void shot_list(const view::ViewState& view, const view::AnalysisResult& r, view::UiRequests& requests) {
   const bool folder = r.folder;
   const int columns = folder ? 8 : 7;
+  // A folder's rows are wider (the log's name): they scroll sideways in a narrow panel.
   const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
-                                ImGuiTableFlags_SizingFixedFit;
+                                ImGuiTableFlags_SizingFixedFit | (folder ? ImGuiTableFlags_ScrollX : 0);
   const float rows_height = ImGui::GetTextLineHeightWithSpacing() * 10.5f;
   if (!ImGui::BeginTable("##shots", columns, flags, ImVec2(0, rows_height))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
