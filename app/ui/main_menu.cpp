@@ -65,6 +65,8 @@ struct BrowseDialog {
   const char* title;
   const char* prompt;
   view::FileFilter filter;
+  bool folder = false;  // choosing a folder (the one shown, or a log typed or clicked in it)
+  const char* action = "Open";
 };
 void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStatus& status, std::string& path,
                    view::BrowserState& browser, std::optional<std::string>& result) {
@@ -79,6 +81,7 @@ void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStat
   if (browser.stale) {
     browser.listing = view::list_folder(browser.folder, dialog.filter);
     browser.stale = false;
+    if (dialog.folder) path = browser.folder.string();  // the folder gone into is the choice
   }
   ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_Appearing);
   ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x / 2, 120), ImGuiCond_Appearing, ImVec2(0.5f, 0));
@@ -116,7 +119,7 @@ void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStat
     if (!browser.listing.error.empty())
       ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", text::terminal_safe(browser.listing.error).c_str());
     folder_entries(browser, open, path, result);
-    if ((enter || ImGui::Button("Open")) && !path.empty()) {
+    if ((enter || ImGui::Button(dialog.action)) && !path.empty()) {
       result = path;
       open = false;
     }
@@ -130,6 +133,7 @@ void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStat
 void file_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests) {
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open log...", hint(view::MenuCommand::OpenLog).c_str())) view.show_open_dialog = true;
+    if (ImGui::MenuItem("Analyse folder...")) view.show_analyse_folder_dialog = true;
     if (ImGui::BeginMenu("Recent", !status.recent_files.empty())) {
       for (std::size_t i = 0; i < status.recent_files.size(); ++i) {
         // Paths are bytes: shown safe, opened as they are; the index keeps two look-alikes apart.
@@ -213,6 +217,7 @@ void view_menu(view::ViewState& view) {
     ImGui::MenuItem("Decision strip", nullptr, &view.show_decision_strip);
     ImGui::MenuItem("Player types", hint(view::MenuCommand::PlayerTypes).c_str(), &view.show_player_types);
     ImGui::MenuItem("Model parameters", nullptr, &view.show_model_panel);
+    ImGui::MenuItem("Analysis", nullptr, &view.show_analysis_panel);
     ImGui::Separator();
     if (ImGui::MenuItem("Fit pitch", hint(view::MenuCommand::FitPitch).c_str())) view.camera = view::fit(view.camera);
     if (ImGui::MenuItem("Swap sides", hint(view::MenuCommand::SwapSides).c_str(), view.camera.swapped)) view.camera = view::swap_sides(view.camera);
@@ -276,6 +281,9 @@ float main_menu(view::ViewState& view, const view::FrameStatus& status, view::Ui
   }
   browse_dialog({"Open game log", "Path of a .rcg or .rcg.gz:", view::FileFilter::GameLogs}, view.show_open_dialog,
                 status, open_path_buffer, browsers.logs, requests.open_path);
+  browse_dialog({"Analyse folder", "The logs of this folder (and those under it), or one log:",
+                 view::FileFilter::GameLogs, true, "Analyse"},
+                view.show_analyse_folder_dialog, status, browsers.analyse_path, browsers.analyse, requests.analyse_folder);
   browse_dialog({"Open what-if scene", "Path of a scene .json:", view::FileFilter::Scenes}, view.show_open_scene_dialog,
                 status, scene_path_buffer, browsers.scenes, requests.open_scene);
   save_scene_dialog(view.show_save_scene_dialog, browsers.scene_save, requests.save_scene);

@@ -27,6 +27,8 @@ struct OpenBrowsers {
     s.name = "fieldlens-scene.json";
     return s;
   }();
+  view::BrowserState analyse;  // File > Analyse folder
+  std::string analyse_path;
 };
 // File > Save scene: the file browser in its save mode (app/view/save_dialog.h): the folders,
 // the .json files, a name field, and a question before a file is written over. A chosen
@@ -61,7 +63,8 @@ struct PanelRect {
   float x = 0, y = 0, width = 0, height = 0;
 };
 void side_panel(view::ViewState& view, const PanelRect& rect, const model::WorldState& world,
-                const model::FieldGeometry& field, const model::PlayerTypes& types);
+                const model::FieldGeometry& field, const model::PlayerTypes& types, const view::FrameStatus& status,
+                view::UiRequests& requests);
 // The side panel's sections, drawn inside it.
 // The selected player of `world` (the edited world), with the model's numbers for it.
 void inspector_section(view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
@@ -90,6 +93,19 @@ void help_panel(view::ViewState& view);
 // The model's parameters and the overlays' options (View > Model parameters): every overlay
 // follows the values at once.
 void model_params_section(view::ViewState& view);
+// View > Analysis panel: status.analysis's shots (a click: requests.show_shot), the summary,
+// the fitted d_unit with Apply, the baselines, the reliability diagram and the S distribution.
+void analysis_section(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests);
+// Where the last frame drew the first shot row it drew and the Apply button (screen pixels;
+// rows 0 / no apply when not drawn): for the headless tests that click them.
+struct AnalysisPanelLayout {
+  float x = 0, y = 0, width = 0, row_height = 0;
+  int first_row = 0;
+  std::size_t rows = 0;
+  bool apply = false;
+  float apply_x = 0, apply_y = 0;  // the button's centre
+};
+const AnalysisPanelLayout& analysis_panel_layout();
 // Under the cursor over the field, with the heatmap on: the value there and its d, alpha,
 // xi, from the model at that exact point (not read back from the texture).
 void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTransform& transform,

@@ -14,7 +14,7 @@ gtest_discover_tests(app_decision_series_tests DISCOVERY_MODE PRE_TEST)
 
 add_executable(app_render_tests headless_ui_test.cpp heatmap_gpu_test.cpp screenshot_test.cpp static_field_cache_test.cpp
                timeline_source_test.cpp overlay_geometry_test.cpp overlay_panel_test.cpp partial_redraw_test.cpp
-               player_marks_test.cpp heatmap_contour_paths_test.cpp frame_view_changed_test.cpp)
+               player_marks_test.cpp heatmap_contour_paths_test.cpp frame_view_changed_test.cpp analysis_panel_test.cpp)
 target_link_libraries(app_render_tests PRIVATE fieldlens_frame fieldlens_gui GTest::gtest_main fieldlens_warnings)
 target_compile_definitions(app_render_tests PRIVATE
   FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
@@ -120,9 +120,11 @@ target_compile_definitions(app_cli_safe_output_tests PRIVATE FIELDLENS_FIXTURES_
                            FIELDLENS_BINARY="$<TARGET_FILE:fieldlens>" FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(app_cli_safe_output_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
 
-# `fieldlens analyse` in-process over the corpus: JSON, CSV and shards agree.
-add_executable(app_analyse_tests analyse_command_test.cpp)
+# `fieldlens analyse` in-process over the corpus: JSON, CSV and shards agree; the Analysis
+# panel's holder finds what it finds.
+add_executable(app_analyse_tests analyse_command_test.cpp shot_analysis_test.cpp)
 target_link_libraries(app_analyse_tests PRIVATE fieldlens_cli GTest::gtest_main fieldlens_warnings)
+target_include_directories(app_analyse_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(app_analyse_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
                            FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(app_analyse_tests DISCOVERY_MODE PRE_TEST)

@@ -73,7 +73,9 @@ TEST(MenuHints, EveryOverlayHasItsOwnKeyAndTheModelOnesAreF2On) {
     ASSERT_NE(b, nullptr) << kOverlayNames[i];
     EXPECT_EQ(hint, chord_label(b->chord)) << kOverlayNames[i];
     EXPECT_TRUE(seen.insert(hint).second) << kOverlayNames[i] << " shares " << hint;
-    if (static_cast<Overlay>(i) <= Overlay::Trust) EXPECT_EQ(hint, "F" + std::to_string(next_function_key++)) << kOverlayNames[i];
+    if (static_cast<Overlay>(i) <= Overlay::Trust) {
+      EXPECT_EQ(hint, "F" + std::to_string(next_function_key++)) << kOverlayNames[i];
+    }
   }
   EXPECT_EQ(menu_key_hint(MenuCommand::Overlay, static_cast<int>(kOverlayNames.size())), "");
 }

@@ -36,6 +36,7 @@ TEST(Settings, OverlayOptionsRoundTripAndOddValuesAreClamped) {
   s.overlay_options.gradient_spacing = 8;
   s.overlay_options.trail_length = 120;
   s.show_model_panel = true;
+  s.show_analysis_panel = true;
   std::string warning;
   EXPECT_EQ(settings_from_json(settings_to_json(s), &warning), s);
   EXPECT_TRUE(warning.empty());
@@ -126,6 +127,7 @@ TEST(Settings, TheViewStartsFromThemAndTheyKeepTheViewAtClose) {
   s.d_unit = 4;
   s.overlay_options.opacity = 0.3;
   s.show_model_panel = true;
+  s.show_analysis_panel = true;
   s.show_side_panel = false;
   s.side_panel_width = 410;
   view::ViewState view;
@@ -138,6 +140,7 @@ TEST(Settings, TheViewStartsFromThemAndTheyKeepTheViewAtClose) {
   EXPECT_DOUBLE_EQ(view.params.d_unit, 4);
   EXPECT_DOUBLE_EQ(view.overlay_options.opacity, 0.3);
   EXPECT_TRUE(view.show_model_panel);
+  EXPECT_TRUE(view.show_analysis_panel);
 
   Settings kept;
   remember_view(view, 0, 700, kept);  // size unknown: the settings keep theirs

@@ -1,11 +1,11 @@
-#include "app/cli/analyse_rows.h"
+#include "app/analysis/shot_rows.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <ostream>
 
-namespace fieldlens::cli {
+namespace fieldlens::analysis {
 
 const char* const kCsvHeader =
     "file,cycle,side,unum,x,y,d,alpha,xi,f,fmax,s,xg,outcome,goal,"
@@ -87,6 +87,7 @@ ShotRow shot_row(const model::Shot& shot, const std::string& file, double d_unit
   r.goalie_shooter_m = shot.goalie.to_shooter;
   r.open_angle = shot.goalie.open_angle;
   r.d_unit = d_unit;
+  r.show = shot.kick.show_index;
   if (xg) r.xg = model::xg_probability(*xg, shot_sample(r, 0));
   return r;
 }
@@ -177,4 +178,4 @@ std::optional<std::vector<ShotRow>> parse_csv(std::string_view text, std::string
   return rows;
 }
 
-}  // namespace fieldlens::cli
+}  // namespace fieldlens::analysis
