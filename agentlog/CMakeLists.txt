@@ -12,6 +12,8 @@ add_library(fieldlens_agentlog STATIC
   dcl_file.cpp
   agent_files.cpp
   log_search.cpp
+  cycle_text_chunk.cpp
+  live_debug_store.cpp
 )
 target_include_directories(fieldlens_agentlog PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_agentlog PUBLIC fieldlens_model fieldlens_text Threads::Threads

@@ -325,7 +325,11 @@ DebugView parse_debug_message(std::string_view text) {
   int resyncs = 0;
   while (pos < text.size()) {
     while (pos < text.size() && is_space(text[pos])) ++pos;
-    if (pos >= text.size() || text[pos] == ')') break;
+    if (pos >= text.size()) break;
+    if (text[pos] == ')') {
+      view.closed = true;
+      break;
+    }
     const std::size_t start = pos;
     Node token;
     // A token that is never closed swallows the rest, the message's own ')' included: then
@@ -344,6 +348,7 @@ DebugView parse_debug_message(std::string_view text) {
       continue;
     }
     note_problem(view, start, "unbalanced token");
+    ++view.unbalanced_tokens;
     // Each resync may scan to the end again: a bounded number keeps a hostile 1 MB message linear.
     if (++resyncs > kMaxResyncs) {
       note_problem(view, start, "too many unbalanced tokens: the rest skipped");

@@ -78,6 +78,8 @@ struct DebugView {
   std::string message;  // the "A|B|...|" text
   std::vector<Shape> shapes;  // line, triangle, rect (as left top w h), circle
   std::uint32_t skipped_tokens = 0;  // unknown or malformed, skipped
+  std::uint32_t unbalanced_tokens = 0;  // of those, the ones whose parentheses or quotes did not close
+  bool closed = false;                  // the message's own list closed: it was not cut short
   std::string first_problem;         // what the first skipped token was, and its byte offset
 };
 

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <cstdint>
 #include <filesystem>
 
 namespace agentlog_test {
@@ -38,6 +39,19 @@ std::vector<std::string> split_lines(const std::string& text) {
     at = nl + 1;
   }
   return lines;
+}
+
+std::vector<std::string> debug_server_datagrams() {
+  const std::string raw = gunzip_file(fixture_dir() + "/game5_debugserver.bin.gz");
+  std::vector<std::string> out;
+  for (std::size_t at = 0; at + 4 <= raw.size();) {
+    const auto* p = reinterpret_cast<const unsigned char*>(raw.data() + at);
+    const std::uint32_t len = p[0] | (p[1] << 8) | (p[2] << 16) | (std::uint32_t{p[3]} << 24);
+    if (at + 4 + len > raw.size()) return {};
+    out.emplace_back(raw.data() + at + 4, len);
+    at += 4 + len;
+  }
+  return out;
 }
 
 }  // namespace agentlog_test
