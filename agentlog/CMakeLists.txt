@@ -18,3 +18,8 @@ add_library(fieldlens_agentlog STATIC
 target_include_directories(fieldlens_agentlog PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_agentlog PUBLIC fieldlens_model fieldlens_text Threads::Threads
                       PRIVATE ZLIB::ZLIB fieldlens_warnings)
+
+# fieldlens_agentlog_live: the debug server end of --debug_server_connect (a UDP receiver on its
+# own thread feeding a LiveDebugStore). Kept apart so the readers above stay free of sockets.
+add_library(fieldlens_agentlog_live STATIC debug_receiver.cpp)
+target_link_libraries(fieldlens_agentlog_live PUBLIC fieldlens_agentlog fieldlens_monitor PRIVATE fieldlens_warnings)

@@ -68,20 +68,23 @@ std::optional<std::string> LiveDebugStore::add(std::string_view datagram) {
     return v.self ? "self token names no side l / r and uniform number 0..11"
                   : "no self token: whose message it is is unknown";
   }
+  if (!store(*a, v.time.cycle, text)) return "late: cycle " + std::to_string(v.time.cycle) + " is already compressed";
   ++counts_.accepted;
   counts_.skipped_tokens += v.skipped_tokens;
-  store(*a, v.time.cycle, text);
   return std::nullopt;
 }
 
-void LiveDebugStore::store(Agent& a, int cycle, std::string_view text) {
-  // A cycle far behind the newest (or in what is already sealed) is a new game or a restarted
-  // agent, not a late datagram: that agent's history begins again.
-  if (a.newest >= 0 &&
-      (cycle < a.newest - kReorderCycles || (!a.sealed.empty() && cycle <= a.sealed.back()->last_cycle()))) {
+bool LiveDebugStore::store(Agent& a, int cycle, std::string_view text) {
+  // Cycle 0 after the agent was well past it is a new game (agents restarted, server too):
+  // its history begins again. Anything else at or before what is already sealed is late (or
+  // its time is damaged): dropped, so one bad datagram can never wipe an agent's history.
+  if (cycle == 0 && a.newest > kNewGameAfter) {
     counts_.cycles_dropped += a.open.size() + a.sealed_cycles;
     ++counts_.restarts;
     a.clear();
+  } else if (!a.sealed.empty() && cycle <= a.sealed.back()->last_cycle()) {
+    ++counts_.late;
+    return false;
   }
   std::string& slot = a.open[cycle];
   a.open_bytes = a.open_bytes - slot.size() + text.size();
@@ -107,6 +110,7 @@ void LiveDebugStore::store(Agent& a, int cycle, std::string_view text) {
     counts_.cycles_dropped += gone.cycles();
     a.sealed.pop_front();
   }
+  return true;
 }
 
 void LiveDebugStore::add_foreign() {

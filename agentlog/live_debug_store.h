@@ -29,16 +29,17 @@ struct LiveDebugCounts {
   std::uint64_t unattributed = 0;    // parsed, but without a self token: whose is unknown
   std::uint64_t foreign = 0;         // from a sender that is not allowed (add_foreign)
   std::uint64_t skipped_tokens = 0;  // unknown or malformed tokens inside accepted messages
-  std::uint64_t restarts = 0;        // an agent's cycle went back: its history began again
+  std::uint64_t late = 0;            // for a cycle already compressed (reordered, or a damaged time)
+  std::uint64_t restarts = 0;        // an agent went back to cycle 0 (a new game): its history began again
   std::uint64_t cycles_dropped = 0;  // older than the bound
   std::string first_rejection;       // why the first rejected datagram was rejected
-  std::uint64_t total() const { return accepted + rejected + unattributed + foreign; }
+  std::uint64_t total() const { return accepted + rejected + unattributed + foreign + late; }
 };
 
 class LiveDebugStore final : public DebugViewSource {
  public:
-  // How far an agent's cycle may go back and still be taken as reordering, not a restart.
-  static constexpr int kReorderCycles = 16;
+  // An agent back at cycle 0 from past this is in a new game; below it, still before kick-off.
+  static constexpr int kNewGameAfter = 16;
   explicit LiveDebugStore(LiveDebugBound bound = {});
   ~LiveDebugStore() override;
   LiveDebugStore(const LiveDebugStore&) = delete;
@@ -63,7 +64,7 @@ class LiveDebugStore final : public DebugViewSource {
   struct Agent;
   static constexpr int kUnums = 12;  // 0 the coach, 1..11
   Agent* agent(model::Side side, int unum) const;
-  void store(Agent& a, int cycle, std::string_view text);
+  bool store(Agent& a, int cycle, std::string_view text);  // false: late, dropped
 
   LiveDebugBound bound_;
   mutable std::mutex mutex_;

@@ -111,3 +111,27 @@ TEST(LiveDebugStore, ReadsWhileTheNetworkThreadAdds) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(LiveDebugStore, ALateDatagramForACompressedCycleIsDropped) {
+  const auto& datagrams = capture();
+  REQUIRE_CAPTURE(datagrams);
+  // HeliosL-10's messages only; then its first message of cycle 50 again, long after cycle 50
+  // was compressed.
+  LiveDebugStore store;
+  const std::string* early = nullptr;
+  for (const std::string& d : datagrams) {
+    if (d.find("(s l 10 ") == std::string::npos) continue;
+    store.add(d);
+    if (!early && d.find("(time 50,0)") != std::string::npos) early = &d;
+  }
+  ASSERT_NE(early, nullptr);
+  const auto before = store.text(model::Side::Left, 10, 50);
+  ASSERT_TRUE(before);
+  EXPECT_TRUE(store.add(*early));  // the reason it was not stored
+  EXPECT_EQ(store.counts().late, 1u);
+  EXPECT_EQ(store.text(model::Side::Left, 10, 50), before);
+}
+
+}  // namespace

@@ -24,7 +24,7 @@ fieldlens_monitor_logs_test(test_show_number_scan test_show_number_scan.cpp)
 fieldlens_monitor_logs_test(test_show_line_tokens test_show_line_tokens.cpp)
 
 # ---- live monitor client (monitor live helper) ----
-add_library(fieldlens_loopback_server STATIC loopback_server.cpp)
+add_library(fieldlens_loopback_server STATIC loopback_server.cpp datagram_peer.cpp)
 if(NOT FIELDLENS_SANITIZE)
   target_compile_options(fieldlens_loopback_server PRIVATE -O3)  # the live benchmarks' peer
 endif()
