@@ -135,8 +135,9 @@ add_library(fieldlens_gui STATIC
   gui/window_loop.cpp
   gui/request_dispatch.cpp
   gui/screenshot.cpp
+  gui/debug_port.cpp
 )
-target_link_libraries(fieldlens_gui PUBLIC fieldlens_frame fieldlens_monitor glfw nlohmann_json::nlohmann_json
+target_link_libraries(fieldlens_gui PUBLIC fieldlens_frame fieldlens_monitor fieldlens_agentlog_live glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)
 
 # ---- the commands' bodies, callable in-process (tests, the end-to-end fuzz) ----

@@ -2,6 +2,7 @@
 // The `fieldlens` subcommands. Each add_*_command registers its options on the root
 // app; when the user picks it, `run` is set to the command's body (its exit code).
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -40,6 +41,11 @@ struct GuiOptions {
   int monitor_version = 5;   // (dispinit version N) for --connect: 1, 2 binary, 3..5 text
   bool auto_reconnect = true;               // after a silence, ask the server again
   int window_width = 0, window_height = 0;  // --geometry WxH; 0: the size saved last time
+  // Live: where the agents' debug-server messages come in (--debug-host,
+  // --debug-port; port 0: nowhere). finish_gui_options resolves the host into debug_ip.
+  std::string debug_host = "127.0.0.1";
+  int debug_port = 6032;
+  std::uint32_t debug_ip = 0x7f000001;
 };
 int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning);
 // The window options rcssmonitor users type (--server-host, --server-port, --auto-reconnect,

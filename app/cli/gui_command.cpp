@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/cli/commands.h"
+#include "app/cli/debug_port_options.h"
 #include "app/gui/launch_tuning.h"
 #include "app/gui/settings.h"
 #include "app/gui/window.h"
@@ -114,6 +115,7 @@ void add_gui_options(CLI::App& root, GuiOptions& options, MonitorStyleOptions& m
   root.add_flag("--auto-reconnect,!--no-auto-reconnect", options.auto_reconnect,
                 "After the server has been silent, ask it again (default on)");
   root.add_option("--geometry", monitor_style.geometry, "Window size WxH, e.g. 1600x1000 (default: the last size)");
+  add_debug_port_options(root, options);
 }
 
 std::optional<std::string> finish_gui_options(const CLI::App& root, const MonitorStyleOptions& monitor_style,
@@ -129,6 +131,7 @@ std::optional<std::string> finish_gui_options(const CLI::App& root, const Monito
     options.connect = true;
     options.connect_host = host + ":" + std::to_string(monitor_style.server_port ? monitor_style.server_port : 6000);
   }
+  if (auto error = finish_debug_port_options(options)) return error;
   if (!monitor_style.geometry.empty()) {
     const auto size = parse_geometry(monitor_style.geometry);
     if (!size) return "--geometry: expected WxH with each side 100..16384, such as 1600x1000";
@@ -149,6 +152,8 @@ int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning) {
   if (options.connect) window.connect_host = options.connect_host;
   window.monitor_version = options.monitor_version;
   window.auto_reconnect = options.auto_reconnect;
+  if (options.debug_port > 0)
+    window.debug_bind = monitor::UdpEndpoint{options.debug_ip, static_cast<std::uint16_t>(options.debug_port)};
   window.window_width = options.window_width;
   window.window_height = options.window_height;
   window.tuning = tuning;

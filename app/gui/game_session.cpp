@@ -48,6 +48,7 @@ void GameSession::replace(std::shared_ptr<monitor::Timeline> timeline, std::stri
 void GameSession::open_sample() {
   disconnect();
   join_loader();
+  debug_ = DebugPort{};  // another source: the live agents' messages go with the live game
   monitor::LoadResult r = view::load_sample();
   if (r.error) *pending_error_ = "sample: " + r.error->message;
   replace(r.timeline, view::sample_name());
@@ -57,6 +58,7 @@ void GameSession::open_world(const model::WorldState& world, const model::FieldG
                              const model::PlayerTypes& types, std::string label) {
   disconnect();
   join_loader();
+  debug_ = DebugPort{};  // another source: the live agents' messages go with the live game
   replace(view::world_timeline(world, field, types), std::move(label));
 }
 
@@ -67,6 +69,7 @@ bool GameSession::open_log(const std::string& path, std::string& error, unsigned
   if (!file) return false;
   disconnect();
   join_loader();
+  debug_ = DebugPort{};  // another source: the live agents' messages go with the live game
   auto timeline = std::make_shared<monitor::Timeline>();
   replace(timeline, path);
   loading_ = true;
@@ -114,7 +117,21 @@ bool GameSession::connect(const std::string& host_port, std::string& error, int 
   live_ = games_->newest();
   replace(live_, "live " + server_label_);
   client_ = std::move(client);
+  open_debug(endpoint.endpoint->ip);
   return true;
+}
+
+void GameSession::open_debug(std::uint32_t server_ip) {
+  debug_ = DebugPort{};  // a new connection: the last one's agent messages go
+  if (!debug_bind_) return;
+  std::string error;
+  debug_ = open_debug_port(*debug_bind_, server_ip, error);
+  if (!debug_.store) *pending_error_ = error + "; the live session goes on without the agents' messages";
+}
+
+std::optional<monitor::UdpEndpoint> GameSession::debug_endpoint() const {
+  if (!debug_.receiver) return std::nullopt;
+  return debug_.receiver->local_endpoint();
 }
 
 void GameSession::keep_earlier_game(std::shared_ptr<monitor::Timeline> timeline) {
@@ -216,6 +233,7 @@ void GameSession::disconnect() {
   if (!client_) return;
   client_->stop();
   client_.reset();
+  debug_.receiver.reset();  // the port closes; what it received stays readable
   keep_earlier_game(live_);  // the game that was live is now one of the earlier ones
   games_.reset();
   live_.reset();

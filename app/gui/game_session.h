@@ -13,6 +13,7 @@
 #include <string>
 #include <thread>
 
+#include "app/gui/debug_port.h"
 #include "app/view/timeline_source.h"
 #include "monitor/live_games.h"
 #include "monitor/monitor_client.h"
@@ -40,6 +41,18 @@ class GameSession {
   // Whether the live client asks a silent server again (on by default; rcssmonitor's
   // --auto-reconnect). Applies to the next connect().
   void set_auto_reconnect(bool on) { auto_reconnect_ = on; }
+  // Where connect() also listens for the agents' debug-server messages (--debug-port): nothing
+  // (the default) for nowhere, port 0 for any free port. Applies to the next connect(); a port
+  // that cannot open is an error to show once (take_error) and the connection goes on without.
+  void set_debug_port(std::optional<monitor::UdpEndpoint> bind) { debug_bind_ = bind; }
+  // The agents' messages of the live session, for the Agent panel and the belief layer;
+  // nullptr when no debug port opened. Still readable after disconnect, until the next connect.
+  const agentlog::DebugViewSource* debug_views() const { return debug_.store.get(); }
+  std::shared_ptr<const agentlog::LiveDebugStore> debug_store() const { return debug_.store; }
+  // The port listened on, while listening.
+  std::optional<monitor::UdpEndpoint> debug_endpoint() const;
+  // "debug port 127.0.0.1:6032: 22 agents, 9891 messages (0 rejected, 0 foreign)"; "" when none.
+  std::string debug_status_line() const { return debug_port_status(debug_); }
   // One world as the whole timeline (a what-if scene's base, the sandbox), labelled `label`.
   void open_world(const model::WorldState& world, const model::FieldGeometry& field,
                   const model::PlayerTypes& types, std::string label);
@@ -90,6 +103,7 @@ class GameSession {
   void replace(std::shared_ptr<monitor::Timeline> timeline, std::string label);
   void join_loader();
   void keep_earlier_game(std::shared_ptr<monitor::Timeline> timeline);
+  void open_debug(std::uint32_t server_ip);
 
   struct EarlierGame {
     std::shared_ptr<monitor::Timeline> timeline;
@@ -114,6 +128,8 @@ class GameSession {
   std::size_t recording_game_ = 1;  // of the recording: its file is numbered_log_path(first, n)
   std::string server_label_;
   bool auto_reconnect_ = true;
+  std::optional<monitor::UdpEndpoint> debug_bind_;
+  DebugPort debug_;
 };
 
 }  // namespace fieldlens::gui

@@ -27,6 +27,7 @@ void report(const std::string& message) {
 void start_game(GameSession& session, const WindowOptions& options, Settings& settings, const LaunchTrace& trace,
                 std::shared_ptr<LoopWaker> waker) {
   session.set_auto_reconnect(options.auto_reconnect);
+  session.set_debug_port(options.debug_bind);
   session.on_loaded([waker, trace_startup = trace.on()] {
     LaunchTrace(trace_startup).step("log loaded", "loader thread");
     waker->wake();

@@ -1,9 +1,11 @@
 #pragma once
 // The GLFW window: the same frame::Frame as headless, fed by GLFW input; redraws only
 // when something changed (events, playback, new live shows).
+#include <optional>
 #include <string>
 
 #include "app/gui/launch_tuning.h"
+#include "monitor/udp_socket.h"
 
 namespace fieldlens::gui {
 
@@ -12,6 +14,8 @@ struct WindowOptions {
   std::string connect_host;  // non-empty: live
   int monitor_version = 5;   // the (dispinit version N) it connects with
   bool auto_reconnect = true;  // after a silence, ask the server again
+  // Live: where the agents' debug-server messages come in (--debug-host:--debug-port); none: off.
+  std::optional<monitor::UdpEndpoint> debug_bind;
   int window_width = 0, window_height = 0;  // > 0: this size instead of the saved one
   bool probe_server = true;  // offer to connect when a server answers on 127.0.0.1:6000
   // The platform tunings and the measurement hooks: exit_after_frames (> 0: quit after that

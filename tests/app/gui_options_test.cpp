@@ -38,5 +38,15 @@ TEST(GuiOptions, ServerPortOutOfRangeNamesTheOption) {
   EXPECT_NE(run.output.find("--server-port"), std::string::npos) << run.output;
 }
 
+TEST(GuiOptions, BadDebugPortOrHostNamesTheOption) {
+  for (const char* bad : {"--debug-port 70000", "--debug-port -1", "--debug-port x", "--debug-host ''",
+                          "--debug-host 127.0.0.1:6032"}) {
+    const auto run = run_fieldlens(bad, Stderr::Merge, "env -u DISPLAY -u WAYLAND_DISPLAY");
+    EXPECT_EQ(run.exit_code, 2) << bad;
+    const std::string option = std::string(bad).substr(0, std::string(bad).find(' '));
+    EXPECT_NE(run.output.find(option), std::string::npos) << bad << ": " << run.output;
+  }
+}
+
 }  // namespace
 }  // namespace fieldlens
