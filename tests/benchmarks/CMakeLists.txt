@@ -29,7 +29,7 @@ target_link_libraries(decide_benchmark PRIVATE fieldlens_scene benchmark::benchm
 
 # The agents' debug logs of a full game, all 22 players (~1.5 GB, built from game5_debug in a
 # temp dir): index, one cycle's decode, search across all.
-add_executable(agentlog_benchmark agentlog_benchmark.cpp)
+add_executable(agentlog_benchmark agentlog_benchmark.cpp live_debug_benchmark.cpp)
 target_link_libraries(agentlog_benchmark PRIVATE fieldlens_agentlog benchmark::benchmark ZLIB::ZLIB
                       fieldlens_warnings)
 target_include_directories(agentlog_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
