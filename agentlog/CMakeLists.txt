@@ -20,6 +20,6 @@ target_link_libraries(fieldlens_agentlog PUBLIC fieldlens_model fieldlens_text T
                       PRIVATE ZLIB::ZLIB fieldlens_warnings)
 
 # fieldlens_agentlog_live: the debug server end of --debug_server_connect (a UDP receiver on its
-# own thread feeding a LiveDebugStore). Kept apart so the readers above stay free of sockets.
-add_library(fieldlens_agentlog_live STATIC debug_receiver.cpp)
-target_link_libraries(fieldlens_agentlog_live PUBLIC fieldlens_agentlog fieldlens_monitor PRIVATE fieldlens_warnings)
+# own thread feeding a LiveDebugStore; the datagrams saved as a capture file). Kept apart so the readers above stay free of sockets.
+add_library(fieldlens_agentlog_live STATIC debug_receiver.cpp debug_capture_file.cpp)
+target_link_libraries(fieldlens_agentlog_live PUBLIC fieldlens_agentlog fieldlens_monitor PRIVATE ZLIB::ZLIB fieldlens_warnings)

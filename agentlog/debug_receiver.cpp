@@ -55,16 +55,22 @@ void DebugReceiver::run() {
     auto wait = kPollWait;
     while (const auto got = socket_.receive(buffer.data(), buffer.size(), wait)) {
       wait = std::chrono::milliseconds(0);
-      datagrams_.fetch_add(1);
-      if (std::find(options_.allowed.begin(), options_.allowed.end(), got->from.ip) == options_.allowed.end()) {
-        store_->add_foreign();
-        continue;
-      }
-      const std::string_view datagram(buffer.data(), got->size);
-      if (tap_) tap_(datagram);
-      store_->add(datagram);
+      take(got->from, std::string_view(buffer.data(), got->size));
     }
   }
+  // What arrived before stop() is still read: a recording keeps every datagram sent until then.
+  while (const auto got = socket_.receive(buffer.data(), buffer.size(), std::chrono::milliseconds(0)))
+    take(got->from, std::string_view(buffer.data(), got->size));
+}
+
+void DebugReceiver::take(const monitor::UdpEndpoint& from, std::string_view datagram) {
+  if (std::find(options_.allowed.begin(), options_.allowed.end(), from.ip) == options_.allowed.end()) {
+    store_->add_foreign();
+  } else {
+    if (tap_) tap_(datagram);
+    store_->add(datagram);
+  }
+  datagrams_.fetch_add(1);  // after the store: datagrams() >= n means n are in the store's counts
 }
 
 }  // namespace agentlog

@@ -40,15 +40,17 @@ class DebugReceiver {
   // Binds and starts the thread; false with `error` saying which port and option when it
   // cannot (the port taken by another debug server, say). Starting twice does nothing.
   bool start(std::string& error);
-  void stop();  // idempotent
+  void stop();  // idempotent; what was queued on the socket until then is still read
 
   monitor::UdpEndpoint local_endpoint() const { return local_; }  // the port bound (0 before)
   int receive_buffer_bytes() const { return receive_buffer_; }     // what the kernel granted
-  std::uint64_t datagrams() const { return datagrams_.load(); }     // every one read, foreign included
+  // Every one read, foreign included, once the store has counted it.
+  std::uint64_t datagrams() const { return datagrams_.load(); }
   const std::shared_ptr<LiveDebugStore>& store() const { return store_; }
 
  private:
   void run();
+  void take(const monitor::UdpEndpoint& from, std::string_view datagram);
   DebugReceiverOptions options_;
   std::shared_ptr<LiveDebugStore> store_;
   DebugDatagramTap tap_;

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "app/cli/commands.h"
+#include "app/cli/record_debug.h"
 #include "monitor/live_games.h"
 #include "monitor/log_summary.h"
 #include "monitor/monitor_client.h"
@@ -37,6 +38,7 @@ struct RecordOptions {
   int version = 5;
   std::string split = "game";  // or "never"
   double silence_s = 2;
+  DebugOutOptions debug;  // --debug-out: the agents' debug-server datagrams too
 };
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -324,6 +326,15 @@ int record(const RecordOptions& o) {
   Recording recording(o, games, watch, client, monitor::to_string(*endpoint.endpoint));
   if (!recording.open_first_log()) return kExitFailure;
 
+  std::unique_ptr<DebugRecording> debug;
+  if (!o.debug.path.empty()) {
+    std::string error;
+    if (!(debug = DebugRecording::start(o.debug, endpoint.endpoint->ip, error))) {
+      std::fprintf(stderr, "fieldlens record: %s\n", safe(error).c_str());
+      recording.close_first_log();
+      return kExitFailure;
+    }
+  }
   Stop stop = Stop::Interrupted;
   {
     const InterruptGuard interrupts;
@@ -335,7 +346,8 @@ int record(const RecordOptions& o) {
     stop = recording.run();
     client.stop();  // (dispbye)
   }
-  return recording.finish(stop);
+  const int rc = recording.finish(stop);
+  return debug && !debug->finish() ? kExitFailure : rc;
 }
 
 }  // namespace
@@ -365,6 +377,7 @@ void add_record_command(CLI::App& root, CommandRunner& run) {
   cmd->add_option("--silence", options->silence_s,
                   "Seconds without a datagram before the server counts as gone and is asked again")
       ->capture_default_str();
+  add_debug_out_options(*cmd, options->debug);
   cmd->callback([&run, options] { run = [options] { return record(*options); }; });
 }
 

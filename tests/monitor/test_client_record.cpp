@@ -345,5 +345,55 @@ TEST_F(RecordCommand, NoServerWaitsThenGivesUpAfterTimeout) {
   EXPECT_NE(said.find("no server answered"), std::string::npos) << said;
 }
 
+// `record --debug-out`: the agents' datagrams sent to the debug port while the game is recorded
+// are saved in the capture form, each one byte for byte. The peer holds the game until they are
+// sent; what is queued on the port when the recording stops is still saved.
+TEST_F(RecordCommand, DebugOutSavesTheAgentsDatagramsAsACapture) {
+  auto records = game4();
+  const auto debug_path = fixture_path("game5_debug/game5_debugserver.bin.gz");
+  if (!records || !debug_path) GTEST_SKIP() << "fixture game4_nocoach_commands_monitor_v5 or game5_debug absent";
+  CaptureLoad debug_capture = load_capture(*debug_path);
+  ASSERT_GT(debug_capture.records.size(), 100u);
+  const std::vector<CaptureRecord> sent(debug_capture.records.begin(), debug_capture.records.begin() + 100);
+  std::uint16_t port = 0;
+  {
+    auto probe = UdpSocket::bind(UdpEndpoint{kLoopbackIp, 0});  // a free port, given back at once
+    ASSERT_TRUE(probe);
+    port = probe->local_endpoint().port;
+  }
+  LoopbackServer server(*records);
+  server.pause_at(20);
+  ASSERT_TRUE(server.start());
+  const std::string out = path("game4.rcg"), debug_out = path("agents.bin.gz");
+  const Child child = spawn_fieldlens({"record", "--connect", "127.0.0.1:" + std::to_string(server.init_endpoint().port),
+                                       "--out", out, "--debug-out", debug_out, "--debug-port", std::to_string(port)},
+                                      path("stderr.txt"));
+  ASSERT_GT(child.pid, 0);
+  // The debug port opens before the monitor connects: once shows go out, it listens.
+  ASSERT_TRUE(server.wait_for_sent(20, 20s)) << read_text(child.stderr_path);
+  auto agent = UdpSocket::bind(UdpEndpoint{kLoopbackIp, 0});
+  ASSERT_TRUE(agent);
+  for (const CaptureRecord& r : sent) ASSERT_TRUE(agent->send_to(UdpEndpoint{kLoopbackIp, port}, r.bytes));
+  server.resume();
+  EXPECT_EQ(wait_exit(child, 30s), 0) << read_text(child.stderr_path);
+  const std::string said = read_text(child.stderr_path);
+  EXPECT_NE(said.find("debug: saved 100 datagrams"), std::string::npos) << said;
+  const CaptureLoad saved = load_capture(debug_out);
+  ASSERT_FALSE(saved.error) << *saved.error;
+  ASSERT_EQ(saved.records.size(), sent.size());
+  for (std::size_t i = 0; i < sent.size(); ++i) EXPECT_EQ(saved.records[i].bytes, sent[i].bytes) << i;
+}
+
+TEST_F(RecordCommand, AnUnwritableDebugOutIsAnErrorNamingTheOption) {
+  auto silent = UdpSocket::bind(UdpEndpoint{kLoopbackIp, 0});
+  ASSERT_TRUE(silent);
+  const Child child = spawn_fieldlens({"record", "--connect", "127.0.0.1:" + std::to_string(silent->local_endpoint().port),
+                                       "--out", path("x.rcg"), "--debug-out", path("no/such/dir/a.bin"),
+                                       "--timeout", "0.5"},
+                                      path("stderr.txt"));
+  EXPECT_EQ(wait_exit(child, 20s), 1);
+  EXPECT_NE(read_text(child.stderr_path).find("--debug-out"), std::string::npos) << read_text(child.stderr_path);
+}
+
 }  // namespace
 }  // namespace monitor
