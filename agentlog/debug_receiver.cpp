@@ -46,6 +46,7 @@ bool DebugReceiver::start(std::string& error) {
 void DebugReceiver::stop() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
+  socket_ = monitor::UdpSocket();  // the port is free again (a later start() can bind it)
 }
 
 void DebugReceiver::run() {

@@ -199,4 +199,16 @@ TEST(DebugReceiver, ATakenPortIsAClearError) {
   EXPECT_NE(error.find("in use"), std::string::npos) << error;
 }
 
+TEST(DebugReceiver, StoppedItGivesThePortBack) {
+  DebugReceiverOptions options;
+  options.bind.port = 0;
+  DebugReceiver receiver(options, std::make_shared<LiveDebugStore>());
+  std::string error;
+  ASSERT_TRUE(receiver.start(error)) << error;
+  const monitor::UdpEndpoint bound = receiver.local_endpoint();
+  EXPECT_FALSE(monitor::UdpSocket::bind(bound));  // taken while it listens
+  receiver.stop();
+  EXPECT_TRUE(monitor::UdpSocket::bind(bound));
+}
+
 }  // namespace
