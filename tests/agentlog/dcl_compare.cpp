@@ -26,12 +26,13 @@ std::string view_difference(const agentlog::DebugView& a, const agentlog::DebugV
 
 }  // namespace
 
-DclComparison compare_with_dcl(const agentlog::LiveDebugStore& store, const std::vector<int>& cycles) {
+DclComparison compare_with_dcl(const agentlog::LiveDebugStore& store, const std::vector<int>& cycles,
+                               const std::vector<std::string>& only) {
   DclComparison out;
   auto miss = [&out](const std::string& what) {
     if (out.mismatches++ == 0) out.first = what;
   };
-  for (const std::string& player : players()) {
+  for (const std::string& player : only.empty() ? players() : only) {
     const model::Side side = player.rfind("HeliosL", 0) == 0 ? model::Side::Left : model::Side::Right;
     const int unum = std::stoi(player.substr(player.find('-') + 1));
     const auto dcl = agentlog::DclFile::open(fixture_dir() + "/" + player + ".dcl.gz");

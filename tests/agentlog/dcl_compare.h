@@ -15,6 +15,8 @@ struct DclComparison {
   std::string first;           // the first mismatch, described
 };
 
-DclComparison compare_with_dcl(const agentlog::LiveDebugStore& store, const std::vector<int>& cycles);
+// `only`: the players to compare ("HeliosR-10" ...); empty: all 22.
+DclComparison compare_with_dcl(const agentlog::LiveDebugStore& store, const std::vector<int>& cycles,
+                               const std::vector<std::string>& only = {});
 
 }  // namespace agentlog_test

@@ -20,6 +20,20 @@ const std::vector<std::string>& capture() {
   return datagrams;
 }
 
+// Four of the 22 (a goalie and a forward a side): the tests of the bound, a second game and
+// threads need not pay for all.
+const std::vector<std::string> kFour{"HeliosL-1", "HeliosL-10", "HeliosR-1", "HeliosR-10"};
+const std::vector<std::string>& four_players_datagrams() {
+  static const std::vector<std::string> datagrams = [] {
+    std::vector<std::string> out;
+    for (const std::string& d : capture())
+      for (const char* self : {"(s l 1 ", "(s l 10 ", "(s r 1 ", "(s r 10 "})
+        if (d.find(self) != std::string::npos) out.push_back(d);
+    return out;
+  }();
+  return datagrams;
+}
+
 #define REQUIRE_CAPTURE(datagrams)                                                          \
   if ((datagrams).empty()) GTEST_SKIP() << "game5_debug debug-server capture absent (" \
                                         << fixture_dir() << "/game5_debugserver.bin.gz)"
@@ -53,17 +67,18 @@ TEST(LiveDebugStore, HoldsWhatEachPlayersDclFileHolds) {
 }
 
 TEST(LiveDebugStore, KeepsTheNewestCyclesCompressed) {
-  const auto& datagrams = capture();
+  const auto& datagrams = four_players_datagrams();
   REQUIRE_CAPTURE(datagrams);
   LiveDebugStore store(LiveDebugBound{100, 16});
   for (const std::string& d : datagrams) store.add(d);
+  ASSERT_EQ(store.agents(), 4u);
   // At least the newest 100 cycles an agent, and less than a chunk (16) more.
-  EXPECT_LT(store.cycles_kept(), 22u * (100u + 16u));
-  EXPECT_GE(store.cycles_kept(), 22u * 100u);
-  EXPECT_GT(store.counts().cycles_dropped, 22u * 150u);
+  EXPECT_LT(store.cycles_kept(), 4u * (100u + 16u));
+  EXPECT_GE(store.cycles_kept(), 4u * 100u);
+  EXPECT_GT(store.counts().cycles_dropped, 4u * 150u);
   EXPECT_FALSE(store.text(model::Side::Left, 10, 150));
-  const DclComparison cmp = compare_with_dcl(store, cycles(200, 299));
-  EXPECT_EQ(cmp.compared, 22u * 20u);
+  const DclComparison cmp = compare_with_dcl(store, cycles(200, 299), kFour);
+  EXPECT_EQ(cmp.compared, 4u * 20u);
   EXPECT_EQ(cmp.mismatches, 0u) << cmp.first;
   // All but the newest 16..31 cycles of each agent are compressed: the store takes well under
   // two thirds of the text it holds (the inflated chunks the reads above keep included).
@@ -76,19 +91,20 @@ TEST(LiveDebugStore, KeepsTheNewestCyclesCompressed) {
 }
 
 TEST(LiveDebugStore, ASecondGameStartsEachAgentAgain) {
-  const auto& datagrams = capture();
+  const auto& datagrams = four_players_datagrams();
   REQUIRE_CAPTURE(datagrams);
   LiveDebugStore store;
   // The end of a game (its last ~60 cycles), then a whole one from cycle 0.
-  for (std::size_t i = datagrams.size() - 2000; i < datagrams.size(); ++i) store.add(datagrams[i]);
+  for (std::size_t i = datagrams.size() * 4 / 5; i < datagrams.size(); ++i) store.add(datagrams[i]);
   for (const std::string& d : datagrams) store.add(d);
-  EXPECT_EQ(store.counts().restarts, 22u);  // each agent's cycle went from 300 back to 0 once
-  const DclComparison cmp = compare_with_dcl(store, cycles(0, 299));
+  EXPECT_EQ(store.counts().restarts, 4u);  // each agent's cycle went from 300 back to 0 once
+  const DclComparison cmp = compare_with_dcl(store, cycles(0, 299), kFour);
+  EXPECT_GE(cmp.compared, 4u * 60u);
   EXPECT_EQ(cmp.mismatches, 0u) << cmp.first;
 }
 
 TEST(LiveDebugStore, ReadsWhileTheNetworkThreadAdds) {
-  const auto& datagrams = capture();
+  const auto& datagrams = four_players_datagrams();
   REQUIRE_CAPTURE(datagrams);
   LiveDebugStore store(LiveDebugBound{120, 16});
   std::atomic<bool> done{false};
@@ -100,13 +116,14 @@ TEST(LiveDebugStore, ReadsWhileTheNetworkThreadAdds) {
   std::size_t wrong = 0;
   while (!done) {
     for (int cycle = 0; cycle <= 300; cycle += 7)
-      if (const auto v = store.view(model::Side::Right, 7, cycle))
-        wrong += !v->self || v->self->unum != 7 || v->time.cycle != cycle;
+      if (const auto v = store.view(model::Side::Right, 10, cycle))
+        wrong += !v->self || v->self->unum != 10 || v->time.cycle != cycle;
   }
   writer.join();
   EXPECT_EQ(wrong, 0u);
-  EXPECT_EQ(store.counts().accepted, 9913u - 22u);
-  const DclComparison cmp = compare_with_dcl(store, cycles(200, 299));
+  EXPECT_EQ(store.counts().accepted, datagrams.size());
+  const DclComparison cmp = compare_with_dcl(store, cycles(200, 299), kFour);
+  EXPECT_EQ(cmp.compared, 4u * 20u);
   EXPECT_EQ(cmp.mismatches, 0u) << cmp.first;
 }
 
