@@ -19,7 +19,9 @@
 namespace agentlog {
 
 struct LiveDebugBound {
-  std::size_t cycles = 36000;     // per agent: an hour at 10 a second, like the live timeline
+  // Per agent: a whole game with extra time (2 x 3000 + 2 x 1000 cycles, ~60 MB for 22 agents at
+  // ~334 B a cycle); an hour, like the live timeline, would hold ~265 MB.
+  std::size_t cycles = 9000;
   std::size_t chunk_cycles = 64;  // compressed together (~5x smaller on real messages)
 };
 
