@@ -9,6 +9,7 @@ add_executable(model_tests
   contour_lines_test.cpp
   offside_line_test.cpp
   calibration_test.cpp
+  pitch_control_test.cpp
 )
 target_link_libraries(model_tests PRIVATE fieldlens_model GTest::gtest_main fieldlens_warnings)
 target_compile_definitions(model_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
