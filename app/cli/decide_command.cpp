@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
@@ -18,6 +19,7 @@
 #include "app/scene/scene_file.h"
 #include "app/scene/scene_from_log.h"
 #include "model/decision_text.h"
+#include "model/pitch_control.h"
 #include "model/world_decisions.h"
 #include "monitor/rcg_reader.h"
 #include "text/safe_json.h"
@@ -192,8 +194,20 @@ void apply_options(const DecideOptions& o, Input& in) {
   if (o.formation_r) in.formation_r = *o.formation_r;
 }
 
+// Each player's dominant area in m^2 (docs/pitch-control.md "controlled_area"): over the
+// players on the pitch (those `players` lists) they add up to the pitch's area.
+void add_controlled_areas(const Input& in, nlohmann::json& players) {
+  const std::vector<model::SideRunner> runners = model::side_runners(in.world, in.types);
+  const std::vector<double> areas = model::controlled_areas(runners, in.field);
+  for (nlohmann::json& p : players)
+    for (std::size_t i = 0; i < runners.size(); ++i)
+      if (p["side"] == side_text(runners[i].player.side) && p["unum"] == runners[i].player.unum)
+        p["controlled_area"] = areas[i];
+}
+
 nlohmann::json decided_json(const Input& in, const model::WorldDecisions& decisions) {
   nlohmann::json decided = decisions_to_json(in.world, decisions, in.field, in.types, in.params);
+  add_controlled_areas(in, decided["players"]);
   decided["source"] = in.source;
   if (in.source.contains("sub_step")) decided["sub_step"] = in.source["sub_step"];
   decided["params"] = {{"shoot_threshold", in.params.shoot_threshold},

@@ -103,7 +103,7 @@ TEST(DecideCommand, JsonHasEveryDocumentedKey) {
   for (const json& p : out["players"]) {
     for (const char* key : {"side", "unum", "x", "y", "d", "alpha", "xi", "f", "fmax",
                             "shooting_success", "defensive", "decision", "target", "pass_to",
-                            "reason"})
+                            "reason", "controlled_area"})
       EXPECT_TRUE(p.contains(key)) << key;
     EXPECT_EQ(p.contains("candidates"), p["decision"] == "pass") << p["unum"];
     EXPECT_FALSE(p["reason"].get<std::string>().empty());
@@ -183,6 +183,13 @@ TEST(DecideCommand, RealLogCycleAndItsStoppageSubSteps) {
   for (const auto& p : w.players) on_pitch += p.on_pitch();
   EXPECT_EQ(out["players"].size(), static_cast<std::size_t>(on_pitch));
   EXPECT_EQ(out["sub_step"], 0);
+  // Each player's dominant area: the 22 share the pitch, and each holds some of it.
+  double area = 0;
+  for (const json& p : out["players"]) {
+    EXPECT_GT(p["controlled_area"].get<double>(), 0) << p["side"] << p["unum"];
+    area += p["controlled_area"].get<double>();
+  }
+  EXPECT_NEAR(area, 105.0 * 68.0, 1e-6);
 
   const int last = t.key(t.size() - 1).cycle;
   EXPECT_EQ(run_fieldlens("decide " + kGame1.string() + " --cycle " + std::to_string(last + 1000))
