@@ -71,6 +71,10 @@ add_library(fieldlens_render STATIC
   render/heatmap_contour_paths.cpp
   render/cached_layers_inputs.cpp
   render/heatmap_layer.cpp
+  render/pitch_control_inputs.cpp
+  render/pitch_control_renderer.cpp
+  render/pitch_control_layer.cpp
+  render/field_renderer_pitch_control.cpp
   render/arcs_layer.cpp
   render/model_layers.cpp
   render/pitch_layer.cpp
@@ -95,6 +99,7 @@ add_library(fieldlens_ui STATIC
   ui/field_menu.cpp
   ui/model_params_panel.cpp
   ui/heatmap_tooltip.cpp
+  ui/pitch_control_tooltip.cpp
   ui/side_panel.cpp
 )
 target_link_libraries(fieldlens_ui PUBLIC fieldlens_render PRIVATE fieldlens_warnings)

@@ -27,6 +27,7 @@ inline constexpr double kControlledAreaCell = 0.25;
 struct SideRunner {
   PlayerRef player;
   Runner runner;
+  bool operator==(const SideRunner&) const = default;
 };
 // The players on the pitch, left 1..11 then right 1..11.
 std::vector<SideRunner> side_runners(const WorldState& world, const PlayerTypes& types,

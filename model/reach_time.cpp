@@ -12,12 +12,17 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kTiny = 1e-9;  // keeps a zero acceleration or speed from dividing by zero
 
-// The body's direction to `to`, in [0, 180] degrees.
-double body_angle_to(double body_deg, const Vec2& to) {
+// How far the body must turn, in degrees, for its line to pass within `reach` of the point `to`
+// away (|to| = d > reach): the angle off the body, |atan2(body x to, body . to)|, less the free
+// angle asin(reach / d), as one atan2 of the difference's sine and cosine (the shader does the
+// same: one inverse trigonometric function, and no asin, whose slope is unbounded near 1).
+double turn_needed_deg(double body_deg, const Vec2& to, double d, double reach) {
   const double rad = body_deg / kDegPerRad;
   const Vec2 body{std::cos(rad), std::sin(rad)};
-  const double cross = body.x() * to.y() - body.y() * to.x();
-  return std::atan2(std::abs(cross), body.dot(to)) * kDegPerRad;
+  const double sin_off = std::abs(body.x() * to.y() - body.y() * to.x()), cos_off = body.dot(to);
+  const double sin_free = reach, cos_free = std::sqrt(d * d - reach * reach);  // all times d
+  const double angle = std::atan2(sin_off * cos_free - cos_off * sin_free, cos_off * cos_free + sin_off * sin_free);
+  return std::max(0.0, angle * kDegPerRad);
 }
 
 }  // namespace
@@ -43,9 +48,7 @@ ReachTime reach_time_parts(const Runner& r, const Vec2& point) {
   const Vec2 to = point - r.position;
   const double d = to.norm();
   if (d <= r.reach) return {};
-  // Turn only by what the body line misses the reach circle by: asin(reach / d) is free.
-  const double free_deg = std::asin(r.reach / d) * kDegPerRad;
-  const double turn_deg = std::max(0.0, body_angle_to(r.body_deg, to) - free_deg);
+  const double turn_deg = turn_needed_deg(r.body_deg, to, d, r.reach);
   ReachTime t;
   t.turn = r.turn_rate > kTiny ? turn_deg / r.turn_rate : 0.0;
   // The velocity along the way, decayed over the turn's cycles; never backwards, never above the run speed.

@@ -26,6 +26,7 @@ struct Runner {
   double run_speed = 1.0;   // min(player_speed_max, accel / (1 - player_decay)), m/cycle
   double decay = 0.4;       // player_decay
   double turn_rate = 180;   // max_moment / (1 + inertia_moment * |velocity|), degrees per cycle
+  bool operator==(const Runner&) const = default;
 };
 
 Runner runner_of(const Player& player, const PlayerType& type, const ReachParams& params = {});

@@ -73,6 +73,10 @@ void Frame::draw_panels(view::ViewState& view, const view::ShowSource& source, c
       const view::FieldTransform transform(field_viewport_, field, view.camera);
       ui::heatmap_tooltip(*heatmap, transform, field_viewport_, view.what_if.dragging().has_value());
     }
+    if (const auto& control = field_.last_pitch_control_inputs()) {
+      const view::FieldTransform transform(field_viewport_, field, view.camera);
+      ui::pitch_control_tooltip(*control, transform, field_viewport_, view.what_if.dragging().has_value());
+    }
   }
   ui::field_menu(view, shown_.world(), mouse_.menu_target());
 }

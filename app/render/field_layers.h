@@ -22,6 +22,7 @@ namespace fieldlens::render {
 class HeatmapRenderer;
 class HeatmapContours;
 struct HeatmapInputs;
+struct PitchControlInputs;
 
 struct LayerContext {
   const model::WorldState& world;
@@ -39,6 +40,7 @@ struct LayerContext {
   const HeatmapInputs* heatmap_inputs = nullptr;
   const model::WorldState* recorded = nullptr;  // the show before what-if edits (ghosts)
   const HeatmapContours* contours = nullptr;     // with the heatmap: its contour lines
+  const PitchControlInputs* pitch_control = nullptr;  // dominance / pitch_control on: what it shows
 };
 
 class FieldLayer {
@@ -49,7 +51,7 @@ class FieldLayer {
 };
 
 // heatmap, pitch-lines, zones, arcs, gradient, trust, ghosts (what-if), players, ball, decisions,
-// scoreboard: in drawing order.
+// scoreboard, the dominance / pitch-control legend: in drawing order.
 std::vector<std::unique_ptr<FieldLayer>> default_layers();
 
 // The scoreboard's line: team names (made safe for ImGui and shortened), score, penalties,

@@ -4,6 +4,7 @@
 
 #include "app/render/heatmap_contours.h"
 #include "app/render/heatmap_renderer.h"
+#include "app/render/pitch_control_renderer.h"
 #include "app/render/static_field_cache.h"
 
 namespace fieldlens::render {
@@ -12,6 +13,7 @@ FieldRenderer::FieldRenderer() : layers_(default_layers()) {}
 FieldRenderer::~FieldRenderer() = default;
 
 void FieldRenderer::draw(const FieldScene& scene) {
+  update_pitch_control(scene);
   update_heatmap(scene);
   const view::FieldTransform transform(scene.viewport, scene.field, scene.view.camera);
   choose_background(scene, transform);
@@ -21,7 +23,7 @@ void FieldRenderer::draw(const FieldScene& scene) {
 void FieldRenderer::update_heatmap(const FieldScene& scene) {
   const view::ViewState& view = scene.view;
   heatmap_inputs_.reset();
-  if (!view.overlays[view::Overlay::Heatmap] || !scene.has_shows) return;
+  if (!view.overlays[view::Overlay::Heatmap] || !scene.has_shows || pitch_control_inputs_) return;
   const model::ModelParams params = view::model_params(view);
   if (view.overlay_options.heatmap_field == view::HeatmapField::Defensive)
     heatmap_inputs_ = defensive_inputs(scene.field, defending_side(scene.world, view.selected), params);
@@ -50,7 +52,9 @@ void FieldRenderer::choose_background(const FieldScene& scene, const view::Field
   background_ = field_background(transform, scene.field);
   pitch_cached_ = static_field_wanted_;
   heatmap_under_cache_ = pitch_cached_ && heatmap_inputs_ && scene.view.playing;
-  if (heatmap_under_cache_) {
+  if (pitch_control_inputs_) {
+    compose_pitch_control(scene, transform);
+  } else if (heatmap_under_cache_) {
     background_.pitch_transparent = true;
     heatmap_pitch_ = pitch_rect(transform, scene.field);
     heatmap_swapped_ = scene.view.camera.swapped;
@@ -71,8 +75,9 @@ void FieldRenderer::draw_layers(const FieldScene& scene, const view::FieldTransf
   const HeatmapRenderer* heatmap = heatmap_inputs_ ? heatmap_.get() : nullptr;
   const HeatmapInputs* inputs = heatmap_inputs_ ? &*heatmap_inputs_ : nullptr;
   const HeatmapContours* contours = heatmap_inputs_ ? contours_.get() : nullptr;
+  const PitchControlInputs* control = pitch_control_inputs_ ? &*pitch_control_inputs_ : nullptr;
   const LayerContext context{scene.world, scene.field, scene.types, transform, view, draw, draw,
-                             scene.live_status, heatmap, inputs, &scene.recorded, contours};
+                             scene.live_status, heatmap, inputs, &scene.recorded, contours, control};
   const bool overlays_cached = pitch_cached_ && !view.playing;
   const auto cached = [&](std::string_view name) {
     return pitch_cached_ && (name == "pitch-lines" || name == "heatmap" || name == "zones" || name == "arcs" ||
@@ -96,7 +101,7 @@ void FieldRenderer::draw_layers(const FieldScene& scene, const view::FieldTransf
   ImDrawList& under_players = pitch_cached_ ? *pitch_lines_ : draw;
   const LayerContext pitch_context{scene.world, scene.field, scene.types, transform, view, under_players,
                                    overlays_cached ? under_players : draw, scene.live_status, heatmap, inputs,
-                                   &scene.recorded, contours};
+                                   &scene.recorded, contours, control};
   for (const auto& layer : layers_) {
     if (!cached(layer->name())) {
       layer->draw(context);

@@ -13,12 +13,14 @@
 #include "app/render/cached_layers_inputs.h"
 #include "app/render/field_layers.h"
 #include "app/render/heatmap_inputs.h"
+#include "app/render/pitch_control_inputs.h"
 #include "app/view/field_transform.h"
 #include "app/view/view_state.h"
 
 namespace fieldlens::render {
 
 class HeatmapRenderer;
+class PitchControlRenderer;
 class StaticFieldCache;
 class HeatmapContours;
 
@@ -45,6 +47,9 @@ class FieldRenderer {
   const HeatmapContours* contours() const { return contours_.get(); }
   // The heatmap's inputs of the last frame (none when the overlay is off or nobody shoots).
   const std::optional<HeatmapInputs>& last_heatmap_inputs() const { return heatmap_inputs_; }
+  // Dominance / pitch control (they take the place of the heatmap under the pitch when on).
+  const PitchControlRenderer* pitch_control() const { return pitch_control_.get(); }
+  const std::optional<PitchControlInputs>& last_pitch_control_inputs() const { return pitch_control_inputs_; }
   // What the host clears before drawing this frame's ImGui lists (see field_layers.h).
   const FieldBackground& background() const { return background_; }
   // After ImGui::Render(), before rendering ImGui's draw data, with the bound framebuffer's
@@ -60,6 +65,8 @@ class FieldRenderer {
 
  private:
   void update_heatmap(const FieldScene& scene);
+  void update_pitch_control(const FieldScene& scene);  // field_renderer_pitch_control.cpp
+  void compose_pitch_control(const FieldScene& scene, const view::FieldTransform& transform);
   void choose_background(const FieldScene& scene, const view::FieldTransform& transform);
   void draw_layers(const FieldScene& scene, const view::FieldTransform& transform);
   CachedLayersInputs cached_layers_inputs(const FieldScene& scene, const ImDrawList& draw) const;
@@ -68,6 +75,8 @@ class FieldRenderer {
   std::unique_ptr<HeatmapRenderer> heatmap_;
   std::unique_ptr<HeatmapContours> contours_;
   std::optional<HeatmapInputs> heatmap_inputs_;
+  std::unique_ptr<PitchControlRenderer> pitch_control_;
+  std::optional<PitchControlInputs> pitch_control_inputs_;
   FieldBackground background_;
   std::unique_ptr<ImDrawList> pitch_lines_;  // this frame's pitch lines when pitch_cached_
   std::unique_ptr<StaticFieldCache> static_field_;

@@ -58,6 +58,7 @@ std::unique_ptr<FieldLayer> make_scoreboard_layer() { return std::make_unique<Sc
 
 std::unique_ptr<FieldLayer> make_pitch_lines_layer();
 std::unique_ptr<FieldLayer> make_heatmap_layer();
+std::unique_ptr<FieldLayer> make_pitch_control_layer();
 std::unique_ptr<FieldLayer> make_arcs_layer();
 std::unique_ptr<FieldLayer> make_gradient_layer();
 std::unique_ptr<FieldLayer> make_decisions_layer();
@@ -82,6 +83,8 @@ std::vector<std::unique_ptr<FieldLayer>> default_layers() {
   layers.push_back(make_ball_layer());
   layers.push_back(make_decisions_layer());
   layers.push_back(make_scoreboard_layer());
+  // Last: drawn into the frame's own list whether or not the static field cache holds the rest.
+  layers.push_back(make_pitch_control_layer());
   return layers;
 }
 

@@ -222,7 +222,8 @@ void view_menu(view::ViewState& view) {
       bool on = view.overlays[overlay];
       char key[8];
       std::snprintf(key, sizeof key, "F%zu", 2 + i);
-      if (ImGui::MenuItem(label.c_str(), key, &on, implemented)) view.overlays.set(overlay, on);
+      const char* shortcut = i < view::kOverlayFunctionKeys ? key : nullptr;
+      if (ImGui::MenuItem(label.c_str(), shortcut, &on, implemented)) view.overlays.set(overlay, on);
     }
     ImGui::Separator();
     ImGui::MenuItem("Stamina bars", "S", &view.show_stamina);

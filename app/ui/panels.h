@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/render/heatmap_inputs.h"
+#include "app/render/pitch_control_inputs.h"
 #include "app/view/field_transform.h"
 #include "app/view/file_browser.h"
 #include "app/view/frame_status.h"
@@ -74,5 +75,8 @@ void model_params_section(view::ViewState& view);
 // xi, from the model at that exact point (not read back from the texture).
 void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTransform& transform,
                      const view::Viewport& field_viewport, bool dragging);
+// The same for dominance / pitch control: who is first there, the sides' times, the value.
+void pitch_control_tooltip(const render::PitchControlInputs& inputs, const view::FieldTransform& transform,
+                           const view::Viewport& field_viewport, bool dragging);
 
 }  // namespace fieldlens::ui

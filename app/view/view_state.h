@@ -15,9 +15,11 @@
 namespace fieldlens::view {
 
 // The overlays' names as the CLI and the View menu spell them, in drawing order.
-enum class Overlay : int { Heatmap, Arcs, Gradient, Decisions, Zones, Trust, Count };
+enum class Overlay : int { Heatmap, Arcs, Gradient, Decisions, Zones, Trust, Dominance, PitchControl, Count };
 inline constexpr std::array<std::string_view, static_cast<int>(Overlay::Count)> kOverlayNames = {
-    "heatmap", "arcs", "gradient", "decisions", "zones", "trust"};
+    "heatmap", "arcs", "gradient", "decisions", "zones", "trust", "dominance", "pitch_control"};
+// The overlays F2 .. F7 toggle (F9 is the side panel): the first six; the later ones have no key.
+inline constexpr std::size_t kOverlayFunctionKeys = 6;
 std::optional<Overlay> overlay_from_name(std::string_view name);
 bool overlay_implemented(Overlay overlay);
 

@@ -154,6 +154,8 @@ TEST(Screenshot, EachOverlayAloneAndAllTogether) {
   shot("overlay_1135_zones", {O::Zones});
   shot("overlay_1135_trust", {O::Trust});
   shot("overlay_1135_all", {O::Heatmap, O::Arcs, O::Gradient, O::Decisions, O::Zones, O::Trust});
+  shot("overlay_1135_dominance", {O::Dominance});
+  shot("overlay_1135_pitch_control", {O::PitchControl, O::Heatmap});  // pitch control takes the heatmap's place
 }
 
 TEST(Screenshot, FixtureGame4) {

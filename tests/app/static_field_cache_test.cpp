@@ -20,6 +20,15 @@ std::unique_ptr<headless::HeadlessRenderer> make(bool cached, std::string& error
   return r;
 }
 
+// Every overlay but dominance and pitch control, which take the heatmap's place under the pitch.
+view::OverlaySet heatmap_and_model_overlays() {
+  view::OverlaySet set;
+  for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) set.on[i] = true;
+  set.set(view::Overlay::Dominance, false);
+  set.set(view::Overlay::PitchControl, false);
+  return set;
+}
+
 // Two renderers of the bundled sample, one with the cache and one without, to compare.
 class StaticFieldCache : public ::testing::Test {
  protected:
@@ -70,7 +79,7 @@ TEST_F(StaticFieldCache, SamePixelsAsDrawingThePitchEachFrameAndRedrawnOnlyWhenT
 
   // Paused, the heatmap (under the pitch lines) and the overlays drawn before the players
   // join the cache, with the same pixels.
-  for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) a.overlays.on[i] = true;
+  a.overlays = heatmap_and_model_overlays();
   a.selected = model::PlayerRef{model::Side::Left, 9};
   b.overlays = a.overlays;
   b.selected = a.selected;
@@ -86,7 +95,7 @@ TEST_F(StaticFieldCache, SamePixelsAsDrawingThePitchEachFrameAndRedrawnOnlyWhenT
 TEST_F(StaticFieldCache, PlayingTheHeatmapLaysItUnderTheCachedOverlays) {
   view::ViewState a;
   a.show_side_panel = false;  // the whole field's width
-  for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) a.overlays.on[i] = true;
+  a.overlays = heatmap_and_model_overlays();
   a.selected = model::PlayerRef{model::Side::Left, 9};
   a.playing = true;  // the renderer does not advance playback itself: the shows are set below
   a.current = 20;
@@ -146,7 +155,7 @@ TEST_F(StaticFieldCache, PlayingKeepsTheOverlaysThatDoNotMoveCached) {
 // that draws everything each frame.
 TEST_F(StaticFieldCache, AStillFrameKeepsTheCachedLayersAndAnyChangeRedrawsThem) {
   view::ViewState a;
-  for (std::size_t i = 0; i < view::kOverlayNames.size(); ++i) a.overlays.on[i] = true;
+  a.overlays = heatmap_and_model_overlays();
   a.selected = model::PlayerRef{model::Side::Left, 9};
   a.current = 30;
   const auto expect_same_pixels = [&](const char* step) {

@@ -1,0 +1,69 @@
+// The dominance / pitch-control legend bar, where the heatmap's stands. The field itself is not
+// in the ImGui lists: the host copies PitchControlRenderer's composite in place of the grass.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/render/field_layers.h"
+#include "app/render/pitch_control_inputs.h"
+
+namespace fieldlens::render {
+namespace {
+
+ImU32 rgb(float r, float g, float b) {
+  const auto byte = [](float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
+  return IM_COL32(byte(r), byte(g), byte(b), 255);
+}
+
+// What pitch_control.frag and the composite give for a margin (cycles, positive: left first).
+ImU32 dominance_colour(double margin, double opacity) {
+  const ImU32 team = team_colour(margin > 0 ? model::Side::Left : model::Side::Right, false);
+  const double strength = margin == 0 ? 0 : 0.35 + 0.65 * std::min(1.0, std::abs(margin) / 10.0);
+  const float a = static_cast<float>(opacity * strength);
+  const auto channel = [&](int shift, float grass) {
+    return grass + (static_cast<float>((team >> shift) & 0xFF) / 255.0f - grass) * a;
+  };
+  return rgb(channel(IM_COL32_R_SHIFT, kFieldGrass[0]), channel(IM_COL32_G_SHIFT, kFieldGrass[1]),
+             channel(IM_COL32_B_SHIFT, kFieldGrass[2]));
+}
+
+class PitchControlLayer final : public FieldLayer {
+ public:
+  std::string_view name() const override { return "pitch-control"; }
+  void draw(const LayerContext& c) const override {
+    if (!c.pitch_control) return;
+    const PitchControlInputs& in = *c.pitch_control;
+    const bool control = in.field == ControlField::PitchControl;
+    const auto& vp = c.transform.viewport();
+    const float x1 = static_cast<float>(vp.origin.x() + vp.size.x()) - 46.0f;
+    const float y0 = static_cast<float>(vp.origin.y() + vp.size.y()) - 190.0f;
+    const float h = 150.0f, w = 12.0f;
+    c.draw.AddRectFilled(ImVec2(x1 - 40, y0 - 22), ImVec2(x1 + w + 40, y0 + h + 8), IM_COL32(0, 0, 0, 150), 4.0f);
+    const int steps = 50;
+    for (int i = 0; i < steps; ++i) {
+      const double t = 1.0 - (i + 0.5) / steps;  // top: P = 1 / the left side 10 cycles first
+      const ImU32 colour = control ? [&] { const Rgb k = diverging_colour(t); return rgb(k.r, k.g, k.b); }()
+                                   : dominance_colour((2 * t - 1) * 10.0, in.opacity);
+      c.draw.AddRectFilled(ImVec2(x1, y0 + h * i / steps), ImVec2(x1 + w, y0 + h * (i + 1) / steps + 0.5f), colour);
+    }
+    char label[48];
+    if (control) std::snprintf(label, sizeof label, "P(%c)", model::side_char(in.attacking));
+    else std::snprintf(label, sizeof label, "first");
+    c.draw.AddText(ImVec2(x1 - 30, y0 - 18), IM_COL32(255, 255, 255, 255), label);
+    for (int k = 0; k <= 4; ++k) {
+      const float y = y0 + h * k / 4;
+      c.draw.AddLine(ImVec2(x1 - 3, y), ImVec2(x1, y), IM_COL32(255, 255, 255, 255));
+      char tick[16];
+      if (control) std::snprintf(tick, sizeof tick, "%.2g", 1.0 - k / 4.0);
+      else if (k == 2) std::snprintf(tick, sizeof tick, "0");
+      else std::snprintf(tick, sizeof tick, "%s%c", k == 0 || k == 4 ? "10 " : "5 ", k < 2 ? 'l' : 'r');
+      c.draw.AddText(ImVec2(x1 + w + 4, y - 7), IM_COL32(255, 255, 255, 255), tick);
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<FieldLayer> make_pitch_control_layer() { return std::make_unique<PitchControlLayer>(); }
+
+}  // namespace fieldlens::render

@@ -1,0 +1,216 @@
+#include "app/render/pitch_control_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "app/render/gl_state_guard.h"
+
+namespace fieldlens::render {
+namespace {
+
+GLuint make_program(std::string_view vertex, std::string_view fragment, std::string_view more, const char* what) {
+  std::string source(shader_source(fragment));
+  if (!more.empty()) source += shader_source(more);
+  std::string error;
+  const GLuint program = link_program(shader_source(vertex), source, error);
+  if (!program) throw std::runtime_error(std::string(what) + ": " + error);
+  return program;
+}
+
+GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int w, int h) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), w, h, 0, format, type, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return texture;
+}
+
+void set_colour(GLint location, ImU32 c) {
+  glUniform3f(location, static_cast<float>((c >> IM_COL32_R_SHIFT) & 0xFF) / 255.0f,
+              static_cast<float>((c >> IM_COL32_G_SHIFT) & 0xFF) / 255.0f,
+              static_cast<float>((c >> IM_COL32_B_SHIFT) & 0xFF) / 255.0f);
+}
+
+}  // namespace
+
+PitchControlRenderer::PitchControlRenderer() {
+  GlStateGuard guard;
+  program_ = make_program("fullscreen.vert", "pitch_control.frag", "pitch_control_colours.glsl",
+                          "shaders/pitch_control.frag + pitch_control_colours.glsl");
+  for (const char* name : {"u_origin", "u_cell", "u_count", "u_motion", "u_body", "u_run", "u_pitch_control",
+                           "u_attacking", "u_scale", "u_never", "u_left_colour", "u_right_colour", "u_opacity"})
+    uniforms_.push_back(glGetUniformLocation(program_, name));
+  composite_program_ = make_program("pitch_quad.vert", "pitch_control_composite.frag", "",
+                                    "shaders/pitch_quad.vert + pitch_control_composite.frag");
+  composite_uv_min_ = glGetUniformLocation(composite_program_, "u_uv_min");
+  composite_uv_max_ = glGetUniformLocation(composite_program_, "u_uv_max");
+  composite_level_ = glGetUniformLocation(composite_program_, "u_level");
+  glUseProgram(composite_program_);
+  glUniform1i(glGetUniformLocation(composite_program_, "u_colours"), 0);
+  glUniform1i(glGetUniformLocation(composite_program_, "u_values"), 1);
+  glUniform3f(glGetUniformLocation(composite_program_, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
+  glGenVertexArrays(1, &vao_);
+}
+
+PitchControlRenderer::~PitchControlRenderer() {
+  glDeleteFramebuffers(1, &fbo_);
+  glDeleteTextures(1, &value_texture_);
+  glDeleteTextures(1, &colour_texture_);
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteProgram(program_);
+  glDeleteFramebuffers(1, &composite_fbo_);
+  glDeleteTextures(1, &composite_texture_);
+  glDeleteProgram(composite_program_);
+}
+
+void PitchControlRenderer::resize(int width, int height) {
+  if (width == width_ && height == height_) return;
+  glDeleteFramebuffers(1, &fbo_);
+  glDeleteTextures(1, &value_texture_);
+  glDeleteTextures(1, &colour_texture_);
+  value_texture_ = make_texture(GL_R32F, GL_RED, GL_FLOAT, width, height);
+  colour_texture_ = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height);
+  glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, value_texture_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, colour_texture_, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("pitch control: framebuffer incomplete");
+  width_ = width;
+  height_ = height;
+}
+
+void PitchControlRenderer::set_uniforms(const PitchControlInputs& in, int w, int h) const {
+  const auto u = [&](Uniform which) { return uniforms_[static_cast<std::size_t>(which)]; };
+  const auto f = [](double v) { return static_cast<float>(v); };
+  glUniform2f(u(Uniform::Origin), f(-in.pitch_length / 2), f(-in.pitch_width / 2));
+  glUniform2f(u(Uniform::Cell), f(in.pitch_length / w), f(in.pitch_width / h));
+  const std::size_t n = std::min<std::size_t>(in.runners.size(), 22);
+  float motion[88] = {}, body[88] = {}, run[88] = {};
+  for (std::size_t i = 0; i < n; ++i) {
+    const model::Runner& r = in.runners[i].runner;
+    const double rad = r.body_deg * std::acos(-1.0) / 180.0;  // cos / sin in double, as the model takes them
+    const float m[4] = {f(r.position.x()), f(r.position.y()), f(r.velocity.x()), f(r.velocity.y())};
+    const float b[4] = {f(std::cos(rad)), f(std::sin(rad)), f(r.reach),
+                        in.runners[i].player.side == model::Side::Left ? 1.0f : -1.0f};
+    const float k[4] = {f(r.accel), f(r.run_speed), f(r.decay), f(r.turn_rate)};
+    std::copy(m, m + 4, motion + 4 * i);
+    std::copy(b, b + 4, body + 4 * i);
+    std::copy(k, k + 4, run + 4 * i);
+  }
+  glUniform1i(u(Uniform::Count), static_cast<GLint>(n));
+  glUniform4fv(u(Uniform::Motion), 22, motion);
+  glUniform4fv(u(Uniform::Body), 22, body);
+  glUniform4fv(u(Uniform::Run), 22, run);
+  glUniform1i(u(Uniform::PitchControl), in.field == ControlField::PitchControl ? 1 : 0);
+  glUniform1f(u(Uniform::Attacking), in.attacking == model::Side::Left ? 1.0f : -1.0f);
+  glUniform1f(u(Uniform::Scale), f(in.scale));
+  glUniform1f(u(Uniform::Never), f(model::kNeverCycles));
+  set_colour(u(Uniform::LeftColour), team_colour(model::Side::Left, false));
+  set_colour(u(Uniform::RightColour), team_colour(model::Side::Right, false));
+  glUniform1f(u(Uniform::Opacity), f(in.opacity));
+}
+
+bool PitchControlRenderer::update(const PitchControlInputs& in) {
+  if (have_last_ && in == last_) return false;
+  GlStateGuard guard;
+  const double cell = in.cell > 0 ? in.cell : 0.1;
+  const int w = std::clamp(static_cast<int>(std::lround(in.pitch_length / cell)), 1, 4096);
+  const int h = std::clamp(static_cast<int>(std::lround(in.pitch_width / cell)), 1, 4096);
+  resize(w, h);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glBindVertexArray(vao_);
+  glViewport(0, 0, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  const GLenum targets[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, targets);
+  glUseProgram(program_);
+  set_uniforms(in, w, h);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  const GLenum first = GL_COLOR_ATTACHMENT0;
+  glDrawBuffers(1, &first);
+  last_ = in;
+  have_last_ = true;
+  ++render_count_;
+  return true;
+}
+
+void PitchControlRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch, bool swapped) {
+  const auto [x0, y0, x1, y1] = pitch_pixels(bg);
+  const int w = std::clamp(x1 - x0, 0, 8192), h = std::clamp(y1 - y0, 0, 8192);
+  if (w == 0 || h == 0 || render_count_ == 0) {
+    composite_width_ = composite_height_ = 0;
+    return;
+  }
+  const std::array<float, 9> key = {static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(w),
+                                    static_cast<float>(h), pitch.x0, pitch.y0, pitch.x1, pitch.y1,
+                                    swapped ? 1.0f : 0.0f};
+  if (composed_render_ == render_count_ && key == composed_for_ && composite_width_ == w && composite_height_ == h)
+    return;
+  GlStateGuard guard;
+  if (w != composite_width_ || h != composite_height_ || !composite_fbo_) {
+    glDeleteFramebuffers(1, &composite_fbo_);
+    glDeleteTextures(1, &composite_texture_);
+    composite_texture_ = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h);
+    glGenFramebuffers(1, &composite_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, composite_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, composite_texture_, 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("pitch control: composite framebuffer incomplete");
+    composite_width_ = w;
+    composite_height_ = h;
+  }
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_FRAMEBUFFER, composite_fbo_);
+  glViewport(0, 0, w, h);
+  // The texture coordinates of the viewport's corners (bottom-left, top-right) in the whole
+  // pitch, which the camera may have turned round.
+  const float pw = std::max(1.0f, pitch.x1 - pitch.x0), ph = std::max(1.0f, pitch.y1 - pitch.y0);
+  float u0 = (static_cast<float>(x0) - pitch.x0) / pw, u1 = (static_cast<float>(x0 + w) - pitch.x0) / pw;
+  float v0 = (static_cast<float>(y0 + h) - pitch.y0) / ph, v1 = (static_cast<float>(y0) - pitch.y0) / ph;
+  if (swapped) {
+    u0 = 1 - u0;
+    u1 = 1 - u1;
+    v0 = 1 - v0;
+    v1 = 1 - v1;
+  }
+  glUseProgram(composite_program_);
+  glBindVertexArray(vao_);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, value_texture_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, colour_texture_);
+  glUniform2f(composite_uv_min_, u0, v0);
+  glUniform2f(composite_uv_max_, u1, v1);
+  glUniform1f(composite_level_, last_.field == ControlField::PitchControl ? 0.5f : 0.0f);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
+  composed_for_ = key;
+  composed_render_ = render_count_;
+  ++compose_count_;
+}
+
+std::vector<float> PitchControlRenderer::read_values() const {
+  std::vector<float> values(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
+  if (values.empty()) return values;
+  GLint previous = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RED, GL_FLOAT, values.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));
+  return values;
+}
+
+}  // namespace fieldlens::render

@@ -1,0 +1,68 @@
+#pragma once
+// The dominance margin or pitch control over the pitch, computed in a fragment shader
+// (shaders/pitch_control.frag) into an R32F field-resolution texture and, in the same pass, its
+// colour into an RGBA8 one; then composed over the grass at the screen's resolution with the
+// boundary line (pitch_control_composite.frag). The host copies that composite in place of the
+// grass, as it does the heatmap's (FieldBackground::heatmap_framebuffer). Each pass runs only
+// when its inputs change; nothing is read back during a frame. Needs a current GL 3.3 core
+// context for its whole life.
+#include <array>
+#include <vector>
+
+#include "app/render/field_layers.h"
+#include "app/render/gl.h"
+#include "app/render/pitch_control_inputs.h"
+
+namespace fieldlens::render {
+
+class PitchControlRenderer {
+ public:
+  PitchControlRenderer();
+  ~PitchControlRenderer();
+  PitchControlRenderer(const PitchControlRenderer&) = delete;
+  PitchControlRenderer& operator=(const PitchControlRenderer&) = delete;
+
+  // Re-renders when `inputs` differ from the last ones; returns true when it did.
+  bool update(const PitchControlInputs& inputs);
+  // The colours over the grass for the pitch rectangle `background` (clipped to the view) of a
+  // pitch drawn over `pitch` (its whole rectangle, screen pixels); redrawn only when the values
+  // or the rectangles changed.
+  void compose(const FieldBackground& background, const ScreenRect& pitch, bool swapped);
+  GLuint composite_framebuffer() const { return composite_fbo_; }
+  int composite_width() const { return composite_width_; }
+  int composite_height() const { return composite_height_; }
+  int compose_count() const { return compose_count_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int render_count() const { return render_count_; }
+  // The value per texel, row-major, row j at y = -pitch_width/2 + (j + 0.5) * cell (tests).
+  std::vector<float> read_values() const;
+
+ private:
+  void resize(int width, int height);
+  void set_uniforms(const PitchControlInputs& in, int w, int h) const;
+
+  enum class Uniform {
+    Origin, Cell, Count, Motion, Body, Run, PitchControl, Attacking, Scale, Never, LeftColour, RightColour, Opacity
+  };
+  GLuint program_ = 0;
+  std::vector<GLint> uniforms_;
+  GLuint vao_ = 0;
+  GLuint value_texture_ = 0;
+  GLuint colour_texture_ = 0;
+  GLuint fbo_ = 0;
+  GLuint composite_program_ = 0;
+  GLint composite_uv_min_ = -1, composite_uv_max_ = -1, composite_level_ = -1;
+  GLuint composite_texture_ = 0;
+  GLuint composite_fbo_ = 0;
+  int composite_width_ = 0, composite_height_ = 0;
+  int compose_count_ = 0;
+  int composed_render_ = -1;
+  std::array<float, 9> composed_for_{};
+  int width_ = 0, height_ = 0;
+  int render_count_ = 0;
+  bool have_last_ = false;
+  PitchControlInputs last_;
+};
+
+}  // namespace fieldlens::render

@@ -1,0 +1,196 @@
+// The dominance and pitch-control fragment shader against the model's double-precision CPU
+// reference (model/pitch_control.h), texel by texel, on the bundled sample game (a real
+// recording); and the overlays following a what-if drag in the frame it happens.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/headless/egl_context.h"
+#include "app/headless/headless_renderer.h"
+#include "app/render/pitch_control_renderer.h"
+#include "app/view/game_loading.h"
+#include "app/view/timeline_source.h"
+
+namespace fieldlens::render {
+namespace {
+
+// The largest difference over every `stride`-th texel in each direction: absolute for P, relative
+// to max(1, |m|) for the margin in cycles (docs/pitch-control.md "The grid and the GPU").
+struct Comparison {
+  double max_diff = 0;
+  long compared = 0;
+};
+Comparison compare_with_cpu(const PitchControlInputs& in, const std::vector<float>& gpu, int w, int h, int stride) {
+  Comparison out;
+  const double cx = in.pitch_length / w, cy = in.pitch_width / h;
+  for (int j = 0; j < h; j += stride)
+    for (int i = 0; i < w; i += stride) {
+      const model::Vec2 p{-in.pitch_length / 2 + (i + 0.5) * cx, -in.pitch_width / 2 + (j + 0.5) * cy};
+      const double cpu = pitch_control_value(in, p);
+      const double scale = in.field == ControlField::Dominance ? std::max(1.0, std::abs(cpu)) : 1.0;
+      const double diff = std::abs(cpu - gpu[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + i]) / scale;
+      out.max_diff = std::max(out.max_diff, diff);
+      ++out.compared;
+    }
+  return out;
+}
+
+struct SampleShow {
+  model::WorldState world;
+  model::FieldGeometry field;
+  model::PlayerTypes types;
+};
+SampleShow sample_show(int cycle) {
+  const monitor::LoadResult sample = view::load_sample();
+  const auto index = sample.timeline->index_of(cycle);
+  if (!index) return {};
+  const auto params = sample.timeline->params();
+  return {sample.timeline->world(*index), params.geometry, params.player_types};
+}
+
+class PitchControlGpu : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    egl_ = headless::EglContext::create(error);
+    if (!egl_) GTEST_SKIP() << "no headless EGL here: " << error;
+  }
+  std::unique_ptr<headless::EglContext> egl_;
+};
+
+TEST_F(PitchControlGpu, BothFieldsMatchTheCpuReferenceOnTheSampleGame) {
+  const SampleShow show = sample_show(1135);
+  ASSERT_EQ(std::count_if(show.world.players.begin(), show.world.players.end(),
+                          [](const model::Player& p) { return p.on_pitch(); }),
+            22);
+  ASSERT_GT(show.types.size(), 1u) << "the sample has heterogeneous types";
+  for (const ControlField field : {ControlField::Dominance, ControlField::PitchControl}) {
+    SCOPED_TRACE(field == ControlField::Dominance ? "dominance" : "pitch control");
+    PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, field);
+    ASSERT_EQ(in.runners.size(), 22u);
+    PitchControlRenderer gpu;
+    if (field == ControlField::PitchControl) {  // the paused grid once: 714k texels cost llvmpipe ~0.3 s
+      ASSERT_TRUE(gpu.update(in));
+      ASSERT_EQ(gpu.width(), 1050);
+      ASSERT_EQ(gpu.height(), 680);
+      // Every 7th texel each way (the double-precision reference of all 714k costs seconds).
+      const Comparison fine = compare_with_cpu(in, gpu.read_values(), gpu.width(), gpu.height(), 7);
+      EXPECT_GT(fine.compared, 14000);
+      EXPECT_LE(fine.max_diff, 1e-4);
+    }
+    // The playing grid, every texel.
+    in.cell = kHeatmapCellPlaying;
+    ASSERT_TRUE(gpu.update(in));
+    ASSERT_EQ(gpu.width(), 263);
+    const Comparison coarse = compare_with_cpu(in, gpu.read_values(), gpu.width(), gpu.height(), 1);
+    EXPECT_EQ(coarse.compared, 263 * 170);
+    EXPECT_LE(coarse.max_diff, 1e-4);
+  }
+}
+
+TEST_F(PitchControlGpu, ASideOffThePitchAndTheRightSideAttackingMatchToo) {
+  SampleShow show = sample_show(1135);
+  for (model::Player& p : show.world.side_players(model::Side::Left))
+    if (p.unum > 3) p.state = 0;
+  PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, ControlField::PitchControl);
+  in.attacking = model::Side::Right;
+  in.cell = kHeatmapCellPlaying;
+  PitchControlRenderer gpu;
+  gpu.update(in);
+  EXPECT_LE(compare_with_cpu(in, gpu.read_values(), gpu.width(), gpu.height(), 1).max_diff, 1e-4);
+  for (model::Player& p : show.world.side_players(model::Side::Left)) p.state = 0;
+  in = pitch_control_inputs(show.world, show.field, show.types, ControlField::Dominance);
+  in.cell = kHeatmapCellPlaying;
+  gpu.update(in);
+  const std::vector<float> values = gpu.read_values();
+  EXPECT_LE(compare_with_cpu(in, values, gpu.width(), gpu.height(), 1).max_diff, 1e-4);
+  EXPECT_LT(*std::max_element(values.begin(), values.end()), 0.0f);  // the right side is first everywhere
+}
+
+TEST_F(PitchControlGpu, RendersOnlyWhenItsInputsChange) {
+  const SampleShow show = sample_show(1135);
+  PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, ControlField::PitchControl);
+  in.cell = kHeatmapCellPlaying;
+  PitchControlRenderer gpu;
+  EXPECT_TRUE(gpu.update(in));
+  EXPECT_FALSE(gpu.update(in));
+  in.runners[4].runner.position.x() += 1.0;
+  EXPECT_TRUE(gpu.update(in));
+  EXPECT_EQ(gpu.render_count(), 2);
+}
+
+// P(the right side controls) at the texel holding `at`, as the GPU computed it.
+double right_controls_at(const PitchControlRenderer& gpu, const PitchControlInputs& in, const model::Vec2& at) {
+  const std::vector<float> values = gpu.read_values();
+  const int i = static_cast<int>((at.x() + in.pitch_length / 2) / (in.pitch_length / gpu.width()));
+  const int j = static_cast<int>((at.y() + in.pitch_width / 2) / (in.pitch_width / gpu.height()));
+  const double p = values[static_cast<std::size_t>(j) * static_cast<std::size_t>(gpu.width()) + i];
+  return in.attacking == model::Side::Right ? p : 1 - p;
+}
+
+// Dragging a defender next to an attacker: the frame that shows him there computes the field for it.
+TEST(PitchControlFrame, FollowsAWhatIfDragInTheSameFrame) {
+  const monitor::LoadResult sample = view::load_sample();
+  std::string error;
+  auto headless = headless::HeadlessRenderer::create(640, 400, error);
+  if (!headless) GTEST_SKIP() << "no headless EGL here: " << error;
+  const view::TimelineSource source(sample.timeline);
+  view::FrameStatus status;
+  view::ViewState view;
+  view.current = *sample.timeline->index_of(1135);
+  view.show_ui = false;
+  view.overlays = {};
+  view.overlays.set(view::Overlay::PitchControl, true);
+  headless->render(view, source, status, 2);
+  const render::FieldRenderer& field = headless->renderer().field();
+  const model::WorldState& world = source.world(view.current);
+  // 4 m below the left side's 10, in the space he holds at 1135.
+  const model::Vec2 to = world.player(model::Side::Left, 10).position + model::Vec2(0, 4);
+  ASSERT_TRUE(field.last_pitch_control_inputs() && field.pitch_control());
+  const double before = right_controls_at(*field.pitch_control(), *field.last_pitch_control_inputs(), to);
+  EXPECT_LT(before, 0.3);
+
+  const model::PlayerRef defender{model::Side::Right, 4};
+  const model::Vec2 from = world.player(defender.side, defender.unum).position;
+  view.what_if.begin_drag(model::ObjectRef::of(defender), from, world);
+  view.what_if.drag_to(to);
+  headless->frame(view, source, status);
+  const auto& in = field.last_pitch_control_inputs();
+  ASSERT_TRUE(in);
+  const auto dragged = std::find_if(in->runners.begin(), in->runners.end(),
+                                    [&](const model::SideRunner& r) { return r.player == defender; });
+  ASSERT_NE(dragged, in->runners.end());
+  EXPECT_LT((dragged->runner.position - to).norm(), 1e-9);
+  const PitchControlRenderer& gpu = *field.pitch_control();
+  EXPECT_LE(compare_with_cpu(*in, gpu.read_values(), gpu.width(), gpu.height(), 5).max_diff, 1e-4);
+  EXPECT_GT(right_controls_at(gpu, *in, to), 0.7) << "before the drag " << before;
+  view.what_if.end_drag();
+}
+
+TEST(PitchControlInputs, AreEveryPlayerOnThePitchAndTheSideInPossession) {
+  const SampleShow show = sample_show(1135);
+  const PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, ControlField::Dominance);
+  ASSERT_EQ(in.runners.size(), 22u);
+  EXPECT_EQ(in.runners.front().player, (model::PlayerRef{model::Side::Left, 1}));
+  EXPECT_EQ(in.runners.back().player, (model::PlayerRef{model::Side::Right, 11}));
+  EXPECT_EQ(in.attacking, model::attacking_side(show.world));
+  // The readout names the player there first: at a player's own feet, himself.
+  const model::Player& nine = show.world.player(model::Side::Right, 9);
+  const PitchControlReadout r = pitch_control_readout(in, nine.position);
+  ASSERT_TRUE(r.first);
+  EXPECT_EQ(*r.first, nine.ref());
+  EXPECT_EQ(r.arrival.right, 0.0);
+  EXPECT_LT(r.value, 0.0);
+}
+
+TEST(PitchControlInputs, TheDivergingMapRunsBlueWhiteRed) {
+  EXPECT_GT(diverging_colour(0).b, diverging_colour(0).r);
+  EXPECT_FLOAT_EQ(diverging_colour(0.5).r, 0.969f);
+  EXPECT_FLOAT_EQ(diverging_colour(0.5).g, diverging_colour(0.5).b);
+  EXPECT_GT(diverging_colour(1).r, diverging_colour(1).b);
+  EXPECT_FLOAT_EQ(diverging_colour(2).r, diverging_colour(1).r);  // clamped
+}
+
+}  // namespace
+}  // namespace fieldlens::render
