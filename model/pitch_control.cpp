@@ -18,8 +18,12 @@ Arrival arrival_at(std::span<const SideRunner> runners, const Vec2& point) {
   Arrival a;
   double best = kNeverCycles;
   for (std::size_t i = 0; i < runners.size(); ++i) {
-    const double t = reach_time(runners[i].runner, point);
+    const Runner& r = runners[i].runner;
     double& side = runners[i].player.side == Side::Left ? a.left : a.right;
+    // The run at full speed without a turn bounds his time from below: when even that is no
+    // better than his side's best (so than the first's), he changes nothing (as the shader skips him).
+    if (std::max(0.0, (point - r.position).norm() - r.reach) / r.run_speed >= side) continue;
+    const double t = reach_time(r, point);
     side = std::min(side, t);
     if (a.first < 0 || t < best) {
       best = t;

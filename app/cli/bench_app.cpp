@@ -24,14 +24,15 @@ enum class Motion {
   StepOneShow,  // one show further each frame (paused)
   Playing16x,   // playback at 16x, 60 frames a second: 2-3 shows a frame, the world always moves
   Static,       // the same show every frame
+  PlayingEachShow,  // playing, one show further each frame: what the window computes while a game plays
 };
 
-double frames_median(const view::OverlaySet& overlays, Motion motion) {
+double frames_median(const view::OverlaySet& overlays, Motion motion, bool window_path = false) {
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(1280, 800, error);
   if (!renderer) throw std::runtime_error("no headless OpenGL: " + error);
   // As the window draws: without the static field cache (its blits are shader passes there).
-  if (std::getenv("FIELDLENS_BENCH_NO_FIELD_CACHE")) renderer->renderer().use_static_field_cache(false);
+  if (window_path || std::getenv("FIELDLENS_BENCH_NO_FIELD_CACHE")) renderer->renderer().use_static_field_cache(false);
   const monitor::LoadResult sample = view::load_sample();
   const view::TimelineSource source(sample.timeline);
   view::ViewState view;
@@ -55,6 +56,10 @@ double frames_median(const view::OverlaySet& overlays, Motion motion) {
         view::advance_playback(view, 1.0 / 60.0, source.size());
         break;
       case Motion::Static:
+        break;
+      case Motion::PlayingEachShow:
+        view.playing = true;
+        view.current = (view.current + 1) % source.size();
         break;
     }
   };
@@ -163,6 +168,13 @@ double frame_playing_partial() {
 double frame() { return frames_median({}, Motion::StepOneShow); }
 double frame_static() { return frames_median({}, Motion::Static); }
 double frame_heatmap() { return frames_median(only({view::Overlay::Heatmap}), Motion::StepOneShow); }
+double frame_pitch_control() {
+  return frames_median(only({view::Overlay::PitchControl}), Motion::PlayingEachShow, /*window_path=*/true);
+}
+double frame_playing_no_overlay() { return frames_median({}, Motion::PlayingEachShow, /*window_path=*/true); }
+double frame_pitch_control_fine() {
+  return frames_median(only({view::Overlay::PitchControl}), Motion::StepOneShow, /*window_path=*/true);
+}
 double frame_overlays_playing() { return frames_median(all_overlays(), Motion::Playing16x); }
 double frame_overlays_static() { return frames_median(all_overlays(), Motion::Static); }
 

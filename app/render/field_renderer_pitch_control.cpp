@@ -14,9 +14,9 @@ void FieldRenderer::update_pitch_control(const FieldScene& scene) {
   pitch_control_inputs_ = pitch_control_inputs(scene.world, scene.field, scene.types,
                                                control ? ControlField::PitchControl : ControlField::Dominance);
   pitch_control_inputs_->opacity = view.overlay_options.opacity;
-  // The world changes every show while playing, and every frame of a drag: the heatmap's coarse grid then.
+  // The world changes every show while playing, and every frame of a drag: the coarse grid then.
   const bool moving = view.playing || view.what_if.dragging().has_value();
-  pitch_control_inputs_->cell = moving ? kHeatmapCellPlaying : kHeatmapCell;
+  pitch_control_inputs_->cell = moving ? kPitchControlCellPlaying : kPitchControlCell;
   if (!pitch_control_) pitch_control_ = std::make_unique<PitchControlRenderer>();
   pitch_control_->update(*pitch_control_inputs_);
 }

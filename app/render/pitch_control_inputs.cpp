@@ -1,8 +1,9 @@
 #include "app/render/pitch_control_inputs.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+
+#include "app/render/field_layers.h"
 
 namespace fieldlens::render {
 
@@ -32,17 +33,47 @@ double pitch_control_value(const PitchControlInputs& in, const model::Vec2& poin
   return pitch_control_readout(in, point).value;
 }
 
-Rgb diverging_colour(double p) {
-  // ColorBrewer's RdBu, five stops, blue (defending) to red (attacking).
-  static constexpr std::array<Rgb, 5> kStops = {Rgb{0.020f, 0.188f, 0.380f}, Rgb{0.263f, 0.576f, 0.765f},
-                                                Rgb{0.969f, 0.969f, 0.969f}, Rgb{0.839f, 0.376f, 0.302f},
-                                                Rgb{0.404f, 0.000f, 0.122f}};
-  const double t = std::clamp(p, 0.0, 1.0) * 4.0;
-  const int k = std::min(3, static_cast<int>(t));
-  const float f = static_cast<float>(t - k);
-  const Rgb& a = kStops[static_cast<std::size_t>(k)];
-  const Rgb& b = kStops[static_cast<std::size_t>(k + 1)];
+namespace {
+
+Rgb mix(const Rgb& a, const Rgb& b, double t) {
+  const auto f = static_cast<float>(t);
   return {a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f};
+}
+
+Rgb rgb_of(ImU32 c) {
+  return {static_cast<float>((c >> IM_COL32_R_SHIFT) & 0xFF) / 255.0f,
+          static_cast<float>((c >> IM_COL32_G_SHIFT) & 0xFF) / 255.0f,
+          static_cast<float>((c >> IM_COL32_B_SHIFT) & 0xFF) / 255.0f};
+}
+
+}  // namespace
+
+ControlColours control_colours(ControlField field, double opacity) {
+  const Rgb grass{kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]};
+  ControlColours c;
+  if (field == ControlField::PitchControl) {
+    const Rgb white{0.969f, 0.969f, 0.969f}, red{0.698f, 0.094f, 0.169f}, blue{0.129f, 0.400f, 0.675f};
+    c.level = 0.5;
+    c.gain = 2;
+    c.near_above = c.near_below = mix(grass, white, opacity);
+    c.far_above = mix(grass, red, opacity);
+    c.far_below = mix(grass, blue, opacity);
+  } else {
+    const Rgb left = rgb_of(team_colour(model::Side::Left, false)), right = rgb_of(team_colour(model::Side::Right, false));
+    c.level = 0;
+    c.gain = 0.1;
+    c.near_above = mix(grass, left, 0.35 * opacity);
+    c.far_above = mix(grass, left, opacity);
+    c.near_below = mix(grass, right, 0.35 * opacity);
+    c.far_below = mix(grass, right, opacity);
+  }
+  return c;
+}
+
+Rgb control_colour(const ControlColours& c, double value) {
+  const double x = value - c.level;
+  const double t = std::clamp(std::abs(x) * c.gain, 0.0, 1.0);
+  return x > 0 ? mix(c.near_above, c.far_above, t) : mix(c.near_below, c.far_below, t);
 }
 
 }  // namespace fieldlens::render

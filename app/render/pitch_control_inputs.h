@@ -14,6 +14,12 @@ namespace fieldlens::render {
 
 enum class ControlField { Dominance, PitchControl };
 
+// Metres per texel. 22 reach times a texel cost llvmpipe ~16x the heatmap's work, so coarser than
+// its grid: 0.2 m paused (525 x 340), 0.8 m while playing or dragging (131 x 85, ~8 screen pixels
+// a texel at 1280x800; the colours and the boundary are interpolated between texel centres).
+inline constexpr double kPitchControlCell = 0.2;
+inline constexpr double kPitchControlCellPlaying = 0.8;
+
 struct PitchControlInputs {
   ControlField field = ControlField::PitchControl;
   std::vector<model::SideRunner> runners;  // on the pitch, left then right (at most 22)
@@ -21,7 +27,7 @@ struct PitchControlInputs {
   double scale = model::kPitchControlScale;
   double pitch_length = 105;
   double pitch_width = 68;
-  double cell = 0.1;  // metres per texel: the heatmap's kHeatmapCell, kHeatmapCellPlaying while playing
+  double cell = kPitchControlCell;  // kPitchControlCellPlaying while playing
   double opacity = 0.85;
 
   bool operator==(const PitchControlInputs&) const = default;
@@ -41,11 +47,20 @@ PitchControlReadout pitch_control_readout(const PitchControlInputs& inputs, cons
 // The value the texel at the field point `point` holds (the CPU reference of the shader).
 double pitch_control_value(const PitchControlInputs& inputs, const model::Vec2& point);
 
-// The diverging colour map of pitch control (P = 0: defending, 0.5: white, 1: attacking), as
-// shaders/pitch_control.frag computes it; rgb in [0, 1].
+// The overlays' colour maps over the grass, as shaders/pitch_control_composite.frag computes them
+// (rgb in [0, 1]): value v is coloured mix(near, far, clamp(|v - level| * gain, 0, 1)), with the
+// pair of the side of the level v is on.
 struct Rgb {
   float r = 0, g = 0, b = 0;
 };
-Rgb diverging_colour(double p);
+struct ControlColours {
+  double level = 0.5, gain = 2;
+  Rgb near_above, far_above, near_below, far_below;
+};
+// Pitch control: white at 0.5, the attacking side's red towards 1 and the defending side's blue
+// towards 0 (ColorBrewer RdBu's ends). Dominance: the first side's team colour (left above 0),
+// 35 % of it at margin 0, all of it at 10 cycles. `opacity` over the grass.
+ControlColours control_colours(ControlField field, double opacity);
+Rgb control_colour(const ControlColours& colours, double value);
 
 }  // namespace fieldlens::render

@@ -15,18 +15,6 @@ ImU32 rgb(float r, float g, float b) {
   return IM_COL32(byte(r), byte(g), byte(b), 255);
 }
 
-// What pitch_control.frag and the composite give for a margin (cycles, positive: left first).
-ImU32 dominance_colour(double margin, double opacity) {
-  const ImU32 team = team_colour(margin > 0 ? model::Side::Left : model::Side::Right, false);
-  const double strength = margin == 0 ? 0 : 0.35 + 0.65 * std::min(1.0, std::abs(margin) / 10.0);
-  const float a = static_cast<float>(opacity * strength);
-  const auto channel = [&](int shift, float grass) {
-    return grass + (static_cast<float>((team >> shift) & 0xFF) / 255.0f - grass) * a;
-  };
-  return rgb(channel(IM_COL32_R_SHIFT, kFieldGrass[0]), channel(IM_COL32_G_SHIFT, kFieldGrass[1]),
-             channel(IM_COL32_B_SHIFT, kFieldGrass[2]));
-}
-
 class PitchControlLayer final : public FieldLayer {
  public:
   std::string_view name() const override { return "pitch-control"; }
@@ -39,11 +27,12 @@ class PitchControlLayer final : public FieldLayer {
     const float y0 = static_cast<float>(vp.origin.y() + vp.size.y()) - 190.0f;
     const float h = 150.0f, w = 12.0f;
     c.draw.AddRectFilled(ImVec2(x1 - 40, y0 - 22), ImVec2(x1 + w + 40, y0 + h + 8), IM_COL32(0, 0, 0, 150), 4.0f);
+    const ControlColours colours = control_colours(in.field, in.opacity);
     const int steps = 50;
     for (int i = 0; i < steps; ++i) {
       const double t = 1.0 - (i + 0.5) / steps;  // top: P = 1 / the left side 10 cycles first
-      const ImU32 colour = control ? [&] { const Rgb k = diverging_colour(t); return rgb(k.r, k.g, k.b); }()
-                                   : dominance_colour((2 * t - 1) * 10.0, in.opacity);
+      const Rgb k = control_colour(colours, control ? t : (2 * t - 1) * 10.0);
+      const ImU32 colour = rgb(k.r, k.g, k.b);
       c.draw.AddRectFilled(ImVec2(x1, y0 + h * i / steps), ImVec2(x1 + w, y0 + h * (i + 1) / steps + 0.5f), colour);
     }
     char label[48];

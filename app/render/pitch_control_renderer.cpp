@@ -31,30 +31,23 @@ GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int w, i
   return texture;
 }
 
-void set_colour(GLint location, ImU32 c) {
-  glUniform3f(location, static_cast<float>((c >> IM_COL32_R_SHIFT) & 0xFF) / 255.0f,
-              static_cast<float>((c >> IM_COL32_G_SHIFT) & 0xFF) / 255.0f,
-              static_cast<float>((c >> IM_COL32_B_SHIFT) & 0xFF) / 255.0f);
-}
+void set_colour(GLint location, const Rgb& c) { glUniform3f(location, c.r, c.g, c.b); }
 
 }  // namespace
 
 PitchControlRenderer::PitchControlRenderer() {
   GlStateGuard guard;
-  program_ = make_program("fullscreen.vert", "pitch_control.frag", "pitch_control_colours.glsl",
-                          "shaders/pitch_control.frag + pitch_control_colours.glsl");
-  for (const char* name : {"u_origin", "u_cell", "u_count", "u_motion", "u_body", "u_run", "u_pitch_control",
-                           "u_attacking", "u_scale", "u_never", "u_left_colour", "u_right_colour", "u_opacity"})
+  program_ = make_program("fullscreen.vert", "pitch_control.frag", "", "shaders/pitch_control.frag");
+  for (const char* name : {"u_origin", "u_cell", "u_motion", "u_body", "u_run", "u_inverse", "u_pitch_control",
+                           "u_attacking", "u_scale", "u_never", "u_level", "u_gain", "u_line_gain", "u_near_above",
+                           "u_far_above", "u_near_below", "u_far_below"})
     uniforms_.push_back(glGetUniformLocation(program_, name));
   composite_program_ = make_program("pitch_quad.vert", "pitch_control_composite.frag", "",
                                     "shaders/pitch_quad.vert + pitch_control_composite.frag");
   composite_uv_min_ = glGetUniformLocation(composite_program_, "u_uv_min");
   composite_uv_max_ = glGetUniformLocation(composite_program_, "u_uv_max");
-  composite_level_ = glGetUniformLocation(composite_program_, "u_level");
   glUseProgram(composite_program_);
   glUniform1i(glGetUniformLocation(composite_program_, "u_colours"), 0);
-  glUniform1i(glGetUniformLocation(composite_program_, "u_values"), 1);
-  glUniform3f(glGetUniformLocation(composite_program_, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
   glGenVertexArrays(1, &vao_);
 }
 
@@ -92,29 +85,43 @@ void PitchControlRenderer::set_uniforms(const PitchControlInputs& in, int w, int
   glUniform2f(u(Uniform::Origin), f(-in.pitch_length / 2), f(-in.pitch_width / 2));
   glUniform2f(u(Uniform::Cell), f(in.pitch_length / w), f(in.pitch_width / h));
   const std::size_t n = std::min<std::size_t>(in.runners.size(), 22);
-  float motion[88] = {}, body[88] = {}, run[88] = {};
-  for (std::size_t i = 0; i < n; ++i) {
-    const model::Runner& r = in.runners[i].runner;
+  float motion[88] = {}, body[88] = {}, run[88] = {}, inverse[88] = {};
+  for (std::size_t i = 0; i < 22; ++i) {
+    model::Runner r;  // an empty slot: 10 km away, there after kNeverCycles
+    r.position = {1e4, 1e4};
+    if (i < n) r = in.runners[i].runner;
     const double rad = r.body_deg * std::acos(-1.0) / 180.0;  // cos / sin in double, as the model takes them
     const float m[4] = {f(r.position.x()), f(r.position.y()), f(r.velocity.x()), f(r.velocity.y())};
     const float b[4] = {f(std::cos(rad)), f(std::sin(rad)), f(r.reach),
-                        in.runners[i].player.side == model::Side::Left ? 1.0f : -1.0f};
-    const float k[4] = {f(r.accel), f(r.run_speed), f(r.decay), f(r.turn_rate)};
+                        i < n && in.runners[i].player.side == model::Side::Left ? 1.0f : -1.0f};
+    // Divisions by a uniform are multiplications by its inverse, worked out once here.
+    const double deg_per_rad = 180.0 / std::acos(-1.0);
+    const float k[4] = {f(r.accel), f(r.run_speed), f(r.decay > 0 ? std::log2(r.decay) : -1e30),
+                        f(r.turn_rate > 1e-9 ? deg_per_rad / r.turn_rate : 0.0)};
+    const float v[4] = {f(1.0 / r.accel), f(1.0 / r.run_speed), f(r.reach * r.reach), 0.0f};
     std::copy(m, m + 4, motion + 4 * i);
     std::copy(b, b + 4, body + 4 * i);
     std::copy(k, k + 4, run + 4 * i);
+    std::copy(v, v + 4, inverse + 4 * i);
   }
-  glUniform1i(u(Uniform::Count), static_cast<GLint>(n));
   glUniform4fv(u(Uniform::Motion), 22, motion);
   glUniform4fv(u(Uniform::Body), 22, body);
   glUniform4fv(u(Uniform::Run), 22, run);
+  glUniform4fv(u(Uniform::Inverse), 22, inverse);
   glUniform1i(u(Uniform::PitchControl), in.field == ControlField::PitchControl ? 1 : 0);
   glUniform1f(u(Uniform::Attacking), in.attacking == model::Side::Left ? 1.0f : -1.0f);
   glUniform1f(u(Uniform::Scale), f(in.scale));
   glUniform1f(u(Uniform::Never), f(model::kNeverCycles));
-  set_colour(u(Uniform::LeftColour), team_colour(model::Side::Left, false));
-  set_colour(u(Uniform::RightColour), team_colour(model::Side::Right, false));
-  glUniform1f(u(Uniform::Opacity), f(in.opacity));
+  const ControlColours colours = control_colours(in.field, in.opacity);
+  glUniform1f(u(Uniform::Level), f(colours.level));
+  glUniform1f(u(Uniform::Gain), f(colours.gain));
+  // The boundary's alpha ramp, steep enough for many 8-bit steps a pixel where the field is flat:
+  // P within 0.5 +- 0.125, the margin within +-0.5 cycles.
+  glUniform1f(u(Uniform::LineGain), in.field == ControlField::PitchControl ? 4.0f : 1.0f);
+  set_colour(u(Uniform::NearAbove), colours.near_above);
+  set_colour(u(Uniform::FarAbove), colours.far_above);
+  set_colour(u(Uniform::NearBelow), colours.near_below);
+  set_colour(u(Uniform::FarBelow), colours.far_below);
 }
 
 bool PitchControlRenderer::update(const PitchControlInputs& in) {
@@ -184,17 +191,11 @@ void PitchControlRenderer::compose(const FieldBackground& bg, const ScreenRect& 
   }
   glUseProgram(composite_program_);
   glBindVertexArray(vao_);
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, value_texture_);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, colour_texture_);
   glUniform2f(composite_uv_min_, u0, v0);
   glUniform2f(composite_uv_max_, u1, v1);
-  glUniform1f(composite_level_, last_.field == ControlField::PitchControl ? 0.5f : 0.0f);
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  glActiveTexture(GL_TEXTURE0);
   composed_for_ = key;
   composed_render_ = render_count_;
   ++compose_count_;

@@ -1,8 +1,8 @@
 #pragma once
 // The dominance margin or pitch control over the pitch, computed in a fragment shader
 // (shaders/pitch_control.frag) into an R32F field-resolution texture and, in the same pass, its
-// colour into an RGBA8 one; then composed over the grass at the screen's resolution with the
-// boundary line (pitch_control_composite.frag). The host copies that composite in place of the
+// colour over the grass into an RGBA8 one; then laid over the pitch at the screen's resolution
+// with the boundary line (pitch_control_composite.frag). The host copies that composite in place of the
 // grass, as it does the heatmap's (FieldBackground::heatmap_framebuffer). Each pass runs only
 // when its inputs change; nothing is read back during a frame. Needs a current GL 3.3 core
 // context for its whole life.
@@ -43,16 +43,17 @@ class PitchControlRenderer {
   void set_uniforms(const PitchControlInputs& in, int w, int h) const;
 
   enum class Uniform {
-    Origin, Cell, Count, Motion, Body, Run, PitchControl, Attacking, Scale, Never, LeftColour, RightColour, Opacity
+    Origin, Cell, Motion, Body, Run, Inverse, PitchControl, Attacking, Scale, Never, Level, Gain, LineGain,
+    NearAbove, FarAbove, NearBelow, FarBelow
   };
   GLuint program_ = 0;
   std::vector<GLint> uniforms_;
   GLuint vao_ = 0;
-  GLuint value_texture_ = 0;
-  GLuint colour_texture_ = 0;
+  GLuint value_texture_ = 0;   // attachment 0: the value per texel
+  GLuint colour_texture_ = 0;  // attachment 1: its colour, alpha the boundary's ramp
   GLuint fbo_ = 0;
   GLuint composite_program_ = 0;
-  GLint composite_uv_min_ = -1, composite_uv_max_ = -1, composite_level_ = -1;
+  GLint composite_uv_min_ = -1, composite_uv_max_ = -1;
   GLuint composite_texture_ = 0;
   GLuint composite_fbo_ = 0;
   int composite_width_ = 0, composite_height_ = 0;

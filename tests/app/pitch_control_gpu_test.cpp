@@ -70,21 +70,21 @@ TEST_F(PitchControlGpu, BothFieldsMatchTheCpuReferenceOnTheSampleGame) {
     PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, field);
     ASSERT_EQ(in.runners.size(), 22u);
     PitchControlRenderer gpu;
-    if (field == ControlField::PitchControl) {  // the paused grid once: 714k texels cost llvmpipe ~0.3 s
+    if (field == ControlField::PitchControl) {  // the paused grid once (178k texels)
       ASSERT_TRUE(gpu.update(in));
-      ASSERT_EQ(gpu.width(), 1050);
-      ASSERT_EQ(gpu.height(), 680);
-      // Every 7th texel each way (the double-precision reference of all 714k costs seconds).
-      const Comparison fine = compare_with_cpu(in, gpu.read_values(), gpu.width(), gpu.height(), 7);
-      EXPECT_GT(fine.compared, 14000);
+      ASSERT_EQ(gpu.width(), 525);
+      ASSERT_EQ(gpu.height(), 340);
+      // Every 4th texel each way (the double-precision reference of all of them costs a second).
+      const Comparison fine = compare_with_cpu(in, gpu.read_values(), gpu.width(), gpu.height(), 4);
+      EXPECT_GT(fine.compared, 11000);
       EXPECT_LE(fine.max_diff, 1e-4);
     }
     // The playing grid, every texel.
-    in.cell = kHeatmapCellPlaying;
+    in.cell = kPitchControlCellPlaying;
     ASSERT_TRUE(gpu.update(in));
-    ASSERT_EQ(gpu.width(), 263);
+    ASSERT_EQ(gpu.width(), 131);
     const Comparison coarse = compare_with_cpu(in, gpu.read_values(), gpu.width(), gpu.height(), 1);
-    EXPECT_EQ(coarse.compared, 263 * 170);
+    EXPECT_EQ(coarse.compared, 131 * 85);
     EXPECT_LE(coarse.max_diff, 1e-4);
   }
 }
@@ -95,13 +95,13 @@ TEST_F(PitchControlGpu, ASideOffThePitchAndTheRightSideAttackingMatchToo) {
     if (p.unum > 3) p.state = 0;
   PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, ControlField::PitchControl);
   in.attacking = model::Side::Right;
-  in.cell = kHeatmapCellPlaying;
+  in.cell = kPitchControlCellPlaying;
   PitchControlRenderer gpu;
   gpu.update(in);
   EXPECT_LE(compare_with_cpu(in, gpu.read_values(), gpu.width(), gpu.height(), 1).max_diff, 1e-4);
   for (model::Player& p : show.world.side_players(model::Side::Left)) p.state = 0;
   in = pitch_control_inputs(show.world, show.field, show.types, ControlField::Dominance);
-  in.cell = kHeatmapCellPlaying;
+  in.cell = kPitchControlCellPlaying;
   gpu.update(in);
   const std::vector<float> values = gpu.read_values();
   EXPECT_LE(compare_with_cpu(in, values, gpu.width(), gpu.height(), 1).max_diff, 1e-4);
@@ -111,7 +111,7 @@ TEST_F(PitchControlGpu, ASideOffThePitchAndTheRightSideAttackingMatchToo) {
 TEST_F(PitchControlGpu, RendersOnlyWhenItsInputsChange) {
   const SampleShow show = sample_show(1135);
   PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, ControlField::PitchControl);
-  in.cell = kHeatmapCellPlaying;
+  in.cell = kPitchControlCellPlaying;
   PitchControlRenderer gpu;
   EXPECT_TRUE(gpu.update(in));
   EXPECT_FALSE(gpu.update(in));
@@ -163,7 +163,7 @@ TEST(PitchControlFrame, FollowsAWhatIfDragInTheSameFrame) {
   ASSERT_NE(dragged, in->runners.end());
   EXPECT_LT((dragged->runner.position - to).norm(), 1e-9);
   const PitchControlRenderer& gpu = *field.pitch_control();
-  EXPECT_LE(compare_with_cpu(*in, gpu.read_values(), gpu.width(), gpu.height(), 5).max_diff, 1e-4);
+  EXPECT_LE(compare_with_cpu(*in, gpu.read_values(), gpu.width(), gpu.height(), 1).max_diff, 1e-4);
   EXPECT_GT(right_controls_at(gpu, *in, to), 0.7) << "before the drag " << before;
   view.what_if.end_drag();
 }
@@ -184,12 +184,19 @@ TEST(PitchControlInputs, AreEveryPlayerOnThePitchAndTheSideInPossession) {
   EXPECT_LT(r.value, 0.0);
 }
 
-TEST(PitchControlInputs, TheDivergingMapRunsBlueWhiteRed) {
-  EXPECT_GT(diverging_colour(0).b, diverging_colour(0).r);
-  EXPECT_FLOAT_EQ(diverging_colour(0.5).r, 0.969f);
-  EXPECT_FLOAT_EQ(diverging_colour(0.5).g, diverging_colour(0.5).b);
-  EXPECT_GT(diverging_colour(1).r, diverging_colour(1).b);
-  EXPECT_FLOAT_EQ(diverging_colour(2).r, diverging_colour(1).r);  // clamped
+TEST(PitchControlInputs, PitchControlIsBlueWhiteRedAndDominanceTheFirstSidesColour) {
+  const ControlColours p = control_colours(ControlField::PitchControl, 1.0);
+  EXPECT_GT(control_colour(p, 0).b, control_colour(p, 0).r);
+  EXPECT_FLOAT_EQ(control_colour(p, 0.5).r, 0.969f);
+  EXPECT_FLOAT_EQ(control_colour(p, 0.5).g, control_colour(p, 0.5).b);
+  EXPECT_GT(control_colour(p, 1).r, control_colour(p, 1).b);
+  EXPECT_FLOAT_EQ(control_colour(p, 2).r, control_colour(p, 1).r);  // clamped
+  const ControlColours d = control_colours(ControlField::Dominance, 1.0);
+  const Rgb left = control_colour(d, 10), right = control_colour(d, -10);  // yellow / red at full strength
+  EXPECT_GT(left.g, 0.8f);
+  EXPECT_LT(right.g, 0.3f);
+  EXPECT_GT(right.r, 0.8f);
+  EXPECT_LT(control_colour(d, 1).g, left.g);  // weaker nearer the boundary
 }
 
 }  // namespace
