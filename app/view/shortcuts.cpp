@@ -126,9 +126,8 @@ std::vector<KeyBinding> unum_bindings() {  // 1..9, 0, - select unum 1..11 (Ctrl
 
 std::vector<KeyBinding> overlay_bindings() {  // F2..F7: the model's overlays in the View menu's order
   std::vector<KeyBinding> out;
-  int f = 2;
-  for (std::size_t i = 0; i < kOverlayNames.size(); ++i)
-    if (static_cast<Overlay>(i) != Overlay::Trails) out.push_back({key(keys::function_key(f++)), overlay, static_cast<int>(i)});
+  for (std::size_t i = 0; i < kOverlayFunctionKeys; ++i)
+    out.push_back({key(keys::function_key(2 + static_cast<int>(i))), overlay, static_cast<int>(i)});
   return out;
 }
 
@@ -162,6 +161,9 @@ std::vector<Shortcut> make_shortcuts() {
       {"F2 .. F7", "overlays: heatmap, arcs, gradient, decisions, zones, trust", overlay_bindings()},
       {"T", "trails: the ball's and the selected player's last cycles (length: View menu)",
        {{plain(k::letter('T')), overlay, static_cast<int>(Overlay::Trails)}}},
+      {"D / P", "dominant region / pitch control (who gets there first; docs/pitch-control.md)",
+       {{plain(k::letter('D')), overlay, static_cast<int>(Overlay::Dominance)},
+        {plain(k::letter('P')), overlay, static_cast<int>(Overlay::PitchControl)}}},
       {"F9", "side panel (inspector, model parameters): show / hide", {{key(k::function_key(9)), toggle, kSidePanel}}},
       {"Ctrl+O", "open a log", {{ctrl(o), open_log}}},
       {"Ctrl+S", "save a screenshot (fieldlens-screenshot.png)", {{ctrl(k::letter('S')), save_screenshot}}},
