@@ -12,6 +12,7 @@ add_library(fieldlens_agentlog STATIC
   dcl_file.cpp
   agent_files.cpp
   log_search.cpp
+  dcl_view_source.cpp
 )
 target_include_directories(fieldlens_agentlog PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_agentlog PUBLIC fieldlens_model fieldlens_text Threads::Threads

@@ -54,9 +54,14 @@ add_library(fieldlens_view STATIC
   view/file_browser.cpp
   view/formations.cpp
   view/decision_strip_owner.cpp
+  view/agent_mind.cpp
+  view/agent_mind_loader.cpp
+  view/agent_search.cpp
+  view/belief_errors.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded PRIVATE fieldlens_warnings)
+target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded fieldlens_agentlog
+                      PRIVATE fieldlens_warnings)
 
 # ---- the field: GL + ImGui draw lists, used by the frame and the headless context ----
 add_library(fieldlens_render STATIC

@@ -1,8 +1,9 @@
 # Tests of app/: view logic without pixels, and headless (EGL surfaceless) frames.
 add_executable(app_view_tests field_transform_test.cpp playback_test.cpp timeline_marks_test.cpp shortcuts_test.cpp
-               file_browser_test.cpp)
+               file_browser_test.cpp agent_mind_test.cpp)
 target_link_libraries(app_view_tests PRIVATE fieldlens_view GTest::gtest_main fieldlens_warnings)
-target_compile_definitions(app_view_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(app_view_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}")
 gtest_discover_tests(app_view_tests DISCOVERY_MODE PRE_TEST)
 
 # The decision strip's series (off the UI thread) against decide_all, and its columns.
