@@ -82,6 +82,8 @@ add_library(fieldlens_render STATIC
   render/static_field_cache.cpp
   render/player_layers.cpp
   render/ghost_layer.cpp
+  render/agent_layer.cpp
+  render/belief_layer.cpp
   render/scoreboard_layer.cpp
   headless/egl_context.cpp
   headless/image.cpp
@@ -101,6 +103,7 @@ add_library(fieldlens_ui STATIC
   ui/model_params_panel.cpp
   ui/heatmap_tooltip.cpp
   ui/side_panel.cpp
+  ui/agent_panel.cpp
 )
 target_link_libraries(fieldlens_ui PUBLIC fieldlens_render PRIVATE fieldlens_warnings)
 

@@ -19,6 +19,8 @@
 #include "app/render/field_layers.h"
 #include "app/scene/scene_file.h"
 #include "app/scene/scene_view.h"
+#include "app/view/agent_mind.h"
+#include "app/view/belief_errors.h"
 #include "app/view/decision_series.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
@@ -158,6 +160,32 @@ std::optional<int> shows_to_draw(const RenderOptions& o, const monitor::Timeline
   return std::nullopt;
 }
 
+// The agents' debug data the frames draw from (--agent-logs), held while they are drawn.
+struct AgentData {
+  std::shared_ptr<const view::AgentMind> mind;
+  std::unique_ptr<view::BeliefErrorSeries> errors;
+};
+
+bool open_agent_data(const std::string& folder, const monitor::LoadResult& loaded,
+                     const std::shared_ptr<view::TimelineSource>& source, const view::ViewState& view,
+                     view::FrameStatus& status, AgentData& agent, std::ostream& err) {
+  const model::WorldState last = loaded.timeline->world(loaded.timeline->size() - 1);
+  std::string error;
+  agent.mind = view::load_agent_mind(folder, {last.teams[0].name, last.teams[1].name}, error);
+  if (!agent.mind) {
+    failure(err, "--agent-logs: " + error);
+    return false;
+  }
+  for (const std::string& problem : agent.mind->problems()) print(err, "fieldlens render: %s\n", terminal_safe(problem).c_str());
+  status.agent = agent.mind.get();
+  if (view.show_ui && view.selected) {  // the Agent panel's belief-error strip, computed first
+    agent.errors = std::make_unique<view::BeliefErrorSeries>(agent.mind, source, *view.selected);
+    agent.errors->wait(600000);
+    status.belief_errors = agent.errors.get();
+  }
+  return true;
+}
+
 // Draws each show to its PNG (a progress bar for a series); the exit code.
 int draw_frames(const RenderOptions& o, view::ViewState view, const monitor::LoadResult& loaded,
                 const std::string& label, const Frames& frames, int width, int height, std::ostream& out,
@@ -176,6 +204,9 @@ int draw_frames(const RenderOptions& o, view::ViewState view, const monitor::Loa
     decisions->wait_for(source->size(), 600000);
     status.decisions = decisions.get();
   }
+  AgentData agent;
+  if (!o.agent_logs.empty() && !open_agent_data(o.agent_logs, loaded, source, view, status, agent, err))
+    return kExitFailure;
   std::size_t done = 0;
   for (const auto& [cycle, index] : frames.shows) {
     view.current = index;
@@ -215,6 +246,7 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     return bad_usage(err, "--cycles must be A:B or A:B:STEP with A <= B and STEP > 0, got '" + o.cycles + "'");
   view::ViewState view;
   if (const auto problem = view_from_options(o, view, err)) return bad_usage(err, *problem);
+  if (scene && !o.agent_logs.empty()) return bad_usage(err, "--agent-logs draws a game log's agents: give a LOG, not --scene");
   if (scene) return run_scene_render(o, std::move(view), width, height, out, err);
 
   const monitor::LoadResult loaded = o.sample ? view::load_sample() : monitor::load_rcg_file(o.log_path);
@@ -243,6 +275,8 @@ void add_render_command(CLI::App& root, CommandRunner& run) {
   cmd->add_flag("--stamina", options->stamina, "Draw stamina bars under the players");
   cmd->add_option("--out", options->out, "Output PNG (with --cycle)");
   cmd->add_option("--out-dir", options->out_dir, "Output folder (with --cycles): frame_CCCCC.png");
+  cmd->add_option("--agent-logs", options->agent_logs,
+                  "Folder of the agents' TEAM-UNUM.log / .dcl (plain or .gz): overlays agent, belief; the Agent panel");
   cmd->callback([&run, options] { run = [options] { return run_render(*options, std::cout, std::cerr); }; });
 }
 

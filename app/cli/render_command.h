@@ -20,6 +20,7 @@ struct RenderOptions {
   bool stamina = false;
   std::string out;
   std::string out_dir;
+  std::string agent_logs;  // a folder of TEAM-UNUM.log / .dcl: the agent / belief layers, the Agent panel
 };
 
 // Writes the PNG(s); their paths (or a count) on `out`, progress and faults on `err`.

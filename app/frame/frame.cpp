@@ -25,8 +25,9 @@ view::UiRequests Frame::draw(view::ViewState& view, const view::ShowSource& sour
   handle_input(view, source, requests, field);
   // Before anything reads the parameters, so an edit shows in the frame that made it.
   const auto& [x, y, w, h] = side_panel_rect_;
-  if (view.show_ui) ui::side_panel(view, {x, y, w, h}, shown_.world(), field, types);
-  field_.draw({shown_.world(), shown_.recorded(), field, types, view, field_viewport_, status.live_status, size > 0});
+  if (view.show_ui) ui::side_panel(view, {x, y, w, h}, shown_.world(), field, types, status, source);
+  field_.draw({shown_.world(), shown_.recorded(), field, types, view, field_viewport_, status.live_status, size > 0,
+               status.agent});
   draw_panels(view, source, status, field, types);
 
   view_changed_ = !(static_cast<const view::DrawnView&>(view) == before) || view.what_if.revision() != what_if_before;

@@ -17,6 +17,10 @@
 #include "model/player_type.h"
 #include "model/world_state.h"
 
+namespace fieldlens::view {
+class AgentMind;
+}
+
 namespace fieldlens::render {
 
 class HeatmapRenderer;
@@ -39,6 +43,7 @@ struct LayerContext {
   const HeatmapInputs* heatmap_inputs = nullptr;
   const model::WorldState* recorded = nullptr;  // the show before what-if edits (ghosts)
   const HeatmapContours* contours = nullptr;     // with the heatmap: its contour lines
+  const view::AgentMind* agent = nullptr;        // the agents' debug data, when opened (agent / belief)
 };
 
 class FieldLayer {

@@ -32,6 +32,7 @@ struct FieldScene {
   const view::Viewport& viewport;     // where the field is drawn (below the menu, above the timeline)
   std::string_view live_status;       // "connected to ..." / "" for a log
   bool has_shows = false;             // the source is not empty (no heatmap otherwise)
+  const view::AgentMind* agent = nullptr;  // the agents' debug data (agent / belief layers)
 };
 
 class FieldRenderer {

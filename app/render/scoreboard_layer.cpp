@@ -67,6 +67,8 @@ std::unique_ptr<FieldLayer> make_offside_lines_layer();
 std::unique_ptr<FieldLayer> make_players_layer();
 std::unique_ptr<FieldLayer> make_ball_layer();
 std::unique_ptr<FieldLayer> make_ghost_layer();
+std::unique_ptr<FieldLayer> make_agent_layer();
+std::unique_ptr<FieldLayer> make_belief_layer();
 
 std::vector<std::unique_ptr<FieldLayer>> default_layers() {
   std::vector<std::unique_ptr<FieldLayer>> layers;
@@ -81,6 +83,8 @@ std::vector<std::unique_ptr<FieldLayer>> default_layers() {
   layers.push_back(make_players_layer());
   layers.push_back(make_ball_layer());
   layers.push_back(make_decisions_layer());
+  layers.push_back(make_agent_layer());
+  layers.push_back(make_belief_layer());
   layers.push_back(make_scoreboard_layer());
   return layers;
 }

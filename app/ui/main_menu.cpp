@@ -86,6 +86,7 @@ struct BrowseDialog {
   const char* title;
   const char* prompt;
   view::FileFilter filter;
+  bool folder = false;  // a folder is what it opens ("Open this folder"; the files only show what is in it)
 };
 void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStatus& status, std::string& path,
                    view::BrowserState& browser, std::optional<std::string>& result) {
@@ -141,6 +142,13 @@ void browse_dialog(const BrowseDialog& dialog, bool& open, const view::FrameStat
       result = path;
       open = false;
     }
+    if (dialog.folder) {
+      ImGui::SameLine();
+      if (ImGui::Button("Open this folder")) {
+        result = browser.folder.string();
+        open = false;
+      }
+    }
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) open = false;
   }
@@ -182,6 +190,7 @@ void file_menu(view::ViewState& view, const view::FrameStatus& status, view::UiR
         }
       ImGui::EndMenu();
     }
+    if (ImGui::MenuItem("Open agent logs...")) view.show_open_agent_dialog = true;
     if (ImGui::MenuItem("Open scene...")) view.show_open_scene_dialog = true;
     if (ImGui::MenuItem("Save scene...")) view.show_save_scene_dialog = true;
     ImGui::Separator();
@@ -222,7 +231,8 @@ void view_menu(view::ViewState& view) {
       bool on = view.overlays[overlay];
       char key[8];
       std::snprintf(key, sizeof key, "F%zu", 2 + i);
-      if (ImGui::MenuItem(label.c_str(), key, &on, implemented)) view.overlays.set(overlay, on);
+      if (ImGui::MenuItem(label.c_str(), i < view::kKeyedOverlays ? key : nullptr, &on, implemented))
+        view.overlays.set(overlay, on);
     }
     ImGui::Separator();
     ImGui::MenuItem("Stamina bars", "S", &view.show_stamina);
@@ -233,6 +243,7 @@ void view_menu(view::ViewState& view) {
     ImGui::MenuItem("Decision strip", nullptr, &view.show_decision_strip);
     ImGui::MenuItem("Player types", "Ctrl+H", &view.show_player_types);
     ImGui::MenuItem("Model parameters", nullptr, &view.show_model_panel);
+    ImGui::MenuItem("Agent (debug logs)", nullptr, &view.show_agent_panel);
     ImGui::Separator();
     if (ImGui::MenuItem("Fit pitch", "I")) view.camera = view::fit(view.camera);
     if (ImGui::MenuItem("Swap sides", "Ctrl+R", view.camera.swapped)) view.camera = view::swap_sides(view.camera);
@@ -298,6 +309,9 @@ float main_menu(view::ViewState& view, const view::FrameStatus& status, view::Ui
                 status, open_path_buffer, browsers.logs, requests.open_path);
   browse_dialog({"Open what-if scene", "Path of a scene .json:", view::FileFilter::Scenes}, view.show_open_scene_dialog,
                 status, scene_path_buffer, browsers.scenes, requests.open_scene);
+  browse_dialog({"Open agent logs", "Folder of the agents' TEAM-UNUM.log / .dcl (librcsc --log_dir):",
+                 view::FileFilter::AgentLogs, true},
+                view.show_open_agent_dialog, status, browsers.agent_path, browsers.agent_logs, requests.open_agent_logs);
   path_dialog("Save what-if scene", "Save the shown world, its edits, d unit, formations and selection to:", "Save",
               view.show_save_scene_dialog, scene_path_buffer, requests.save_scene);
   return height;

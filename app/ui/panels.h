@@ -19,7 +19,8 @@ namespace fieldlens::ui {
 // File > Open (logs) and Open what-if scene are small file browsers (app/view/file_browser.h)
 // over the typed path; their folders and listings live here between frames.
 struct OpenBrowsers {
-  view::BrowserState logs, scenes;
+  view::BrowserState logs, scenes, agent_logs;
+  std::string agent_path;  // File > Open agent logs: the folder typed or chosen
 };
 float main_menu(view::ViewState& view, const view::FrameStatus& status, view::UiRequests& requests,
                 std::string& open_path_buffer, std::string& scene_path_buffer, OpenBrowsers& browsers);
@@ -50,12 +51,19 @@ struct PanelRect {
   float x = 0, y = 0, width = 0, height = 0;
 };
 void side_panel(view::ViewState& view, const PanelRect& rect, const model::WorldState& world,
-                const model::FieldGeometry& field, const model::PlayerTypes& types);
+                const model::FieldGeometry& field, const model::PlayerTypes& types, const view::FrameStatus& status,
+                const view::ShowSource& source);
 // The side panel's sections, drawn inside it.
 // The selected player of `world` (the edited world), with the model's numbers for it.
 void inspector_section(view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
                        const model::PlayerTypes& types);
 void player_types_panel(view::ViewState& view, const model::PlayerTypes& types);
+// The selected agent's debug data (status.agent): its messages of the shown cycle by level,
+// the find box (jumps the timeline), the belief-error strip. Only with debug data (or while
+// it opens / when opening failed).
+bool agent_section_available(const view::FrameStatus& status);
+void agent_section(view::ViewState& view, const view::ShowSource& source, const view::FrameStatus& status,
+                   const model::WorldState& world);
 // The field's right-click popup (open it with ImGui::OpenPopup(kFieldMenuId)): add the
 // lowest free unum of either side at the click, remove the player under it. Edits go
 // through view.what_if, one undo step each.

@@ -14,6 +14,8 @@ struct SectionContext {
   const model::WorldState& world;
   const model::FieldGeometry& field;
   const model::PlayerTypes& types;
+  const view::FrameStatus& status;
+  const view::ShowSource& source;
 };
 
 // One row per section, in the order they are drawn; `shown` is the View menu's flag for it.
@@ -21,12 +23,16 @@ struct Section {
   const char* title;
   bool view::ViewState::*shown;
   void (*draw)(SectionContext& context);
+  bool (*available)(const SectionContext& context) = nullptr;  // null: always
 };
 
 constexpr Section kSections[] = {
     {"Inspector", &view::ViewState::show_inspector,
      [](SectionContext& c) { inspector_section(c.view, c.world, c.field, c.types); }},
     {"Model parameters", &view::ViewState::show_model_panel, [](SectionContext& c) { model_params_section(c.view); }},
+    {"Agent", &view::ViewState::show_agent_panel,
+     [](SectionContext& c) { agent_section(c.view, c.source, c.status, c.world); },
+     [](const SectionContext& c) { return agent_section_available(c.status); }},
 };
 
 constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
@@ -64,7 +70,8 @@ float side_panel_width(const view::ViewState& view, float display_width) {
 }
 
 void side_panel(view::ViewState& view, const PanelRect& rect, const model::WorldState& world,
-                const model::FieldGeometry& field, const model::PlayerTypes& types) {
+                const model::FieldGeometry& field, const model::PlayerTypes& types, const view::FrameStatus& status,
+                const view::ShowSource& source) {
   if (rect.width <= 0 || rect.height <= 0) return;
   ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y));
   ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height));
@@ -72,10 +79,10 @@ void side_panel(view::ViewState& view, const PanelRect& rect, const model::World
   // The scrollbar always there: one that appears only once the content overflows comes a frame
   // late, after the window may have stopped drawing (redraw only what changed).
   if (ImGui::Begin("##side_panel", nullptr, kFixed | ImGuiWindowFlags_AlwaysVerticalScrollbar)) {
-    SectionContext context{view, world, field, types};
+    SectionContext context{view, world, field, types, status, source};
     bool any = false;
     for (const Section& s : kSections) {
-      if (!(view.*s.shown)) continue;
+      if (!(view.*s.shown) || (s.available && !s.available(context))) continue;
       any = true;
       ImGui::SetNextItemOpen(true, ImGuiCond_Appearing);
       if (ImGui::CollapsingHeader(s.title, &(view.*s.shown))) s.draw(context);

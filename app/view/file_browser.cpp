@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <system_error>
 
+#include "agentlog/agent_files.h"
+
 namespace fieldlens::view {
 namespace {
 
@@ -17,6 +19,7 @@ bool filter_takes(FileFilter filter, std::string_view name) {
     case FileFilter::GameLogs: return ends_with(name, ".rcg") || ends_with(name, ".rcg.gz");
     case FileFilter::Scenes: return ends_with(name, ".json");
     case FileFilter::Any: return true;
+    case FileFilter::AgentLogs: return agentlog::parse_agent_file_name(std::string(name)).has_value();
   }
   return false;
 }

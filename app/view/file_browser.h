@@ -10,7 +10,8 @@
 
 namespace fieldlens::view {
 
-enum class FileFilter { GameLogs, Scenes, Any };  // .rcg / .rcg.gz, .json, every file
+// .rcg / .rcg.gz, .json, every file, agents' TEAM-UNUM.log / .dcl (plain or .gz: a folder of them is opened)
+enum class FileFilter { GameLogs, Scenes, Any, AgentLogs };
 
 bool filter_takes(FileFilter filter, std::string_view file_name);
 

@@ -11,6 +11,8 @@
 namespace fieldlens::view {
 
 class DecisionSeries;
+class AgentMind;
+class BeliefErrorSeries;
 
 // What the host (window, headless) tells the UI about itself.
 struct FrameStatus {
@@ -29,6 +31,10 @@ struct FrameStatus {
   // (none: no strip). Computed by the host off the UI thread; read here only.
   const DecisionSeries* decisions = nullptr;
   std::string server_reply;  // the last apply report or server reply, for the menu bar
+  // The agents' debug data (File > Open agent logs, --agent-logs): none shows without it.
+  const AgentMind* agent = nullptr;
+  const BeliefErrorSeries* belief_errors = nullptr;  // the selected agent's, once computed
+  std::string agent_status;  // "opening agent logs 12/44", or what went wrong opening
 };
 
 // What the user asked the host to do this frame (menus, shortcuts).
@@ -37,6 +43,7 @@ struct UiRequests {
   std::optional<std::string> save_screenshot;  // PNG path
   std::optional<std::array<std::string, 2>> open_sandbox;  // formation names, left and right
   std::optional<std::string> open_scene;  // a what-if scene file (JSON)
+  std::optional<std::string> open_agent_logs;  // a folder of TEAM-UNUM.log / .dcl files
   std::optional<std::string> save_scene;  // the shown show + edits as a scene file
   bool connect = false;
   bool disconnect = false;
@@ -49,7 +56,7 @@ struct UiRequests {
   std::optional<std::size_t> show_earlier_game;  // an index of FrameStatus::earlier_games
   bool back_to_live = false;
   bool any() const {
-    return open_path || save_screenshot || open_sandbox || open_scene || save_scene || connect ||
+    return open_path || save_screenshot || open_sandbox || open_scene || open_agent_logs || save_scene || connect ||
            disconnect || kick_off || drop_ball || apply_what_if || toggle_record || toggle_full_screen || quit ||
            show_earlier_game || back_to_live;
   }

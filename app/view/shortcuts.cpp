@@ -99,7 +99,7 @@ std::vector<KeyBinding> unum_bindings() {  // 1..9, 0, - select unum 1..11 (Ctrl
 
 std::vector<KeyBinding> overlay_bindings() {  // F2..F7: the overlays in the View menu's order
   std::vector<KeyBinding> out;
-  for (std::size_t i = 0; i < kOverlayNames.size(); ++i)
+  for (std::size_t i = 0; i < kKeyedOverlays; ++i)
     out.push_back({key(keys::function_key(2 + static_cast<int>(i))), overlay, static_cast<int>(i)});
   return out;
 }

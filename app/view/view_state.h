@@ -2,7 +2,9 @@
 // Everything the user changes about HOW the game is shown; never the game itself.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "app/view/field_transform.h"
@@ -15,9 +17,11 @@
 namespace fieldlens::view {
 
 // The overlays' names as the CLI and the View menu spell them, in drawing order.
-enum class Overlay : int { Heatmap, Arcs, Gradient, Decisions, Zones, Trust, Count };
+// agent / belief: what the selected agent drew and believed (its librcsc debug data, when opened).
+enum class Overlay : int { Heatmap, Arcs, Gradient, Decisions, Zones, Trust, Agent, Belief, Count };
 inline constexpr std::array<std::string_view, static_cast<int>(Overlay::Count)> kOverlayNames = {
-    "heatmap", "arcs", "gradient", "decisions", "zones", "trust"};
+    "heatmap", "arcs", "gradient", "decisions", "zones", "trust", "agent", "belief"};
+inline constexpr std::size_t kKeyedOverlays = 6;  // F2..F7: the analysis overlays (F9 is the side panel)
 std::optional<Overlay> overlay_from_name(std::string_view name);
 bool overlay_implemented(Overlay overlay);
 
@@ -67,11 +71,18 @@ struct DrawnView {
   bool show_open_dialog = false;
   bool show_open_scene_dialog = false;
   bool show_save_scene_dialog = false;
+  bool show_open_agent_dialog = false;  // File > Open agent logs (a folder)
   // The formations of an opened scene or sandbox; none: the default for both.
   std::optional<FormationPair> formations;
   OverlayOptions overlay_options;  // heatmap field, scale, opacity, contours, arrow spacing
   model::ModelParams params;       // every overlay's model parameters (d_unit: metres per unit of d)
   bool show_model_panel = false;   // the side panel's "Model parameters" section
+  // The agents' debug data (app/view/agent_mind.h): the Agent panel's section, its level check
+  // boxes (librcsc's bits) and the agent layer's "every player" toggle.
+  bool show_agent_panel = true;
+  std::uint32_t agent_levels = 0xffffffffu;
+  bool agent_every_player = false;
+  int belief_object = 0;           // the belief-error strip's object (app/view/belief_errors.h)
 
   bool operator==(const DrawnView&) const = default;
 };
@@ -79,6 +90,11 @@ struct DrawnView {
 struct ViewState : DrawnView {
   double play_accumulator = 0;     // fractional shows not yet advanced
   WhatIfEditor what_if;            // edits shown over the current show, never in the timeline (its revision() says when they change)
+  // The Agent panel's find box: its text, whether it searches every player's log, and the
+  // last search's outcome ("no match after cycle 120").
+  std::string agent_search;
+  bool agent_search_every = false;
+  std::string agent_search_note;
 
   double speed() const { return kSpeeds[static_cast<std::size_t>(speed_step)]; }
 };

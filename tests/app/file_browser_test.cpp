@@ -68,3 +68,17 @@ TEST(FileBrowserPaths, RecentFoldersAreTheRecentFilesFoldersNewestFirstOnce) {
 
 }  // namespace
 }  // namespace fieldlens::view
+
+namespace fieldlens::view {
+namespace {
+
+// File > Open agent logs lists librcsc's agent files (plain or .gz) in the folder it opens.
+TEST(FileBrowserAgentLogs, TheAgentLogsFilterTakesLibrcscNamesOnly) {
+  for (const char* name : {"HeliosL-1.log", "HeliosR-11.dcl.gz", "My-Team-coach.log.gz"})
+    EXPECT_TRUE(filter_takes(FileFilter::AgentLogs, name)) << name;
+  for (const char* name : {"game.rcg.gz", "HeliosL-12.log", "notes.log", "HeliosL-1.txt"})
+    EXPECT_FALSE(filter_takes(FileFilter::AgentLogs, name)) << name;
+}
+
+}  // namespace
+}  // namespace fieldlens::view

@@ -138,3 +138,23 @@ TEST(NoDisplay, ALogWithoutShowsFails) {
 }
 
 }  // namespace
+
+namespace {
+
+// --agent-logs: the agent and belief layers headless from a folder of librcsc files, and a
+// clear failure for a folder without any (game5_debug; skips without it).
+TEST(RenderCommand, AgentLogsDrawTheAgentLayersOrSayWhyNot) {
+  const std::string dir = std::string(FIELDLENS_FIXTURES_DIR) + "/game5_debug";
+  if (!std::filesystem::exists(dir + "/game5_v6.rcg.gz")) GTEST_SKIP() << "fixture absent: " << dir;
+  const auto png = out_dir() / "agent_layers.png";
+  std::filesystem::remove(png);
+  const std::string base = "render " + dir + "/game5_v6.rcg.gz --cycle 150 --size 320x200 --select r9 --no-ui ";
+  const CliRun r = run(base + "--overlays agent,belief --agent-logs " + dir + " --out " + png.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(png));
+  const CliRun none = run(base + "--overlays agent --agent-logs " + out_dir().string() + " --out " + png.string());
+  EXPECT_EQ(none.exit_code, 1) << none.output;
+  EXPECT_NE(none.output.find("no agent files"), std::string::npos) << none.output;
+}
+
+}  // namespace
