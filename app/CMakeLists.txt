@@ -143,6 +143,7 @@ add_library(fieldlens_gui STATIC
   gui/window_loop.cpp
   gui/request_dispatch.cpp
   gui/screenshot.cpp
+  gui/agent_session.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_frame fieldlens_monitor glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)

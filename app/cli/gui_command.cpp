@@ -114,6 +114,9 @@ void add_gui_options(CLI::App& root, GuiOptions& options, MonitorStyleOptions& m
   root.add_flag("--auto-reconnect,!--no-auto-reconnect", options.auto_reconnect,
                 "After the server has been silent, ask it again (default on)");
   root.add_option("--geometry", monitor_style.geometry, "Window size WxH, e.g. 1600x1000 (default: the last size)");
+  root.add_option("--agent-logs", options.agent_logs,
+                  "Folder of the agents' librcsc TEAM-UNUM.log / .dcl (plain or .gz; default: the log's folder, if "
+                  "it holds them): the Agent panel, overlays agent and belief");
 }
 
 std::optional<std::string> finish_gui_options(const CLI::App& root, const MonitorStyleOptions& monitor_style,
@@ -143,6 +146,10 @@ int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning) {
     std::fprintf(stderr, "fieldlens: no such log: %s\n", terminal_safe(options.log_path).c_str());
     return kExitBadUsage;
   }
+  if (std::error_code ec; !options.agent_logs.empty() && !std::filesystem::is_directory(options.agent_logs, ec)) {
+    std::fprintf(stderr, "fieldlens: --agent-logs: no such folder: %s\n", terminal_safe(options.agent_logs).c_str());
+    return kExitBadUsage;
+  }
   if (!has_display()) return headless_first_frame(options);
   gui::WindowOptions window;
   window.log_path = options.log_path;
@@ -151,6 +158,7 @@ int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning) {
   window.auto_reconnect = options.auto_reconnect;
   window.window_width = options.window_width;
   window.window_height = options.window_height;
+  window.agent_logs = options.agent_logs;
   window.tuning = tuning;
   const int rc = gui::run_window(window);
   if (rc == gui::kWindowFailed)

@@ -14,6 +14,7 @@ struct WindowOptions {
   bool auto_reconnect = true;  // after a silence, ask the server again
   int window_width = 0, window_height = 0;  // > 0: this size instead of the saved one
   bool probe_server = true;  // offer to connect when a server answers on 127.0.0.1:6000
+  std::string agent_logs;    // a folder of the agents' TEAM-UNUM.log / .dcl (else the one beside the log, if any)
   // The platform tunings and the measurement hooks: exit_after_frames (> 0: quit after that
   // many frames), screenshot_at_exit (with it: a PNG of the last frame), autoplay, trace_startup
   // (when the first frame and the full log are on screen), exit_when_loaded (quit after the first

@@ -37,6 +37,7 @@ WindowLoop::WindowLoop(const WindowOptions& options, GameSession& session, Setti
   apply_settings(settings, view_);
   view_.playing = options.tuning.autoplay;
   if (options.probe_server && options.connect_host.empty()) probe_.emplace();
+  if (!options.agent_logs.empty()) agent_.open(options.agent_logs);
 }
 
 bool WindowLoop::closing() const { return glfwWindowShouldClose(window_.window()); }
@@ -45,7 +46,7 @@ double WindowLoop::wait_timeout() const {
   double timeout = 0.5;
   if (const auto next = view::seconds_to_next_show(view_)) timeout = *next;
   if (session_.live() || session_.loading() || decisions_.filling(session_.source().size()) ||
-      (probe_ && !probe_->done()))
+      (probe_ && !probe_->done()) || agent_.busy())
     timeout = std::min(timeout, 0.05);
   if (settle_frames_ > 0 || options_.tuning.exit_after_frames > 0 || window_.input().wants_frame()) timeout = 0;
   return timeout;
@@ -78,6 +79,7 @@ bool WindowLoop::something_changed(double dt) {
   }
   // Held while a log loads: resumed once the whole log is on screen (launch time).
   if (decisions_.update(session_.shared_timeline(), view_, session_.loading())) changed = true;
+  if (agent_.update(session_.shared_timeline(), session_.label(), session_.loading(), view_)) changed = true;
   if (probe_ && !probe_->done()) {
     status_.server_offer = probe_->poll();
     if (status_.server_offer) changed = true;
@@ -106,6 +108,7 @@ void WindowLoop::update_status() {
   status_.shown_earlier_game = session_.shown_earlier_game();
   status_.can_go_back_to_live = session_.connected() && !session_.live();
   status_.decisions = decisions_.series();
+  agent_.fill(status_);
   if (std::string reply = take_reply_line(session_); !reply.empty()) status_.server_reply = std::move(reply);
 }
 
@@ -165,6 +168,7 @@ void WindowLoop::handle(const view::UiRequests& requests) {
                          options_.connect_host.empty() ? "127.0.0.1:6000" : options_.connect_host,
                          options_.monitor_version};
   dispatch_requests(requests, targets);
+  if (requests.open_agent_logs) agent_.open(*requests.open_agent_logs);
   if (requests.toggle_full_screen) window_.toggle_full_screen();
   if (requests.quit || last_frame_) glfwSetWindowShouldClose(window_.window(), GLFW_TRUE);
 }

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "app/frame/frame.h"
+#include "app/gui/agent_session.h"
 #include "app/gui/game_session.h"
 #include "app/gui/gl_window.h"
 #include "app/gui/launch_trace.h"
@@ -60,6 +61,7 @@ class WindowLoop {
   view::ViewState view_;
   view::FrameStatus status_;
   view::DecisionStripOwner decisions_;  // the strip's series, in step with the timeline and the model
+  AgentSession agent_;                  // the agents' debug data (Agent panel, agent / belief layers)
   std::optional<monitor::ServerProbe> probe_;  // offers to connect to a server on 127.0.0.1:6000
   ViewTrace view_trace_;
   std::string live_status_;

@@ -27,7 +27,7 @@ gtest_discover_tests(app_render_tests DISCOVERY_MODE PRE_TEST)
 add_executable(app_gui_tests settings_test.cpp game_session_test.cpp scene_requests_test.cpp huge_pages_test.cpp
                window_input_test.cpp driver_preload_test.cpp
                compose_cache_test.cpp shared_buffer_prefault_test.cpp present_plan_test.cpp launch_tuning_test.cpp
-               request_dispatch_test.cpp)
+               request_dispatch_test.cpp agent_session_test.cpp)
 target_compile_definitions(app_gui_tests PRIVATE FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"
                            FIELDLENS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(app_gui_tests PRIVATE fieldlens_gui fieldlens_loopback_server GTest::gtest_main fieldlens_warnings)
