@@ -166,14 +166,15 @@ void agent_section(view::ViewState& view, const view::ShowSource& source, const 
   level_boxes(view);
   find_box(view, source, mind, cycle);
   if (!view.agent_search_note.empty()) ImGui::TextDisabled("%s", view.agent_search_note.c_str());
-  const view::AgentPlayer* player = view.selected ? mind.player(*view.selected) : nullptr;
-  if (!player) {
-    ImGui::TextDisabled(view.selected ? "no agent files of this player" : "select a player (click, 1..9, 0, -)");
+  if (!view.selected) {
+    ImGui::TextDisabled("select a player (click, 1..9, 0, -)");
     return;
   }
-  ImGui::Text("%c %d  %s", model::side_char(player->player.side), player->player.unum,
-              text::valid_utf8(text::shortened(player->team, 40)).c_str());
-  if (player->log) messages(view, mind, cycle);
+  // A live debug port gives beliefs without any log file: the player may have no entry.
+  const view::AgentPlayer* player = mind.player(*view.selected);
+  ImGui::Text("%c %d  %s", model::side_char(view.selected->side), view.selected->unum,
+              player ? text::valid_utf8(text::shortened(player->team, 40)).c_str() : "");
+  if (player && player->log) messages(view, mind, cycle);
   else ImGui::TextDisabled("no debug log (.log) for this player");
   const view::BeliefErrorSeries* errors = status.belief_errors;
   if (errors && errors->mind() == &mind && errors->player() == *view.selected) belief_strip(view, source, *errors, cycle);
