@@ -11,8 +11,9 @@ namespace fieldlens::gui {
 void AgentSession::open(const std::string& path) {
   std::error_code ec;
   const std::filesystem::path p(path);
-  wanted_ = std::filesystem::is_regular_file(p, ec) ? p.parent_path().string() : path;
-  if (wanted_->empty()) wanted_ = ".";
+  std::filesystem::path folder = std::filesystem::is_regular_file(p, ec) ? p.parent_path() : p;
+  if (folder.empty()) folder = std::filesystem::current_path(ec);  // a bare file name: the working folder
+  wanted_ = folder.string();
 }
 
 void AgentSession::start(const monitor::Timeline& timeline) {

@@ -12,7 +12,9 @@ bool overlay_implemented(Overlay overlay) { return overlay != Overlay::Count; }
 
 OverlaySet opening_overlays() {
   OverlaySet set;
-  for (const Overlay o : {Overlay::Heatmap, Overlay::Arcs, Overlay::Decisions}) set.set(o, true);
+  // agent / belief draw nothing until agent logs are opened: on, so opening them shows them.
+  for (const Overlay o : {Overlay::Heatmap, Overlay::Arcs, Overlay::Decisions, Overlay::Agent, Overlay::Belief})
+    set.set(o, true);
   return set;
 }
 

@@ -33,7 +33,8 @@ struct OverlaySet {
 };
 
 // What fieldlens opens with before the user chose (the settings keep the choice): the
-// analysis on, the heatmap (the ball holder's S), the arcs and the decisions.
+// analysis on, the heatmap (the ball holder's S), the arcs and the decisions; agent and belief
+// (nothing until agent logs are opened).
 OverlaySet opening_overlays();
 
 inline constexpr std::array<double, 7> kSpeeds = {0.25, 0.5, 1, 2, 4, 8, 16};
