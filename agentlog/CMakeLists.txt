@@ -14,6 +14,7 @@ add_library(fieldlens_agentlog STATIC
   log_search.cpp
   cycle_text_chunk.cpp
   live_debug_store.cpp
+  dcl_view_source.cpp
 )
 target_include_directories(fieldlens_agentlog PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_agentlog PUBLIC fieldlens_model fieldlens_text Threads::Threads

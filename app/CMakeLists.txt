@@ -69,9 +69,14 @@ add_library(fieldlens_view STATIC
   view/shot_analysis.cpp
   view/shot_jump.cpp
   view/shot_marks.cpp
+  view/agent_mind.cpp
+  view/agent_mind_loader.cpp
+  view/agent_search.cpp
+  view/belief_errors.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded fieldlens_analysis PRIVATE fieldlens_warnings)
+target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded fieldlens_analysis
+                      fieldlens_agentlog PRIVATE fieldlens_warnings)
 
 # ---- the field: GL + ImGui draw lists, used by the frame and the headless context ----
 add_library(fieldlens_render STATIC
@@ -96,6 +101,8 @@ add_library(fieldlens_render STATIC
   render/static_field_cache.cpp
   render/player_layers.cpp
   render/ghost_layer.cpp
+  render/agent_layer.cpp
+  render/belief_layer.cpp
   render/scoreboard_layer.cpp
   headless/egl_context.cpp
   headless/image.cpp
@@ -121,6 +128,7 @@ add_library(fieldlens_ui STATIC
   ui/trails_overlay.cpp
   ui/referee_menu.cpp
   ui/analysis_panel.cpp
+  ui/agent_panel.cpp
 )
 target_link_libraries(fieldlens_ui PUBLIC fieldlens_render PRIVATE fieldlens_warnings)
 
@@ -164,6 +172,7 @@ add_library(fieldlens_gui STATIC
   gui/analysis_requests.cpp
   gui/screenshot.cpp
   gui/debug_port.cpp
+  gui/agent_session.cpp
 )
 target_link_libraries(fieldlens_gui PUBLIC fieldlens_frame fieldlens_monitor fieldlens_agentlog_live glfw nlohmann_json::nlohmann_json
                       PRIVATE OpenGL::GLX X11::X11 fieldlens_warnings)

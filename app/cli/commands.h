@@ -46,6 +46,7 @@ struct GuiOptions {
   std::string debug_host = "127.0.0.1";
   int debug_port = 6032;
   std::uint32_t debug_ip = 0x7f000001;
+  std::string agent_logs;  // --agent-logs DIR: the agents' TEAM-UNUM.log / .dcl
 };
 int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning);
 // The window options rcssmonitor users type (--server-host, --server-port, --auto-reconnect,

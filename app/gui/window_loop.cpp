@@ -38,6 +38,7 @@ WindowLoop::WindowLoop(const WindowOptions& options, GameSession& session, Setti
   apply_settings(settings, view_);
   view_.playing = options.tuning.autoplay;
   if (options.probe_server && options.connect_host.empty()) probe_.emplace();
+  if (!options.agent_logs.empty()) agent_.open(options.agent_logs);
 }
 
 bool WindowLoop::closing() const { return glfwWindowShouldClose(window_.window()); }
@@ -46,7 +47,7 @@ double WindowLoop::wait_timeout() const {
   double timeout = 0.5;
   if (const auto next = view::seconds_to_next_show(view_)) timeout = *next;
   if (session_.live() || session_.loading() || decisions_.filling(session_.source().size()) || analysis_.running() ||
-      (probe_ && !probe_->done()))
+      (probe_ && !probe_->done()) || agent_.busy())
     timeout = std::min(timeout, 0.05);
   if (settle_frames_ > 0 || options_.tuning.exit_after_frames > 0 || window_.input().wants_frame()) timeout = 0;
   return timeout;
@@ -84,6 +85,7 @@ bool WindowLoop::something_changed(double dt) {
                        session_.loading() || session_.live()))
     changed = true;
   if (carry_out_pending_jump(pending_jump_, session_, view_)) changed = true;
+  if (agent_.update(session_.shared_timeline(), session_.label(), session_.loading(), view_)) changed = true;
   if (probe_ && !probe_->done()) {
     status_.server_offer = probe_->poll();
     if (status_.server_offer) changed = true;
@@ -113,6 +115,7 @@ void WindowLoop::update_status() {
   status_.can_go_back_to_live = session_.connected() && !session_.live();
   status_.decisions = decisions_.series();
   status_.analysis = &analysis_;
+  agent_.fill(status_);
   if (std::string reply = take_reply_line(session_); !reply.empty()) status_.server_reply = std::move(reply);
   if (std::string calls = referee_.take_line(session_); !calls.empty()) status_.server_reply = std::move(calls);
 }
@@ -174,6 +177,7 @@ void WindowLoop::handle(const view::UiRequests& requests) {
                          options_.monitor_version, &referee_};
   dispatch_requests(requests, targets);
   dispatch_analysis_requests(requests, targets, {analysis_, pending_jump_});
+  if (requests.open_agent_logs) agent_.open(*requests.open_agent_logs);
   if (requests.toggle_full_screen) window_.toggle_full_screen();
   if (requests.quit || last_frame_) glfwSetWindowShouldClose(window_.window(), GLFW_TRUE);
 }

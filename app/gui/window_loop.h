@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "app/frame/frame.h"
+#include "app/gui/agent_session.h"
 #include "app/gui/game_session.h"
 #include "app/gui/referee_reply.h"
 #include "app/gui/gl_window.h"
@@ -65,6 +66,7 @@ class WindowLoop {
   view::DecisionStripOwner decisions_;  // the strip's series, in step with the timeline and the model
   view::ShotAnalysis analysis_;          // the Analysis panel's and the strip's shots
   std::optional<view::ShotJump> pending_jump_;  // a shot clicked in a log still loading
+  AgentSession agent_;                  // the agents' debug data (Agent panel, agent / belief layers)
   std::optional<monitor::ServerProbe> probe_;  // offers to connect to a server on 127.0.0.1:6000
   ViewTrace view_trace_;
   std::string live_status_;

@@ -17,6 +17,10 @@
 #include "model/player_type.h"
 #include "model/world_state.h"
 
+namespace fieldlens::view {
+class AgentMind;
+}
+
 namespace fieldlens::render {
 
 class HeatmapRenderer;
@@ -41,6 +45,7 @@ struct LayerContext {
   const model::WorldState* recorded = nullptr;  // the show before what-if edits (ghosts)
   const HeatmapContours* contours = nullptr;     // with the heatmap: its contour lines
   const PitchControlInputs* pitch_control = nullptr;  // dominance / pitch_control on: what it shows
+  const view::AgentMind* agent = nullptr;        // the agents' debug data, when opened (agent / belief)
 };
 
 class FieldLayer {

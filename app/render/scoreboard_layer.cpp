@@ -68,6 +68,8 @@ std::unique_ptr<FieldLayer> make_offside_lines_layer();
 std::unique_ptr<FieldLayer> make_players_layer();
 std::unique_ptr<FieldLayer> make_ball_layer();
 std::unique_ptr<FieldLayer> make_ghost_layer();
+std::unique_ptr<FieldLayer> make_agent_layer();
+std::unique_ptr<FieldLayer> make_belief_layer();
 
 std::vector<std::unique_ptr<FieldLayer>> default_layers() {
   std::vector<std::unique_ptr<FieldLayer>> layers;
@@ -82,6 +84,8 @@ std::vector<std::unique_ptr<FieldLayer>> default_layers() {
   layers.push_back(make_players_layer());
   layers.push_back(make_ball_layer());
   layers.push_back(make_decisions_layer());
+  layers.push_back(make_agent_layer());
+  layers.push_back(make_belief_layer());
   layers.push_back(make_scoreboard_layer());
   // Last: drawn into the frame's own list whether or not the static field cache holds the rest.
   layers.push_back(make_pitch_control_layer());

@@ -165,6 +165,7 @@ void file_menu(view::ViewState& view, const view::FrameStatus& status, view::UiR
         }
       ImGui::EndMenu();
     }
+    if (ImGui::MenuItem("Open agent logs...")) view.show_open_agent_dialog = true;
     if (ImGui::MenuItem("Open scene...")) view.show_open_scene_dialog = true;
     if (ImGui::MenuItem("Save scene...")) view.show_save_scene_dialog = true;
     ImGui::Separator();
@@ -218,6 +219,7 @@ void view_menu(view::ViewState& view) {
     ImGui::MenuItem("Player types", hint(view::MenuCommand::PlayerTypes).c_str(), &view.show_player_types);
     ImGui::MenuItem("Model parameters", nullptr, &view.show_model_panel);
     ImGui::MenuItem("Analysis", nullptr, &view.show_analysis_panel);
+    ImGui::MenuItem("Agent (debug logs)", nullptr, &view.show_agent_panel);
     ImGui::Separator();
     if (ImGui::MenuItem("Fit pitch", hint(view::MenuCommand::FitPitch).c_str())) view.camera = view::fit(view.camera);
     if (ImGui::MenuItem("Swap sides", hint(view::MenuCommand::SwapSides).c_str(), view.camera.swapped)) view.camera = view::swap_sides(view.camera);
@@ -287,6 +289,9 @@ float main_menu(view::ViewState& view, const view::FrameStatus& status, view::Ui
   browse_dialog({"Open what-if scene", "Path of a scene .json:", view::FileFilter::Scenes}, view.show_open_scene_dialog,
                 status, scene_path_buffer, browsers.scenes, requests.open_scene);
   save_scene_dialog(view.show_save_scene_dialog, browsers.scene_save, requests.save_scene);
+  browse_dialog({"Open agent logs", "Folder of the agents' TEAM-UNUM.log / .dcl (librcsc --log_dir):",
+                 view::FileFilter::AgentLogs, true, "Open this folder"},
+                view.show_open_agent_dialog, status, browsers.agent_path, browsers.agent_logs, requests.open_agent_logs);
   return height;
 }
 

@@ -22,7 +22,7 @@ namespace fieldlens::ui {
 // File > Open (logs) and Open what-if scene are small file browsers (app/view/file_browser.h)
 // over the typed path; their folders and listings live here between frames.
 struct OpenBrowsers {
-  view::BrowserState logs, scenes;
+  view::BrowserState logs, scenes, agent_logs;
   view::SaveDialogState scene_save = [] {  // File > Save scene (save_scene_dialog.cpp)
     view::SaveDialogState s;
     s.name = "fieldlens-scene.json";
@@ -30,6 +30,7 @@ struct OpenBrowsers {
   }();
   view::BrowserState analyse;  // File > Analyse folder
   std::string analyse_path;
+  std::string agent_path;  // File > Open agent logs: the folder typed or chosen
 };
 // File > Save scene: the file browser in its save mode (app/view/save_dialog.h): the folders,
 // the .json files, a name field, and a question before a file is written over. A chosen
@@ -65,12 +66,18 @@ struct PanelRect {
 };
 void side_panel(view::ViewState& view, const PanelRect& rect, const model::WorldState& world,
                 const model::FieldGeometry& field, const model::PlayerTypes& types, const view::FrameStatus& status,
-                view::UiRequests& requests);
+                view::UiRequests& requests, const view::ShowSource& source);
 // The side panel's sections, drawn inside it.
 // The selected player of `world` (the edited world), with the model's numbers for it.
 void inspector_section(view::ViewState& view, const model::WorldState& world, const model::FieldGeometry& field,
                        const model::PlayerTypes& types);
 void player_types_panel(view::ViewState& view, const model::PlayerTypes& types);
+// The selected agent's debug data (status.agent): its messages of the shown cycle by level,
+// the find box (jumps the timeline), the belief-error strip. Only with debug data (or while
+// it opens / when opening failed).
+bool agent_section_available(const view::FrameStatus& status);
+void agent_section(view::ViewState& view, const view::ShowSource& source, const view::FrameStatus& status,
+                   const model::WorldState& world);
 // The field's right-click popup (open it with ImGui::OpenPopup(kFieldMenuId)): add the
 // lowest free unum of either side at the click, remove the player under it. Edits go
 // through view.what_if, one undo step each.

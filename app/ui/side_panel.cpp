@@ -16,6 +16,7 @@ struct SectionContext {
   const model::PlayerTypes& types;
   const view::FrameStatus& status;
   view::UiRequests& requests;
+  const view::ShowSource& source;
 };
 
 // One row per section, in the order they are drawn; `shown` is the View menu's flag for it.
@@ -23,6 +24,7 @@ struct Section {
   const char* title;
   bool view::ViewState::*shown;
   void (*draw)(SectionContext& context);
+  bool (*available)(const SectionContext& context) = nullptr;  // null: always
 };
 
 constexpr Section kSections[] = {
@@ -31,6 +33,9 @@ constexpr Section kSections[] = {
     {"Model parameters", &view::ViewState::show_model_panel, [](SectionContext& c) { model_params_section(c.view); }},
     {"Analysis", &view::ViewState::show_analysis_panel,
      [](SectionContext& c) { analysis_section(c.view, c.status, c.requests); }},
+    {"Agent", &view::ViewState::show_agent_panel,
+     [](SectionContext& c) { agent_section(c.view, c.source, c.status, c.world); },
+     [](const SectionContext& c) { return agent_section_available(c.status); }},
 };
 
 constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
@@ -69,7 +74,7 @@ float side_panel_width(const view::ViewState& view, float display_width) {
 
 void side_panel(view::ViewState& view, const PanelRect& rect, const model::WorldState& world,
                 const model::FieldGeometry& field, const model::PlayerTypes& types, const view::FrameStatus& status,
-                view::UiRequests& requests) {
+                view::UiRequests& requests, const view::ShowSource& source) {
   if (rect.width <= 0 || rect.height <= 0) return;
   ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y));
   ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height));
@@ -77,10 +82,10 @@ void side_panel(view::ViewState& view, const PanelRect& rect, const model::World
   // The scrollbar always there: one that appears only once the content overflows comes a frame
   // late, after the window may have stopped drawing (redraw only what changed).
   if (ImGui::Begin("##side_panel", nullptr, kFixed | ImGuiWindowFlags_AlwaysVerticalScrollbar)) {
-    SectionContext context{view, world, field, types, status, requests};
+    SectionContext context{view, world, field, types, status, requests, source};
     bool any = false;
     for (const Section& s : kSections) {
-      if (!(view.*s.shown)) continue;
+      if (!(view.*s.shown) || (s.available && !s.available(context))) continue;
       any = true;
       ImGui::SetNextItemOpen(true, ImGuiCond_Appearing);
       if (ImGui::CollapsingHeader(s.title, &(view.*s.shown))) s.draw(context);

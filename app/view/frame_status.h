@@ -14,6 +14,8 @@ namespace fieldlens::view {
 
 class DecisionSeries;
 class ShotAnalysis;
+class AgentMind;
+class BeliefErrorSeries;
 
 // What the host (window, headless) tells the UI about itself.
 struct FrameStatus {
@@ -45,6 +47,10 @@ struct ShotJump {
   model::PlayerRef shooter;
   bool heatmap = true;    // turn the heatmap on (the shooter's S field)
   bool operator==(const ShotJump&) const = default;
+  // The agents' debug data (File > Open agent logs, --agent-logs): none shows without it.
+  const AgentMind* agent = nullptr;
+  const BeliefErrorSeries* belief_errors = nullptr;  // the selected agent's, once computed
+  std::string agent_status;  // "opening agent logs 12/44", or what went wrong opening
 };
 
 // What the user asked the host to do this frame (menus, shortcuts).
@@ -53,6 +59,7 @@ struct UiRequests {
   std::optional<std::string> save_screenshot;  // PNG path
   std::optional<std::array<std::string, 2>> open_sandbox;  // formation names, left and right
   std::optional<std::string> open_scene;  // a what-if scene file (JSON)
+  std::optional<std::string> open_agent_logs;  // a folder of TEAM-UNUM.log / .dcl files
   std::optional<std::string> save_scene;  // the shown show + edits as a scene file
   bool connect = false;
   bool disconnect = false;
@@ -68,7 +75,7 @@ struct UiRequests {
   std::optional<ShotJump> show_shot;          // the Analysis panel's click on a shot
   std::optional<std::string> analyse_folder;  // File > Analyse folder
   bool any() const {
-    return open_path || save_screenshot || open_sandbox || open_scene || save_scene || connect ||
+    return open_path || save_screenshot || open_sandbox || open_scene || open_agent_logs || save_scene || connect ||
            disconnect || kick_off || drop_ball || apply_what_if || referee_command || toggle_record || toggle_full_screen || quit ||
            show_earlier_game || back_to_live || show_shot || analyse_folder;
   }
