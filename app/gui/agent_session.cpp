@@ -31,7 +31,7 @@ bool AgentSession::update(const std::shared_ptr<const monitor::Timeline>& timeli
   bool changed = false;
   if (label_ != label) {  // another game: a folder asked for and not opened yet, else the one beside it
     label_ = label;
-    mind_.reset();
+    mind_ = live_mind();
     errors_.reset();
     status_.clear();
     changed = true;
@@ -59,9 +59,11 @@ bool AgentSession::update(const std::shared_ptr<const monitor::Timeline>& timeli
   if (!want_errors) {
     errors_.reset();
   } else if (!errors_ || errors_->mind() != mind_.get() || errors_timeline_ != timeline ||
-             !(errors_->player() == *view.selected)) {
+             !(errors_->player() == *view.selected) ||
+             (live_ && mind_->views() == live_.get() && errors_done_ && timeline->size() >= errors_shows_ + 50)) {
     errors_.reset();  // its thread stops before the next one starts
     errors_timeline_ = timeline;
+    errors_shows_ = timeline->size();
     errors_ = std::make_unique<view::BeliefErrorSeries>(mind_, std::make_shared<view::TimelineSource>(timeline),
                                                         *view.selected);
     errors_done_ = false;
@@ -69,6 +71,30 @@ bool AgentSession::update(const std::shared_ptr<const monitor::Timeline>& timeli
   }
   if (errors_ && !errors_done_ && errors_->done()) {
     errors_done_ = true;
+    changed = true;
+  }
+  return changed;
+}
+
+std::shared_ptr<const view::AgentMind> AgentSession::live_mind() const {
+  if (!live_) return nullptr;
+  return std::make_shared<const view::AgentMind>(std::vector<view::AgentPlayer>{}, live_, "debug port",
+                                                 std::vector<std::string>{});
+}
+
+bool AgentSession::set_live(std::shared_ptr<const agentlog::DebugViewSource> live, std::uint64_t accepted) {
+  const bool files = mind_ && mind_->views() != live_.get() && mind_->views() != nullptr;
+  bool changed = false;
+  if (live != live_) {
+    live_ = std::move(live);
+    if (!files) {  // agent files for this game win over the port
+      mind_ = live_mind();
+      errors_.reset();
+    }
+    changed = true;
+  }
+  if (accepted != live_accepted_) {
+    live_accepted_ = accepted;
     changed = true;
   }
   return changed;

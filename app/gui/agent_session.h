@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "agentlog/debug_view_source.h"
 #include "app/view/agent_mind_loader.h"
 #include "app/view/belief_errors.h"
 #include "app/view/frame_status.h"
@@ -26,9 +27,14 @@ class AgentSession {
   // Opening, or the selected agent's strip being computed: the loop wakes to look again.
   bool busy() const;
   void fill(view::FrameStatus& status) const;
+  // Live: the debug port's messages (GameSession::debug_store), or null. Without agent files
+  // for the game they are the mind (beliefs and drawings, no .log); `accepted` is its count of
+  // messages, so a new one redraws and the belief-error strip follows the game as it grows.
+  bool set_live(std::shared_ptr<const agentlog::DebugViewSource> live, std::uint64_t accepted);
 
  private:
   void start(const monitor::Timeline& timeline);
+  std::shared_ptr<const view::AgentMind> live_mind() const;  // the debug port's, without files
 
   view::AgentMindLoader loader_;
   std::shared_ptr<const view::AgentMind> mind_;
@@ -38,6 +44,9 @@ class AgentSession {
   std::optional<std::string> label_;   // the game it was chosen for
   std::string status_;
   bool errors_done_ = false;
+  std::shared_ptr<const agentlog::DebugViewSource> live_;
+  std::uint64_t live_accepted_ = 0;
+  std::size_t errors_shows_ = 0;  // the timeline's size when the strip was started
 };
 
 }  // namespace fieldlens::gui

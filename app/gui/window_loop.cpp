@@ -85,6 +85,8 @@ bool WindowLoop::something_changed(double dt) {
                        session_.loading() || session_.live()))
     changed = true;
   if (carry_out_pending_jump(pending_jump_, session_, view_)) changed = true;
+  const auto debug_store = session_.debug_store();
+  if (agent_.set_live(debug_store, debug_store ? debug_store->counts().accepted : 0)) changed = true;
   if (agent_.update(session_.shared_timeline(), session_.label(), session_.loading(), view_)) changed = true;
   if (probe_ && !probe_->done()) {
     status_.server_offer = probe_->poll();

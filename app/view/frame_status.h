@@ -36,6 +36,10 @@ struct FrameStatus {
   std::string server_reply;  // the last apply report or server reply, for the menu bar
   // The Analysis panel's shots and summary (app/view/shot_analysis.h), owned by the host.
   const ShotAnalysis* analysis = nullptr;
+  // The agents' debug data (File > Open agent logs, --agent-logs): none shows without it.
+  const AgentMind* agent = nullptr;
+  const BeliefErrorSeries* belief_errors = nullptr;  // the selected agent's, once computed
+  std::string agent_status;  // "opening agent logs 12/44", or what went wrong opening
 };
 
 // The Analysis panel's click on a shot: its log, the kick's show and cycle there, the shooter
@@ -47,10 +51,6 @@ struct ShotJump {
   model::PlayerRef shooter;
   bool heatmap = true;    // turn the heatmap on (the shooter's S field)
   bool operator==(const ShotJump&) const = default;
-  // The agents' debug data (File > Open agent logs, --agent-logs): none shows without it.
-  const AgentMind* agent = nullptr;
-  const BeliefErrorSeries* belief_errors = nullptr;  // the selected agent's, once computed
-  std::string agent_status;  // "opening agent logs 12/44", or what went wrong opening
 };
 
 // What the user asked the host to do this frame (menus, shortcuts).

@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <thread>
 
+#include "agentlog/live_debug_store.h"
 #include "app/gui/agent_session.h"
 #include "app/view/agent_mind.h"
 #include "monitor/rcg_reader.h"
+#include "tests/support/capture_file.h"
 
 namespace fieldlens::gui {
 namespace {
@@ -57,6 +59,47 @@ TEST(AgentSession, OpensTheFolderBesideTheLogAndFollowsTheSelection) {
   EXPECT_EQ(status.agent, nullptr);
   EXPECT_EQ(status.belief_errors, nullptr);
   EXPECT_FALSE(agent.busy());
+}
+
+// Live: the debug port's store is the mind while the game has no agent files, its beliefs
+// reach the panel and the strip; agent files opened for the game then win over it.
+TEST(AgentSession, ALiveDebugPortIsTheMindUntilAgentFilesAreOpened) {
+  const std::string game = kDir + "/game5_v6.rcg.gz";
+  const std::string capture = kDir + "/game5_debugserver.bin.gz";
+  if (!std::filesystem::exists(game) || !std::filesystem::exists(capture)) GTEST_SKIP() << "fixture absent: " << kDir;
+  const std::shared_ptr<const monitor::Timeline> timeline = monitor::load_rcg_file(game).timeline;
+  auto store = std::make_shared<agentlog::LiveDebugStore>();
+  for (const auto& record : monitor::load_capture(capture).records) store->add(record.bytes);
+  ASSERT_GT(store->counts().accepted, 9000u);
+  AgentSession agent;
+  view::ViewState view;
+  view::FrameStatus status;
+  EXPECT_TRUE(agent.set_live(store, store->counts().accepted));
+  EXPECT_FALSE(agent.set_live(store, store->counts().accepted));  // nothing new: no redraw
+  agent.update(timeline, "127.0.0.1:6000", false, view);  // the live game's label: no folder beside it
+  agent.fill(status);
+  ASSERT_NE(status.agent, nullptr);
+  EXPECT_EQ(status.agent->views(), store.get());
+  const model::PlayerRef right10{model::Side::Right, 10};
+  const auto belief = status.agent->belief(right10, 50);
+  ASSERT_TRUE(belief && belief->self);
+  EXPECT_EQ(belief->self->unum, 10);
+  EXPECT_LT(belief->self->pos.x(), 0.0);  // the right team's agent, turned to the server's frame (-2.23)
+  view.selected = right10;
+  ASSERT_TRUE(turn_until(agent, timeline, "127.0.0.1:6000", view, status, [&] {
+    return status.belief_errors && status.belief_errors->done();
+  }));
+  EXPECT_FALSE(status.belief_errors->rows().empty());
+  agent.open(kDir);
+  ASSERT_TRUE(turn_until(agent, timeline, "127.0.0.1:6000", view, status, [&] {
+    return status.agent && status.agent->players().size() == 22u;
+  })) << status.agent_status;
+  EXPECT_NE(status.agent->views(), store.get());
+  // Losing the port keeps the files' mind.
+  agent.set_live(nullptr, 0);
+  agent.fill(status);
+  ASSERT_NE(status.agent, nullptr);
+  EXPECT_EQ(status.agent->players().size(), 22u);
 }
 
 TEST(AgentSession, AFolderWithoutAgentFilesSaysSoInThePanel) {
