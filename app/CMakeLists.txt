@@ -54,6 +54,7 @@ add_library(fieldlens_view STATIC
   view/file_browser.cpp
   view/formations.cpp
   view/decision_strip_owner.cpp
+  view/xg_models.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded PRIVATE fieldlens_warnings)
@@ -68,6 +69,7 @@ add_library(fieldlens_render STATIC
   render/heatmap_inputs.cpp
   render/heatmap_renderer.cpp
   render/heatmap_contours.cpp
+  render/heatmap_values.cpp
   render/heatmap_contour_paths.cpp
   render/cached_layers_inputs.cpp
   render/heatmap_layer.cpp

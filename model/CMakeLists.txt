@@ -24,6 +24,7 @@ add_library(fieldlens_model STATIC
   shots.cpp
   calibration.cpp
   xg_model.cpp
+  xg_field.cpp
 )
 target_include_directories(fieldlens_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_model PUBLIC Eigen3::Eigen

@@ -14,7 +14,6 @@ namespace {
 
 double clip(double p) { return std::clamp(p, kProbabilityClip, 1 - kProbabilityClip); }
 double sigmoid(double z) { return z >= 0 ? 1 / (1 + std::exp(-z)) : std::exp(z) / (1 + std::exp(z)); }
-constexpr double kFarGoalie = 40;  // metres: a goalie further off than this adds nothing
 
 double s_at(const ShotSample& s, double d_unit) {
   return shooting_success(s.goal_line_m / d_unit, s.alpha, s.f, s.f_max, s.xi);
@@ -238,7 +237,7 @@ Eigen::VectorXd features_of(const ShotSample& s, FeatureSet set) {
     case FeatureSet::LogS: return Eigen::VectorXd::Constant(1, std::log(clip(s.s)));
     case FeatureSet::Xg: {
       Eigen::VectorXd v(6);
-      v << s.goal_line_m, s.alpha, s.xi, std::min(s.goalie_line_m, kFarGoalie), std::min(s.goalie_shooter_m, kFarGoalie),
+      v << s.goal_line_m, s.alpha, s.xi, std::min(s.goalie_line_m, kXgFarGoalie), std::min(s.goalie_shooter_m, kXgFarGoalie),
           s.open_angle;
       return v;
     }

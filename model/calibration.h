@@ -69,6 +69,8 @@ std::vector<double> leave_one_game_out(const Eigen::MatrixXd& x, const Eigen::Ve
                                        std::span<const int> games, double ridge = 1e-6);
 
 enum class FeatureSet { Distance, DistanceAngle, LogS, Xg };
+// The Xg set clips both goalie distances here: a goalie further off than this adds nothing.
+inline constexpr double kXgFarGoalie = 40;  // metres
 const char* feature_set_name(FeatureSet set);  // "distance", "distance_angle", "log_s", "xg"
 std::vector<std::string> feature_names(FeatureSet set);
 Eigen::VectorXd features_of(const ShotSample& sample, FeatureSet set);

@@ -24,13 +24,6 @@ uint32_t touch_bits(uint32_t state) {
   return bits;
 }
 
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
 double angle_of(const Vec2& from, const Vec2& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
 
 // `a` relative to `centre`, in (-pi, pi].
@@ -47,6 +40,13 @@ bool scored_by(PlayMode mode, Side side) {
 }
 
 }  // namespace
+
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
 
 std::string_view outcome_name(ShotOutcome outcome) {
   switch (outcome) {

@@ -77,6 +77,8 @@ std::optional<Vec2> goal_line_crossing(const Ball& ball, double goal_x, double h
 // The uncovered part of the goal mouth seen from `point`: alpha less the angular shadow of
 // a goalie at `goalie` who covers `reach` metres around himself.
 double open_angle(const Vec2& point, const Vec2& goalie, double reach, const GoalPosts& posts);
+// The distance from `p` to the segment a-b.
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 
 class ShotFinder {
  public:

@@ -1,4 +1,4 @@
-// The perceptual colour map of the heatmap: appended to heatmap.frag's source (no #version).
+// The perceptual colour map of the heatmap: appended to heatmap_colour.frag's source (no #version).
 
 // Polynomial fit of matplotlib's viridis (public domain fit by Matt Zucker).
 vec3 viridis(float t) {

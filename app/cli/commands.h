@@ -40,6 +40,7 @@ struct GuiOptions {
   int monitor_version = 5;   // (dispinit version N) for --connect: 1, 2 binary, 3..5 text
   bool auto_reconnect = true;               // after a silence, ask the server again
   int window_width = 0, window_height = 0;  // --geometry WxH; 0: the size saved last time
+  std::string xg_model;                     // --xg-model FILE: the xG heatmap's model; "": the bundled one
 };
 int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning);
 // The window options rcssmonitor users type (--server-host, --server-port, --auto-reconnect,

@@ -16,6 +16,7 @@
 #include "app/view/decision_strip_owner.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
+#include "app/view/xg_models.h"
 #include "text/safe_text.h"
 
 namespace fieldlens::cli {
@@ -38,7 +39,7 @@ std::filesystem::path headless_frame_path() {
   return std::filesystem::temp_directory_path() / "fieldlens-frame.png";
 }
 
-int headless_first_frame(const GuiOptions& options) {
+int headless_first_frame(const GuiOptions& options, const std::optional<model::XgModel>& xg) {
   const monitor::LoadResult loaded =
       options.log_path.empty() ? view::load_sample() : monitor::load_rcg_file(options.log_path);
   const std::string label = options.log_path.empty() ? view::sample_name() : options.log_path;
@@ -62,6 +63,7 @@ int headless_first_frame(const GuiOptions& options) {
   view::ViewState view;
   std::string warning;
   gui::apply_settings(gui::load_settings(gui::settings_path(), &warning), view);
+  view.xg_model = xg;
   if (!warning.empty()) std::fprintf(stderr, "fieldlens: %s\n", terminal_safe(warning).c_str());
   view::DecisionStripOwner decisions;
   decisions.update(loaded.timeline, view, /*loading=*/false);
@@ -114,6 +116,8 @@ void add_gui_options(CLI::App& root, GuiOptions& options, MonitorStyleOptions& m
   root.add_flag("--auto-reconnect,!--no-auto-reconnect", options.auto_reconnect,
                 "After the server has been silent, ask it again (default on)");
   root.add_option("--geometry", monitor_style.geometry, "Window size WxH, e.g. 1600x1000 (default: the last size)");
+  root.add_option("--xg-model", options.xg_model,
+                  "The model of the \"xG (fitted)\" heatmap, a `fieldlens analyse --save-model` file (default: the bundled one)");
 }
 
 std::optional<std::string> finish_gui_options(const CLI::App& root, const MonitorStyleOptions& monitor_style,
@@ -143,8 +147,18 @@ int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning) {
     std::fprintf(stderr, "fieldlens: no such log: %s\n", terminal_safe(options.log_path).c_str());
     return kExitBadUsage;
   }
-  if (!has_display()) return headless_first_frame(options);
+  std::optional<model::XgModel> xg;
+  if (!options.xg_model.empty()) {
+    std::string error;
+    xg = view::read_xg_model(options.xg_model, error);
+    if (!xg) {
+      std::fprintf(stderr, "fieldlens: --xg-model %s\n", terminal_safe(error).c_str());
+      return kExitBadUsage;
+    }
+  }
+  if (!has_display()) return headless_first_frame(options, xg);
   gui::WindowOptions window;
+  window.xg_model = xg;
   window.log_path = options.log_path;
   if (options.connect) window.connect_host = options.connect_host;
   window.monitor_version = options.monitor_version;

@@ -1,4 +1,5 @@
 // `fieldlens render`: the GUI's frame of one cycle (or a series) to PNG, headless (EGL).
+#include "app/view/xg_models.h"
 #include "app/cli/render_command.h"
 
 #include <CLI/CLI.hpp>
@@ -61,10 +62,21 @@ std::optional<model::PlayerRef> parse_player(const std::string& text) {
   }
 }
 
+// Not an overlay of its own: the heatmap overlay showing the "xG (fitted)" field.
+constexpr std::string_view kXgOverlay = "xg";
+
 std::string valid_overlays() {
   std::string list;
   for (const auto name : view::kOverlayNames) list += (list.empty() ? "" : ",") + std::string(name);
-  return list;
+  return list + "," + std::string(kXgOverlay);
+}
+
+std::optional<std::string> xg_model_from_options(const RenderOptions& o, view::ViewState& view) {
+  if (o.xg_model.empty()) return std::nullopt;
+  std::string error;
+  view.xg_model = view::read_xg_model(o.xg_model, error);
+  if (!view.xg_model) return "--xg-model " + error;
+  return std::nullopt;
 }
 
 // Messages quote paths, arguments and log bytes: terminal_safe as a whole.
@@ -117,6 +129,11 @@ std::optional<std::string> view_from_options(const RenderOptions& o, view::ViewS
   std::string name;
   while (std::getline(list, name, ',')) {
     if (name.empty()) continue;
+    if (name == kXgOverlay) {  // the heatmap with the fitted xG field
+      view.overlays.set(view::Overlay::Heatmap, true);
+      view.overlay_options.heatmap_field = view::HeatmapField::Xg;
+      continue;
+    }
     const auto overlay = view::overlay_from_name(name);
     if (!overlay) return "unknown overlay '" + name + "'; valid: " + valid_overlays();
     if (!view::overlay_implemented(*overlay))
@@ -124,6 +141,7 @@ std::optional<std::string> view_from_options(const RenderOptions& o, view::ViewS
             terminal_safe(name).c_str());
     view.overlays.set(*overlay, true);
   }
+  if (const auto problem = xg_model_from_options(o, view)) return problem;
   if (!o.select.empty()) {
     view.selected = parse_player(o.select);
     if (!view.selected) return "--select must be l1..l11 or r1..r11, got '" + o.select + "'";
@@ -238,6 +256,9 @@ void add_render_command(CLI::App& root, CommandRunner& run) {
   cmd->add_option("--cycles", options->cycles, "A series A:B[:STEP] (needs --out-dir)");
   cmd->add_option("--size", options->size, "Frame size WxH")->capture_default_str();
   cmd->add_option("--overlays", options->overlays, "Comma list of: " + valid_overlays());
+  cmd->add_option("--xg-model", options->xg_model,
+                  "The model of the xG heatmap (--overlays xg), a `fieldlens analyse --save-model` file "
+                  "(default: the bundled one)");
   cmd->add_option("--select", options->select, "Select a player, e.g. l7 or r10 (the heatmap's shooter)");
   cmd->add_flag("--ui,!--no-ui", options->ui, "Draw menus, panels and the timeline (default) or the field only");
   cmd->add_flag("--stamina", options->stamina, "Draw stamina bars under the players");

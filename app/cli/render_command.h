@@ -14,6 +14,7 @@ struct RenderOptions {
   std::string cycles;  // A:B:STEP
   std::string size = "1280x800";
   std::string overlays;
+  std::string xg_model;  // the xG heatmap's model file; "": the bundled one
   std::string select;
   bool ui = true;
   bool no_ui = false;

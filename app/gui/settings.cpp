@@ -1,3 +1,4 @@
+#include "app/view/heatmap_fields.h"
 #include "app/gui/settings.h"
 
 #include <algorithm>
@@ -36,7 +37,7 @@ std::string settings_to_json(const Settings& s) {
     overlays[std::string(view::kOverlayNames[i])] = s.overlays.on[i];
   j["overlays"] = overlays;
   const view::OverlayOptions& o = s.overlay_options;
-  j["overlay_options"] = {{"heatmap_field", o.heatmap_field == view::HeatmapField::Defensive ? "defensive" : "shooting"},
+  j["overlay_options"] = {{"heatmap_field", std::string(view::heatmap_field_key(o.heatmap_field))},
                           {"log_scale", o.log_scale},
                           {"opacity", o.opacity},
                           {"contour_levels", o.contour_levels},
@@ -94,7 +95,7 @@ Settings settings_from_json(const std::string& text, std::string* warning) {
   if (auto o = j.find("overlay_options"); o != j.end() && o->is_object()) {
     view::OverlayOptions& out = s.overlay_options;
     const std::string field_name = field(*o, "heatmap_field", std::string("shooting"), w);
-    out.heatmap_field = field_name == "defensive" ? view::HeatmapField::Defensive : view::HeatmapField::ShootingSuccess;
+    out.heatmap_field = view::heatmap_field_from_key(field_name).value_or(view::HeatmapField::ShootingSuccess);
     out.log_scale = field(*o, "log_scale", out.log_scale, w);
     out.opacity = std::clamp(field(*o, "opacity", out.opacity, w), 0.0, 1.0);
     out.gradient_spacing = std::clamp(field(*o, "gradient_spacing", out.gradient_spacing, w), 1.0, 20.0);

@@ -1,9 +1,11 @@
 #pragma once
 // The GLFW window: the same frame::Frame as headless, fed by GLFW input; redraws only
 // when something changed (events, playback, new live shows).
+#include <optional>
 #include <string>
 
 #include "app/gui/launch_tuning.h"
+#include "model/xg_model.h"
 
 namespace fieldlens::gui {
 
@@ -13,6 +15,7 @@ struct WindowOptions {
   int monitor_version = 5;   // the (dispinit version N) it connects with
   bool auto_reconnect = true;  // after a silence, ask the server again
   int window_width = 0, window_height = 0;  // > 0: this size instead of the saved one
+  std::optional<model::XgModel> xg_model;  // the xG heatmap's model (--xg-model); none: the bundled one
   bool probe_server = true;  // offer to connect when a server answers on 127.0.0.1:6000
   // The platform tunings and the measurement hooks: exit_after_frames (> 0: quit after that
   // many frames), screenshot_at_exit (with it: a PNG of the last frame), autoplay, trace_startup

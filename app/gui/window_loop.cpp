@@ -35,6 +35,7 @@ WindowLoop::WindowLoop(const WindowOptions& options, GameSession& session, Setti
   // window CPU, redraw only what changed").
   partial_.set_enabled(present_.partial());
   apply_settings(settings, view_);
+  view_.xg_model = options.xg_model;
   view_.playing = options.tuning.autoplay;
   if (options.probe_server && options.connect_host.empty()) probe_.emplace();
 }

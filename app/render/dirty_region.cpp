@@ -291,10 +291,11 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
   const FieldBackground& a = before.background;
   const FieldBackground& b = after.background;
   if (a.x0 != b.x0 || a.y0 != b.y0 || a.x1 != b.x1 || a.y1 != b.y1) return std::nullopt;
-  // The heatmap under the pitch changed (another show, camera, parameter): all of it again.
-  if (a.heatmap_framebuffer != b.heatmap_framebuffer || a.heatmap_generation != b.heatmap_generation ||
-      a.heatmap_width != b.heatmap_width || a.heatmap_height != b.heatmap_height)
-    return std::nullopt;
+  // The heatmap under the pitch changed (another show, camera, parameter): the pitch again,
+  // not the panels and the timeline beside it (the copy of the heatmap lies on the pitch only).
+  const bool heatmap_changed = a.heatmap_framebuffer != b.heatmap_framebuffer || a.heatmap_direct != b.heatmap_direct ||
+                               a.heatmap_generation != b.heatmap_generation || a.heatmap_width != b.heatmap_width ||
+                               a.heatmap_height != b.heatmap_height;
   if (before.lists.size() != after.lists.size()) return std::nullopt;
   for (const FrameSnapshot* s : {&before, &after})
     for (const DrawListCopy& list : s->lists)
@@ -306,6 +307,7 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
   const PixelRect screen{0, 0, after.width, after.height};
   const int height = after.height;
   std::vector<PixelRect> rects;
+  if (heatmap_changed) rects.push_back(intersection(pitch_pixels(b), screen));
   std::vector<unsigned char> changed;  // per vertex of a command: differs from the last frame's
   for (std::size_t l = 0; l < after.lists.size(); ++l) {
     const DrawListCopy& old_list = before.lists[l];
@@ -355,8 +357,15 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
       for (unsigned t = prefix; t < n.count() - suffix; ++t) add_triangle_damage(n, t, new_clip, new_runs, rects);
     }
   }
-  rects.erase(std::remove_if(rects.begin(), rects.end(), [](const PixelRect& r) { return r.empty(); }), rects.end());
-  return merge_rects(std::move(rects), max_rects);
+  // Inside the redrawn pitch a change needs nothing more; left in, hundreds of them (the
+  // decisions' arrows and labels) would make merge_rects box them with the panels' changes.
+  const PixelRect pitch = heatmap_changed ? rects.front() : PixelRect{};
+  const auto inside_pitch = [&](const PixelRect& r) { return !pitch.empty() && intersection(r, pitch) == r; };
+  std::vector<PixelRect> kept;
+  if (!pitch.empty()) kept.push_back(pitch);
+  for (std::size_t i = heatmap_changed ? 1 : 0; i < rects.size(); ++i)
+    if (!rects[i].empty() && !inside_pitch(rects[i])) kept.push_back(rects[i]);
+  return merge_rects(std::move(kept), max_rects);
 }
 
 std::vector<PixelRect> merge_rects(std::vector<PixelRect> rects, std::size_t max_rects) {

@@ -71,6 +71,10 @@ using view::formations_for;
 // colour (clear_field_background), before drawing ImGui's lists.
 inline constexpr float kFieldMargin[3] = {36 / 255.0f, 112 / 255.0f, 44 / 255.0f};
 inline constexpr float kFieldGrass[3] = {44 / 255.0f, 132 / 255.0f, 52 / 255.0f};
+struct ScreenRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels, top-left origin
+};
+class HeatmapRenderer;
 struct FieldBackground {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the pitch on screen (pixels, top-left origin), clipped
   // When set, the heatmap over the grass (HeatmapRenderer::compose), copied in place of the
@@ -78,12 +82,16 @@ struct FieldBackground {
   unsigned heatmap_framebuffer = 0;
   int heatmap_width = 0, heatmap_height = 0;
   int heatmap_generation = 0;  // HeatmapRenderer::compose_count: the composite's contents changed
+  // Or, when set (the window: no static field cache), the heatmap drawn straight from its
+  // colour texture where the grass would be (HeatmapRenderer::draw_direct), for the whole pitch
+  // `heatmap_pitch`: one pass per redraw, where a composite remade every show while playing
+  // and then copied cost two. heatmap_generation then counts the pictures it draws.
+  const HeatmapRenderer* heatmap_direct = nullptr;
+  ScreenRect heatmap_pitch;
+  bool heatmap_swapped = false;
   // The pitch rectangle cleared to transparent black instead (the static field cache's
   // texture while the heatmap plays: HeatmapRenderer::compose_under lays it under the lines).
   bool pitch_transparent = false;
-};
-struct ScreenRect {
-  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels, top-left origin
 };
 // Framebuffer pixels, top-left origin, half-open: [x0, x1) x [y0, y1).
 struct PixelRect {

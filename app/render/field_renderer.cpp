@@ -5,6 +5,7 @@
 #include "app/render/heatmap_contours.h"
 #include "app/render/heatmap_renderer.h"
 #include "app/render/static_field_cache.h"
+#include "app/view/xg_models.h"
 
 namespace fieldlens::render {
 
@@ -25,6 +26,8 @@ void FieldRenderer::update_heatmap(const FieldScene& scene) {
   const model::ModelParams params = view::model_params(view);
   if (view.overlay_options.heatmap_field == view::HeatmapField::Defensive)
     heatmap_inputs_ = defensive_inputs(scene.field, defending_side(scene.world, view.selected), params);
+  else if (view.overlay_options.heatmap_field == view::HeatmapField::Xg)
+    heatmap_inputs_ = xg_inputs(scene);
   else
     heatmap_inputs_ = heatmap_inputs(scene.world, scene.field, scene.types, view.selected, params);
   if (!heatmap_inputs_) return;
@@ -35,6 +38,15 @@ void FieldRenderer::update_heatmap(const FieldScene& scene) {
   heatmap_->update(*heatmap_inputs_);
   if (!contours_) contours_ = std::make_unique<HeatmapContours>();
   contours_->update(*heatmap_inputs_, view.overlay_options.contour_levels, params.shoot_threshold);
+}
+
+// The xG field for the S field's shooter, with the view's model (none without one).
+std::optional<HeatmapInputs> FieldRenderer::xg_inputs(const FieldScene& scene) const {
+  const model::XgModel* model = view::xg_model_for(scene.view);
+  if (!model) return std::nullopt;
+  // The goalie's reach stays rcssserver's default catchable_area_l (1.2 m): the scene has no server parameters.
+  return xg_heatmap_inputs(scene.world, scene.field, scene.types, scene.view.selected, view::model_params(scene.view),
+                           *model);
 }
 
 // The pitch lines and the overlays drawn before the players (heatmap legend and contours,
@@ -54,6 +66,18 @@ void FieldRenderer::choose_background(const FieldScene& scene, const view::Field
     background_.pitch_transparent = true;
     heatmap_pitch_ = pitch_rect(transform, scene.field);
     heatmap_swapped_ = scene.view.camera.swapped;
+  } else if (heatmap_inputs_ && !pitch_cached_) {
+    background_.heatmap_direct = heatmap_.get();
+    background_.heatmap_pitch = pitch_rect(transform, scene.field);
+    background_.heatmap_swapped = scene.view.camera.swapped;
+    const std::array<float, 6> key = {static_cast<float>(heatmap_->render_count()), background_.heatmap_pitch.x0,
+                                      background_.heatmap_pitch.y0, background_.heatmap_pitch.x1,
+                                      background_.heatmap_pitch.y1, background_.heatmap_swapped ? 1.0f : 0.0f};
+    if (key != direct_key_) ++direct_generation_;
+    direct_key_ = key;
+    background_.heatmap_generation = direct_generation_;
+    background_.heatmap_width = heatmap_->width();
+    background_.heatmap_height = heatmap_->height();
   } else if (heatmap_inputs_) {
     heatmap_->compose(background_, pitch_rect(transform, scene.field), scene.view.camera.swapped);
     background_.heatmap_framebuffer = heatmap_->composite_framebuffer();

@@ -60,6 +60,7 @@ class FieldRenderer {
 
  private:
   void update_heatmap(const FieldScene& scene);
+  std::optional<HeatmapInputs> xg_inputs(const FieldScene& scene) const;
   void choose_background(const FieldScene& scene, const view::FieldTransform& transform);
   void draw_layers(const FieldScene& scene, const view::FieldTransform& transform);
   CachedLayersInputs cached_layers_inputs(const FieldScene& scene, const ImDrawList& draw) const;
@@ -77,6 +78,10 @@ class FieldRenderer {
   bool heatmap_under_cache_ = false;  // playing: the heatmap is laid under the cache's pixels
   ScreenRect heatmap_pitch_;           // the whole pitch on screen, for compose_under
   bool heatmap_swapped_ = false;
+  // Without the static field cache: the heatmap drawn directly (FieldBackground::heatmap_direct),
+  // its picture numbered by what it depends on (the values, the pitch on screen, the camera's turn).
+  std::array<float, 6> direct_key_{};
+  int direct_generation_ = 0;
   bool static_field_wanted_ = true;
 };
 

@@ -1,3 +1,4 @@
+#include "app/render/heatmap_renderer.h"
 #include "app/render/gl.h"
 
 #include <cmath>
@@ -65,6 +66,7 @@ std::string_view shader_source(std::string_view name) {
 }
 
 bool copy_heatmap_composite(const FieldBackground& bg, int framebuffer_height, float scale) {
+  if (bg.heatmap_direct) return bg.heatmap_direct->draw_direct(bg, framebuffer_height, scale);
   if (!bg.heatmap_framebuffer || bg.heatmap_width <= 0 || bg.heatmap_height <= 0) return false;
   const auto [x0, y0, x1, y1] = pitch_pixels(bg, scale);
   if (x1 <= x0 || y1 <= y0) return false;

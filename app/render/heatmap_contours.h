@@ -1,5 +1,5 @@
 #pragma once
-// The heatmap's contour lines: the model's CPU grid (ShootingGrid) of the same inputs,
+// The heatmap's contour lines: the same field's values (HeatmapValues) on a grid of their own,
 // marched at each level (model/contour_lines.h). Recomputed only when the inputs or the
 // levels change, like the texture.
 #include <optional>
@@ -7,6 +7,7 @@
 
 #include "app/render/heatmap_contour_paths.h"
 #include "app/render/heatmap_inputs.h"
+#include "app/render/heatmap_values.h"
 #include "model/contour_lines.h"
 
 namespace fieldlens::render {
@@ -20,7 +21,8 @@ struct ContourLine {
 
 class HeatmapContours {
  public:
-  // `threshold`: the shoot threshold, added to the levels for a Shooting_Success heatmap.
+  // `threshold`: the shoot threshold, added to the levels for a Shooting_Success heatmap
+  // (not for D or xG: the rule is the model's, for S).
   // Returns true when it recomputed.
   bool update(const HeatmapInputs& inputs, const std::vector<double>& levels, double threshold);
   const std::vector<ContourLine>& lines() const { return lines_; }
@@ -30,6 +32,7 @@ class HeatmapContours {
   std::vector<double> last_levels_;
   double last_threshold_ = -1;
   std::vector<ContourLine> lines_;
+  HeatmapValues values_;
 };
 
 // Metres per cell of the contours' grid: the heatmap's texel, but at least 0.25 m (finer

@@ -1,5 +1,7 @@
 #include "app/render/heatmap_inputs.h"
 
+#include <cmath>
+
 #include "model/evaluation.h"
 #include "model/interference.h"
 #include "model/possession.h"
@@ -61,6 +63,39 @@ std::optional<HeatmapInputs> heatmap_inputs(const model::WorldState& world,
   return in;
 }
 
+std::optional<HeatmapInputs> xg_heatmap_inputs(const model::WorldState& world, const model::FieldGeometry& field,
+                                               const model::PlayerTypes& types,
+                                               std::optional<model::PlayerRef> selected,
+                                               const model::ModelParams& params, const model::XgModel& xg) {
+  auto in = heatmap_inputs(world, field, types, selected, params);
+  if (!in) return in;
+  in->xg = true;
+  in->xg_model = xg;
+  in->goalie = model::xg_shooter(world, in->shooter.side, params).goalie;
+  return in;
+}
+
+model::XgShooter xg_shooter_of(const HeatmapInputs& in) {
+  model::XgShooter s;
+  s.attacking = in.shooter.side;
+  s.opponents = in.opponents;
+  s.goalie = in.goalie;
+  s.goalie_reach = in.goalie_reach;
+  s.params.d_unit = in.d_unit;
+  s.params.press_radius = in.press_radius;
+  s.params.xi_triangle_rule = in.count_triangle;
+  s.params.xi_press_rule = in.count_press;
+  return s;
+}
+
+model::FieldGeometry heatmap_field_geometry(const HeatmapInputs& in) {
+  model::FieldGeometry field;
+  field.pitch_length = in.pitch_length;
+  field.pitch_width = in.pitch_width;
+  field.goal_width = std::abs(in.post2.y() - in.post1.y());
+  return field;
+}
+
 model::Side defending_side(const model::WorldState& world, std::optional<model::PlayerRef> selected) {
   const model::Possession p = model::possession(world);
   if (p.side) return model::opponent(*p.side);
@@ -89,6 +124,14 @@ HeatmapReadout heatmap_readout(const HeatmapInputs& in, const model::Vec2& point
   r.alpha = model::visual_angle(point, posts);
   if (in.defensive) {
     r.value = model::defensive(r.d, r.alpha);
+    return r;
+  }
+  if (in.xg) {
+    const model::ShotSample s = model::xg_sample_at(point, heatmap_field_geometry(in), xg_shooter_of(in));
+    r.value = model::xg_probability(in.xg_model, s);
+    r.in_triangle = model::interference(point, posts, in.opponents, xg_shooter_of(in).params).in_triangle;
+    r.pressing = s.xi - r.in_triangle;
+    r.open_angle = s.open_angle;
     return r;
   }
   model::ModelParams params;

@@ -11,6 +11,8 @@
 #include "model/player_type.h"
 #include "model/vec2.h"
 #include "model/world_state.h"
+#include "model/xg_field.h"
+#include "model/xg_model.h"
 
 namespace fieldlens::render {
 
@@ -30,6 +32,11 @@ struct HeatmapInputs {
   std::vector<model::Vec2> opponents;  // on the pitch, goalie included (at most 11)
   double cell = 0.1;                   // metres per texel (kHeatmapCell; coarser while playing)
   bool defensive = false;  // Defensive (Model 2) for the goal at goal_x instead of S; no xi
+  // The fitted xG model's probability (model/xg_field.h) instead of S, with the opposing goalie.
+  bool xg = false;
+  std::optional<model::Vec2> goalie;
+  double goalie_reach = 1.2;
+  model::XgModel xg_model;
   bool log_scale = true;   // colour by log10 from kHeatmapLogMin to 0, else linearly from 0 to 1
   double opacity = 0.85;
 
@@ -57,6 +64,16 @@ std::optional<HeatmapInputs> heatmap_inputs(const model::WorldState& world,
                                             std::optional<model::PlayerRef> selected,
                                             double d_unit);
 
+// The fitted xG field (model/xg_field.h) for the same shooter as heatmap_inputs, with `xg`.
+std::optional<HeatmapInputs> xg_heatmap_inputs(const model::WorldState& world, const model::FieldGeometry& field,
+                                               const model::PlayerTypes& types,
+                                               std::optional<model::PlayerRef> selected,
+                                               const model::ModelParams& params, const model::XgModel& xg);
+// The xG field's shooter (model::xg_field) that `in` describes.
+model::XgShooter xg_shooter_of(const HeatmapInputs& in);
+// The pitch `in` covers, as the model's grids take it.
+model::FieldGeometry heatmap_field_geometry(const HeatmapInputs& in);
+
 // The side the Defensive field and the gradient arrows are for: the side not in possession;
 // with nobody in possession, the selected player's side, else the left side.
 model::Side defending_side(const model::WorldState& world, std::optional<model::PlayerRef> selected);
@@ -66,7 +83,8 @@ HeatmapInputs defensive_inputs(const model::FieldGeometry& field, model::Side si
 // The model at one field point for the heatmap's inputs, as the hover tooltip shows it: the
 // value drawn there (S or D) and what it is made of, in double precision.
 struct HeatmapReadout {
-  double value = 0;  // S, or D for a Defensive heatmap
+  double value = 0;  // S, D for a Defensive heatmap, xG for the fitted model's
+  double open_angle = 0;  // xG: radians of the mouth the goalie does not cover
   double d = 0;      // distance to the goal line in d_unit
   double alpha = 0;  // visual angle of the goal, radians
   int in_triangle = 0, pressing = 0;  // xi = in_triangle + pressing (S only)

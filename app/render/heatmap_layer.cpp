@@ -70,6 +70,7 @@ class HeatmapLayer final : public FieldLayer {
     char label[48];
     const HeatmapInputs& in = *c.heatmap_inputs;
     if (in.defensive) std::snprintf(label, sizeof label, "D %c", model::side_char(in.shooter.side));
+    else if (in.xg) std::snprintf(label, sizeof label, "xG %c%d", model::side_char(in.shooter.side), in.shooter.unum);
     else std::snprintf(label, sizeof label, "S %c%d", model::side_char(in.shooter.side), in.shooter.unum);
     c.draw.AddText(ImVec2(x1 - 30, y0 - 18), IM_COL32(255, 255, 255, 255), label);
     // Log: one tick a decade from 1 down to 10^kHeatmapLogMin; linear: quarters of [0, 1].

@@ -37,13 +37,13 @@ class GlStateGuard {
   GLboolean blend_ = GL_FALSE, scissor_ = GL_FALSE;
 };
 
-// The value shader with the colour map appended (GLSL has no #include).
-GLuint make_heatmap_program() {
-  std::string fragment(shader_source("heatmap.frag"));
+// The colour shader with the colour map appended (GLSL has no #include).
+GLuint make_colour_program() {
+  std::string fragment(shader_source("heatmap_colour.frag"));
   fragment += shader_source("colormap.glsl");
   std::string error;
   const GLuint program = link_program(shader_source("fullscreen.vert"), fragment, error);
-  if (!program) throw std::runtime_error("shaders/heatmap.frag + colormap.glsl: " + error);
+  if (!program) throw std::runtime_error("shaders/heatmap_colour.frag + colormap.glsl: " + error);
   return program;
 }
 
@@ -71,15 +71,17 @@ GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int w, i
 
 HeatmapRenderer::HeatmapRenderer() {
   GlStateGuard guard;
-  program_ = make_heatmap_program();
-  for (const char* name : {"u_origin", "u_cell", "u_goal_x", "u_post1", "u_post2", "u_d_unit", "u_f", "u_f_max",
-                           "u_press_radius", "u_defensive", "u_count_triangle", "u_count_press",
-                           "u_opponent_count", "u_opponents", "u_log_scale", "u_log_min", "u_opacity"})
-    uniforms_.push_back(glGetUniformLocation(program_, name));
+  program_ = make_colour_program();
+  log_scale_ = glGetUniformLocation(program_, "u_log_scale");
+  log_min_ = glGetUniformLocation(program_, "u_log_min");
+  opacity_ = glGetUniformLocation(program_, "u_opacity");
   composite_program_ = make_composite_program();
   composite_uv_min_ = glGetUniformLocation(composite_program_, "u_uv_min");
   composite_uv_max_ = glGetUniformLocation(composite_program_, "u_uv_max");
   // What never changes is set once: a program keeps its uniforms.
+  glUseProgram(program_);
+  glUniform1i(glGetUniformLocation(program_, "u_values"), 0);
+  glUniform1f(log_min_, kHeatmapLogMin);
   glUseProgram(composite_program_);
   glUniform1i(glGetUniformLocation(composite_program_, "u_colours"), 0);
   glUniform3f(glGetUniformLocation(composite_program_, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
@@ -88,6 +90,7 @@ HeatmapRenderer::HeatmapRenderer() {
 
 HeatmapRenderer::~HeatmapRenderer() {
   glDeleteFramebuffers(1, &fbo_);
+  glDeleteFramebuffers(1, &value_fbo_);
   glDeleteTextures(1, &value_texture_);
   glDeleteTextures(1, &colour_texture_);
   glDeleteVertexArrays(1, &vao_);
@@ -97,21 +100,46 @@ HeatmapRenderer::~HeatmapRenderer() {
   glDeleteProgram(composite_program_);
 }
 
+namespace {
+GLuint framebuffer_of(GLuint texture) {
+  GLuint fbo = 0;
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("heatmap: framebuffer incomplete");
+  return fbo;
+}
+}  // namespace
+
 void HeatmapRenderer::resize(int width, int height) {
   if (width == width_ && height == height_) return;
   glDeleteFramebuffers(1, &fbo_);
+  glDeleteFramebuffers(1, &value_fbo_);
   glDeleteTextures(1, &value_texture_);
   glDeleteTextures(1, &colour_texture_);
   value_texture_ = make_texture(GL_R32F, GL_RED, GL_FLOAT, width, height);
+  // Read one texel per fragment (texelFetch): no filtering wanted.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   colour_texture_ = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height);
-  glGenFramebuffers(1, &fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, value_texture_, 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, colour_texture_, 0);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("heatmap: framebuffer incomplete");
+  value_fbo_ = framebuffer_of(value_texture_);
+  fbo_ = framebuffer_of(colour_texture_);
   width_ = width;
   height_ = height;
+}
+
+// The grid is column-major (one x contiguous); GL wants rows of x, row 0 at the lowest y.
+void HeatmapRenderer::upload_values(const Eigen::ArrayXXf& values) {
+  const auto rows = static_cast<std::size_t>(values.rows()), columns = static_cast<std::size_t>(values.cols());
+  upload_.resize(rows * columns);
+  Eigen::Map<Eigen::Array<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      upload_.data(), values.rows(), values.cols()) = values;
+  glBindTexture(GL_TEXTURE_2D, value_texture_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, static_cast<GLsizei>(columns), static_cast<GLsizei>(rows), GL_RED,
+                  GL_FLOAT, upload_.data());
 }
 
 bool HeatmapRenderer::update(const HeatmapInputs& in) {
@@ -121,48 +149,18 @@ bool HeatmapRenderer::update(const HeatmapInputs& in) {
   const int w = std::clamp(static_cast<int>(std::lround(in.pitch_length / cell)), 1, 4096);
   const int h = std::clamp(static_cast<int>(std::lround(in.pitch_width / cell)), 1, 4096);
   resize(w, h);
+  glActiveTexture(GL_TEXTURE0);
+  upload_values(values_.compute(in, w, h));
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(vao_);
   glViewport(0, 0, w, h);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  const GLenum targets[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glDrawBuffers(2, targets);
   glUseProgram(program_);
-  const auto u = [&](Uniform which) { return uniforms_[static_cast<std::size_t>(which)]; };
-  const auto f = [](double v) { return static_cast<float>(v); };
-  glUniform2f(u(Uniform::Origin), f(-in.pitch_length / 2), f(-in.pitch_width / 2));
-  glUniform2f(u(Uniform::Cell), f(in.pitch_length / w), f(in.pitch_width / h));
-  glUniform1f(u(Uniform::GoalX), f(in.goal_x));
-  glUniform2f(u(Uniform::Post1), f(in.post1.x()), f(in.post1.y()));
-  glUniform2f(u(Uniform::Post2), f(in.post2.x()), f(in.post2.y()));
-  glUniform1f(u(Uniform::DUnit), f(in.d_unit));
-  glUniform1f(u(Uniform::F), f(in.f));
-  glUniform1f(u(Uniform::FMax), f(in.f_max));
-  glUniform1f(u(Uniform::PressRadius), f(in.press_radius));
-  glUniform1i(u(Uniform::Defensive), in.defensive ? 1 : 0);
-  glUniform1i(u(Uniform::CountTriangle), in.count_triangle ? 1 : 0);
-  glUniform1i(u(Uniform::CountPress), in.count_press ? 1 : 0);
-  const int n = static_cast<int>(std::min<std::size_t>(in.opponents.size(), 11));
-  float opponents[33] = {};
-  // Which side of the goal-line edge (post1, post2) each opponent is on: constant over the grid.
-  const float p1x = f(in.post1.x()), p1y = f(in.post1.y()), p2x = f(in.post2.x()), p2y = f(in.post2.y());
-  for (int i = 0; i < n; ++i) {
-    const float ox = f(in.opponents[static_cast<std::size_t>(i)].x());
-    const float oy = f(in.opponents[static_cast<std::size_t>(i)].y());
-    const float edge = (p2x - p1x) * (oy - p1y) - (p2y - p1y) * (ox - p1x);
-    opponents[3 * i] = ox;
-    opponents[3 * i + 1] = oy;
-    opponents[3 * i + 2] = edge > 0 ? 1.0f : edge < 0 ? -1.0f : 0.0f;
-  }
-  glUniform1i(u(Uniform::OpponentCount), n);
-  glUniform3fv(u(Uniform::Opponents), 11, opponents);
-  glUniform1i(u(Uniform::LogScale), in.log_scale ? 1 : 0);
-  glUniform1f(u(Uniform::LogMin), kHeatmapLogMin);
-  glUniform1f(u(Uniform::Opacity), f(in.opacity));
+  glUniform1i(log_scale_, in.log_scale ? 1 : 0);
+  glUniform1f(opacity_, static_cast<float>(in.opacity));
+  glBindTexture(GL_TEXTURE_2D, value_texture_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  const GLenum first = GL_COLOR_ATTACHMENT0;
-  glDrawBuffers(1, &first);
 
   last_ = in;
   have_last_ = true;
@@ -226,6 +224,17 @@ void HeatmapRenderer::compose_under(const FieldBackground& bg, const ScreenRect&
   glBlendFunc(GL_ONE, GL_ZERO);  // GL's default; the guard restores only whether blending is on
 }
 
+bool HeatmapRenderer::draw_direct(const FieldBackground& bg, int fb_height, float scale) const {
+  const auto [x0, y0, x1, y1] = pitch_pixels(bg, scale);
+  if (x1 <= x0 || y1 <= y0 || render_count_ == 0) return false;
+  GlStateGuard guard;
+  glDisable(GL_BLEND);
+  glViewport(x0, fb_height - y1, x1 - x0, y1 - y0);
+  draw_over_pitch(static_cast<float>(x0) / scale, static_cast<float>(y0) / scale, static_cast<float>(x1) / scale,
+                  static_cast<float>(y1) / scale, bg.heatmap_pitch, bg.heatmap_swapped);
+  return true;
+}
+
 void HeatmapRenderer::draw_over_pitch(float left, float top, float right, float bottom, const ScreenRect& pitch,
                                       bool swapped) const {
   // The texture coordinates of the viewport's corners (bottom-left, top-right): where the
@@ -253,7 +262,7 @@ std::vector<float> HeatmapRenderer::read_values() const {
   if (values.empty()) return values;
   GLint previous = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, value_fbo_);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RED, GL_FLOAT, values.data());

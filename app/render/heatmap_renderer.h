@@ -1,8 +1,8 @@
 #pragma once
-// Shooting_Success (or Defensive) over the pitch, computed in a fragment shader
-// (shaders/heatmap.frag) into an R32F field-resolution texture and, in the same pass, mapped
-// to colour (shaders/colormap.glsl) into an RGBA8 texture the field draws as one quad. The
-// pass runs only when the inputs change; nothing is read back during a frame.
+// The heatmap's field (S, D or xG) over the pitch: its values computed on the CPU
+// (HeatmapValues: the model's vectorised grid) into an R32F field-resolution texture, mapped
+// to colour (shaders/heatmap_colour.frag + colormap.glsl) into an RGBA8 texture of the same
+// size, which the field draws as one quad. Recomputed only when the inputs change.
 // Needs a current GL 3.3 core context for its whole life.
 #include <array>
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include "app/render/field_layers.h"
 #include "app/render/gl.h"
 #include "app/render/heatmap_inputs.h"
+#include "app/render/heatmap_values.h"
 
 namespace fieldlens::render {
 
@@ -43,6 +44,11 @@ class HeatmapRenderer {
   // composite, its copy and the cached layers' triangles drawn again over it.
   void compose_under(const FieldBackground& background, const ScreenRect& pitch, bool swapped, int fb_height,
                      float scale);
+  // The colour texture over the grass straight into the bound framebuffer (fb_height pixels
+  // high, `scale` per screen pixel), opaque, over the pitch rectangle `background` within the
+  // caller's scissor box: the composite's pixels without a composite (the same texture
+  // coordinates per pixel). Returns false when there is nothing to draw.
+  bool draw_direct(const FieldBackground& background, int fb_height, float scale) const;
   int width() const { return width_; }
   int height() const { return height_; }
   int render_count() const { return render_count_; }
@@ -55,17 +61,17 @@ class HeatmapRenderer {
   // (left, top)-(right, bottom) of a pitch drawn over `pitch` (screen pixels).
   void draw_over_pitch(float left, float top, float right, float bottom, const ScreenRect& pitch, bool swapped) const;
 
-  // Uniform locations, looked up once, in the order of the constructor's list.
-  enum class Uniform {
-    Origin, Cell, GoalX, Post1, Post2, DUnit, F, FMax, PressRadius, Defensive, CountTriangle, CountPress,
-    OpponentCount, Opponents, LogScale, LogMin, Opacity
-  };
-  GLuint program_ = 0;
-  std::vector<GLint> uniforms_;
+  void upload_values(const Eigen::ArrayXXf& values);
+
+  GLuint program_ = 0;  // values to colours
+  GLint log_scale_ = -1, log_min_ = -1, opacity_ = -1;
   GLuint vao_ = 0;
-  GLuint value_texture_ = 0;   // attachment 0: the value per texel
-  GLuint colour_texture_ = 0;  // attachment 1: its colour
-  GLuint fbo_ = 0;
+  HeatmapValues values_;
+  std::vector<float> upload_;  // the values row-major, as GL takes them
+  GLuint value_texture_ = 0;   // the value per texel, uploaded
+  GLuint colour_texture_ = 0;  // its colour, drawn
+  GLuint fbo_ = 0;             // the colour texture
+  GLuint value_fbo_ = 0;       // the value texture, for read_values
   GLuint composite_program_ = 0;
   GLint composite_uv_min_ = -1, composite_uv_max_ = -1;
   GLuint composite_texture_ = 0;

@@ -88,8 +88,12 @@ FieldBackground field_background(const view::FieldTransform& t, const model::Fie
   const model::Vec2 b = t.to_screen({f.pitch_length / 2, f.pitch_width / 2});
   const auto& vp = t.viewport();
   const model::Vec2 lo = a.cwiseMin(b).cwiseMax(vp.origin), hi = a.cwiseMax(b).cwiseMin(vp.origin + vp.size);
-  return FieldBackground{static_cast<float>(lo.x()), static_cast<float>(lo.y()), static_cast<float>(hi.x()),
-                         static_cast<float>(hi.y())};
+  FieldBackground bg;
+  bg.x0 = static_cast<float>(lo.x());
+  bg.y0 = static_cast<float>(lo.y());
+  bg.x1 = static_cast<float>(hi.x());
+  bg.y1 = static_cast<float>(hi.y());
+  return bg;
 }
 
 PixelRect pitch_pixels(const FieldBackground& bg, float scale) {

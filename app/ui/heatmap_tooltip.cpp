@@ -22,11 +22,14 @@ void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTrans
   ImGui::Text("(%.2f, %.2f)", p.x(), p.y());
   if (inputs.defensive) {
     ImGui::Text("D %.3g  (%c's own goal)", r.value, model::side_char(inputs.shooter.side));
+  } else if (inputs.xg) {
+    ImGui::Text("xG %.3g  (%c%d, fitted)", r.value, model::side_char(inputs.shooter.side), inputs.shooter.unum);
   } else {
     ImGui::Text("S %.3g  (%c%d)", r.value, model::side_char(inputs.shooter.side), inputs.shooter.unum);
   }
   ImGui::Text("d %.2f  alpha %.2f deg", r.d, r.alpha * 180.0 / std::numbers::pi);
   if (!inputs.defensive) ImGui::Text("xi %d (%d in the triangle + %d pressing)", r.xi(), r.in_triangle, r.pressing);
+  if (inputs.xg) ImGui::Text("open angle %.2f deg (goalie's reach off)", r.open_angle * 180.0 / std::numbers::pi);
   ImGui::EndTooltip();
 }
 

@@ -8,6 +8,7 @@
 
 #include "imgui.h"
 
+#include "app/view/heatmap_fields.h"
 #include "app/ui/panels.h"
 #include "app/view/file_browser.h"
 #include "app/view/shortcuts.h"
@@ -211,6 +212,17 @@ void what_if_menu(view::ViewState& view) {
   }
 }
 
+// View > Heatmap field: S, D or the fitted xG model (the heatmap turned on with it).
+void heatmap_field_menu(view::ViewState& view) {
+  if (!ImGui::BeginMenu("Heatmap field")) return;
+  for (const view::HeatmapFieldName& f : view::kHeatmapFields)
+    if (ImGui::MenuItem(std::string(f.label).c_str(), nullptr, view.overlay_options.heatmap_field == f.field)) {
+      view.overlay_options.heatmap_field = f.field;
+      view.overlays.set(view::Overlay::Heatmap, true);
+    }
+  ImGui::EndMenu();
+}
+
 // View: the overlays, the panels, the camera, d unit and the what-if edits.
 void view_menu(view::ViewState& view) {
   if (ImGui::BeginMenu("View")) {
@@ -224,6 +236,7 @@ void view_menu(view::ViewState& view) {
       std::snprintf(key, sizeof key, "F%zu", 2 + i);
       if (ImGui::MenuItem(label.c_str(), key, &on, implemented)) view.overlays.set(overlay, on);
     }
+    heatmap_field_menu(view);
     ImGui::Separator();
     ImGui::MenuItem("Stamina bars", "S", &view.show_stamina);
     ImGui::MenuItem("View cones", "V", &view.show_view_cones);

@@ -9,6 +9,7 @@
 
 #include "imgui.h"
 
+#include "app/view/heatmap_fields.h"
 #include "app/ui/panels.h"
 
 namespace fieldlens::ui {
@@ -79,9 +80,10 @@ void overlay_section(view::ViewState& view) {
   int field = static_cast<int>(o.heatmap_field);
   ImGui::TextUnformatted("heatmap");
   ImGui::SameLine();
-  ImGui::RadioButton("S (shooter)", &field, static_cast<int>(view::HeatmapField::ShootingSuccess));
-  ImGui::SameLine();
-  ImGui::RadioButton("D (defenders)", &field, static_cast<int>(view::HeatmapField::Defensive));
+  for (const view::HeatmapFieldName& f : view::kHeatmapFields) {
+    if (f.field != view::kHeatmapFields[0].field) ImGui::SameLine();
+    ImGui::RadioButton(std::string(f.label).c_str(), &field, static_cast<int>(f.field));
+  }
   o.heatmap_field = static_cast<view::HeatmapField>(field);
   ImGui::Checkbox("log scale", &o.log_scale);
   ImGui::SameLine();

@@ -8,6 +8,7 @@ namespace fieldlens::view {
 enum class HeatmapField : int {
   ShootingSuccess,  // S for the shooter (the selection, else the ball holder), Model 1
   Defensive,        // D for the side not in possession, to its own goal, Model 2
+  Xg,               // "xG (fitted)": the fitted xG model's probability for the same shooter as S
 };
 
 struct OverlayOptions {

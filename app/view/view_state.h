@@ -11,6 +11,7 @@
 #include "model/formation.h"
 #include "model/model_params.h"
 #include "model/player.h"
+#include "model/xg_model.h"
 
 namespace fieldlens::view {
 
@@ -71,6 +72,7 @@ struct DrawnView {
   std::optional<FormationPair> formations;
   OverlayOptions overlay_options;  // heatmap field, scale, opacity, contours, arrow spacing
   model::ModelParams params;       // every overlay's model parameters (d_unit: metres per unit of d)
+  std::optional<model::XgModel> xg_model;  // the xG field's model (--xg-model); none: the bundled one
   bool show_model_panel = false;   // the side panel's "Model parameters" section
 
   bool operator==(const DrawnView&) const = default;

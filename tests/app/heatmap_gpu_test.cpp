@@ -6,9 +6,11 @@
 #include "app/headless/egl_context.h"
 #include "app/render/heatmap_renderer.h"
 #include "app/view/game_loading.h"
+#include "app/view/xg_models.h"
 #include "model/evaluation.h"
 #include "model/interference.h"
 #include "model/visual_angle.h"
+#include "model/xg_field.h"
 #include "scene.h"
 
 namespace fieldlens::render {
@@ -129,6 +131,54 @@ TEST_F(HeatmapGpu, RendersOnlyWhenItsInputsChange) {
   in->opponents[3].x() += 1.0;
   EXPECT_TRUE(heatmap.update(*in));
   EXPECT_EQ(heatmap.render_count(), 2);
+}
+
+// The "xG (fitted)" field, drawn by the same texture path: each texel is model::xg_at (the
+// fitted model's probability of a shot from the texel's centre) for the bundled model. The
+// texture is R32F, so a probability in [0, 1] keeps ~7 digits: 1e-6 is float rounding, and
+// the double and float sums agree far inside the 1e-4 the issue asks for.
+TEST_F(HeatmapGpu, TheXgFieldsTexelsAreTheFittedModelsProbability) {
+  const monitor::LoadResult sample = view::load_sample();
+  ASSERT_FALSE(sample.timeline->empty()) << (sample.error ? sample.error->message : "");
+  const auto index = sample.timeline->index_of(1135);
+  ASSERT_TRUE(index);
+  const model::WorldState world = sample.timeline->world(*index);
+  const auto params = sample.timeline->params();
+  const model::XgModel* xg = view::bundled_xg_model();
+  ASSERT_NE(xg, nullptr) << "this build has no assets/xg/default.json";
+  const model::PlayerRef shooter{model::Side::Right, 9};
+  const auto in = xg_heatmap_inputs(world, params.geometry, params.player_types, shooter, model::ModelParams{}, *xg);
+  ASSERT_TRUE(in);
+  ASSERT_TRUE(in->goalie) << "the left goalie is on the pitch at 1135";
+  const model::FieldGeometry field = heatmap_field_geometry(*in);
+  const model::XgShooter context = xg_shooter_of(*in);
+  EXPECT_EQ(context.opponents.size(), 11u);
+  for (const double cell : {kHeatmapCell, kHeatmapCellPlaying}) {
+    SCOPED_TRACE(cell);
+    auto at_cell = *in;
+    at_cell.cell = cell;
+    HeatmapRenderer heatmap;
+    ASSERT_TRUE(heatmap.update(at_cell));
+    const int w = heatmap.width(), h = heatmap.height();
+    const std::vector<float> texels = heatmap.read_values();
+    double max_diff = 0, lowest = 1, highest = 0;
+    for (int j = 0; j < h; j += 7)
+      for (int i = 0; i < w; i += 5) {
+        const model::Vec2 p{-in->pitch_length / 2 + (i + 0.5) * in->pitch_length / w,
+                            -in->pitch_width / 2 + (j + 0.5) * in->pitch_width / h};
+        const double want = model::xg_at(*xg, p, field, context);
+        const double got = texels[static_cast<std::size_t>(j) * w + i];
+        max_diff = std::max(max_diff, std::abs(want - got));
+        lowest = std::min(lowest, want);
+        highest = std::max(highest, want);
+      }
+    EXPECT_LE(max_diff, 1e-6);
+    EXPECT_LT(lowest, 0.01);   // far from the goal: next to nothing
+    EXPECT_GT(highest, 0.3);   // at the mouth: a real chance
+  }
+  // The hover readout is the same model at the exact point.
+  const model::Vec2 spot{-41.5, 3.0};
+  EXPECT_NEAR(heatmap_readout(*in, spot).value, model::xg_at(*xg, spot, field, context), 1e-12);
 }
 
 TEST(HeatmapInputs, ShooterIsTheSelectionElseNearestTheBall) {

@@ -244,8 +244,9 @@ TEST_F(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
 }
 
 // With the heatmap on (the window's path: no static field cache), a show's step changes the
-// heatmap under the whole pitch, so it is redrawn whole; a change over an unchanged heatmap (the
-// stamina bars) redraws only its rectangles, over the heatmap's copy, not the grass.
+// heatmap under the whole pitch, so the pitch is redrawn, but not the rest of the frame; a
+// change over an unchanged heatmap (the stamina bars) redraws only its rectangles, over the
+// heatmap's copy, not the grass. Either way the pixels are the whole redraw's.
 TEST_F(PartialRedraw, WithTheHeatmapOnTheFramesAreTheWholeRedrawsPixels) {
   view::ViewState a;
   a.overlays.set(view::Overlay::Heatmap, true);
@@ -261,7 +262,11 @@ TEST_F(PartialRedraw, WithTheHeatmapOnTheFramesAreTheWholeRedrawsPixels) {
     partial->frame(b, source, status);
     long drawn = 0;
     for (const PixelRect& r : partial->last_drawn_rects()) drawn += r.area();
-    if (step <= 2) EXPECT_EQ(drawn, frame_area) << "step " << step;
+    const PixelRect pitch = pitch_pixels(partial->renderer().field().background());
+    if (step <= 2) {
+      EXPECT_GE(drawn, pitch.area()) << "step " << step;
+      EXPECT_LT(drawn, frame_area) << "step " << step << ": the margin, panels and timeline need no redraw";
+    }
     else EXPECT_LT(drawn, frame_area / 4) << "step " << step;
     ASSERT_TRUE(whole->read_pixels().rgba == partial->read_pixels().rgba) << "step " << step << " differs";
   }

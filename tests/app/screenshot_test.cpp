@@ -121,7 +121,7 @@ TEST(Screenshot, TheDefaultWindowFrame) {
   check_golden("sample_default_window", frame);
 }
 
-// Each analysis overlay alone, the Defensive field, and all of them together, on the
+// Each analysis overlay alone, the Defensive and the fitted xG fields, and all of them together, on the
 // sample's attack before the goal at 1138 (the right side's 9 shoots), with its model numbers.
 TEST(Screenshot, EachOverlayAloneAndAllTogether) {
   const monitor::LoadResult sample = view::load_sample();
@@ -148,6 +148,7 @@ TEST(Screenshot, EachOverlayAloneAndAllTogether) {
   using O = view::Overlay;
   shot("overlay_1135_heatmap", {O::Heatmap});
   shot("overlay_1135_defensive", {O::Heatmap, O::Arcs}, view::HeatmapField::Defensive);
+  shot("overlay_1135_xg", {O::Heatmap}, view::HeatmapField::Xg);
   shot("overlay_1135_arcs", {O::Arcs});
   shot("overlay_1135_gradient", {O::Gradient});
   shot("overlay_1135_decisions", {O::Decisions});

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "model/xg_field.h"
 #include "model/xg_model.h"
 
 namespace model {
@@ -126,6 +127,60 @@ TEST(XgModel, JsonRoundTripAndErrors) {
   EXPECT_FALSE(parse_xg_model("{\"format\": \"fieldlens-xg\", \"version\": 1}", &error));
   EXPECT_NE(error.find("/features"), std::string::npos);
   EXPECT_FALSE(parse_xg_model("not json", &error));
+}
+
+// The xG field's features at a point, by hand: the left side shoots at x = 52.5 from
+// (42.5, 0), the goalie on the line to the mouth's centre at (51.5, 0).
+TEST(XgField, AShotsFeaturesAtAPointByHand) {
+  const FieldGeometry field;
+  XgShooter shooter;
+  shooter.attacking = Side::Left;
+  shooter.opponents = {Vec2(51.5, 0)};
+  shooter.goalie = Vec2(51.5, 0);
+  const ShotSample s = xg_sample_at(Vec2(42.5, 0), field, shooter);
+  EXPECT_DOUBLE_EQ(s.goal_line_m, 10.0);
+  EXPECT_NEAR(s.alpha, 2 * std::atan(7.01 / 10), 1e-12);
+  EXPECT_EQ(s.xi, 1);  // the goalie stands inside (point, post1, post2)
+  EXPECT_NEAR(s.goalie_line_m, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(s.goalie_shooter_m, 9.0);
+  EXPECT_NEAR(s.open_angle, s.alpha - 2 * std::asin(1.2 / 9), 1e-12);  // his shadow lies inside the mouth
+  // No goalie: the whole mouth open and "far" goalie distances, as analyse records such a shot.
+  shooter.goalie.reset();
+  shooter.opponents.clear();
+  const ShotSample open = xg_sample_at(Vec2(42.5, 3), field, shooter);
+  EXPECT_EQ(open.xi, 0);
+  EXPECT_DOUBLE_EQ(open.open_angle, open.alpha);
+  EXPECT_DOUBLE_EQ(open.goalie_line_m, std::hypot(10.0, 3.0));
+  // The right side attacks x = -52.5.
+  shooter.attacking = Side::Right;
+  EXPECT_DOUBLE_EQ(xg_sample_at(Vec2(-40, 0), field, shooter).goal_line_m, 12.5);
+}
+
+// xg_grid's written-out sum is xg_probability's, clipping of far goalies included.
+TEST(XgField, TheGridIsTheModelAtEachCellCentre) {
+  XgModel model;
+  model.features = feature_names(FeatureSet::Xg);
+  model.intercept = -2.7;
+  model.coefficients = {0.05, 11.3, -1.1, 0.116, -0.037, -8.5};
+  const FieldGeometry field;
+  XgShooter shooter;
+  shooter.attacking = Side::Right;
+  shooter.opponents = {Vec2(-50, 1), Vec2(-40, -5), Vec2(-30, 10), Vec2(0, 0)};
+  shooter.goalie = Vec2(-50, 1);
+  const GridSpec spec = pitch_grid(field, 105, 68);
+  Eigen::ArrayXXf grid;
+  xg_grid(model, spec, field, shooter, grid);
+  ASSERT_EQ(grid.rows(), 68);
+  ASSERT_EQ(grid.cols(), 105);
+  double max_diff = 0;
+  for (int c = 0; c < spec.columns; ++c)
+    for (int r = 0; r < spec.rows; ++r) {
+      const double want = xg_at(model, Vec2(spec.cell_x(c), spec.cell_y(r)), field, shooter);
+      max_diff = std::max(max_diff, std::abs(want - grid(r, c)));
+    }
+  EXPECT_LE(max_diff, 1e-6);
+  // Nearer the attacked goal (x = -52.5) is likelier than the halfway line, far from it.
+  EXPECT_GT(grid(34, 5), grid(34, 52));
 }
 
 }  // namespace
