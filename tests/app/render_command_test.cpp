@@ -65,6 +65,27 @@ TEST(RenderCommand, EveryOverlayRendersAtTheAskedSize) {
   EXPECT_EQ(image.height, 200);
 }
 
+// --overlays xg: the heatmap with the fitted xG field, the bundled model unless --xg-model
+// names another; a model file that is not one is bad usage naming the option and the file.
+TEST(RenderCommand, TheXgFieldRendersAndABadModelFileIsNamed) {
+  const auto png = out_dir() / "xg.png";
+  std::filesystem::remove(png);
+  const CliRun r = run("render --sample --cycle 1135 --size 320x200 --select r9 --no-ui --overlays xg --out " +
+                       png.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(png));
+  const auto bad = out_dir() / "not_a_model.json";
+  { std::FILE* f = std::fopen(bad.c_str(), "w"); ASSERT_TRUE(f); std::fputs("{\"format\": \"other\"}", f); std::fclose(f); }
+  const CliRun b = run("render --sample --cycle 1135 --overlays xg --xg-model " + bad.string() + " --out " +
+                       png.string());
+  EXPECT_EQ(b.exit_code, 2) << b.output;
+  EXPECT_NE(b.output.find("--xg-model " + bad.string() + ": /format"), std::string::npos) << b.output;
+  const CliRun missing = run("render --sample --cycle 1135 --overlays xg --xg-model /nonexistent/m.json --out " +
+                             png.string());
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/m.json: cannot read it"), std::string::npos) << missing.output;
+}
+
 TEST(RenderCommand, SeriesWritesOneFramePerStep) {
   const auto dir = out_dir() / "series";
   std::filesystem::remove_all(dir);

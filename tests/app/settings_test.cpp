@@ -38,6 +38,9 @@ TEST(Settings, OverlayOptionsRoundTripAndOddValuesAreClamped) {
   std::string warning;
   EXPECT_EQ(settings_from_json(settings_to_json(s), &warning), s);
   EXPECT_TRUE(warning.empty());
+  s.overlay_options.heatmap_field = view::HeatmapField::Xg;  // "xg" in the file
+  EXPECT_EQ(settings_from_json(settings_to_json(s), &warning), s);
+  EXPECT_NE(settings_to_json(s).find("\"xg\""), std::string::npos);
   const Settings odd = settings_from_json(
       R"({"overlay_options": {"opacity": 7, "gradient_spacing": 0, "contour_levels": [0.1, "x", 3, -1], "log_scale": "yes"}})",
       &warning);
