@@ -119,7 +119,8 @@ double decision_series() {
 // decision strip on, the static field cache off, each frame drawn over the last only where
 // it changed (what the window presents with GLX_MESA_copy_sub_buffer). Prints the process
 // CPU and the pixels redrawn a frame; 300 frames after 5.
-double frame_playing_partial() {
+namespace {
+double playing_partial(const view::OverlaySet& overlays) {
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(1280, 800, error);
   if (!renderer) throw std::runtime_error("no headless OpenGL: " + error);
@@ -134,6 +135,7 @@ double frame_playing_partial() {
   if (!decisions.wait_for(source->size(), 60000)) throw std::runtime_error("the decision series did not finish");
   view::ViewState view;
   view.playing = true;
+  view.overlays = overlays;
   view::FrameStatus status;
   status.source_label = "sample";
   status.decisions = &decisions;
@@ -159,6 +161,11 @@ double frame_playing_partial() {
                cpu_ms / kFrames, main_ms, pixels / kFrames, kFrames);
   return median;
 }
+
+}  // namespace
+
+double frame_playing_partial() { return playing_partial({}); }
+double frame_playing_defaults() { return playing_partial(view::opening_overlays()); }
 
 double frame() { return frames_median({}, Motion::StepOneShow); }
 double frame_static() { return frames_median({}, Motion::Static); }

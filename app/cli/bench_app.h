@@ -9,6 +9,8 @@ double frame_overlays_playing();  // every overlay on, playing at 16x (the world
 double frame_overlays_static();   // every overlay on, the same show every frame
 // The window's frames playing the sample at 1x: partial redraw, decision strip, one show a frame.
 double frame_playing_partial();
+// The same with the first-run defaults' overlays (heatmap, arcs, decisions; the ball holder's S).
+double frame_playing_defaults();
 // The decision strip's series of a whole log, from start to the last show (median of 5):
 // the sample, or $FIELDLENS_BENCH_LOG.
 double decision_series();
