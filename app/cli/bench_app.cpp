@@ -165,7 +165,10 @@ double playing_partial(const view::OverlaySet& overlays) {
 }  // namespace
 
 double frame_playing_partial() { return playing_partial({}); }
-double frame_playing_defaults() { return playing_partial(view::opening_overlays()); }
+// $FIELDLENS_BENCH_OVERLAYS picks the overlays instead, to see what each costs.
+double frame_playing_defaults() {
+  return playing_partial(std::getenv("FIELDLENS_BENCH_OVERLAYS") ? all_overlays() : view::opening_overlays());
+}
 
 double frame() { return frames_median({}, Motion::StepOneShow); }
 double frame_static() { return frames_median({}, Motion::Static); }
