@@ -1,13 +1,11 @@
 #version 330 core
-// The heatmap's colour texture over the grass at screen resolution, opaque: the picture the
-// field shows under the pitch lines (HeatmapRenderer::compose and compose_under). llvmpipe pays
-// per fragment and this covers the pitch, so nothing here but the sample and the grass mix:
-// the texture coordinates come interpolated from the viewport's corners (pitch_quad.vert).
-uniform sampler2D u_colours;  // RGBA8, alpha = the heatmap's opacity
-uniform vec3 u_grass;
+// The heatmap's colour texture (already over the grass: heatmap_colour.frag) at screen
+// resolution, opaque: the picture the field shows under the pitch lines (HeatmapRenderer::
+// compose, compose_under and draw_direct). llvmpipe pays per fragment and this covers the
+// pitch, so nothing here but the sample: a shader that only samples one texture and writes it
+// unblended is one llvmpipe can draw on its fast linear path. The texture coordinates come
+// interpolated from the viewport's corners (pitch_quad.vert).
+uniform sampler2D u_colours;
 in vec2 v_uv;
 out vec4 o_colour;
-void main() {
-  vec4 c = texture(u_colours, v_uv);
-  o_colour = vec4(mix(u_grass, c.rgb, c.a), 1.0);
-}
+void main() { o_colour = texture(u_colours, v_uv); }

@@ -82,9 +82,9 @@ HeatmapRenderer::HeatmapRenderer() {
   glUseProgram(program_);
   glUniform1i(glGetUniformLocation(program_, "u_values"), 0);
   glUniform1f(log_min_, kHeatmapLogMin);
+  glUniform3f(glGetUniformLocation(program_, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
   glUseProgram(composite_program_);
   glUniform1i(glGetUniformLocation(composite_program_, "u_colours"), 0);
-  glUniform3f(glGetUniformLocation(composite_program_, "u_grass"), kFieldGrass[0], kFieldGrass[1], kFieldGrass[2]);
   glGenVertexArrays(1, &vao_);
 }
 
