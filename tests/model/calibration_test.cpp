@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "model/xg_field.h"
@@ -163,24 +164,30 @@ TEST(XgField, TheGridIsTheModelAtEachCellCentre) {
   model.intercept = -2.7;
   model.coefficients = {0.05, 11.3, -1.1, 0.116, -0.037, -8.5};
   const FieldGeometry field;
-  XgShooter shooter;
-  shooter.attacking = Side::Right;
-  shooter.opponents = {Vec2(-50, 1), Vec2(-40, -5), Vec2(-30, 10), Vec2(0, 0)};
-  shooter.goalie = Vec2(-50, 1);
   const GridSpec spec = pitch_grid(field, 105, 68);
-  Eigen::ArrayXXf grid;
-  xg_grid(model, spec, field, shooter, grid);
-  ASSERT_EQ(grid.rows(), 68);
-  ASSERT_EQ(grid.cols(), 105);
-  double max_diff = 0;
-  for (int c = 0; c < spec.columns; ++c)
-    for (int r = 0; r < spec.rows; ++r) {
-      const double want = xg_at(model, Vec2(spec.cell_x(c), spec.cell_y(r)), field, shooter);
-      max_diff = std::max(max_diff, std::abs(want - grid(r, c)));
+  // Both goals (the posts' order flips the signed angles), with and without a goalie.
+  for (const Side side : {Side::Right, Side::Left})
+    for (const bool goalie : {true, false}) {
+      SCOPED_TRACE(std::string(side == Side::Left ? "left" : "right") + (goalie ? ", goalie" : ", none"));
+      const double s = side == Side::Right ? 1 : -1;  // the attacked goal at x = -52.5 s
+      XgShooter shooter;
+      shooter.attacking = side;
+      shooter.opponents = {Vec2(-50 * s, 1), Vec2(-40 * s, -5), Vec2(-30 * s, 10), Vec2(0, 0)};
+      if (goalie) shooter.goalie = Vec2(-50 * s, 1);
+      Eigen::ArrayXXf grid;
+      xg_grid(model, spec, field, shooter, grid);
+      ASSERT_EQ(grid.rows(), 68);
+      ASSERT_EQ(grid.cols(), 105);
+      double max_diff = 0;
+      for (int c = 0; c < spec.columns; ++c)
+        for (int r = 0; r < spec.rows; ++r) {
+          const double want = xg_at(model, Vec2(spec.cell_x(c), spec.cell_y(r)), field, shooter);
+          max_diff = std::max(max_diff, std::abs(want - grid(r, c)));
+        }
+      EXPECT_LE(max_diff, 1e-6);
+      // Near the attacked goal is likelier than the halfway line, far from it.
+      EXPECT_GT(grid(34, side == Side::Right ? 5 : 99), grid(34, 52));
     }
-  EXPECT_LE(max_diff, 1e-6);
-  // Nearer the attacked goal (x = -52.5) is likelier than the halfway line, far from it.
-  EXPECT_GT(grid(34, 5), grid(34, 52));
 }
 
 }  // namespace
