@@ -239,6 +239,112 @@ void join_overlapping(std::vector<PixelRect>& rects) {
   }
 }
 
+// The pairs whose union wastes the fewest pixels join until `max_rects` are left. Each
+// rectangle keeps its best partner, so a join updates one row, not all pairs again.
+void join_least_waste(std::vector<PixelRect>& rects, std::size_t max_rects) {
+  const std::size_t n = rects.size();
+  std::vector<bool> alive(n, true);
+  std::vector<long> best(n);
+  std::vector<std::size_t> partner(n);
+  const auto waste = [&](std::size_t i, std::size_t j) {
+    return bounding(rects[i], rects[j]).area() - rects[i].area() - rects[j].area();
+  };
+  const auto refresh = [&](std::size_t i) {
+    best[i] = std::numeric_limits<long>::max();
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!alive[j] || j == i) continue;
+      if (const long w = waste(i, j); w < best[i]) best[i] = w, partner[i] = j;
+    }
+  };
+  for (std::size_t i = 0; i < n; ++i) refresh(i);
+  for (std::size_t left = n; left > max_rects; --left) {
+    std::size_t i = n;
+    for (std::size_t k = 0; k < n; ++k)
+      if (alive[k] && (i == n || best[k] < best[i])) i = k;
+    const std::size_t j = partner[i];
+    rects[i] = bounding(rects[i], rects[j]);
+    alive[j] = false;
+    refresh(i);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!alive[k] || k == i) continue;
+      if (partner[k] == i || partner[k] == j) refresh(k);
+      else if (const long w = waste(k, i); w < best[k]) best[k] = w, partner[k] = i;
+    }
+  }
+  std::size_t out = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (alive[k]) rects[out++] = rects[k];
+  rects.resize(out);
+}
+
+// Above this many rectangles the pairwise joins (cubic at worst) start from tile_spans.
+constexpr std::size_t kExactMerge = 64;
+// tile_spans' first tile side, and the most pieces it hands on (else it doubles the side).
+constexpr int kTile = 32;
+constexpr std::size_t kMaxSpans = 64;
+
+int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// The rectangles cut to a grid of `tile`-pixel tiles fixed to the screen: each tile keeps the
+// box of what falls inside it, a row's consecutive touched tiles become one span (their boxes'
+// box), and spans over the same columns in consecutive rows one rectangle. Disjoint, covering
+// every input pixel, and at most a tile's side of waste around each change.
+std::vector<PixelRect> spans_at(const std::vector<PixelRect>& rects, const PixelRect& all, int tile) {
+  const int tx0 = floor_div(all.x0, tile), ty0 = floor_div(all.y0, tile);
+  const int cols = floor_div(all.x1 - 1, tile) - tx0 + 1, rows = floor_div(all.y1 - 1, tile) - ty0 + 1;
+  std::vector<PixelRect> cells(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
+  const auto cell = [&](int c, int r) -> PixelRect& { return cells[static_cast<std::size_t>(r * cols + c)]; };
+  for (const PixelRect& rect : rects)
+    for (int r = floor_div(rect.y0, tile) - ty0; r <= floor_div(rect.y1 - 1, tile) - ty0; ++r)
+      for (int c = floor_div(rect.x0, tile) - tx0; c <= floor_div(rect.x1 - 1, tile) - tx0; ++c) {
+        const int x = (tx0 + c) * tile, y = (ty0 + r) * tile;
+        cell(c, r) = bounding(cell(c, r), intersection(rect, {x, y, x + tile, y + tile}));
+      }
+  struct Span {
+    int c0, c1;
+    PixelRect box;
+  };
+  std::vector<Span> spans;
+  std::vector<std::size_t> above, here;  // the spans reaching the row above, and this row
+  for (int r = 0; r < rows; ++r, std::swap(above, here)) {
+    here.clear();
+    for (int c = 0; c < cols;) {
+      if (cell(c, r).empty()) {
+        ++c;
+        continue;
+      }
+      Span span{c, c, {}};
+      for (; span.c1 < cols && !cell(span.c1, r).empty(); ++span.c1) span.box = bounding(span.box, cell(span.c1, r));
+      c = span.c1;
+      // The same columns touched in the row above: that rectangle grows down.
+      const auto same = std::find_if(above.begin(), above.end(), [&](std::size_t k) {
+        return spans[k].c0 == span.c0 && spans[k].c1 == span.c1;
+      });
+      if (same != above.end()) {
+        spans[*same].box = bounding(spans[*same].box, span.box);
+        here.push_back(*same);
+      } else {
+        here.push_back(spans.size());
+        spans.push_back(span);
+      }
+    }
+  }
+  std::vector<PixelRect> out;
+  out.reserve(spans.size());
+  for (const Span& s : spans) out.push_back(s.box);
+  return out;
+}
+
+std::vector<PixelRect> tile_spans(const std::vector<PixelRect>& rects) {
+  PixelRect all;
+  for (const PixelRect& r : rects) all = bounding(all, r);
+  const int side = std::max(all.x1 - all.x0, all.y1 - all.y0);
+  for (int tile = kTile;; tile *= 2) {
+    std::vector<PixelRect> spans = spans_at(rects, all, tile);
+    if (spans.size() <= kMaxSpans || tile >= side) return spans;
+  }
+}
+
 }  // namespace
 
 PixelRect bounding(const PixelRect& a, const PixelRect& b) {
@@ -370,50 +476,15 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
 
 std::vector<PixelRect> merge_rects(std::vector<PixelRect> rects, std::size_t max_rects) {
   max_rects = std::max<std::size_t>(1, max_rects);
-  if (rects.size() > 256) {  // scattered changes all over: one box
-    PixelRect all;
-    for (const PixelRect& r : rects) all = bounding(all, r);
-    return {all};
-  }
+  std::erase_if(rects, [](const PixelRect& r) { return r.empty(); });
+  // Many changes (the decisions' arrows and labels, the side panel's text): first the tiles
+  // they touch, so the pairwise joins below start from a few disjoint pieces near their pixels.
+  if (rects.size() > kExactMerge) rects = tile_spans(rects);
   join_overlapping(rects);
   if (rects.size() <= max_rects) return rects;
-  // Then the pair whose union wastes the fewest pixels, until max_rects are left. Each
-  // rectangle keeps its best partner, so a join updates one row, not all pairs again.
-  const std::size_t n = rects.size();
-  std::vector<bool> alive(n, true);
-  std::vector<long> best(n);
-  std::vector<std::size_t> partner(n);
-  const auto waste = [&](std::size_t i, std::size_t j) {
-    return bounding(rects[i], rects[j]).area() - rects[i].area() - rects[j].area();
-  };
-  const auto refresh = [&](std::size_t i) {
-    best[i] = std::numeric_limits<long>::max();
-    for (std::size_t j = 0; j < n; ++j) {
-      if (!alive[j] || j == i) continue;
-      if (const long w = waste(i, j); w < best[i]) best[i] = w, partner[i] = j;
-    }
-  };
-  for (std::size_t i = 0; i < n; ++i) refresh(i);
-  for (std::size_t left = n; left > max_rects; --left) {
-    std::size_t i = n;
-    for (std::size_t k = 0; k < n; ++k)
-      if (alive[k] && (i == n || best[k] < best[i])) i = k;
-    const std::size_t j = partner[i];
-    rects[i] = bounding(rects[i], rects[j]);
-    alive[j] = false;
-    refresh(i);
-    for (std::size_t k = 0; k < n; ++k) {
-      if (!alive[k] || k == i) continue;
-      if (partner[k] == i || partner[k] == j) refresh(k);
-      else if (const long w = waste(k, i); w < best[k]) best[k] = w, partner[k] = i;
-    }
-  }
-  std::vector<PixelRect> out;
-  out.reserve(max_rects);
-  for (std::size_t k = 0; k < n; ++k)
-    if (alive[k]) out.push_back(rects[k]);
-  join_overlapping(out);  // a join's box may reach a third rectangle
-  return out;
+  join_least_waste(rects, max_rects);
+  join_overlapping(rects);  // a join's box may reach a third rectangle
+  return rects;
 }
 
 }  // namespace fieldlens::render

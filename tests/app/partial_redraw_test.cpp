@@ -170,6 +170,47 @@ TEST(DirtyRegion, MergeJoinsOverlapsAndKeepsAtMostTheLimit) {
   EXPECT_TRUE(covers(one, {200, 200, 210, 210}));
 }
 
+// Hundreds of small changes in a few places (a playing frame with the decisions on: arrows and
+// labels round the players, the side panel's numbers, the timeline's cursor) stay near their
+// pixels: at most the limit of disjoint rectangles, every changed pixel in one, and not the
+// frame's whole box (what merge_rects gave above 256 rectangles: ~1 M pixels each show).
+TEST(DirtyRegion, ManyScatteredChangesStayNearTheirPixels) {
+  constexpr int kWidth = 1280, kHeight = 800;
+  std::uint32_t seed = 777;
+  const auto next = [&](int n) { return static_cast<int>((seed = seed * 1664525u + 1013904223u) >> 8) % n; };
+  const std::vector<PixelRect> places{{120, 90, 220, 150},  {500, 300, 620, 380}, {760, 520, 840, 600},
+                                      {1010, 40, 1270, 700}, {100, 760, 1200, 790}};
+  for (const std::size_t count : {65u, 300u, 1200u}) {
+    std::vector<PixelRect> rects;
+    for (std::size_t i = 0; i < count; ++i) {
+      const PixelRect& p = places[i % places.size()];
+      const int x = p.x0 + next(p.x1 - p.x0 - 12), y = p.y0 + next(p.y1 - p.y0 - 8);
+      rects.push_back({x, y, x + 2 + next(10), y + 2 + next(6)});
+    }
+    const auto merged = render::merge_rects(rects, 16);
+    ASSERT_LE(merged.size(), 16u) << count;
+    std::vector<unsigned char> changed(kWidth * kHeight, 0), drawn(kWidth * kHeight, 0);
+    const auto paint = [&](const PixelRect& r, std::vector<unsigned char>& into) {
+      for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x) into[static_cast<std::size_t>(y * kWidth + x)] = 1;
+    };
+    for (const PixelRect& r : rects) paint(r, changed);
+    long merged_area = 0;
+    for (const PixelRect& r : merged) paint(r, drawn), merged_area += r.area();
+    long changed_area = 0, missed = 0;
+    for (std::size_t i = 0; i < changed.size(); ++i) changed_area += changed[i], missed += changed[i] && !drawn[i];
+    EXPECT_EQ(missed, 0) << count << " rectangles: changed pixels left out";
+    for (std::size_t i = 0; i < merged.size(); ++i)
+      for (std::size_t j = i + 1; j < merged.size(); ++j)
+        EXPECT_TRUE(render::intersection(merged[i], merged[j]).empty()) << count;
+    // The places' own area bounds what any merge near the changes needs.
+    long places_area = 0;
+    for (const PixelRect& p : places) places_area += p.area();
+    EXPECT_LE(merged_area, places_area + places_area / 2)
+        << count << " rectangles: " << changed_area << " changed pixels redrawn as " << merged_area;
+  }
+}
+
 TEST(DirtyRegion, ScissorBoxIsWhatTheOpenGl3BackendCuts) {
   // backend: x = int(10.5) = 10, w = int(89.7) = 89; GL y = int(100 - 60.2) = 39, h = int(40.1) = 40
   EXPECT_EQ(render::scissor_box(ImVec4(10.5f, 20.1f, 100.2f, 60.2f), 100), (PixelRect{10, 21, 99, 61}));
