@@ -70,6 +70,7 @@ add_library(fieldlens_render STATIC
   render/heatmap_renderer.cpp
   render/heatmap_contours.cpp
   render/heatmap_values.cpp
+  render/heatmap_changes.cpp
   render/heatmap_contour_paths.cpp
   render/cached_layers_inputs.cpp
   render/heatmap_layer.cpp

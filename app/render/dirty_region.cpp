@@ -1,5 +1,7 @@
 #include "app/render/dirty_region.h"
 
+#include "app/render/heatmap_changes.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -218,6 +220,10 @@ unsigned add_changed_triangle(const Triangles& o, const Triangles& n, unsigned t
   return 0;
 }
 
+bool same_place(const ScreenRect& a, const ScreenRect& b) {
+  return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1;
+}
+
 bool same_clip(const ImVec4& a, const ImVec4& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
 
 // Overlapping rectangles become one (again until none overlap: a union may reach others).
@@ -413,7 +419,17 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
   const PixelRect screen{0, 0, after.width, after.height};
   const int height = after.height;
   std::vector<PixelRect> rects;
-  if (heatmap_changed) rects.push_back(intersection(pitch_pixels(b), screen));
+  // Only a new render of the same picture's values, the render after the last frame's: only
+  // the changed texels' pixels (then the changes inside the pitch are kept, not dropped below).
+  const bool heatmap_texels = heatmap_changed && b.heatmap_direct && a.heatmap_direct == b.heatmap_direct &&
+                              b.heatmap_changes && b.heatmap_render == a.heatmap_render + 1 &&
+                              same_place(a.heatmap_pitch, b.heatmap_pitch) && a.heatmap_swapped == b.heatmap_swapped &&
+                              a.heatmap_width == b.heatmap_width && a.heatmap_height == b.heatmap_height;
+  if (heatmap_texels) {
+    for (const TexelRect& t : *b.heatmap_changes) rects.push_back(intersection(texels_on_screen(b, t), screen));
+  } else if (heatmap_changed) {
+    rects.push_back(intersection(pitch_pixels(b), screen));
+  }
   std::vector<unsigned char> changed;  // per vertex of a command: differs from the last frame's
   for (std::size_t l = 0; l < after.lists.size(); ++l) {
     const DrawListCopy& old_list = before.lists[l];
@@ -465,11 +481,12 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
   }
   // Inside the redrawn pitch a change needs nothing more; left in, hundreds of them (the
   // decisions' arrows and labels) would make merge_rects box them with the panels' changes.
-  const PixelRect pitch = heatmap_changed ? rects.front() : PixelRect{};
+  const bool whole_pitch = heatmap_changed && !heatmap_texels;
+  const PixelRect pitch = whole_pitch ? rects.front() : PixelRect{};
   const auto inside_pitch = [&](const PixelRect& r) { return !pitch.empty() && intersection(r, pitch) == r; };
   std::vector<PixelRect> kept;
   if (!pitch.empty()) kept.push_back(pitch);
-  for (std::size_t i = heatmap_changed ? 1 : 0; i < rects.size(); ++i)
+  for (std::size_t i = whole_pitch ? 1 : 0; i < rects.size(); ++i)
     if (!rects[i].empty() && !inside_pitch(rects[i])) kept.push_back(rects[i]);
   return merge_rects(std::move(kept), max_rects);
 }

@@ -75,6 +75,10 @@ struct ScreenRect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels, top-left origin
 };
 class HeatmapRenderer;
+// Texels of the heatmap's texture, [x0, x1) x [y0, y1), row 0 first as uploaded.
+struct TexelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
 struct FieldBackground {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the pitch on screen (pixels, top-left origin), clipped
   // When set, the heatmap over the grass (HeatmapRenderer::compose), copied in place of the
@@ -89,6 +93,10 @@ struct FieldBackground {
   const HeatmapRenderer* heatmap_direct = nullptr;
   ScreenRect heatmap_pitch;
   bool heatmap_swapped = false;
+  // Its HeatmapRenderer::render_count, and the texels that differ from the render before it
+  // (null: all of them), so a new show redraws only the parts of the pitch that changed.
+  int heatmap_render = 0;
+  std::shared_ptr<const std::vector<TexelRect>> heatmap_changes;
   // The pitch rectangle cleared to transparent black instead (the static field cache's
   // texture while the heatmap plays: HeatmapRenderer::compose_under lays it under the lines).
   bool pitch_transparent = false;

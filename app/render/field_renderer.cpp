@@ -76,6 +76,8 @@ void FieldRenderer::choose_background(const FieldScene& scene, const view::Field
     if (key != direct_key_) ++direct_generation_;
     direct_key_ = key;
     background_.heatmap_generation = direct_generation_;
+    background_.heatmap_render = heatmap_->render_count();
+    background_.heatmap_changes = heatmap_->changes();
     background_.heatmap_width = heatmap_->width();
     background_.heatmap_height = heatmap_->height();
   } else if (heatmap_inputs_) {

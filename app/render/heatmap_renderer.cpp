@@ -1,5 +1,7 @@
 #include "app/render/heatmap_renderer.h"
 
+#include "app/render/heatmap_changes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -148,9 +150,15 @@ bool HeatmapRenderer::update(const HeatmapInputs& in) {
   const double cell = in.cell > 0 ? in.cell : kHeatmapCell;
   const int w = std::clamp(static_cast<int>(std::lround(in.pitch_length / cell)), 1, 4096);
   const int h = std::clamp(static_cast<int>(std::lround(in.pitch_width / cell)), 1, 4096);
+  const bool same_picture = have_last_ && w == width_ && h == height_ && in.log_scale == last_.log_scale &&
+                            in.opacity == last_.opacity;
   resize(w, h);
   glActiveTexture(GL_TEXTURE0);
+  std::swap(previous_upload_, upload_);
   upload_values(values_.compute(in, w, h));
+  changes_ = same_picture ? std::make_shared<const std::vector<TexelRect>>(
+                                changed_texel_blocks(previous_upload_, upload_, w, h))
+                          : nullptr;
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(vao_);

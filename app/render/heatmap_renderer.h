@@ -6,6 +6,7 @@
 // Needs a current GL 3.3 core context for its whole life.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "app/render/field_layers.h"
@@ -52,6 +53,8 @@ class HeatmapRenderer {
   int width() const { return width_; }
   int height() const { return height_; }
   int render_count() const { return render_count_; }
+  // The texels whose values differ from the render before the last one (null: all of them).
+  std::shared_ptr<const std::vector<TexelRect>> changes() const { return changes_; }
   // The value (S, or D) per texel, row-major, row j at y = -pitch_width/2 + (j + 0.5) * cell.
   std::vector<float> read_values() const;
 
@@ -68,6 +71,8 @@ class HeatmapRenderer {
   GLuint vao_ = 0;
   HeatmapValues values_;
   std::vector<float> upload_;  // the values row-major, as GL takes them
+  std::vector<float> previous_upload_;
+  std::shared_ptr<const std::vector<TexelRect>> changes_;
   GLuint value_texture_ = 0;   // the value per texel, uploaded
   GLuint colour_texture_ = 0;  // its colour, drawn
   GLuint fbo_ = 0;             // the colour texture

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 
 #include "app/headless/headless_renderer.h"
 #include "app/render/dirty_region.h"
@@ -285,7 +286,7 @@ TEST_F(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
 }
 
 // With the heatmap on (the window's path: no static field cache), a show's step changes the
-// heatmap under the whole pitch, so the pitch is redrawn, but not the rest of the frame; a
+// heatmap under the pitch, so the pitch is redrawn where its texels changed, not the rest of the frame; a
 // change over an unchanged heatmap (the stamina bars) redraws only its rectangles, over the
 // heatmap's copy, not the grass. Either way the pixels are the whole redraw's.
 TEST_F(PartialRedraw, WithTheHeatmapOnTheFramesAreTheWholeRedrawsPixels) {
@@ -305,11 +306,40 @@ TEST_F(PartialRedraw, WithTheHeatmapOnTheFramesAreTheWholeRedrawsPixels) {
     for (const PixelRect& r : partial->last_drawn_rects()) drawn += r.area();
     const PixelRect pitch = pitch_pixels(partial->renderer().field().background());
     if (step <= 2) {
-      EXPECT_GE(drawn, pitch.area()) << "step " << step;
+      EXPECT_GT(drawn, 0) << "step " << step;
+      EXPECT_LE(pitch.area(), frame_area);
       EXPECT_LT(drawn, frame_area) << "step " << step << ": the margin, panels and timeline need no redraw";
     }
     else EXPECT_LT(drawn, frame_area / 4) << "step " << step;
     ASSERT_TRUE(whole->read_pixels().rgba == partial->read_pixels().rgba) << "step " << step << " differs";
+  }
+}
+
+// Playing, a show changes the heatmap's values only near the players that moved: only those
+// texels' pixels are redrawn (their linear filter's neighbours included), with the camera
+// either way round, and the pixels are still the whole redraw's.
+TEST_F(PartialRedraw, PlayingTheHeatmapRedrawsItsChangedTexelsOnly) {
+  for (const bool swapped : {false, true}) {
+    view::ViewState a;
+    a.overlays.set(view::Overlay::Heatmap, true);
+    a.playing = true;
+    a.camera.swapped = swapped;
+    a.current = 40;
+    view::ViewState b = a;
+    whole->render(a, source, status, 2);
+    partial->render(b, source, status, 2);
+    long fewest = std::numeric_limits<long>::max();
+    for (std::size_t show = 41; show <= 52; ++show) {
+      a.current = b.current = show;
+      whole->frame(a, source, status);
+      partial->frame(b, source, status);
+      long drawn = 0;
+      for (const PixelRect& r : partial->last_drawn_rects()) drawn += r.area();
+      fewest = std::min(fewest, drawn);
+      ASSERT_TRUE(whole->read_pixels().rgba == partial->read_pixels().rgba) << "show " << show << " swapped " << swapped;
+    }
+    const PixelRect pitch = pitch_pixels(partial->renderer().field().background());
+    EXPECT_LT(fewest, pitch.area() * 3 / 4) << "swapped " << swapped << ": some show should redraw well under the pitch";
   }
 }
 
