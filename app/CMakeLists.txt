@@ -73,6 +73,7 @@ add_library(fieldlens_view STATIC
   view/agent_mind_loader.cpp
   view/agent_search.cpp
   view/belief_errors.cpp
+  view/xg_models.cpp
 )
 target_include_directories(fieldlens_view PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_view PUBLIC fieldlens_monitor fieldlens_model fieldlens_embedded fieldlens_analysis
@@ -88,6 +89,8 @@ add_library(fieldlens_render STATIC
   render/heatmap_inputs.cpp
   render/heatmap_renderer.cpp
   render/heatmap_contours.cpp
+  render/heatmap_values.cpp
+  render/heatmap_changes.cpp
   render/heatmap_contour_paths.cpp
   render/cached_layers_inputs.cpp
   render/heatmap_layer.cpp

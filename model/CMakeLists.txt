@@ -27,6 +27,7 @@ add_library(fieldlens_model STATIC
   measure.cpp
   reach_time.cpp
   pitch_control.cpp
+  xg_field.cpp
 )
 target_include_directories(fieldlens_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fieldlens_model PUBLIC Eigen3::Eigen

@@ -124,7 +124,8 @@ double decision_series() {
 // decision strip on, the static field cache off, each frame drawn over the last only where
 // it changed (what the window presents with GLX_MESA_copy_sub_buffer). Prints the process
 // CPU and the pixels redrawn a frame; 300 frames after 5.
-double frame_playing_partial() {
+namespace {
+double playing_partial(const view::OverlaySet& overlays) {
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(1280, 800, error);
   if (!renderer) throw std::runtime_error("no headless OpenGL: " + error);
@@ -139,6 +140,7 @@ double frame_playing_partial() {
   if (!decisions.wait_for(source->size(), 60000)) throw std::runtime_error("the decision series did not finish");
   view::ViewState view;
   view.playing = true;
+  view.overlays = overlays;
   view::FrameStatus status;
   status.source_label = "sample";
   status.decisions = &decisions;
@@ -163,6 +165,14 @@ double frame_playing_partial() {
   std::fprintf(stderr, "  process CPU %.2f ms a frame (this thread %.2f ms), %ld pixels redrawn a frame (%d frames)\n",
                cpu_ms / kFrames, main_ms, pixels / kFrames, kFrames);
   return median;
+}
+
+}  // namespace
+
+double frame_playing_partial() { return playing_partial({}); }
+// $FIELDLENS_BENCH_OVERLAYS picks the overlays instead, to see what each costs.
+double frame_playing_defaults() {
+  return playing_partial(std::getenv("FIELDLENS_BENCH_OVERLAYS") ? all_overlays() : view::opening_overlays());
 }
 
 double frame() { return frames_median({}, Motion::StepOneShow); }

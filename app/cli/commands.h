@@ -47,6 +47,7 @@ struct GuiOptions {
   int debug_port = 6032;
   std::uint32_t debug_ip = 0x7f000001;
   std::string agent_logs;  // --agent-logs DIR: the agents' TEAM-UNUM.log / .dcl
+  std::string xg_model;                     // --xg-model FILE: the xG heatmap's model; "": the bundled one
 };
 int run_gui(const GuiOptions& options, const gui::LaunchTuning& tuning);
 // The window options rcssmonitor users type (--server-host, --server-port, --auto-reconnect,

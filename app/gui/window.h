@@ -6,6 +6,7 @@
 
 #include "app/gui/launch_tuning.h"
 #include "monitor/udp_socket.h"
+#include "model/xg_model.h"
 
 namespace fieldlens::gui {
 
@@ -17,6 +18,7 @@ struct WindowOptions {
   // Live: where the agents' debug-server messages come in (--debug-host:--debug-port); none: off.
   std::optional<monitor::UdpEndpoint> debug_bind;
   int window_width = 0, window_height = 0;  // > 0: this size instead of the saved one
+  std::optional<model::XgModel> xg_model;  // the xG heatmap's model (--xg-model); none: the bundled one
   bool probe_server = true;  // offer to connect when a server answers on 127.0.0.1:6000
   std::string agent_logs;    // a folder of the agents' TEAM-UNUM.log / .dcl (else the one beside the log, if any)
   // The platform tunings and the measurement hooks: exit_after_frames (> 0: quit after that

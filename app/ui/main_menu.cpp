@@ -8,6 +8,7 @@
 
 #include "imgui.h"
 
+#include "app/view/heatmap_fields.h"
 #include "app/ui/panels.h"
 #include "app/view/file_browser.h"
 #include "app/view/menu_hints.h"
@@ -195,6 +196,17 @@ void what_if_menu(view::ViewState& view) {
   }
 }
 
+// View > Heatmap field: S, D or the fitted xG model (the heatmap turned on with it).
+void heatmap_field_menu(view::ViewState& view) {
+  if (!ImGui::BeginMenu("Heatmap field")) return;
+  for (const view::HeatmapFieldName& f : view::kHeatmapFields)
+    if (ImGui::MenuItem(std::string(f.label).c_str(), nullptr, view.overlay_options.heatmap_field == f.field)) {
+      view.overlay_options.heatmap_field = f.field;
+      view.overlays.set(view::Overlay::Heatmap, true);
+    }
+  ImGui::EndMenu();
+}
+
 // View: the overlays, the panels, the camera, d unit and the what-if edits.
 void view_menu(view::ViewState& view) {
   if (ImGui::BeginMenu("View")) {
@@ -209,6 +221,7 @@ void view_menu(view::ViewState& view) {
     }
     ImGui::SetNextItemWidth(120);
     ImGui::SliderInt("trail cycles", &view.overlay_options.trail_length, 5, 300);
+    heatmap_field_menu(view);
     ImGui::Separator();
     ImGui::MenuItem("Stamina bars", hint(view::MenuCommand::StaminaBars).c_str(), &view.show_stamina);
     ImGui::MenuItem("View cones", hint(view::MenuCommand::ViewCones).c_str(), &view.show_view_cones);

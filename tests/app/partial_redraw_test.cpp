@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 
 #include "app/headless/headless_renderer.h"
 #include "app/render/dirty_region.h"
@@ -170,6 +171,47 @@ TEST(DirtyRegion, MergeJoinsOverlapsAndKeepsAtMostTheLimit) {
   EXPECT_TRUE(covers(one, {200, 200, 210, 210}));
 }
 
+// Hundreds of small changes in a few places (a playing frame with the decisions on: arrows and
+// labels round the players, the side panel's numbers, the timeline's cursor) stay near their
+// pixels: at most the limit of disjoint rectangles, every changed pixel in one, and not the
+// frame's whole box (what merge_rects gave above 256 rectangles: ~1 M pixels each show).
+TEST(DirtyRegion, ManyScatteredChangesStayNearTheirPixels) {
+  constexpr int kWidth = 1280, kHeight = 800;
+  std::uint32_t seed = 777;
+  const auto next = [&](int n) { return static_cast<int>((seed = seed * 1664525u + 1013904223u) >> 8) % n; };
+  const std::vector<PixelRect> places{{120, 90, 220, 150},  {500, 300, 620, 380}, {760, 520, 840, 600},
+                                      {1010, 40, 1270, 700}, {100, 760, 1200, 790}};
+  for (const std::size_t count : {65u, 300u, 1200u}) {
+    std::vector<PixelRect> rects;
+    for (std::size_t i = 0; i < count; ++i) {
+      const PixelRect& p = places[i % places.size()];
+      const int x = p.x0 + next(p.x1 - p.x0 - 12), y = p.y0 + next(p.y1 - p.y0 - 8);
+      rects.push_back({x, y, x + 2 + next(10), y + 2 + next(6)});
+    }
+    const auto merged = render::merge_rects(rects, 16);
+    ASSERT_LE(merged.size(), 16u) << count;
+    std::vector<unsigned char> changed(kWidth * kHeight, 0), drawn(kWidth * kHeight, 0);
+    const auto paint = [&](const PixelRect& r, std::vector<unsigned char>& into) {
+      for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x) into[static_cast<std::size_t>(y * kWidth + x)] = 1;
+    };
+    for (const PixelRect& r : rects) paint(r, changed);
+    long merged_area = 0;
+    for (const PixelRect& r : merged) paint(r, drawn), merged_area += r.area();
+    long changed_area = 0, missed = 0;
+    for (std::size_t i = 0; i < changed.size(); ++i) changed_area += changed[i], missed += changed[i] && !drawn[i];
+    EXPECT_EQ(missed, 0) << count << " rectangles: changed pixels left out";
+    for (std::size_t i = 0; i < merged.size(); ++i)
+      for (std::size_t j = i + 1; j < merged.size(); ++j)
+        EXPECT_TRUE(render::intersection(merged[i], merged[j]).empty()) << count;
+    // The places' own area bounds what any merge near the changes needs.
+    long places_area = 0;
+    for (const PixelRect& p : places) places_area += p.area();
+    EXPECT_LE(merged_area, places_area + places_area / 2)
+        << count << " rectangles: " << changed_area << " changed pixels redrawn as " << merged_area;
+  }
+}
+
 TEST(DirtyRegion, ScissorBoxIsWhatTheOpenGl3BackendCuts) {
   // backend: x = int(10.5) = 10, w = int(89.7) = 89; GL y = int(100 - 60.2) = 39, h = int(40.1) = 40
   EXPECT_EQ(render::scissor_box(ImVec4(10.5f, 20.1f, 100.2f, 60.2f), 100), (PixelRect{10, 21, 99, 61}));
@@ -244,8 +286,9 @@ TEST_F(PartialRedraw, FramesDrawnOnlyWhereTheyChangedAreTheWholeRedrawsPixels) {
 }
 
 // With the heatmap on (the window's path: no static field cache), a show's step changes the
-// heatmap under the whole pitch, so it is redrawn whole; a change over an unchanged heatmap (the
-// stamina bars) redraws only its rectangles, over the heatmap's copy, not the grass.
+// heatmap under the pitch, so the pitch is redrawn where its texels changed, not the rest of the frame; a
+// change over an unchanged heatmap (the stamina bars) redraws only its rectangles, over the
+// heatmap's copy, not the grass. Either way the pixels are the whole redraw's.
 TEST_F(PartialRedraw, WithTheHeatmapOnTheFramesAreTheWholeRedrawsPixels) {
   view::ViewState a;
   a.overlays.set(view::Overlay::Heatmap, true);
@@ -261,9 +304,42 @@ TEST_F(PartialRedraw, WithTheHeatmapOnTheFramesAreTheWholeRedrawsPixels) {
     partial->frame(b, source, status);
     long drawn = 0;
     for (const PixelRect& r : partial->last_drawn_rects()) drawn += r.area();
-    if (step <= 2) EXPECT_EQ(drawn, frame_area) << "step " << step;
+    const PixelRect pitch = pitch_pixels(partial->renderer().field().background());
+    if (step <= 2) {
+      EXPECT_GT(drawn, 0) << "step " << step;
+      EXPECT_LE(pitch.area(), frame_area);
+      EXPECT_LT(drawn, frame_area) << "step " << step << ": the margin, panels and timeline need no redraw";
+    }
     else EXPECT_LT(drawn, frame_area / 4) << "step " << step;
     ASSERT_TRUE(whole->read_pixels().rgba == partial->read_pixels().rgba) << "step " << step << " differs";
+  }
+}
+
+// Playing, a show changes the heatmap's values only near the players that moved: only those
+// texels' pixels are redrawn (their linear filter's neighbours included), with the camera
+// either way round, and the pixels are still the whole redraw's.
+TEST_F(PartialRedraw, PlayingTheHeatmapRedrawsItsChangedTexelsOnly) {
+  for (const bool swapped : {false, true}) {
+    view::ViewState a;
+    a.overlays.set(view::Overlay::Heatmap, true);
+    a.playing = true;
+    a.camera.swapped = swapped;
+    a.current = 40;
+    view::ViewState b = a;
+    whole->render(a, source, status, 2);
+    partial->render(b, source, status, 2);
+    long fewest = std::numeric_limits<long>::max();
+    for (std::size_t show = 41; show <= 52; ++show) {
+      a.current = b.current = show;
+      whole->frame(a, source, status);
+      partial->frame(b, source, status);
+      long drawn = 0;
+      for (const PixelRect& r : partial->last_drawn_rects()) drawn += r.area();
+      fewest = std::min(fewest, drawn);
+      ASSERT_TRUE(whole->read_pixels().rgba == partial->read_pixels().rgba) << "show " << show << " swapped " << swapped;
+    }
+    const PixelRect pitch = pitch_pixels(partial->renderer().field().background());
+    EXPECT_LT(fewest, pitch.area() * 3 / 4) << "swapped " << swapped << ": some show should redraw well under the pitch";
   }
 }
 
