@@ -73,6 +73,7 @@ add_library(fieldlens_render STATIC
   render/heatmap_layer.cpp
   render/pitch_control_inputs.cpp
   render/pitch_control_renderer.cpp
+  render/bilinear_stretch.cpp
   render/pitch_control_layer.cpp
   render/field_renderer_pitch_control.cpp
   render/arcs_layer.cpp

@@ -3,9 +3,9 @@
 // field-resolution grid: row j is y = origin.y + (j + 0.5) * cell.y (y down, rcssserver). Every
 // player's reach time (turn, accelerate, run), the best per side, then the signed margin
 // t_right - t_left (dominance, cycles) or P(attacking controls) = logistic((t_def - t_att) / scale),
-// into an R32F target, and its colour over the grass (render::control_colour) into an RGBA8 one
-// whose alpha is 0.5 + (value - level) * line gain, clamped: pitch_control_composite.frag draws the
-// boundary from it at the screen's resolution.
+// into an R32F target, and its colour over the grass (render::control_colour) into an RGBA8 one,
+// opaque, which the host stretches over the pitch with linear filtering (one copy, no per-pixel
+// pass at the screen's size); the boundary is a polyline marched on the values (pitch_control_layer).
 // llvmpipe runs both sides of every branch, so the code is straight-line: selects, no early outs.
 uniform vec2 u_origin;   // field point of texel (0, 0)'s corner
 uniform vec2 u_cell;     // metres per texel
@@ -21,7 +21,6 @@ uniform float u_scale;        // the logistic's scale, cycles
 uniform float u_never;        // a side with nobody on the pitch arrives then
 uniform float u_level;        // the boundary: 0 (margin) or 0.5 (P)
 uniform float u_gain;         // colour: mix(near, far, clamp(|v - level| * gain, 0, 1))
-uniform float u_line_gain;
 uniform vec3 u_near_above, u_far_above;  // v > level
 uniform vec3 u_near_below, u_far_below;
 layout(location = 0) out float o_value;
@@ -62,5 +61,5 @@ void main() {
   float x = v - u_level;
   float t = clamp(abs(x) * u_gain, 0.0, 1.0);
   vec3 colour = x > 0.0 ? mix(u_near_above, u_far_above, t) : mix(u_near_below, u_far_below, t);
-  o_colour = vec4(colour, clamp(0.5 + x * u_line_gain, 0.0, 1.0));
+  o_colour = vec4(colour, 1.0);
 }

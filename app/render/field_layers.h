@@ -23,6 +23,7 @@ class HeatmapRenderer;
 class HeatmapContours;
 struct HeatmapInputs;
 struct PitchControlInputs;
+struct ContourPath;
 
 struct LayerContext {
   const model::WorldState& world;
@@ -41,6 +42,7 @@ struct LayerContext {
   const model::WorldState* recorded = nullptr;  // the show before what-if edits (ghosts)
   const HeatmapContours* contours = nullptr;     // with the heatmap: its contour lines
   const PitchControlInputs* pitch_control = nullptr;  // dominance / pitch_control on: what it shows
+  const std::vector<ContourPath>* pitch_control_boundary = nullptr;  // its boundary line, field metres
 };
 
 class FieldLayer {

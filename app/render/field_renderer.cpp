@@ -76,8 +76,9 @@ void FieldRenderer::draw_layers(const FieldScene& scene, const view::FieldTransf
   const HeatmapInputs* inputs = heatmap_inputs_ ? &*heatmap_inputs_ : nullptr;
   const HeatmapContours* contours = heatmap_inputs_ ? contours_.get() : nullptr;
   const PitchControlInputs* control = pitch_control_inputs_ ? &*pitch_control_inputs_ : nullptr;
+  const std::vector<ContourPath>* boundary = control ? &pitch_control_->boundary() : nullptr;
   const LayerContext context{scene.world, scene.field, scene.types, transform, view, draw, draw,
-                             scene.live_status, heatmap, inputs, &scene.recorded, contours, control};
+                             scene.live_status, heatmap, inputs, &scene.recorded, contours, control, boundary};
   const bool overlays_cached = pitch_cached_ && !view.playing;
   const auto cached = [&](std::string_view name) {
     return pitch_cached_ && (name == "pitch-lines" || name == "heatmap" || name == "zones" || name == "arcs" ||
@@ -101,7 +102,7 @@ void FieldRenderer::draw_layers(const FieldScene& scene, const view::FieldTransf
   ImDrawList& under_players = pitch_cached_ ? *pitch_lines_ : draw;
   const LayerContext pitch_context{scene.world, scene.field, scene.types, transform, view, under_players,
                                    overlays_cached ? under_players : draw, scene.live_status, heatmap, inputs,
-                                   &scene.recorded, contours, control};
+                                   &scene.recorded, contours, control, boundary};
   for (const auto& layer : layers_) {
     if (!cached(layer->name())) {
       layer->draw(context);

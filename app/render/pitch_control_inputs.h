@@ -47,7 +47,7 @@ PitchControlReadout pitch_control_readout(const PitchControlInputs& inputs, cons
 // The value the texel at the field point `point` holds (the CPU reference of the shader).
 double pitch_control_value(const PitchControlInputs& inputs, const model::Vec2& point);
 
-// The overlays' colour maps over the grass, as shaders/pitch_control_composite.frag computes them
+// The overlays' colour maps over the grass, as shaders/pitch_control.frag computes them
 // (rgb in [0, 1]): value v is coloured mix(near, far, clamp(|v - level| * gain, 0, 1)), with the
 // pair of the side of the level v is on.
 struct Rgb {

@@ -1,10 +1,13 @@
-// The dominance / pitch-control legend bar, where the heatmap's stands. The field itself is not
-// in the ImGui lists: the host copies PitchControlRenderer's composite in place of the grass.
+// The dominance / pitch-control boundary line and legend bar, where the heatmap's stands. The
+// field itself is not in the ImGui lists: the host stretches PitchControlRenderer's colours in
+// place of the grass.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "app/render/field_layers.h"
+#include "app/render/heatmap_contour_paths.h"
+#include "app/render/heatmap_contours.h"
 #include "app/render/pitch_control_inputs.h"
 
 namespace fieldlens::render {
@@ -20,7 +23,28 @@ class PitchControlLayer final : public FieldLayer {
   std::string_view name() const override { return "pitch-control"; }
   void draw(const LayerContext& c) const override {
     if (!c.pitch_control) return;
-    const PitchControlInputs& in = *c.pitch_control;
+    if (c.pitch_control_boundary) draw_boundary(c, *c.pitch_control_boundary);
+    draw_legend(c, *c.pitch_control);
+  }
+
+ private:
+  // Each boundary path thinned on screen (sub-pixel) and drawn as one dark polyline.
+  static void draw_boundary(const LayerContext& c, const std::vector<ContourPath>& paths) {
+    std::vector<ImVec2> points;
+    for (const ContourPath& path : paths) {
+      ContourPath on_screen{{}, path.closed};
+      on_screen.points.reserve(path.points.size());
+      for (const model::Vec2& p : path.points) on_screen.points.push_back(c.transform.to_screen(p));
+      const ContourPath thin = simplify_contour_path(on_screen, kContourThinningPlayingPx);
+      points.clear();
+      for (const model::Vec2& p : thin.points) points.push_back(to_im(p));
+      c.draw.AddPolyline(points.data(), static_cast<int>(points.size()), IM_COL32(20, 20, 20, 255),
+                         thin.closed ? ImDrawFlags_Closed : ImDrawFlags_None, 1.5f);
+    }
+    end_shape(c.draw);
+  }
+
+  static void draw_legend(const LayerContext& c, const PitchControlInputs& in) {
     const bool control = in.field == ControlField::PitchControl;
     const auto& vp = c.transform.viewport();
     const float x1 = static_cast<float>(vp.origin.x() + vp.size.x()) - 46.0f;

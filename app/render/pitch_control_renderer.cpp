@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/render/gl_state_guard.h"
+#include "model/contour_lines.h"
 
 namespace fieldlens::render {
 namespace {
@@ -39,15 +40,9 @@ PitchControlRenderer::PitchControlRenderer() {
   GlStateGuard guard;
   program_ = make_program("fullscreen.vert", "pitch_control.frag", "", "shaders/pitch_control.frag");
   for (const char* name : {"u_origin", "u_cell", "u_motion", "u_body", "u_run", "u_inverse", "u_pitch_control",
-                           "u_attacking", "u_scale", "u_never", "u_level", "u_gain", "u_line_gain", "u_near_above",
+                           "u_attacking", "u_scale", "u_never", "u_level", "u_gain", "u_near_above",
                            "u_far_above", "u_near_below", "u_far_below"})
     uniforms_.push_back(glGetUniformLocation(program_, name));
-  composite_program_ = make_program("pitch_quad.vert", "pitch_control_composite.frag", "",
-                                    "shaders/pitch_quad.vert + pitch_control_composite.frag");
-  composite_uv_min_ = glGetUniformLocation(composite_program_, "u_uv_min");
-  composite_uv_max_ = glGetUniformLocation(composite_program_, "u_uv_max");
-  glUseProgram(composite_program_);
-  glUniform1i(glGetUniformLocation(composite_program_, "u_colours"), 0);
   glGenVertexArrays(1, &vao_);
 }
 
@@ -59,7 +54,6 @@ PitchControlRenderer::~PitchControlRenderer() {
   glDeleteProgram(program_);
   glDeleteFramebuffers(1, &composite_fbo_);
   glDeleteTextures(1, &composite_texture_);
-  glDeleteProgram(composite_program_);
 }
 
 void PitchControlRenderer::resize(int width, int height) {
@@ -115,9 +109,6 @@ void PitchControlRenderer::set_uniforms(const PitchControlInputs& in, int w, int
   const ControlColours colours = control_colours(in.field, in.opacity);
   glUniform1f(u(Uniform::Level), f(colours.level));
   glUniform1f(u(Uniform::Gain), f(colours.gain));
-  // The boundary's alpha ramp, steep enough for many 8-bit steps a pixel where the field is flat:
-  // P within 0.5 +- 0.125, the margin within +-0.5 cycles.
-  glUniform1f(u(Uniform::LineGain), in.field == ControlField::PitchControl ? 4.0f : 1.0f);
   set_colour(u(Uniform::NearAbove), colours.near_above);
   set_colour(u(Uniform::FarAbove), colours.far_above);
   set_colour(u(Uniform::NearBelow), colours.near_below);
@@ -146,7 +137,29 @@ bool PitchControlRenderer::update(const PitchControlInputs& in) {
   last_ = in;
   have_last_ = true;
   ++render_count_;
+  read_back(control_colours(in.field, in.opacity).level, in.pitch_length, in.pitch_width);
   return true;
+}
+
+// Waits for this pass only; the CPU reference would cost 22 reach times a grid point in double.
+void PitchControlRenderer::read_back(double level, double pitch_length, double pitch_width) {
+  const std::vector<float> values = read_values();
+  Eigen::ArrayXXf grid(height_, width_);
+  for (int j = 0; j < height_; ++j)
+    for (int i = 0; i < width_; ++i) grid(j, i) = values[static_cast<std::size_t>(j) * width_ + i];
+  const model::GridSpec spec{width_, height_, -pitch_length / 2, pitch_length / 2, -pitch_width / 2, pitch_width / 2};
+  boundary_ = join_contour_segments(model::contour_segments(grid, spec, level));
+  colours_.width = width_;
+  colours_.height = height_;
+  colours_.pixels.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
+  GLint previous = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, colours_.pixels.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));
 }
 
 void PitchControlRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch, bool swapped) {
@@ -174,11 +187,7 @@ void PitchControlRenderer::compose(const FieldBackground& bg, const ScreenRect& 
     composite_width_ = w;
     composite_height_ = h;
   }
-  glDisable(GL_BLEND);
-  glDisable(GL_SCISSOR_TEST);
-  glBindFramebuffer(GL_FRAMEBUFFER, composite_fbo_);
-  glViewport(0, 0, w, h);
-  // The texture coordinates of the viewport's corners (bottom-left, top-right) in the whole
+  // The texture coordinates of the composite's edges (bottom-left, top-right) in the whole
   // pitch, which the camera may have turned round.
   const float pw = std::max(1.0f, pitch.x1 - pitch.x0), ph = std::max(1.0f, pitch.y1 - pitch.y0);
   float u0 = (static_cast<float>(x0) - pitch.x0) / pw, u1 = (static_cast<float>(x0 + w) - pitch.x0) / pw;
@@ -189,13 +198,10 @@ void PitchControlRenderer::compose(const FieldBackground& bg, const ScreenRect& 
     v0 = 1 - v0;
     v1 = 1 - v1;
   }
-  glUseProgram(composite_program_);
-  glBindVertexArray(vao_);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, colour_texture_);
-  glUniform2f(composite_uv_min_, u0, v0);
-  glUniform2f(composite_uv_max_, u1, v1);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  stretch_bilinear(colours_, u0, v0, u1, v1, w, h, stretched_);
+  glBindTexture(GL_TEXTURE_2D, composite_texture_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, stretched_.pixels.data());
   composed_for_ = key;
   composed_render_ = render_count_;
   ++compose_count_;

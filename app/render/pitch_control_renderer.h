@@ -1,15 +1,18 @@
 #pragma once
 // The dominance margin or pitch control over the pitch, computed in a fragment shader
 // (shaders/pitch_control.frag) into an R32F field-resolution texture and, in the same pass, its
-// colour over the grass into an RGBA8 one; then laid over the pitch at the screen's resolution
-// with the boundary line (pitch_control_composite.frag). The host copies that composite in place of the
-// grass, as it does the heatmap's (FieldBackground::heatmap_framebuffer). Each pass runs only
-// when its inputs change; nothing is read back during a frame. Needs a current GL 3.3 core
-// context for its whole life.
+// colour over the grass into an RGBA8 one. Both are read back (small: 131 x 85 while playing):
+// the boundary line is marched on the values and drawn as polylines, and the colours are
+// stretched to the pitch's screen size on the CPU (bilinear_stretch.h: llvmpipe's per-pixel
+// texture read cost about three times as much) into the composite that the host copies in place
+// of the grass, as it does the heatmap's (FieldBackground::heatmap_framebuffer). Each step runs
+// only when its inputs change. Needs a current GL 3.3 core context for its whole life.
 #include <array>
 #include <vector>
 
+#include "app/render/bilinear_stretch.h"
 #include "app/render/field_layers.h"
+#include "app/render/heatmap_contour_paths.h"
 #include "app/render/gl.h"
 #include "app/render/pitch_control_inputs.h"
 
@@ -32,6 +35,8 @@ class PitchControlRenderer {
   int composite_width() const { return composite_width_; }
   int composite_height() const { return composite_height_; }
   int compose_count() const { return compose_count_; }
+  // The boundary (P = 0.5 / margin 0) as joined polylines in field metres, from the last update.
+  const std::vector<ContourPath>& boundary() const { return boundary_; }
   int width() const { return width_; }
   int height() const { return height_; }
   int render_count() const { return render_count_; }
@@ -41,25 +46,27 @@ class PitchControlRenderer {
  private:
   void resize(int width, int height);
   void set_uniforms(const PitchControlInputs& in, int w, int h) const;
+  void read_back(double level, double pitch_length, double pitch_width);
 
   enum class Uniform {
-    Origin, Cell, Motion, Body, Run, Inverse, PitchControl, Attacking, Scale, Never, Level, Gain, LineGain,
+    Origin, Cell, Motion, Body, Run, Inverse, PitchControl, Attacking, Scale, Never, Level, Gain,
     NearAbove, FarAbove, NearBelow, FarBelow
   };
   GLuint program_ = 0;
   std::vector<GLint> uniforms_;
   GLuint vao_ = 0;
   GLuint value_texture_ = 0;   // attachment 0: the value per texel
-  GLuint colour_texture_ = 0;  // attachment 1: its colour, alpha the boundary's ramp
+  GLuint colour_texture_ = 0;  // attachment 1: its colour over the grass, opaque
   GLuint fbo_ = 0;
-  GLuint composite_program_ = 0;
-  GLint composite_uv_min_ = -1, composite_uv_max_ = -1;
   GLuint composite_texture_ = 0;
   GLuint composite_fbo_ = 0;
   int composite_width_ = 0, composite_height_ = 0;
   int compose_count_ = 0;
   int composed_render_ = -1;
   std::array<float, 9> composed_for_{};
+  Rgba8Image colours_;    // colour_texture_ read back
+  Rgba8Image stretched_;  // the composite's pixels
+  std::vector<ContourPath> boundary_;
   int width_ = 0, height_ = 0;
   int render_count_ = 0;
   bool have_last_ = false;

@@ -168,6 +168,26 @@ TEST(PitchControlFrame, FollowsAWhatIfDragInTheSameFrame) {
   view.what_if.end_drag();
 }
 
+// GL_LINEAR's arithmetic: texel centres at (k + 0.5) / size, clamped to the edge texels beyond.
+TEST(BilinearStretch, InterpolatesBetweenTexelCentresAsGlLinearDoesAndMirrors) {
+  Rgba8Image source{2, 2, {0, 0, 0, 255, 255, 255, 255, 255, 0, 0, 0, 255, 255, 255, 255, 255}};
+  Rgba8Image out;
+  stretch_bilinear(source, 0, 0, 1, 1, 4, 3, out);
+  ASSERT_EQ(out.pixels.size(), 4u * 3u * 4u);
+  const int expected[4] = {0, 64, 191, 255};  // u = 0.125 .. 0.875: -0.25 (clamped), 0.25, 0.75, 1.25
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(out.pixels[(j * 4 + i) * 4], expected[i], 1) << i << "," << j;
+      EXPECT_EQ(out.pixels[(j * 4 + i) * 4 + 3], 255);
+    }
+  stretch_bilinear(source, 1, 0, 0, 1, 4, 1, out);  // u from 1 to 0: the other way round
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(out.pixels[i * 4], expected[3 - i], 1) << i;
+  Rgba8Image column{1, 2, {10, 0, 0, 255, 210, 0, 0, 255}};
+  stretch_bilinear(column, 0, 0, 1, 1, 1, 2, out);  // v = 0.25, 0.75: the two texel centres exactly
+  EXPECT_EQ(out.pixels[0], 10);
+  EXPECT_EQ(out.pixels[4], 210);
+}
+
 TEST(PitchControlInputs, AreEveryPlayerOnThePitchAndTheSideInPossession) {
   const SampleShow show = sample_show(1135);
   const PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, ControlField::Dominance);
