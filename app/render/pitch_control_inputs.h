@@ -15,10 +15,11 @@ namespace fieldlens::render {
 enum class ControlField { Dominance, PitchControl };
 
 // Metres per texel. 22 reach times a texel cost llvmpipe ~16x the heatmap's work, so coarser than
-// its grid: 0.2 m paused (525 x 340), 0.8 m while playing or dragging (131 x 85, ~8 screen pixels
-// a texel at 1280x800; the colours and the boundary are interpolated between texel centres).
+// its grid: 0.2 m paused (525 x 340), 1 m while playing or dragging (105 x 68, ~10 screen pixels
+// a texel at 1280x800; the colours and the boundary are interpolated between texel centres). The
+// reach pass is then ~2 ms of llvmpipe's CPU a show instead of ~3 at 0.8 m: within the 4 ms budget.
 inline constexpr double kPitchControlCell = 0.2;
-inline constexpr double kPitchControlCellPlaying = 0.8;
+inline constexpr double kPitchControlCellPlaying = 1.0;
 
 struct PitchControlInputs {
   ControlField field = ControlField::PitchControl;

@@ -1,7 +1,7 @@
 #pragma once
 // The dominance margin or pitch control over the pitch, computed in a fragment shader
 // (shaders/pitch_control.frag) into an R32F field-resolution texture and, in the same pass, its
-// colour over the grass into an RGBA8 one. Both are read back (small: 131 x 85 while playing):
+// colour over the grass into an RGBA8 one. Both are read back (small: 105 x 68 while playing):
 // the boundary line is marched on the values and drawn as polylines, and the colours are
 // stretched to the pitch's screen size on the CPU (bilinear_stretch.h: llvmpipe's per-pixel
 // texture read cost about three times as much) into the composite that the host copies in place

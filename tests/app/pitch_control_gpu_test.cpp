@@ -82,9 +82,9 @@ TEST_F(PitchControlGpu, BothFieldsMatchTheCpuReferenceOnTheSampleGame) {
     // The playing grid, every texel.
     in.cell = kPitchControlCellPlaying;
     ASSERT_TRUE(gpu.update(in));
-    ASSERT_EQ(gpu.width(), 131);
+    ASSERT_EQ(gpu.width(), 105);
     const Comparison coarse = compare_with_cpu(in, gpu.read_values(), gpu.width(), gpu.height(), 1);
-    EXPECT_EQ(coarse.compared, 131 * 85);
+    EXPECT_EQ(coarse.compared, 105 * 68);
     EXPECT_LE(coarse.max_diff, 1e-4);
   }
 }
