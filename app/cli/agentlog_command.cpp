@@ -254,27 +254,121 @@ int run_grep(const AgentlogOptions& o, const std::vector<AgentFiles>& files,
   return faults ? kExitFailure : kExitOk;
 }
 
-}  // namespace
-
-int run_agentlog(const AgentlogOptions& o, std::ostream& out, std::ostream& err) {
+// The options checked: the level mask and the player, or a usage error's exit code.
+struct Request {
+  agentlog::LevelMask levels = 0;
+  std::optional<model::Side> side;
+};
+std::optional<int> check_request(const AgentlogOptions& o, Request& request, std::ostream& err) {
   const auto levels = agentlog::parse_levels(o.levels);
   if (!levels) {
     print(err, "fieldlens agentlog: --levels %s: not a level list (SYSTEM,PASS,... all, none) or mask\n",
           terminal_safe(o.levels).c_str());
     return kExitBadUsage;
   }
-  std::optional<model::Side> side;
+  request.levels = *levels;
   if (!o.side.empty()) {
-    side = parse_side(o.side);
-    if (!side || o.unum < 1 || o.unum > agentlog::kCoachNumber) {
+    request.side = parse_side(o.side);
+    if (!request.side || o.unum < 1 || o.unum > agentlog::kCoachNumber) {
       print(err, "fieldlens agentlog: --player wants SIDE (l or r) and UNUM (1..11, 12 the coach)\n");
       return kExitBadUsage;
     }
   }
-  if (o.grep.empty() && (!side || o.cycle < 0)) {
+  if (o.grep.empty() && (!request.side || o.cycle < 0)) {
     print(err, "fieldlens agentlog: give --player SIDE UNUM and --cycle C, or --grep TEXT\n");
     return kExitBadUsage;
   }
+  return std::nullopt;
+}
+
+const AgentFiles* find_player(const std::vector<AgentFiles>& files, const std::map<std::string, model::Side>& sides,
+                              model::Side side, int unum, std::ostream& err) {
+  const AgentFiles* player = nullptr;
+  for (const AgentFiles& f : files) {
+    const auto it = sides.find(f.team);
+    if (it != sides.end() && it->second == side && f.unum == unum) player = &f;
+  }
+  if (player == nullptr) {
+    print(err, "fieldlens agentlog: no files of player %s %d (teams by side:", side_name(side).c_str(), unum);
+    for (const auto& [team, s] : sides) print(err, " %s=%s", terminal_safe(team).c_str(), side_name(s).c_str());
+    print(err, "%s)\n", sides.empty() ? " unknown: give --log GAME.rcg or the .dcl files" : "");
+  }
+  return player;
+}
+
+// One player's cycle: the log's messages and shapes, the .dcl belief, the truth beside it.
+struct CycleReport {
+  agentlog::CycleData data;
+  std::optional<agentlog::DebugView> belief;
+  std::optional<Truth> truth;
+  bool faults = false;
+};
+CycleReport read_cycle(const AgentlogOptions& o, const AgentFiles& player, model::Side side, agentlog::LevelMask levels,
+                       const std::optional<monitor::LoadResult>& game, std::ostream& err) {
+  CycleReport r;
+  if (!player.log_path.empty()) {
+    const agentlog::DebugLog log = agentlog::DebugLog::open(player.log_path);
+    r.faults |= report_issues(log.issues(), err);
+    r.data = log.decode_cycle(o.cycle, levels);
+    r.faults |= report_issues(r.data.issues, err);
+    for (agentlog::Shape& s : r.data.shapes) agentlog::to_server_frame(s, side);
+  }
+  if (!player.dcl_path.empty()) {
+    const agentlog::DclFile dcl = agentlog::DclFile::open(player.dcl_path);
+    r.faults |= report_issues(dcl.issues(), err);
+    const auto records = dcl.cycle_records(o.cycle);
+    if (!records.empty()) {
+      r.belief = dcl.decode(records.front());
+      if (r.belief->skipped_tokens != 0)
+        print(err, "fieldlens agentlog: %s:%llu: %u tokens skipped (first: %s)\n",
+              terminal_safe(player.dcl_path).c_str(), static_cast<unsigned long long>(records.front().line),
+              r.belief->skipped_tokens, terminal_safe(r.belief->first_problem).c_str());
+      agentlog::to_server_frame(*r.belief, agentlog::side_of(*r.belief).value_or(side));
+    }
+  }
+  if (game && r.belief && !game->timeline->empty()) {
+    const monitor::Timeline& timeline = *game->timeline;
+    auto index = timeline.index_of(o.cycle, r.belief->time.stopped);
+    if (!index) index = timeline.index_of(o.cycle, 0);
+    if (index) r.truth = truth_and_error(*r.belief, timeline.world(*index), side, o.unum);
+  }
+  return r;
+}
+
+void print_cycle(const AgentlogOptions& o, const AgentFiles& player, model::Side side, const CycleReport& r,
+                 bool with_game, std::ostream& out) {
+  if (o.json) {
+    Json j;
+    j["player"] = {{"side", side_name(side)}, {"unum", o.unum}};
+    j["cycle"] = o.cycle;
+    Json messages = Json::array(), shapes = Json::array();
+    for (const agentlog::Message& m : r.data.messages)
+      messages.push_back({{"stopped", m.stopped}, {"level", m.level}, {"text", m.text}});
+    for (const agentlog::Shape& s : r.data.shapes) shapes.push_back(shape_json(s));
+    j["messages"] = std::move(messages);
+    j["shapes"] = std::move(shapes);
+    j["belief"] = r.belief ? belief_json(*r.belief) : Json(nullptr);
+    if (with_game) {
+      j["truth"] = r.truth ? r.truth->truth : Json(nullptr);
+      j["error"] = r.truth ? r.truth->error : Json(nullptr);
+    }
+    out << text::json_dump(j, 2) << "\n";
+  } else {
+    print(out, "player %s %d (%s), cycle %d\n", side_name(side).c_str(), o.unum, terminal_safe(player.team).c_str(),
+          o.cycle);
+    print_messages_text(out, o.cycle, r.data);
+    if (r.belief) print_belief_text(out, *r.belief);
+    else print(out, "belief: none (no .dcl record of this cycle)\n");
+    if (r.truth) print_error_text(out, r.truth->error);
+  }
+  out.flush();
+}
+
+}  // namespace
+
+int run_agentlog(const AgentlogOptions& o, std::ostream& out, std::ostream& err) {
+  Request request;
+  if (const auto usage = check_request(o, request, err)) return *usage;
   std::vector<std::string> ignored;
   const std::vector<AgentFiles> files = agentlog::find_agent_files(o.paths, ignored);
   if (files.empty()) {
@@ -291,76 +385,12 @@ int run_agentlog(const AgentlogOptions& o, std::ostream& out, std::ostream& err)
     }
   }
   const auto sides = team_sides(files, game ? game->timeline.get() : nullptr);
-  if (!o.grep.empty()) return run_grep(o, files, sides, *levels, side, out, err);
-
-  const AgentFiles* player = nullptr;
-  for (const AgentFiles& f : files) {
-    const auto it = sides.find(f.team);
-    if (it != sides.end() && it->second == *side && f.unum == o.unum) player = &f;
-  }
-  if (player == nullptr) {
-    print(err, "fieldlens agentlog: no files of player %s %d (teams by side:", side_name(*side).c_str(), o.unum);
-    for (const auto& [team, s] : sides) print(err, " %s=%s", terminal_safe(team).c_str(), side_name(s).c_str());
-    print(err, "%s)\n", sides.empty() ? " unknown: give --log GAME.rcg or the .dcl files" : "");
-    return kExitFailure;
-  }
-  bool faults = false;
-  agentlog::CycleData data;
-  if (!player->log_path.empty()) {
-    const agentlog::DebugLog log = agentlog::DebugLog::open(player->log_path);
-    faults |= report_issues(log.issues(), err);
-    data = log.decode_cycle(o.cycle, *levels);
-    faults |= report_issues(data.issues, err);
-    for (agentlog::Shape& s : data.shapes) agentlog::to_server_frame(s, *side);
-  }
-  std::optional<agentlog::DebugView> belief;
-  if (!player->dcl_path.empty()) {
-    const agentlog::DclFile dcl = agentlog::DclFile::open(player->dcl_path);
-    faults |= report_issues(dcl.issues(), err);
-    const auto records = dcl.cycle_records(o.cycle);
-    if (!records.empty()) {
-      belief = dcl.decode(records.front());
-      if (belief->skipped_tokens != 0)
-        print(err, "fieldlens agentlog: %s:%llu: %u tokens skipped (first: %s)\n",
-              terminal_safe(player->dcl_path).c_str(), static_cast<unsigned long long>(records.front().line),
-              belief->skipped_tokens, terminal_safe(belief->first_problem).c_str());
-      agentlog::to_server_frame(*belief, agentlog::side_of(*belief).value_or(*side));
-    }
-  }
-  std::optional<Truth> truth;
-  if (game && belief && !game->timeline->empty()) {
-    const monitor::Timeline& timeline = *game->timeline;
-    auto index = timeline.index_of(o.cycle, belief->time.stopped);
-    if (!index) index = timeline.index_of(o.cycle, 0);
-    if (index) truth = truth_and_error(*belief, timeline.world(*index), *side, o.unum);
-  }
-
-  if (o.json) {
-    Json j;
-    j["player"] = {{"side", side_name(*side)}, {"unum", o.unum}};
-    j["cycle"] = o.cycle;
-    Json messages = Json::array(), shapes = Json::array();
-    for (const agentlog::Message& m : data.messages)
-      messages.push_back({{"stopped", m.stopped}, {"level", m.level}, {"text", m.text}});
-    for (const agentlog::Shape& s : data.shapes) shapes.push_back(shape_json(s));
-    j["messages"] = std::move(messages);
-    j["shapes"] = std::move(shapes);
-    j["belief"] = belief ? belief_json(*belief) : Json(nullptr);
-    if (game) {
-      j["truth"] = truth ? truth->truth : Json(nullptr);
-      j["error"] = truth ? truth->error : Json(nullptr);
-    }
-    out << text::json_dump(j, 2) << "\n";
-  } else {
-    print(out, "player %s %d (%s), cycle %d\n", side_name(*side).c_str(), o.unum, terminal_safe(player->team).c_str(),
-          o.cycle);
-    print_messages_text(out, o.cycle, data);
-    if (belief) print_belief_text(out, *belief);
-    else print(out, "belief: none (no .dcl record of this cycle)\n");
-    if (truth) print_error_text(out, truth->error);
-  }
-  out.flush();
-  return faults ? kExitFailure : kExitOk;
+  if (!o.grep.empty()) return run_grep(o, files, sides, request.levels, request.side, out, err);
+  const AgentFiles* player = find_player(files, sides, *request.side, o.unum, err);
+  if (player == nullptr) return kExitFailure;
+  const CycleReport report = read_cycle(o, *player, *request.side, request.levels, game, err);
+  print_cycle(o, *player, *request.side, report, game.has_value(), out);
+  return report.faults ? kExitFailure : kExitOk;
 }
 
 void add_agentlog_command(CLI::App& root, CommandRunner& run) {

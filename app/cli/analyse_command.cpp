@@ -166,88 +166,90 @@ nlohmann::json analyse_json(const std::vector<GameRow>& games, const std::vector
   return j;
 }
 
-int run_analyse(const AnalyseOptions& o, std::ostream& out, std::ostream& err) {
-  if (!(o.d_unit > 0) || !std::isfinite(o.d_unit)) {
-    print(err, "fieldlens analyse: --d-unit: expected a positive number of metres\n");
-    return kExitBadUsage;
-  }
-  if (o.inputs.empty() == o.from_csv.empty()) {
-    print(err, "fieldlens analyse: give logs or folders, or --from-csv FILES (not both)\n");
-    return kExitBadUsage;
-  }
-  bool failed = false;
-  std::optional<model::XgModel> xg;
-  if (!o.xg_model.empty()) {
-    std::string text, why;
-    if (!read_whole(o.xg_model, text)) {
-      print(err, "fieldlens analyse: --xg-model %s: cannot read it\n", terminal_safe(o.xg_model).c_str());
-      return kExitFailure;
-    }
-    xg = model::parse_xg_model(text, &why);
-    if (!xg) {
-      print(err, "fieldlens analyse: --xg-model %s: %s\n", terminal_safe(o.xg_model).c_str(), terminal_safe(why).c_str());
-      return kExitFailure;
-    }
-  } else {
+namespace {
+
+// --xg-model's file, else the bundled model; an exit code when the file is not one.
+std::optional<int> load_xg(const AnalyseOptions& o, std::optional<model::XgModel>& xg, std::ostream& err) {
+  if (o.xg_model.empty()) {
     xg = bundled_xg_model();
+    return std::nullopt;
   }
-
-  std::vector<GameRow> games;
-  std::vector<ShotRow> rows;
-  if (!o.from_csv.empty()) {
-    for (const std::string& path : o.from_csv) {
-      std::string text, why;
-      if (!read_whole(path, text)) {
-        print(err, "fieldlens analyse: %s: cannot read it\n", terminal_safe(path).c_str());
-        failed = true;
-        continue;
-      }
-      const auto part = parse_csv(text, &why);
-      if (!part) {
-        print(err, "fieldlens analyse: %s: %s\n", terminal_safe(path).c_str(), terminal_safe(why).c_str());
-        failed = true;
-        continue;
-      }
-      rows.insert(rows.end(), part->begin(), part->end());
-    }
-    sort_rows(rows);
-    for (const ShotRow& r : rows) {
-      if (games.empty() || games.back().file != r.file) {
-        games.emplace_back();
-        games.back().file = r.file;
-      }
-      ++games.back().shots;
-      games.back().goals += r.goal ? 1 : 0;
-    }
-  } else {
-    std::vector<std::string> files = list_logs(o.inputs, err, failed);
-    if (!o.shard.empty()) {
-      unsigned k = 0, n = 1;
-      if (!parse_shard(o.shard, k, n)) {
-        print(err, "fieldlens analyse: --shard: expected K/N with 0 <= K < N, not '%s'\n", terminal_safe(o.shard).c_str());
-        return kExitBadUsage;
-      }
-      std::vector<std::string> mine;
-      for (std::size_t i = k; i < files.size(); i += n) mine.push_back(files[i]);
-      files = std::move(mine);
-    }
-    for (GameResult& g : analyse_logs(files, o, xg ? &*xg : nullptr, err)) {
-      failed |= !g.error.empty();
-      if (!g.analysed) continue;
-      games.push_back(g.game);
-      rows.insert(rows.end(), g.rows.begin(), g.rows.end());
-    }
-    sort_rows(rows);
+  std::string text, why;
+  if (!read_whole(o.xg_model, text)) {
+    print(err, "fieldlens analyse: --xg-model %s: cannot read it\n", terminal_safe(o.xg_model).c_str());
+    return kExitFailure;
   }
+  xg = model::parse_xg_model(text, &why);
+  if (!xg) {
+    print(err, "fieldlens analyse: --xg-model %s: %s\n", terminal_safe(o.xg_model).c_str(), terminal_safe(why).c_str());
+    return kExitFailure;
+  }
+  return std::nullopt;
+}
 
-  const model::Calibration summary = summarise(rows);
+// --from-csv: the shards' rows, one game per file named in them.
+void rows_from_csv(const AnalyseOptions& o, std::vector<GameRow>& games, std::vector<ShotRow>& rows,
+                   std::ostream& err, bool& failed) {
+  for (const std::string& path : o.from_csv) {
+    std::string text, why;
+    if (!read_whole(path, text)) {
+      print(err, "fieldlens analyse: %s: cannot read it\n", terminal_safe(path).c_str());
+      failed = true;
+      continue;
+    }
+    const auto part = parse_csv(text, &why);
+    if (!part) {
+      print(err, "fieldlens analyse: %s: %s\n", terminal_safe(path).c_str(), terminal_safe(why).c_str());
+      failed = true;
+      continue;
+    }
+    rows.insert(rows.end(), part->begin(), part->end());
+  }
+  sort_rows(rows);
+  for (const ShotRow& r : rows) {
+    if (games.empty() || games.back().file != r.file) {
+      games.emplace_back();
+      games.back().file = r.file;
+    }
+    ++games.back().shots;
+    games.back().goals += r.goal ? 1 : 0;
+  }
+}
+
+// The logs (this shard's), analysed on the pool; an exit code for a bad --shard.
+std::optional<int> rows_from_logs(const AnalyseOptions& o, const model::XgModel* xg, std::vector<GameRow>& games,
+                                  std::vector<ShotRow>& rows, std::ostream& err, bool& failed) {
+  std::vector<std::string> files = list_logs(o.inputs, err, failed);
+  if (!o.shard.empty()) {
+    unsigned k = 0, n = 1;
+    if (!parse_shard(o.shard, k, n)) {
+      print(err, "fieldlens analyse: --shard: expected K/N with 0 <= K < N, not '%s'\n", terminal_safe(o.shard).c_str());
+      return kExitBadUsage;
+    }
+    std::vector<std::string> mine;
+    for (std::size_t i = k; i < files.size(); i += n) mine.push_back(files[i]);
+    files = std::move(mine);
+  }
+  for (GameResult& g : analyse_logs(files, o, xg, err)) {
+    failed |= !g.error.empty();
+    if (!g.analysed) continue;
+    games.push_back(g.game);
+    rows.insert(rows.end(), g.rows.begin(), g.rows.end());
+  }
+  sort_rows(rows);
+  return std::nullopt;
+}
+
+// --csv and --save-model; false when one cannot be written.
+bool write_files(const AnalyseOptions& o, const std::vector<ShotRow>& rows, std::ostream& err) {
+  bool ok = true;
   if (!o.csv_path.empty()) {
     std::ofstream csv(o.csv_path, std::ios::binary);
     write_csv(csv, rows);
     csv.close();
     if (!csv) {
       print(err, "fieldlens analyse: --csv %s: cannot write it\n", terminal_safe(o.csv_path).c_str());
-      failed = true;
+      ok = false;
     }
   }
   if (!o.save_model.empty()) {
@@ -258,9 +260,35 @@ int run_analyse(const AnalyseOptions& o, std::ostream& out, std::ostream& err) {
     f.close();
     if (!f) {
       print(err, "fieldlens analyse: --save-model %s: cannot write it\n", terminal_safe(o.save_model).c_str());
-      failed = true;
+      ok = false;
     }
   }
+  return ok;
+}
+
+}  // namespace
+
+int run_analyse(const AnalyseOptions& o, std::ostream& out, std::ostream& err) {
+  if (!(o.d_unit > 0) || !std::isfinite(o.d_unit)) {
+    print(err, "fieldlens analyse: --d-unit: expected a positive number of metres\n");
+    return kExitBadUsage;
+  }
+  if (o.inputs.empty() == o.from_csv.empty()) {
+    print(err, "fieldlens analyse: give logs or folders, or --from-csv FILES (not both)\n");
+    return kExitBadUsage;
+  }
+  std::optional<model::XgModel> xg;
+  if (const auto code = load_xg(o, xg, err)) return *code;
+  bool failed = false;
+  std::vector<GameRow> games;
+  std::vector<ShotRow> rows;
+  if (!o.from_csv.empty()) {
+    rows_from_csv(o, games, rows, err, failed);
+  } else if (const auto code = rows_from_logs(o, xg ? &*xg : nullptr, games, rows, err, failed)) {
+    return *code;
+  }
+  const model::Calibration summary = summarise(rows);
+  failed |= !write_files(o, rows, err);
   if (o.json) {
     out << text::json_dump(analyse_json(games, rows, summary, o.d_unit), 2) << "\n";
   } else {
