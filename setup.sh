@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake ninja-build pkg-config
   libimgui-dev libglfw3-dev libeigen3-dev libstb-dev
   libgl-dev libegl-dev libgles-dev libopengl-dev
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0 libgl1
@@ -30,21 +30,26 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Ninja schedules the objects of every target at once (make waits target by target); a build
+# folder made earlier keeps the generator it was made with.
+generator() { [ -f "$1/CMakeCache.txt" ] || echo "-GNinja"; }
+cmake -S . -B build $(generator build) -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
 
 # The sanitizer builds of `test` (README, "Tests"): their own folders, only the suites that
 # cover untrusted input and threads, so the whole test command stays well under 15 minutes.
-asan_targets=(model_real_game_tests model_shots_tests
-  test_rcg_reader test_decoder_captures test_rcg_writer test_sexpr test_timeline test_decoder_fast
+# The default ASan list is what reads untrusted bytes (logs, datagrams, agents' files, text);
+# FIELDLENS_ASAN_ALL=1 adds the real-game model suites, the writer and the spill tests.
+asan_targets=(test_rcg_reader test_decoder_captures test_sexpr test_timeline test_decoder_fast
   test_rcg_parallel test_piece_crew test_gzip_whole test_binary_monitor test_packed_show_decoder
-  test_show_number_scan test_show_line_tokens test_timeline_bound test_monitor_live fuzz_sexpr_show fuzz_binary_monitor
+  test_show_number_scan test_show_line_tokens test_monitor_live fuzz_sexpr_show fuzz_binary_monitor
   text_tests test_agentlog fuzz_agent_log fuzz_debug_message)
+[ "${FIELDLENS_ASAN_ALL:-0}" = 1 ] && asan_targets+=(model_real_game_tests model_shots_tests test_rcg_writer test_timeline_bound)
 tsan_targets=(test_rcg_parallel test_piece_crew test_timeline test_timeline_bound)
 sanitized_tests() {  # folder, -fsanitize list, tests not to run (regex), targets...
   local dir=$1 sanitize=$2 skip=$3 start=$SECONDS
   shift 3
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DFIELDLENS_NATIVE=OFF -DFIELDLENS_SANITIZE="$sanitize" >/dev/null
+  cmake -S . -B "$dir" $(generator "$dir") -DCMAKE_BUILD_TYPE=Release -DFIELDLENS_NATIVE=OFF -DFIELDLENS_SANITIZE="$sanitize" >/dev/null
   cmake --build "$dir" -j"$jobs" --target "$@"
   # Only the executables built here: the others register as *_NOT_BUILT.
   ctest --test-dir "$dir" --output-on-failure -j"$jobs" -E "_NOT_BUILT\$|$skip"
