@@ -88,6 +88,7 @@ add_library(fieldlens_render STATIC
   render/partial_frame.cpp
   render/heatmap_inputs.cpp
   render/heatmap_renderer.cpp
+  render/render_target.cpp
   render/heatmap_contours.cpp
   render/heatmap_values.cpp
   render/heatmap_changes.cpp
@@ -126,6 +127,7 @@ add_library(fieldlens_ui STATIC
   ui/field_menu.cpp
   ui/model_params_panel.cpp
   ui/heatmap_tooltip.cpp
+  ui/pitch_hover.cpp
   ui/pitch_control_tooltip.cpp
   ui/side_panel.cpp
   ui/measure_overlay.cpp

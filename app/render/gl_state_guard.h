@@ -1,7 +1,7 @@
 #pragma once
 // Restores the framebuffer, viewport, program, vertex array, texture and blend / scissor state
-// when a pass is done, so an offscreen pass can run in the middle of building a frame.
-// (The same guard as heatmap_renderer.cpp's, for the passes written after it.)
+// when a pass is done, so an offscreen pass (heatmap, pitch control) can run in the middle of
+// building a frame.
 #include "app/render/gl.h"
 
 namespace fieldlens::render {

@@ -1,6 +1,8 @@
 #include "app/render/heatmap_renderer.h"
 
+#include "app/render/gl_state_guard.h"
 #include "app/render/heatmap_changes.h"
+#include "app/render/render_target.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,35 +11,6 @@
 
 namespace fieldlens::render {
 namespace {
-
-// Restores the framebuffer, viewport and program bindings when a pass is done, so the
-// heatmap can be refreshed in the middle of building a frame.
-class GlStateGuard {
- public:
-  GlStateGuard() {
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo_);
-    glGetIntegerv(GL_VIEWPORT, viewport_);
-    glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao_);
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &texture_);
-    blend_ = glIsEnabled(GL_BLEND);
-    scissor_ = glIsEnabled(GL_SCISSOR_TEST);
-  }
-  ~GlStateGuard() {
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(fbo_));
-    glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
-    glUseProgram(static_cast<GLuint>(program_));
-    glBindVertexArray(static_cast<GLuint>(vao_));
-    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(texture_));
-    if (blend_) glEnable(GL_BLEND); else glDisable(GL_BLEND);
-    if (scissor_) glEnable(GL_SCISSOR_TEST); else glDisable(GL_SCISSOR_TEST);
-  }
-
- private:
-  GLint fbo_ = 0, program_ = 0, vao_ = 0, texture_ = 0;
-  GLint viewport_[4] = {};
-  GLboolean blend_ = GL_FALSE, scissor_ = GL_FALSE;
-};
 
 // The colour shader with the colour map appended (GLSL has no #include).
 GLuint make_colour_program() {
@@ -55,18 +28,6 @@ GLuint make_composite_program() {
       link_program(shader_source("pitch_quad.vert"), shader_source("heatmap_composite.frag"), error);
   if (!program) throw std::runtime_error("shaders/pitch_quad.vert + heatmap_composite.frag: " + error);
   return program;
-}
-
-GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int w, int h) {
-  GLuint texture = 0;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), w, h, 0, format, type, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  return texture;
 }
 
 }  // namespace
@@ -190,14 +151,7 @@ void HeatmapRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch
     return;
   GlStateGuard guard;
   if (w != composite_width_ || h != composite_height_ || !composite_fbo_) {
-    glDeleteFramebuffers(1, &composite_fbo_);
-    glDeleteTextures(1, &composite_texture_);
-    composite_texture_ = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h);
-    glGenFramebuffers(1, &composite_fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, composite_fbo_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, composite_texture_, 0);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("heatmap: composite framebuffer incomplete");
+    remake_colour_target(composite_fbo_, composite_texture_, w, h, "heatmap: composite");
     composite_width_ = w;
     composite_height_ = h;
   }

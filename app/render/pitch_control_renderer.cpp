@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/render/gl_state_guard.h"
+#include "app/render/render_target.h"
 #include "model/contour_lines.h"
 
 namespace fieldlens::render {
@@ -18,18 +19,6 @@ GLuint make_program(std::string_view vertex, std::string_view fragment, std::str
   const GLuint program = link_program(shader_source(vertex), source, error);
   if (!program) throw std::runtime_error(std::string(what) + ": " + error);
   return program;
-}
-
-GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int w, int h) {
-  GLuint texture = 0;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), w, h, 0, format, type, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  return texture;
 }
 
 void set_colour(GLint location, const Rgb& c) { glUniform3f(location, c.r, c.g, c.b); }
@@ -176,14 +165,7 @@ void PitchControlRenderer::compose(const FieldBackground& bg, const ScreenRect& 
     return;
   GlStateGuard guard;
   if (w != composite_width_ || h != composite_height_ || !composite_fbo_) {
-    glDeleteFramebuffers(1, &composite_fbo_);
-    glDeleteTextures(1, &composite_texture_);
-    composite_texture_ = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h);
-    glGenFramebuffers(1, &composite_fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, composite_fbo_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, composite_texture_, 0);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("pitch control: composite framebuffer incomplete");
+    remake_colour_target(composite_fbo_, composite_texture_, w, h, "pitch control: composite");
     composite_width_ = w;
     composite_height_ = h;
   }

@@ -12,11 +12,9 @@ namespace fieldlens::ui {
 
 void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTransform& transform,
                      const view::Viewport& field_viewport, bool dragging) {
-  const ImGuiIO& io = ImGui::GetIO();
-  const model::Vec2 mouse{io.MousePos.x, io.MousePos.y};
-  if (dragging || io.WantCaptureMouse || !field_viewport.contains(mouse)) return;
-  const model::Vec2 p = transform.to_field(mouse);
-  if (std::abs(p.x()) > inputs.pitch_length / 2 || std::abs(p.y()) > inputs.pitch_width / 2) return;
+  const auto hovered = hovered_pitch_point(transform, field_viewport, dragging, inputs.pitch_length, inputs.pitch_width);
+  if (!hovered) return;
+  const model::Vec2 p = *hovered;
   const render::HeatmapReadout r = render::heatmap_readout(inputs, p);
   ImGui::BeginTooltip();
   ImGui::Text("(%.2f, %.2f)", p.x(), p.y());

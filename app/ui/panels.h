@@ -114,6 +114,10 @@ struct AnalysisPanelLayout {
   float apply_x = 0, apply_y = 0;  // the button's centre
 };
 const AnalysisPanelLayout& analysis_panel_layout();
+// The field point under the cursor, if it is over the pitch and no drag or widget has the mouse.
+std::optional<model::Vec2> hovered_pitch_point(const view::FieldTransform& transform,
+                                               const view::Viewport& field_viewport, bool dragging,
+                                               double pitch_length, double pitch_width);
 // Under the cursor over the field, with the heatmap on: the value there and its d, alpha,
 // xi, from the model at that exact point (not read back from the texture).
 void heatmap_tooltip(const render::HeatmapInputs& inputs, const view::FieldTransform& transform,
