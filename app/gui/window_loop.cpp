@@ -162,6 +162,10 @@ void WindowLoop::present_frame(const view::UiRequests& requests) {
   if (frames_ == 1) trace_.step("first frame rendered");
   present_.end_frame(plan, drawn, {fb_w, fb_h});
   if (plan.draw && (plan.new_size || was_exposed)) view_trace_.presented(fb_w, fb_h);
+  // ImGui lays a window out with the content size it measured the frame before: at a new size
+  // (after a 1x1 one, text wrapped a letter a line) the side panel's scrollbar is right only
+  // from the next frame, which an idle, paused window would otherwise never draw.
+  if (plan.draw && plan.new_size) settle_frames_ = std::max(settle_frames_, 2);
 }
 
 void WindowLoop::save_screenshot(const std::string& path, bool has_pixels, int width, int height, bool at_exit) {
