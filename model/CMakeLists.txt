@@ -27,6 +27,7 @@ add_library(fieldlens_model STATIC
   measure.cpp
   reach_time.cpp
   pitch_control.cpp
+  control_grid.cpp
   xg_field.cpp
 )
 target_include_directories(fieldlens_model PUBLIC ${PROJECT_SOURCE_DIR})
@@ -35,3 +36,6 @@ target_link_libraries(fieldlens_model PUBLIC Eigen3::Eigen
 # GCC 12 with -march=native warns falsely (-Wmaybe-uninitialized) inside Eigen's AVX-512
 # GEMM/GEMV kernels, which the logistic fits of calibration.cpp instantiate.
 set_source_files_properties(calibration.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# The grid's inner loop calls sqrt and divides per cell: without errno to set or traps to keep
+# in order, the compiler vectorises it (one cell a lane).
+set_source_files_properties(control_grid.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

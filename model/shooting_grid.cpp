@@ -57,23 +57,6 @@ ShootingGrid::ShootingGrid(const GridSpec& requested)
   }
 }
 
-float atan2_upper(float y, float x) {
-  // Octant reduction to t in [0, 1], then Cephes' atanf (reduction at tan(pi/8)).
-  const float ax = std::abs(x);
-  const float hi = std::max(y, ax);
-  const float lo = std::min(y, ax);
-  const float t = hi > 0 ? lo / hi : 0.0f;
-  const bool reduce = t > 0.414213562f;
-  const float u = reduce ? (t - 1.0f) / (t + 1.0f) : t;
-  const float z = u * u;
-  float r = (((8.05374449538e-2f * z - 1.38776856032e-1f) * z + 1.99777106478e-1f) * z -
-             3.33329491539e-1f) * z * u + u;
-  r += reduce ? 0.785398163f : 0.0f;
-  r = y > ax ? 1.57079633f - r : r;
-  r = x < 0 ? 3.14159265f - r : r;
-  return r;
-}
-
 namespace {
 
 // Rows whose centre lies strictly inside the open interval (lo, hi) of y.

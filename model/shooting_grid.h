@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/field_geometry.h"
+#include "model/float_math.h"
 #include "model/model_params.h"
 #include "model/side.h"
 #include "model/vec2.h"
@@ -84,9 +85,5 @@ void shooting_grid_reference(const GridSpec& spec, const FieldGeometry& field,
                              const ShooterContext& context, ReferenceGrid& out);
 Eigen::ArrayXXd defensive_grid_reference(const GridSpec& spec, const FieldGeometry& field,
                                          Side defending, double d_unit);
-
-// atan2(y, x) for y >= 0, in [0, pi], as a branch-free float polynomial (max error ~2e-7
-// rad) that the compiler vectorises; 0 at (0, 0).
-float atan2_upper(float y, float x);
 
 }  // namespace model

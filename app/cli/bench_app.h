@@ -5,7 +5,7 @@ namespace fieldlens::cli::bench_app {
 double frame();                   // full UI, no overlays, stepping one show a frame; median of 200
 double frame_static();            // the same, the same show every frame
 double frame_heatmap();           // heatmap overlay, stepping one show a frame (recomputed every frame)
-// Pitch control for the 22 players while playing (one show a frame, the 1 m grid), as the
+// Pitch control for the 22 players while playing (one show a frame, the 0.4 m grid), as the
 // window draws it (no static field cache); the same frame without it; and the paused 0.2 m grid
 // recomputed every frame (stepping).
 double frame_pitch_control();

@@ -29,7 +29,7 @@ const std::vector<BenchCase>& bench_cases() {
        bench_app::frame_playing_defaults},
       {"frame_heatmap", "the same frame with the GPU heatmap recomputed every frame", bench_app::frame_heatmap},
       {"frame_pitch_control",
-       "the window's frame playing with pitch control (22 players, 1 m grid) recomputed every frame",
+       "the window's frame playing with pitch control (22 players, 0.4 m grid) recomputed every frame",
        bench_app::frame_pitch_control},
       {"frame_playing_no_overlay", "the same playing frame without any overlay (the baseline)",
        bench_app::frame_playing_no_overlay},

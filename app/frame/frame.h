@@ -49,6 +49,7 @@ class Frame {
     field_.draw_background(framebuffer_width, framebuffer_height, scale);
   }
   void use_static_field_cache(bool on) { field_.use_static_field_cache(on); }
+  void use_cpu_control_field(bool on) { field_.use_cpu_control_field(on); }
   const render::StaticFieldCache* static_field() const { return field_.static_field(); }
   int cached_layers_drawn() const { return field_.cached_layers_drawn(); }
 

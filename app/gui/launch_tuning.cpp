@@ -21,6 +21,7 @@ LaunchTuning launch_tuning_from(const EnvLookup& lookup) {
   t.partial_redraw = !set("FIELDLENS_FULL_REDRAW");
   t.llvmpipe_one_thread = !set("FIELDLENS_LLVMPIPE_THREADS");
   t.compose_cache = !set("FIELDLENS_NO_COMPOSE_CACHE");
+  t.cpu_control_field = !set("FIELDLENS_SHADER_CONTROL_FIELD");
   if (const char* frames = lookup("FIELDLENS_EXIT_AFTER_FRAMES")) t.exit_after_frames = std::atoi(frames);
   if (const char* shot = lookup("FIELDLENS_SCREENSHOT_AT_EXIT")) t.screenshot_at_exit = shot;
   t.autoplay = set("FIELDLENS_AUTOPLAY");

@@ -22,6 +22,8 @@ struct LaunchTuning {
   bool partial_redraw = true;     // redraw and present only what changed (window_present.h); FIELDLENS_FULL_REDRAW=1
   bool llvmpipe_one_thread = true;  // LP_NUM_THREADS=0 unless the user set it; FIELDLENS_LLVMPIPE_THREADS=1
   bool compose_cache = true;      // libX11's compiled Compose table cached (compose_cache.h); FIELDLENS_NO_COMPOSE_CACHE=1
+  bool cpu_control_field = true;  // pitch control's values from the CPU grid on a software rasteriser
+                                  // (render::ControlSource); FIELDLENS_SHADER_CONTROL_FIELD=1 keeps the shader
 
   // -- measurement hooks (benchmarks, the window tests), off by default --
   int exit_after_frames = 0;       // FIELDLENS_EXIT_AFTER_FRAMES=N

@@ -35,6 +35,7 @@ WindowLoop::WindowLoop(const WindowOptions& options, GameSession& session, Setti
   // Redraw only what changed where the presenter can show only that (94444cc:BENCHMARKS.md "App:
   // window CPU, redraw only what changed").
   partial_.set_enabled(present_.partial());
+  frame_.use_cpu_control_field(options.tuning.cpu_control_field);
   apply_settings(settings, view_);
   view_.xg_model = options.xg_model;
   view_.playing = options.tuning.autoplay;

@@ -1,7 +1,7 @@
 #pragma once
 // A small RGBA8 image stretched over a larger one with GL_LINEAR's arithmetic (clamp to edge),
 // on the CPU. llvmpipe pays ~3 ns a pixel for a linear-filtered texture read, so pitch control's
-// field-resolution colours (105 x 68 while playing) are stretched to the pitch's screen size here
+// field-resolution colours (263 x 170 while playing) are stretched to the pitch's screen size here
 // in about a third of that, and uploaded for the same-size copy that replaces the grass clear.
 #include <cstdint>
 #include <vector>

@@ -59,6 +59,9 @@ class FieldRenderer {
   void draw_background(int framebuffer_width, int framebuffer_height, float scale = 1.0f);
   // On by default; the window turns it off (the blit to its back buffer is not a copy).
   void use_static_field_cache(bool on) { static_field_wanted_ = on; }
+  // Pitch control's values from the CPU's grid where GL renders in software (on by default:
+  // control_source_for_current_context); off keeps the fragment shader everywhere.
+  void use_cpu_control_field(bool on) { cpu_control_field_ = on; }
   // The cache, when the last frame used it (tests).
   const StaticFieldCache* static_field() const { return pitch_cached_ ? static_field_.get() : nullptr; }
   // How many frames drew the layers the cache holds, rather than keeping the last list (tests).
@@ -77,6 +80,7 @@ class FieldRenderer {
   std::unique_ptr<HeatmapRenderer> heatmap_;
   std::unique_ptr<HeatmapContours> contours_;
   std::optional<HeatmapInputs> heatmap_inputs_;
+  bool cpu_control_field_ = true;
   std::unique_ptr<PitchControlRenderer> pitch_control_;
   std::optional<PitchControlInputs> pitch_control_inputs_;
   FieldBackground background_;

@@ -17,7 +17,8 @@ void FieldRenderer::update_pitch_control(const FieldScene& scene) {
   // The world changes every show while playing, and every frame of a drag: the coarse grid then.
   const bool moving = view.playing || view.what_if.dragging().has_value();
   pitch_control_inputs_->cell = moving ? kPitchControlCellPlaying : kPitchControlCell;
-  if (!pitch_control_) pitch_control_ = std::make_unique<PitchControlRenderer>();
+  const ControlSource source = cpu_control_field_ ? control_source_for_current_context() : ControlSource::Shader;
+  if (!pitch_control_ || pitch_control_->source() != source) pitch_control_ = std::make_unique<PitchControlRenderer>(source);
   pitch_control_->update(*pitch_control_inputs_);
 }
 

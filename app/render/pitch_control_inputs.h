@@ -14,12 +14,12 @@ namespace fieldlens::render {
 
 enum class ControlField { Dominance, PitchControl };
 
-// Metres per texel. 22 reach times a texel cost llvmpipe ~16x the heatmap's work, so coarser than
-// its grid: 0.2 m paused (525 x 340), 1 m while playing or dragging (105 x 68, ~10 screen pixels
-// a texel at 1280x800; the colours and the boundary are interpolated between texel centres). The
-// reach pass is then ~2 ms of llvmpipe's CPU a show instead of ~3 at 0.8 m: within the 4 ms budget.
+// Metres per texel: 0.2 m paused (525 x 340), 0.4 m while playing or dragging (263 x 170, the
+// heatmap's playing grid; ~3.5 screen pixels a texel at 1280x800, the colours and the boundary
+// interpolated between texel centres). On the CPU grid (ControlSource) the playing grid is ~0.7 ms
+// a show; the shader on llvmpipe took ~6 ms for it, which is why it ran at 1 m before.
 inline constexpr double kPitchControlCell = 0.2;
-inline constexpr double kPitchControlCellPlaying = 1.0;
+inline constexpr double kPitchControlCellPlaying = 0.4;
 
 struct PitchControlInputs {
   ControlField field = ControlField::PitchControl;

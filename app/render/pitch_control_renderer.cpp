@@ -8,6 +8,7 @@
 #include "app/render/gl_state_guard.h"
 #include "app/render/render_target.h"
 #include "model/contour_lines.h"
+#include "model/control_grid.h"
 
 namespace fieldlens::render {
 namespace {
@@ -25,7 +26,16 @@ void set_colour(GLint location, const Rgb& c) { glUniform3f(location, c.r, c.g, 
 
 }  // namespace
 
-PitchControlRenderer::PitchControlRenderer() {
+ControlSource control_source_for_current_context() {
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const std::string name = renderer ? renderer : "";
+  for (const char* software : {"llvmpipe", "softpipe", "swrast"})
+    if (name.find(software) != std::string::npos) return ControlSource::CpuGrid;
+  return ControlSource::Shader;
+}
+
+PitchControlRenderer::PitchControlRenderer(ControlSource source) : source_(source) {
+  if (source_ == ControlSource::CpuGrid) return;
   GlStateGuard guard;
   program_ = make_program("fullscreen.vert", "pitch_control.frag", "", "shaders/pitch_control.frag");
   for (const char* name : {"u_origin", "u_cell", "u_motion", "u_body", "u_run", "u_inverse", "u_pitch_control",
@@ -106,10 +116,28 @@ void PitchControlRenderer::set_uniforms(const PitchControlInputs& in, int w, int
 
 bool PitchControlRenderer::update(const PitchControlInputs& in) {
   if (have_last_ && in == last_) return false;
-  GlStateGuard guard;
   const double cell = in.cell > 0 ? in.cell : 0.1;
   const int w = std::clamp(static_cast<int>(std::lround(in.pitch_length / cell)), 1, 4096);
   const int h = std::clamp(static_cast<int>(std::lround(in.pitch_width / cell)), 1, 4096);
+  if (source_ == ControlSource::CpuGrid)
+    compute_on_cpu(in, w, h);
+  else
+    render_in_shader(in, w, h);
+  width_ = w;
+  height_ = h;
+  Eigen::ArrayXXf grid(h, w);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) grid(j, i) = values_[static_cast<std::size_t>(j) * w + i];
+  const model::GridSpec spec{w, h, -in.pitch_length / 2, in.pitch_length / 2, -in.pitch_width / 2, in.pitch_width / 2};
+  boundary_ = join_contour_segments(model::contour_segments(grid, spec, control_colours(in.field, in.opacity).level));
+  last_ = in;
+  have_last_ = true;
+  ++render_count_;
+  return true;
+}
+
+void PitchControlRenderer::render_in_shader(const PitchControlInputs& in, int w, int h) {
+  GlStateGuard guard;
   resize(w, h);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
@@ -123,32 +151,49 @@ bool PitchControlRenderer::update(const PitchControlInputs& in) {
   glDrawArrays(GL_TRIANGLES, 0, 3);
   const GLenum first = GL_COLOR_ATTACHMENT0;
   glDrawBuffers(1, &first);
-  last_ = in;
-  have_last_ = true;
-  ++render_count_;
-  read_back(control_colours(in.field, in.opacity).level, in.pitch_length, in.pitch_width);
-  return true;
+  // Reading back waits for this pass only.
+  values_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  colours_.width = w;
+  colours_.height = h;
+  colours_.pixels.resize(values_.size() * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, values_.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, colours_.pixels.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
 }
 
-// Waits for this pass only; the CPU reference would cost 22 reach times a grid point in double.
-void PitchControlRenderer::read_back(double level, double pitch_length, double pitch_width) {
-  const std::vector<float> values = read_values();
-  Eigen::ArrayXXf grid(height_, width_);
-  for (int j = 0; j < height_; ++j)
-    for (int i = 0; i < width_; ++i) grid(j, i) = values[static_cast<std::size_t>(j) * width_ + i];
-  const model::GridSpec spec{width_, height_, -pitch_length / 2, pitch_length / 2, -pitch_width / 2, pitch_width / 2};
-  boundary_ = join_contour_segments(model::contour_segments(grid, spec, level));
-  colours_.width = width_;
-  colours_.height = height_;
-  colours_.pixels.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
-  GLint previous = 0;
-  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, colours_.pixels.data());
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));
+void PitchControlRenderer::compute_on_cpu(const PitchControlInputs& in, int w, int h) {
+  model::ControlGridRequest q;
+  q.pitch_length = in.pitch_length;
+  q.pitch_width = in.pitch_width;
+  q.width = w;
+  q.height = h;
+  q.value = in.field == ControlField::Dominance ? model::ControlValue::Margin : model::ControlValue::Probability;
+  q.attacking = in.attacking;
+  q.scale = in.scale;
+  model::control_grid(in.runners, q, values_);
+  // The shader's colouring (control_colour), in float, to 8 bits as GL rounds a normalised value.
+  const ControlColours c = control_colours(in.field, in.opacity);
+  const auto level = static_cast<float>(c.level), gain = static_cast<float>(c.gain);
+  colours_.width = w;
+  colours_.height = h;
+  colours_.pixels.resize(values_.size() * 4);
+  std::uint8_t* out = colours_.pixels.data();
+  const auto byte = [](float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
+  for (const float v : values_) {
+    const float x = v - level;
+    const float t = std::clamp(std::abs(x) * gain, 0.0f, 1.0f);
+    const Rgb& near = x > 0 ? c.near_above : c.near_below;
+    const Rgb& far = x > 0 ? c.far_above : c.far_below;
+    out[0] = byte(near.r + (far.r - near.r) * t);
+    out[1] = byte(near.g + (far.g - near.g) * t);
+    out[2] = byte(near.b + (far.b - near.b) * t);
+    out[3] = 255;
+    out += 4;
+  }
 }
 
 void PitchControlRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch, bool swapped) {
@@ -187,19 +232,6 @@ void PitchControlRenderer::compose(const FieldBackground& bg, const ScreenRect& 
   composed_for_ = key;
   composed_render_ = render_count_;
   ++compose_count_;
-}
-
-std::vector<float> PitchControlRenderer::read_values() const {
-  std::vector<float> values(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
-  if (values.empty()) return values;
-  GLint previous = 0;
-  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RED, GL_FLOAT, values.data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));
-  return values;
 }
 
 }  // namespace fieldlens::render

@@ -1,12 +1,13 @@
 #pragma once
-// The dominance margin or pitch control over the pitch, computed in a fragment shader
-// (shaders/pitch_control.frag) into an R32F field-resolution texture and, in the same pass, its
-// colour over the grass into an RGBA8 one. Both are read back (small: 105 x 68 while playing):
-// the boundary line is marched on the values and drawn as polylines, and the colours are
-// stretched to the pitch's screen size on the CPU (bilinear_stretch.h: llvmpipe's per-pixel
-// texture read cost about three times as much) into the composite that the host copies in place
-// of the grass, as it does the heatmap's (FieldBackground::heatmap_framebuffer). Each step runs
-// only when its inputs change. Needs a current GL 3.3 core context for its whole life.
+// The dominance margin or pitch control over the pitch at field resolution, and its colour over
+// the grass per texel, from one of two sources (ControlSource): a fragment shader
+// (shaders/pitch_control.frag) into an R32F and an RGBA8 texture, both read back, or the CPU's
+// vectorised grid (model/control_grid.h) and colours worked out the same way. The boundary line is
+// marched on the values and drawn as polylines, and the colours are stretched to the pitch's
+// screen size on the CPU (bilinear_stretch.h: llvmpipe's per-pixel texture read cost about three
+// times as much) into the composite that the host copies in place of the grass, as it does the
+// heatmap's (FieldBackground::heatmap_framebuffer). Each step runs only when its inputs change.
+// Needs a current GL 3.3 core context for its whole life.
 #include <array>
 #include <vector>
 
@@ -18,9 +19,16 @@
 
 namespace fieldlens::render {
 
+// Where the values come from. The shader evaluates all 22 players at every texel (GLSL gets no
+// per-tile lists), which a GPU does for nothing; a software rasteriser runs it on the CPU, where
+// the grid, skipping per tile the players who cannot be first, is ~10x cheaper (BENCHMARKS.md).
+enum class ControlSource { Shader, CpuGrid };
+// CpuGrid when the current context renders in software (llvmpipe, softpipe, swrast), else Shader.
+ControlSource control_source_for_current_context();
+
 class PitchControlRenderer {
  public:
-  PitchControlRenderer();
+  explicit PitchControlRenderer(ControlSource source = control_source_for_current_context());
   ~PitchControlRenderer();
   PitchControlRenderer(const PitchControlRenderer&) = delete;
   PitchControlRenderer& operator=(const PitchControlRenderer&) = delete;
@@ -40,13 +48,18 @@ class PitchControlRenderer {
   int width() const { return width_; }
   int height() const { return height_; }
   int render_count() const { return render_count_; }
-  // The value per texel, row-major, row j at y = -pitch_width/2 + (j + 0.5) * cell (tests).
-  std::vector<float> read_values() const;
+  ControlSource source() const { return source_; }
+  // The value per texel of the last update, row-major, row j at y = -pitch_width/2 + (j + 0.5) * cell.
+  const std::vector<float>& values() const { return values_; }
+  const Rgba8Image& colours() const { return colours_; }
 
  private:
   void resize(int width, int height);
   void set_uniforms(const PitchControlInputs& in, int w, int h) const;
-  void read_back(double level, double pitch_length, double pitch_width);
+  void render_in_shader(const PitchControlInputs& in, int w, int h);  // values_ and colours_ read back
+  void compute_on_cpu(const PitchControlInputs& in, int w, int h);
+
+  ControlSource source_;
 
   enum class Uniform {
     Origin, Cell, Motion, Body, Run, Inverse, PitchControl, Attacking, Scale, Never, Level, Gain,
@@ -64,7 +77,8 @@ class PitchControlRenderer {
   int compose_count_ = 0;
   int composed_render_ = -1;
   std::array<float, 9> composed_for_{};
-  Rgba8Image colours_;    // colour_texture_ read back
+  std::vector<float> values_;
+  Rgba8Image colours_;    // the colour per texel
   Rgba8Image stretched_;  // the composite's pixels
   std::vector<ContourPath> boundary_;
   int width_ = 0, height_ = 0;

@@ -30,6 +30,7 @@ const Switch kSwitches[] = {
     {"FIELDLENS_FULL_REDRAW", &LaunchTuning::partial_redraw},
     {"FIELDLENS_LLVMPIPE_THREADS", &LaunchTuning::llvmpipe_one_thread},
     {"FIELDLENS_NO_COMPOSE_CACHE", &LaunchTuning::compose_cache},
+    {"FIELDLENS_SHADER_CONTROL_FIELD", &LaunchTuning::cpu_control_field},
 };
 
 TEST(LaunchTuning, AnEmptyEnvironmentHasEveryTuningOnAndNoHook) {

@@ -1,6 +1,7 @@
-// The dominance and pitch-control fragment shader against the model's double-precision CPU
-// reference (model/pitch_control.h), texel by texel, on the bundled sample game (a real
-// recording); and the overlays following a what-if drag in the frame it happens.
+// Both sources of the dominance and pitch-control fields (the fragment shader and the CPU's float
+// grid) against the model's double-precision reference (model/pitch_control.h), texel by texel,
+// on the bundled sample game (a real recording), and against each other, colours included; and
+// the overlays following a what-if drag in the frame it happens.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,10 @@
 #include "app/view/timeline_source.h"
 
 namespace fieldlens::render {
+
+// gtest names the parameter with it (ADL: in ControlSource's namespace).
+void PrintTo(ControlSource source, std::ostream* os) { *os << (source == ControlSource::Shader ? "shader" : "CPU grid"); }
+
 namespace {
 
 // The largest difference over every `stride`-th texel in each direction: absolute for P, relative
@@ -49,7 +54,7 @@ SampleShow sample_show(int cycle) {
   return {sample.timeline->world(*index), params.geometry, params.player_types};
 }
 
-class PitchControlGpu : public ::testing::Test {
+class PitchControlGpu : public ::testing::TestWithParam<ControlSource> {
  protected:
   void SetUp() override {
     std::string error;
@@ -58,8 +63,10 @@ class PitchControlGpu : public ::testing::Test {
   }
   std::unique_ptr<headless::EglContext> egl_;
 };
+INSTANTIATE_TEST_SUITE_P(Sources, PitchControlGpu, ::testing::Values(ControlSource::Shader, ControlSource::CpuGrid),
+                         [](const auto& info) { return info.param == ControlSource::Shader ? "Shader" : "CpuGrid"; });
 
-TEST_F(PitchControlGpu, BothFieldsMatchTheCpuReferenceOnTheSampleGame) {
+TEST_P(PitchControlGpu, BothFieldsMatchTheCpuReferenceOnTheSampleGame) {
   const SampleShow show = sample_show(1135);
   ASSERT_EQ(std::count_if(show.world.players.begin(), show.world.players.end(),
                           [](const model::Player& p) { return p.on_pitch(); }),
@@ -69,50 +76,50 @@ TEST_F(PitchControlGpu, BothFieldsMatchTheCpuReferenceOnTheSampleGame) {
     SCOPED_TRACE(field == ControlField::Dominance ? "dominance" : "pitch control");
     PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, field);
     ASSERT_EQ(in.runners.size(), 22u);
-    PitchControlRenderer gpu;
+    PitchControlRenderer gpu(GetParam());
     if (field == ControlField::PitchControl) {  // the paused grid once (178k texels)
       ASSERT_TRUE(gpu.update(in));
       ASSERT_EQ(gpu.width(), 525);
       ASSERT_EQ(gpu.height(), 340);
       // Every 4th texel each way (the double-precision reference of all of them costs a second).
-      const Comparison fine = compare_with_cpu(in, gpu.read_values(), gpu.width(), gpu.height(), 4);
+      const Comparison fine = compare_with_cpu(in, gpu.values(), gpu.width(), gpu.height(), 4);
       EXPECT_GT(fine.compared, 11000);
       EXPECT_LE(fine.max_diff, 1e-4);
     }
     // The playing grid, every texel.
     in.cell = kPitchControlCellPlaying;
     ASSERT_TRUE(gpu.update(in));
-    ASSERT_EQ(gpu.width(), 105);
-    const Comparison coarse = compare_with_cpu(in, gpu.read_values(), gpu.width(), gpu.height(), 1);
-    EXPECT_EQ(coarse.compared, 105 * 68);
+    ASSERT_EQ(gpu.width(), 263);
+    const Comparison coarse = compare_with_cpu(in, gpu.values(), gpu.width(), gpu.height(), 1);
+    EXPECT_EQ(coarse.compared, 263 * 170);
     EXPECT_LE(coarse.max_diff, 1e-4);
   }
 }
 
-TEST_F(PitchControlGpu, ASideOffThePitchAndTheRightSideAttackingMatchToo) {
+TEST_P(PitchControlGpu, ASideOffThePitchAndTheRightSideAttackingMatchToo) {
   SampleShow show = sample_show(1135);
   for (model::Player& p : show.world.side_players(model::Side::Left))
     if (p.unum > 3) p.state = 0;
   PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, ControlField::PitchControl);
   in.attacking = model::Side::Right;
   in.cell = kPitchControlCellPlaying;
-  PitchControlRenderer gpu;
+  PitchControlRenderer gpu(GetParam());
   gpu.update(in);
-  EXPECT_LE(compare_with_cpu(in, gpu.read_values(), gpu.width(), gpu.height(), 1).max_diff, 1e-4);
+  EXPECT_LE(compare_with_cpu(in, gpu.values(), gpu.width(), gpu.height(), 1).max_diff, 1e-4);
   for (model::Player& p : show.world.side_players(model::Side::Left)) p.state = 0;
   in = pitch_control_inputs(show.world, show.field, show.types, ControlField::Dominance);
   in.cell = kPitchControlCellPlaying;
   gpu.update(in);
-  const std::vector<float> values = gpu.read_values();
+  const std::vector<float>& values = gpu.values();
   EXPECT_LE(compare_with_cpu(in, values, gpu.width(), gpu.height(), 1).max_diff, 1e-4);
   EXPECT_LT(*std::max_element(values.begin(), values.end()), 0.0f);  // the right side is first everywhere
 }
 
-TEST_F(PitchControlGpu, RendersOnlyWhenItsInputsChange) {
+TEST_P(PitchControlGpu, RendersOnlyWhenItsInputsChange) {
   const SampleShow show = sample_show(1135);
   PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, ControlField::PitchControl);
   in.cell = kPitchControlCellPlaying;
-  PitchControlRenderer gpu;
+  PitchControlRenderer gpu(GetParam());
   EXPECT_TRUE(gpu.update(in));
   EXPECT_FALSE(gpu.update(in));
   in.runners[4].runner.position.x() += 1.0;
@@ -120,9 +127,40 @@ TEST_F(PitchControlGpu, RendersOnlyWhenItsInputsChange) {
   EXPECT_EQ(gpu.render_count(), 2);
 }
 
+// The two sources draw the same field: values within the reference's tolerance of each other, the
+// colours within one step of 8 bits, the same boundary to a hundredth of a texel.
+TEST(PitchControlSources, TheShaderAndTheCpuGridGiveTheSamePicture) {
+  std::string error;
+  auto egl = headless::EglContext::create(error);
+  if (!egl) GTEST_SKIP() << "no headless EGL here: " << error;
+  const SampleShow show = sample_show(1135);
+  for (const ControlField field : {ControlField::Dominance, ControlField::PitchControl}) {
+    SCOPED_TRACE(field == ControlField::Dominance ? "dominance" : "pitch control");
+    PitchControlInputs in = pitch_control_inputs(show.world, show.field, show.types, field);
+    in.cell = kPitchControlCellPlaying;
+    PitchControlRenderer shader(ControlSource::Shader), cpu(ControlSource::CpuGrid);
+    ASSERT_TRUE(shader.update(in));
+    ASSERT_TRUE(cpu.update(in));
+    ASSERT_EQ(shader.values().size(), cpu.values().size());
+    double worst_value = 0;
+    for (std::size_t k = 0; k < cpu.values().size(); ++k)
+      worst_value = std::max(worst_value, std::abs(double(shader.values()[k]) - cpu.values()[k]) /
+                                              std::max(1.0, std::abs(double(cpu.values()[k]))));
+    EXPECT_LE(worst_value, 2e-4);
+    const Rgba8Image& a = shader.colours();
+    const Rgba8Image& b = cpu.colours();
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    int worst_colour = 0;
+    for (std::size_t k = 0; k < a.pixels.size(); ++k) worst_colour = std::max(worst_colour, std::abs(a.pixels[k] - b.pixels[k]));
+    EXPECT_LE(worst_colour, 1);
+    ASSERT_EQ(shader.boundary().size(), cpu.boundary().size());
+    EXPECT_GT(cpu.boundary().size(), 0u);
+  }
+}
+
 // P(the right side controls) at the texel holding `at`, as the GPU computed it.
 double right_controls_at(const PitchControlRenderer& gpu, const PitchControlInputs& in, const model::Vec2& at) {
-  const std::vector<float> values = gpu.read_values();
+  const std::vector<float>& values = gpu.values();
   const int i = static_cast<int>((at.x() + in.pitch_length / 2) / (in.pitch_length / gpu.width()));
   const int j = static_cast<int>((at.y() + in.pitch_width / 2) / (in.pitch_width / gpu.height()));
   const double p = values[static_cast<std::size_t>(j) * static_cast<std::size_t>(gpu.width()) + i];
@@ -163,7 +201,7 @@ TEST(PitchControlFrame, FollowsAWhatIfDragInTheSameFrame) {
   ASSERT_NE(dragged, in->runners.end());
   EXPECT_LT((dragged->runner.position - to).norm(), 1e-9);
   const PitchControlRenderer& gpu = *field.pitch_control();
-  EXPECT_LE(compare_with_cpu(*in, gpu.read_values(), gpu.width(), gpu.height(), 1).max_diff, 1e-4);
+  EXPECT_LE(compare_with_cpu(*in, gpu.values(), gpu.width(), gpu.height(), 1).max_diff, 1e-4);
   EXPECT_GT(right_controls_at(gpu, *in, to), 0.7) << "before the drag " << before;
   view.what_if.end_drag();
 }

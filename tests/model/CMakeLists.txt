@@ -11,6 +11,7 @@ add_executable(model_tests
   calibration_test.cpp
   measure_test.cpp
   pitch_control_test.cpp
+  control_grid_test.cpp
 )
 target_link_libraries(model_tests PRIVATE fieldlens_model GTest::gtest_main fieldlens_warnings)
 target_compile_definitions(model_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
