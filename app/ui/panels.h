@@ -2,6 +2,7 @@
 // The ImGui panels around the field, one file each. Each reads the view state and the
 // source, and changes only the view state (or asks the host via UiRequests).
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "app/render/heatmap_inputs.h"
@@ -91,6 +92,16 @@ void field_menu(view::ViewState& view, const model::WorldState& world, const Fie
                 view::UiRequests* requests = nullptr);
 void referee_menu_items(const FieldMenuTarget& target, const std::optional<model::PlayerRef>& selected,
                         view::UiRequests& requests);
+// An item of the field menu (ImGui::MenuItem), noted in field_menu_items.
+bool field_menu_item(const char* label, const char* shortcut = nullptr, bool enabled = true);
+// The field menu's items as the last frame drew them (empty when it is closed): their labels and
+// centres in screen pixels, for the headless tests that click them.
+struct MenuItemSpot {
+  std::string label;
+  float x = 0, y = 0;
+  bool enabled = true;
+};
+const std::vector<MenuItemSpot>& field_menu_items();
 // The trails overlay (view::trails): the ball's white, the selected player's pink, fading.
 void trails_overlay(const view::Trails& trails, const view::FieldTransform& transform, const view::Viewport& viewport);
 // The measuring tool's line (view.measure) and its readout (view::measure_text), over the pitch.

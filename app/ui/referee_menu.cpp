@@ -15,7 +15,7 @@ void referee_menu_items(const FieldMenuTarget& target, const std::optional<model
   ImGui::Separator();
   const auto ask = [&](const char* label, RefereeCall call, const std::optional<model::PlayerRef>& player) {
     const auto command = view::referee_command(call, target.at, player);
-    if (ImGui::MenuItem(label, nullptr, false, command.has_value())) requests.referee_command = command;
+    if (field_menu_item(label, nullptr, command.has_value())) requests.referee_command = command;
   };
   ask("Drop ball here", RefereeCall::DropBall, std::nullopt);
   ask("Free kick left here", RefereeCall::FreeKickLeft, std::nullopt);

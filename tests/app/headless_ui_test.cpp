@@ -17,6 +17,7 @@
 #include "app/view/keys.h"
 #include "app/view/picking.h"
 #include "app/view/playback.h"
+#include "app/view/referee_commands.h"
 #include "scene.h"
 
 namespace fieldlens {
@@ -350,6 +351,73 @@ TEST_F(HeadlessUi, ShiftRightDragMeasuresAndTheNextClickClearsIt) {
   const model::Vec2 grass = transform().to_screen({0, 30});
   click(grass.x(), grass.y());
   EXPECT_FALSE(view_.measure);
+}
+
+// Live, the pitch's right-click menu holds the referee's calls: a drop ball and a free kick for
+// either side at the clicked point, cards for the selected player; each item asks the host to
+// send its command (request_dispatch and the loopback tests take it from there). Not live, the
+// menu has none of them.
+TEST_F(HeadlessUi, LiveTheFieldMenuAsksForTheRefereesCallsAtTheClick) {
+  ImGuiIO& io = renderer_->io();
+  const model::Vec2 near = transform().to_screen({12, -8});
+  const model::Vec2 s{std::floor(near.x()), std::floor(near.y())};  // ImGui floors the cursor
+  const auto open_menu = [&] {
+    move_mouse(s.x(), s.y());
+    io.MouseDown[1] = true;
+    idle();
+    io.MouseDown[1] = false;
+    idle(2);
+  };
+  const auto spot = [&](const std::string& label) -> const ui::MenuItemSpot* {
+    for (const ui::MenuItemSpot& item : ui::field_menu_items())
+      if (item.label == label) return &item;
+    return nullptr;
+  };
+  const auto choose = [&](const std::string& label) {
+    open_menu();
+    const ui::MenuItemSpot* item = spot(label);
+    EXPECT_TRUE(item) << "no item " << label;
+    std::optional<std::string> command;
+    if (!item) return command;
+    move_mouse(item->x, item->y);
+    io.MouseDown[0] = true;
+    command = renderer_->frame(view_, *source_, status_).referee_command;
+    io.MouseDown[0] = false;
+    if (!command) command = renderer_->frame(view_, *source_, status_).referee_command;
+    idle();
+    return command;
+  };
+  open_menu();
+  ASSERT_FALSE(ui::field_menu_items().empty()) << "the right click opened no menu";
+  EXPECT_FALSE(spot("Drop ball here")) << "referee calls while not live";
+  move_mouse(5, 5);  // away: the menu closes
+  io.MouseDown[0] = true;
+  idle();
+  io.MouseDown[0] = false;
+  idle(2);
+
+  status_.live = true;
+  view_.selected.reset();
+  const model::Vec2 at = transform().to_field(s);
+  const auto expect = [&](view::RefereeCall call, std::optional<model::PlayerRef> player) {
+    return view::referee_command(call, at, player);
+  };
+  EXPECT_EQ(choose("Drop ball here"), expect(view::RefereeCall::DropBall, std::nullopt));
+  EXPECT_EQ(choose("Free kick left here"), expect(view::RefereeCall::FreeKickLeft, std::nullopt));
+  EXPECT_EQ(choose("Free kick right here"), expect(view::RefereeCall::FreeKickRight, std::nullopt));
+  open_menu();
+  const ui::MenuItemSpot* card = spot("Yellow card (select a player)");
+  ASSERT_TRUE(card);
+  EXPECT_FALSE(card->enabled) << "a card needs a player";
+  move_mouse(5, 5);
+  io.MouseDown[0] = true;
+  idle();
+  io.MouseDown[0] = false;
+  idle(2);
+  const model::PlayerRef nine{model::Side::Right, 9};
+  view_.selected = nine;
+  EXPECT_EQ(choose("Yellow card to r9"), expect(view::RefereeCall::YellowCard, nine));
+  EXPECT_EQ(choose("Red card to r9"), expect(view::RefereeCall::RedCard, nine));
 }
 
 }  // namespace
