@@ -89,6 +89,8 @@ add_library(fieldlens_render STATIC
   render/heatmap_inputs.cpp
   render/heatmap_renderer.cpp
   render/render_target.cpp
+  render/pitch_composite.cpp
+  render/field_legend.cpp
   render/heatmap_contours.cpp
   render/heatmap_values.cpp
   render/heatmap_changes.cpp

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/render/field_layers.h"
+#include "app/render/field_legend.h"
 #include "app/render/heatmap_contours.h"
 #include "app/render/heatmap_renderer.h"
 
@@ -29,7 +30,7 @@ class HeatmapLayer final : public FieldLayer {
       if (line.segments.empty()) continue;
       const ImU32 colour = line.shoot_threshold ? IM_COL32(255, 150, 40, 255) : IM_COL32(255, 255, 255, 170);
       const float width = line.shoot_threshold ? 2.0f : 1.0f;
-      if (c.view.playing) draw_paths(c, line, colour, width);
+      if (c.view.playing) draw_thinned_paths(c.moving, c.transform, line.paths, colour, width);
       else
         for (const model::ContourSegment& s : line.segments)
           c.moving.AddLine(to_im(c.transform.to_screen(s.a)), to_im(c.transform.to_screen(s.b)), colour, width);
@@ -40,50 +41,21 @@ class HeatmapLayer final : public FieldLayer {
     }
   }
 
-  // Each joined path thinned on screen and drawn as one polyline (heatmap_contours.h).
-  static void draw_paths(const LayerContext& c, const ContourLine& line, ImU32 colour, float width) {
-    std::vector<ImVec2> points;
-    for (const ContourPath& path : line.paths) {
-      ContourPath on_screen{{}, path.closed};
-      on_screen.points.reserve(path.points.size());
-      for (const model::Vec2& p : path.points) on_screen.points.push_back(c.transform.to_screen(p));
-      const ContourPath thin = simplify_contour_path(on_screen, kContourThinningPlayingPx);
-      points.clear();
-      for (const model::Vec2& p : thin.points) points.push_back(to_im(p));
-      c.moving.AddPolyline(points.data(), static_cast<int>(points.size()), colour,
-                           thin.closed ? ImDrawFlags_Closed : ImDrawFlags_None, width);
-    }
-  }
-
   static void draw_legend(const LayerContext& c) {
-    const auto& vp = c.transform.viewport();
-    const float x1 = static_cast<float>(vp.origin.x() + vp.size.x()) - 46.0f;
-    const float y0 = static_cast<float>(vp.origin.y() + vp.size.y()) - 190.0f;
-    const float h = 150.0f, w = 12.0f;
-    c.draw.AddRectFilled(ImVec2(x1 - 40, y0 - 22), ImVec2(x1 + w + 40, y0 + h + 8), IM_COL32(0, 0, 0, 150), 4.0f);
-    const int steps = 50;
-    for (int i = 0; i < steps; ++i) {
-      const double t = 1.0 - (i + 0.5) / steps;
-      const float ya = y0 + h * i / steps, yb = y0 + h * (i + 1) / steps;
-      c.draw.AddRectFilled(ImVec2(x1, ya), ImVec2(x1 + w, yb + 0.5f), viridis(t));
-    }
-    char label[48];
     const HeatmapInputs& in = *c.heatmap_inputs;
-    if (in.defensive) std::snprintf(label, sizeof label, "D %c", model::side_char(in.shooter.side));
-    else if (in.xg) std::snprintf(label, sizeof label, "xG %c%d", model::side_char(in.shooter.side), in.shooter.unum);
-    else std::snprintf(label, sizeof label, "S %c%d", model::side_char(in.shooter.side), in.shooter.unum);
-    c.draw.AddText(ImVec2(x1 - 30, y0 - 18), IM_COL32(255, 255, 255, 255), label);
+    char title[48];
+    if (in.defensive) std::snprintf(title, sizeof title, "D %c", model::side_char(in.shooter.side));
+    else if (in.xg) std::snprintf(title, sizeof title, "xG %c%d", model::side_char(in.shooter.side), in.shooter.unum);
+    else std::snprintf(title, sizeof title, "S %c%d", model::side_char(in.shooter.side), in.shooter.unum);
     // Log: one tick a decade from 1 down to 10^kHeatmapLogMin; linear: quarters of [0, 1].
     const int ticks = in.log_scale ? static_cast<int>(-kHeatmapLogMin) : 4;
-    for (int k = 0; k <= ticks; k += 1) {
-      const float y = y0 + h * k / ticks;
-      c.draw.AddLine(ImVec2(x1 - 3, y), ImVec2(x1, y), IM_COL32(255, 255, 255, 255));
+    draw_field_legend(c.draw, c.transform.viewport(), title, [](double t) { return viridis(t); }, ticks, [&](int k) {
       char tick[16];
       if (!in.log_scale) std::snprintf(tick, sizeof tick, "%.2g", 1.0 - static_cast<double>(k) / ticks);
       else if (k == 0) std::snprintf(tick, sizeof tick, "1");
       else std::snprintf(tick, sizeof tick, "1e-%d", k);
-      c.draw.AddText(ImVec2(x1 + w + 4, y - 7), IM_COL32(255, 255, 255, 255), tick);
-    }
+      return std::string(tick);
+    });
   }
 };
 

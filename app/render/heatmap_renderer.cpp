@@ -58,8 +58,6 @@ HeatmapRenderer::~HeatmapRenderer() {
   glDeleteTextures(1, &colour_texture_);
   glDeleteVertexArrays(1, &vao_);
   glDeleteProgram(program_);
-  glDeleteFramebuffers(1, &composite_fbo_);
-  glDeleteTextures(1, &composite_texture_);
   glDeleteProgram(composite_program_);
 }
 
@@ -138,32 +136,16 @@ bool HeatmapRenderer::update(const HeatmapInputs& in) {
 }
 
 void HeatmapRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch, bool swapped) {
-  const auto [x0, y0, x1, y1] = pitch_pixels(bg);
-  const int w = std::clamp(x1 - x0, 0, 8192), h = std::clamp(y1 - y0, 0, 8192);
-  if (w == 0 || h == 0 || render_count_ == 0) {
-    composite_width_ = composite_height_ = 0;
-    return;
-  }
-  const std::array<float, 9> key = {static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(w),
-                                    static_cast<float>(h), pitch.x0, pitch.y0, pitch.x1, pitch.y1,
-                                    swapped ? 1.0f : 0.0f};
-  if (composed_render_ == render_count_ && key == composed_for_ && composite_width_ == w && composite_height_ == h)
-    return;
+  const auto rect = composite_.stale(bg, pitch, swapped, render_count_);
+  if (!rect) return;
   GlStateGuard guard;
-  if (w != composite_width_ || h != composite_height_ || !composite_fbo_) {
-    remake_colour_target(composite_fbo_, composite_texture_, w, h, "heatmap: composite");
-    composite_width_ = w;
-    composite_height_ = h;
-  }
+  composite_.remake_for(*rect);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
-  glBindFramebuffer(GL_FRAMEBUFFER, composite_fbo_);
-  glViewport(0, 0, w, h);
-  draw_over_pitch(static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(x0 + w),
-                  static_cast<float>(y0 + h), pitch, swapped);
-  composed_for_ = key;
-  composed_render_ = render_count_;
-  ++compose_count_;
+  glBindFramebuffer(GL_FRAMEBUFFER, composite_.framebuffer());
+  glViewport(0, 0, composite_.width(), composite_.height());
+  draw_over_pitch(static_cast<float>(rect->x0), static_cast<float>(rect->y0), static_cast<float>(rect->x1),
+                  static_cast<float>(rect->y1), pitch, swapped);
 }
 
 void HeatmapRenderer::compose_under(const FieldBackground& bg, const ScreenRect& pitch, bool swapped, int fb_height,

@@ -13,6 +13,7 @@
 #include "app/render/gl.h"
 #include "app/render/heatmap_inputs.h"
 #include "app/render/heatmap_values.h"
+#include "app/render/pitch_composite.h"
 
 namespace fieldlens::render {
 
@@ -33,10 +34,10 @@ class HeatmapRenderer {
   // rectangle, screen pixels). Redrawn only when the values or the rectangles changed; the
   // host then copies it into the frame instead of clearing the grass (FieldBackground).
   void compose(const FieldBackground& background, const ScreenRect& pitch, bool swapped);
-  GLuint composite_framebuffer() const { return composite_fbo_; }
-  int composite_width() const { return composite_width_; }
-  int composite_height() const { return composite_height_; }
-  int compose_count() const { return compose_count_; }
+  GLuint composite_framebuffer() const { return composite_.framebuffer(); }
+  int composite_width() const { return composite_.width(); }
+  int composite_height() const { return composite_.height(); }
+  int compose_count() const { return composite_.count(); }
   // While playing (the values change every show, so a kept composite would be remade every
   // frame anyway): the same picture drawn straight into the bound framebuffer (fb_height
   // pixels high, `scale` pixels per screen pixel) over the pitch rectangle `background` only,
@@ -79,12 +80,7 @@ class HeatmapRenderer {
   GLuint value_fbo_ = 0;       // the value texture, for read_values
   GLuint composite_program_ = 0;
   GLint composite_uv_min_ = -1, composite_uv_max_ = -1;
-  GLuint composite_texture_ = 0;
-  GLuint composite_fbo_ = 0;
-  int composite_width_ = 0, composite_height_ = 0;
-  int compose_count_ = 0;
-  int composed_render_ = -1;  // render_count_ when the composite was made
-  std::array<float, 9> composed_for_{};
+  PitchComposite composite_{"heatmap: composite"};
   int width_ = 0;
   int height_ = 0;
   int render_count_ = 0;

@@ -51,8 +51,6 @@ PitchControlRenderer::~PitchControlRenderer() {
   glDeleteTextures(1, &colour_texture_);
   glDeleteVertexArrays(1, &vao_);
   glDeleteProgram(program_);
-  glDeleteFramebuffers(1, &composite_fbo_);
-  glDeleteTextures(1, &composite_texture_);
 }
 
 void PitchControlRenderer::resize(int width, int height) {
@@ -197,41 +195,26 @@ void PitchControlRenderer::compute_on_cpu(const PitchControlInputs& in, int w, i
 }
 
 void PitchControlRenderer::compose(const FieldBackground& bg, const ScreenRect& pitch, bool swapped) {
-  const auto [x0, y0, x1, y1] = pitch_pixels(bg);
-  const int w = std::clamp(x1 - x0, 0, 8192), h = std::clamp(y1 - y0, 0, 8192);
-  if (w == 0 || h == 0 || render_count_ == 0) {
-    composite_width_ = composite_height_ = 0;
-    return;
-  }
-  const std::array<float, 9> key = {static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(w),
-                                    static_cast<float>(h), pitch.x0, pitch.y0, pitch.x1, pitch.y1,
-                                    swapped ? 1.0f : 0.0f};
-  if (composed_render_ == render_count_ && key == composed_for_ && composite_width_ == w && composite_height_ == h)
-    return;
+  const auto rect = composite_.stale(bg, pitch, swapped, render_count_);
+  if (!rect) return;
   GlStateGuard guard;
-  if (w != composite_width_ || h != composite_height_ || !composite_fbo_) {
-    remake_colour_target(composite_fbo_, composite_texture_, w, h, "pitch control: composite");
-    composite_width_ = w;
-    composite_height_ = h;
-  }
+  composite_.remake_for(*rect);
   // The texture coordinates of the composite's edges (bottom-left, top-right) in the whole
   // pitch, which the camera may have turned round.
   const float pw = std::max(1.0f, pitch.x1 - pitch.x0), ph = std::max(1.0f, pitch.y1 - pitch.y0);
-  float u0 = (static_cast<float>(x0) - pitch.x0) / pw, u1 = (static_cast<float>(x0 + w) - pitch.x0) / pw;
-  float v0 = (static_cast<float>(y0 + h) - pitch.y0) / ph, v1 = (static_cast<float>(y0) - pitch.y0) / ph;
+  float u0 = (static_cast<float>(rect->x0) - pitch.x0) / pw, u1 = (static_cast<float>(rect->x1) - pitch.x0) / pw;
+  float v0 = (static_cast<float>(rect->y1) - pitch.y0) / ph, v1 = (static_cast<float>(rect->y0) - pitch.y0) / ph;
   if (swapped) {
     u0 = 1 - u0;
     u1 = 1 - u1;
     v0 = 1 - v0;
     v1 = 1 - v1;
   }
-  stretch_bilinear(colours_, u0, v0, u1, v1, w, h, stretched_);
-  glBindTexture(GL_TEXTURE_2D, composite_texture_);
+  stretch_bilinear(colours_, u0, v0, u1, v1, composite_.width(), composite_.height(), stretched_);
+  glBindTexture(GL_TEXTURE_2D, composite_.texture());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, stretched_.pixels.data());
-  composed_for_ = key;
-  composed_render_ = render_count_;
-  ++compose_count_;
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, composite_.width(), composite_.height(), GL_RGBA, GL_UNSIGNED_BYTE,
+                  stretched_.pixels.data());
 }
 
 }  // namespace fieldlens::render

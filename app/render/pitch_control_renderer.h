@@ -15,6 +15,7 @@
 #include "app/render/field_layers.h"
 #include "app/render/heatmap_contour_paths.h"
 #include "app/render/gl.h"
+#include "app/render/pitch_composite.h"
 #include "app/render/pitch_control_inputs.h"
 
 namespace fieldlens::render {
@@ -39,10 +40,10 @@ class PitchControlRenderer {
   // pitch drawn over `pitch` (its whole rectangle, screen pixels); redrawn only when the values
   // or the rectangles changed.
   void compose(const FieldBackground& background, const ScreenRect& pitch, bool swapped);
-  GLuint composite_framebuffer() const { return composite_fbo_; }
-  int composite_width() const { return composite_width_; }
-  int composite_height() const { return composite_height_; }
-  int compose_count() const { return compose_count_; }
+  GLuint composite_framebuffer() const { return composite_.framebuffer(); }
+  int composite_width() const { return composite_.width(); }
+  int composite_height() const { return composite_.height(); }
+  int compose_count() const { return composite_.count(); }
   // The boundary (P = 0.5 / margin 0) as joined polylines in field metres, from the last update.
   const std::vector<ContourPath>& boundary() const { return boundary_; }
   int width() const { return width_; }
@@ -71,12 +72,7 @@ class PitchControlRenderer {
   GLuint value_texture_ = 0;   // attachment 0: the value per texel
   GLuint colour_texture_ = 0;  // attachment 1: its colour over the grass, opaque
   GLuint fbo_ = 0;
-  GLuint composite_texture_ = 0;
-  GLuint composite_fbo_ = 0;
-  int composite_width_ = 0, composite_height_ = 0;
-  int compose_count_ = 0;
-  int composed_render_ = -1;
-  std::array<float, 9> composed_for_{};
+  PitchComposite composite_{"pitch control: composite"};
   std::vector<float> values_;
   Rgba8Image colours_;    // the colour per texel
   Rgba8Image stretched_;  // the composite's pixels
