@@ -49,6 +49,11 @@ TEST(DriverPreload, LoadsMesasGlxLibraryAndDriver) {
 
 // Destroyed before glfwInit (the window could not start): nothing is loaded, and it does not hang.
 TEST(DriverPreload, CancelledBeforeGlfwLoadsNothing) {
+  if (void* loaded = dlopen("libGLX_mesa.so.0", RTLD_LAZY | RTLD_NOLOAD)) {
+    dlclose(loaded);
+    GTEST_SKIP() << "libGLX_mesa is loaded already (an earlier test of this process opened a window); "
+                    "ctest runs each test in a process of its own";
+  }
   std::unique_ptr<DriverPreload> preload = std::make_unique<DriverPreload>();
   preload.reset();
   EXPECT_EQ(dlopen("libGLX_mesa.so.0", RTLD_LAZY | RTLD_NOLOAD), nullptr);
