@@ -394,42 +394,100 @@ void take_snapshot(const ImDrawData& data, const FieldBackground& background, in
   }
 }
 
-std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before, const FrameSnapshot& after,
-                                                     ImTextureID font, std::size_t max_rects) {
-  if (!before.valid || !after.valid || before.width != after.width || before.height != after.height) return std::nullopt;
-  // Only the plain mapping the scissor boxes assume (no offset, one framebuffer pixel per unit).
+namespace {
+
+// Whether two frames can be compared command by command: the same size, the plain mapping the
+// scissor boxes assume (no offset, one framebuffer pixel per unit), the same pitch, the same
+// lists, and nothing but the font texture's triangles (a callback or another texture draws
+// what the lists do not show).
+bool comparable(const FrameSnapshot& before, const FrameSnapshot& after, ImTextureID font) {
+  if (!before.valid || !after.valid || before.width != after.width || before.height != after.height) return false;
   for (const FrameSnapshot* s : {&before, &after})
-    if (s->display_pos.x != 0 || s->display_pos.y != 0 || s->scale.x != 1 || s->scale.y != 1) return std::nullopt;
+    if (s->display_pos.x != 0 || s->display_pos.y != 0 || s->scale.x != 1 || s->scale.y != 1) return false;
   const FieldBackground& a = before.background;
   const FieldBackground& b = after.background;
-  if (a.x0 != b.x0 || a.y0 != b.y0 || a.x1 != b.x1 || a.y1 != b.y1) return std::nullopt;
-  // The heatmap under the pitch changed (another show, camera, parameter): the pitch again,
-  // not the panels and the timeline beside it (the copy of the heatmap lies on the pitch only).
-  const bool heatmap_changed = a.heatmap_framebuffer != b.heatmap_framebuffer || a.heatmap_direct != b.heatmap_direct ||
-                               a.heatmap_generation != b.heatmap_generation || a.heatmap_width != b.heatmap_width ||
-                               a.heatmap_height != b.heatmap_height;
-  if (before.lists.size() != after.lists.size()) return std::nullopt;
+  if (a.x0 != b.x0 || a.y0 != b.y0 || a.x1 != b.x1 || a.y1 != b.y1) return false;
+  if (before.lists.size() != after.lists.size()) return false;
   for (const FrameSnapshot* s : {&before, &after})
     for (const DrawListCopy& list : s->lists)
       for (const DrawCommandCopy& cmd : list.commands) {
-        if (cmd.callback || (cmd.texture != font && cmd.elem_count > 0)) return std::nullopt;
-        if (!Triangles{list, cmd}.in_bounds()) return std::nullopt;
+        if (cmd.callback || (cmd.texture != font && cmd.elem_count > 0)) return false;
+        if (!Triangles{list, cmd}.in_bounds()) return false;
       }
+  return true;
+}
 
-  const PixelRect screen{0, 0, after.width, after.height};
-  const int height = after.height;
-  std::vector<PixelRect> rects;
-  // Only a new render of the same picture's values, the render after the last frame's: only
-  // the changed texels' pixels (then the changes inside the pitch are kept, not dropped below).
-  const bool heatmap_texels = heatmap_changed && b.heatmap_direct && a.heatmap_direct == b.heatmap_direct &&
-                              b.heatmap_changes && b.heatmap_render == a.heatmap_render + 1 &&
-                              same_place(a.heatmap_pitch, b.heatmap_pitch) && a.heatmap_swapped == b.heatmap_swapped &&
-                              a.heatmap_width == b.heatmap_width && a.heatmap_height == b.heatmap_height;
-  if (heatmap_texels) {
-    for (const TexelRect& t : *b.heatmap_changes) rects.push_back(intersection(texels_on_screen(b, t), screen));
-  } else if (heatmap_changed) {
+enum class HeatmapDamage { None, Texels, WholePitch };
+
+// The heatmap under the pitch changed (another show, camera, parameter): the pitch again, not
+// the panels and the timeline beside it (the copy of the heatmap lies on the pitch only); for
+// only a new render of the same picture's values, the render after the last frame's, only the
+// changed texels' pixels (then the changes inside the pitch are kept, not dropped later).
+HeatmapDamage heatmap_damage(const FieldBackground& a, const FieldBackground& b, const PixelRect& screen,
+                             std::vector<PixelRect>& rects) {
+  const bool changed = a.heatmap_framebuffer != b.heatmap_framebuffer || a.heatmap_direct != b.heatmap_direct ||
+                       a.heatmap_generation != b.heatmap_generation || a.heatmap_width != b.heatmap_width ||
+                       a.heatmap_height != b.heatmap_height;
+  if (!changed) return HeatmapDamage::None;
+  const bool texels = b.heatmap_direct && a.heatmap_direct == b.heatmap_direct && b.heatmap_changes &&
+                      b.heatmap_render == a.heatmap_render + 1 && same_place(a.heatmap_pitch, b.heatmap_pitch) &&
+                      a.heatmap_swapped == b.heatmap_swapped && a.heatmap_width == b.heatmap_width &&
+                      a.heatmap_height == b.heatmap_height;
+  if (!texels) {
     rects.push_back(intersection(pitch_pixels(b), screen));
+    return HeatmapDamage::WholePitch;
   }
+  for (const TexelRect& t : *b.heatmap_changes) rects.push_back(intersection(texels_on_screen(b, t), screen));
+  return HeatmapDamage::Texels;
+}
+
+// What differs between one command of a list and the same command a frame later.
+void command_damage(const DrawListCopy& old_list, const DrawCommandCopy& oc, const DrawListCopy& new_list,
+                    const DrawCommandCopy& nc, const PixelRect& screen, int height, std::vector<unsigned char>& changed,
+                    std::vector<PixelRect>& rects) {
+  const PixelRect old_clip = intersection(scissor_box(oc.clip_rect, height), screen);
+  const PixelRect new_clip = intersection(scissor_box(nc.clip_rect, height), screen);
+  if (!same_clip(oc.clip_rect, nc.clip_rect) || oc.texture != nc.texture) {
+    if (oc.elem_count > 0) rects.push_back(old_clip);
+    if (nc.elem_count > 0) rects.push_back(new_clip);
+    return;
+  }
+  const Triangles o{old_list, oc}, n{new_list, nc};
+  RunCollector old_runs(rects), new_runs(rects);
+  if (o.count() == n.count() && o.same_indices(n)) {  // same shapes, some moved or recoloured
+    // Each vertex compared once (not once per triangle that uses it, through the indices).
+    const auto [lo, hi] = n.vertex_range();
+    changed.assign(hi - lo, 0);
+    o.mark_changed_vertices(n, lo, hi, changed);
+    for (unsigned t = 0; t < n.count(); ++t)
+      if (n.uses_changed_vertex(t, lo, changed)) t += add_changed_triangle(o, n, t, old_clip, new_clip, old_runs, new_runs, rects);
+    return;
+  }
+  const unsigned common = std::min(o.count(), n.count());
+  unsigned prefix = 0;
+  while (prefix < common && same_triangle(o, prefix, n, prefix)) ++prefix;
+  if (prefix == o.count() && prefix == n.count()) return;
+  if (o.count() == n.count()) {  // same shapes in another order
+    for (unsigned t = prefix; t < common; ++t)
+      if (!same_triangle(o, t, n, t)) t += add_changed_triangle(o, n, t, old_clip, new_clip, old_runs, new_runs, rects);
+    return;
+  }
+  // A text grew or shrank (a counter's digits): the triangles after it are the same ones
+  // shifted in the buffer, so compare from the end too.
+  unsigned suffix = 0;
+  while (suffix < common - prefix && same_triangle(o, o.count() - 1 - suffix, n, n.count() - 1 - suffix)) ++suffix;
+  for (unsigned t = prefix; t < o.count() - suffix; ++t) add_triangle_damage(o, t, old_clip, old_runs, rects);
+  for (unsigned t = prefix; t < n.count() - suffix; ++t) add_triangle_damage(n, t, new_clip, new_runs, rects);
+}
+
+}  // namespace
+
+std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before, const FrameSnapshot& after,
+                                                     ImTextureID font, std::size_t max_rects) {
+  if (!comparable(before, after, font)) return std::nullopt;
+  const PixelRect screen{0, 0, after.width, after.height};
+  std::vector<PixelRect> rects;
+  const HeatmapDamage heatmap = heatmap_damage(before.background, after.background, screen, rects);
   std::vector<unsigned char> changed;  // per vertex of a command: differs from the last frame's
   for (std::size_t l = 0; l < after.lists.size(); ++l) {
     const DrawListCopy& old_list = before.lists[l];
@@ -437,51 +495,15 @@ std::optional<std::vector<PixelRect>> damage_between(const FrameSnapshot& before
     if (old_list.commands.size() != new_list.commands.size()) {  // a window's content was regrouped
       for (const DrawListCopy* list : {&old_list, &new_list})
         for (const DrawCommandCopy& cmd : list->commands)
-          if (cmd.elem_count > 0) rects.push_back(intersection(scissor_box(cmd.clip_rect, height), screen));
+          if (cmd.elem_count > 0) rects.push_back(intersection(scissor_box(cmd.clip_rect, after.height), screen));
       continue;
     }
-    for (std::size_t c = 0; c < new_list.commands.size(); ++c) {
-      const DrawCommandCopy& oc = old_list.commands[c];
-      const DrawCommandCopy& nc = new_list.commands[c];
-      const PixelRect old_clip = intersection(scissor_box(oc.clip_rect, height), screen);
-      const PixelRect new_clip = intersection(scissor_box(nc.clip_rect, height), screen);
-      if (!same_clip(oc.clip_rect, nc.clip_rect) || oc.texture != nc.texture) {
-        if (oc.elem_count > 0) rects.push_back(old_clip);
-        if (nc.elem_count > 0) rects.push_back(new_clip);
-        continue;
-      }
-      const Triangles o{old_list, oc}, n{new_list, nc};
-      if (o.count() == n.count() && o.same_indices(n)) {  // same shapes, some moved or recoloured
-        // Each vertex compared once (not once per triangle that uses it, through the indices).
-        const auto [lo, hi] = n.vertex_range();
-        changed.assign(hi - lo, 0);
-        o.mark_changed_vertices(n, lo, hi, changed);
-        RunCollector old_runs(rects), new_runs(rects);
-        for (unsigned t = 0; t < n.count(); ++t)
-          if (n.uses_changed_vertex(t, lo, changed)) t += add_changed_triangle(o, n, t, old_clip, new_clip, old_runs, new_runs, rects);
-        continue;
-      }
-      const unsigned common = std::min(o.count(), n.count());
-      unsigned prefix = 0;
-      while (prefix < common && same_triangle(o, prefix, n, prefix)) ++prefix;
-      if (prefix == o.count() && prefix == n.count()) continue;
-      RunCollector old_runs(rects), new_runs(rects);
-      if (o.count() == n.count()) {  // same shapes in another order
-        for (unsigned t = prefix; t < common; ++t)
-          if (!same_triangle(o, t, n, t)) t += add_changed_triangle(o, n, t, old_clip, new_clip, old_runs, new_runs, rects);
-        continue;
-      }
-      // A text grew or shrank (a counter's digits): the triangles after it are the same ones
-      // shifted in the buffer, so compare from the end too.
-      unsigned suffix = 0;
-      while (suffix < common - prefix && same_triangle(o, o.count() - 1 - suffix, n, n.count() - 1 - suffix)) ++suffix;
-      for (unsigned t = prefix; t < o.count() - suffix; ++t) add_triangle_damage(o, t, old_clip, old_runs, rects);
-      for (unsigned t = prefix; t < n.count() - suffix; ++t) add_triangle_damage(n, t, new_clip, new_runs, rects);
-    }
+    for (std::size_t c = 0; c < new_list.commands.size(); ++c)
+      command_damage(old_list, old_list.commands[c], new_list, new_list.commands[c], screen, after.height, changed, rects);
   }
   // Inside the redrawn pitch a change needs nothing more; left in, hundreds of them (the
   // decisions' arrows and labels) would make merge_rects box them with the panels' changes.
-  const bool whole_pitch = heatmap_changed && !heatmap_texels;
+  const bool whole_pitch = heatmap == HeatmapDamage::WholePitch;
   const PixelRect pitch = whole_pitch ? rects.front() : PixelRect{};
   const auto inside_pitch = [&](const PixelRect& r) { return !pitch.empty() && intersection(r, pitch) == r; };
   std::vector<PixelRect> kept;
