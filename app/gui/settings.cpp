@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/view/belief_errors.h"
 #include "text/safe_json.h"
 #include "text/safe_text.h"
 
@@ -45,6 +46,10 @@ std::string settings_to_json(const Settings& s) {
                           {"trail_length", o.trail_length}};
   j["show_model_panel"] = s.show_model_panel;
   j["show_analysis_panel"] = s.show_analysis_panel;
+  j["agent"] = {{"shown", s.show_agent_panel},
+                {"levels", s.agent_levels},
+                {"every_player", s.agent_every_player},
+                {"belief_object", s.belief_object}};
   // JSON holds UTF-8 only: a path that is not (a Latin-1 file name) cannot round-trip, so
   // it is left out rather than saved as a different, U+FFFD-repaired path.
   nlohmann::json recent = nlohmann::json::array();
@@ -111,6 +116,12 @@ Settings settings_from_json(const std::string& text, std::string* warning) {
   }
   s.show_model_panel = field(j, "show_model_panel", s.show_model_panel, w);
   s.show_analysis_panel = field(j, "show_analysis_panel", s.show_analysis_panel, w);
+  if (auto a = j.find("agent"); a != j.end() && a->is_object()) {
+    s.show_agent_panel = field(*a, "shown", s.show_agent_panel, w);
+    s.agent_levels = field(*a, "levels", s.agent_levels, w);
+    s.agent_every_player = field(*a, "every_player", s.agent_every_player, w);
+    s.belief_object = std::clamp(field(*a, "belief_object", s.belief_object, w), 0, view::kBeliefObjects - 1);
+  }
   if (auto r = j.find("recent_files"); r != j.end() && r->is_array())
     for (const auto& f : *r)
       if (f.is_string() && s.recent_files.size() < kMaxRecent) s.recent_files.push_back(f.get<std::string>());
@@ -151,6 +162,10 @@ void apply_settings(const Settings& settings, view::ViewState& view) {
   view.overlay_options = settings.overlay_options;
   view.show_model_panel = settings.show_model_panel;
   view.show_analysis_panel = settings.show_analysis_panel;
+  view.show_agent_panel = settings.show_agent_panel;
+  view.agent_levels = settings.agent_levels;
+  view.agent_every_player = settings.agent_every_player;
+  view.belief_object = settings.belief_object;
   view.auto_select = true;
   view.auto_select_side.reset();
 }
@@ -169,6 +184,10 @@ void remember_view(const view::ViewState& view, int window_width, int window_hei
   settings.overlay_options = view.overlay_options;
   settings.show_model_panel = view.show_model_panel;
   settings.show_analysis_panel = view.show_analysis_panel;
+  settings.show_agent_panel = view.show_agent_panel;
+  settings.agent_levels = view.agent_levels;
+  settings.agent_every_player = view.agent_every_player;
+  settings.belief_object = view.belief_object;
 }
 
 void add_recent(Settings& settings, const std::string& path) {

@@ -1,6 +1,7 @@
 #pragma once
 // What the window remembers between runs, as JSON in $XDG_CONFIG_HOME/fieldlens/settings.json
 // (default ~/.config/fieldlens/). A missing or broken file gives the defaults.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,6 +22,12 @@ struct Settings {
   view::OverlayOptions overlay_options;
   bool show_model_panel = false;
   bool show_analysis_panel = false;
+  // The Agent panel: shown, its level check boxes (librcsc's bits), every player's shapes, the
+  // belief-error strip's object.
+  bool show_agent_panel = true;
+  std::uint32_t agent_levels = 0xffffffffu;
+  bool agent_every_player = false;
+  int belief_object = 0;
   std::vector<std::string> recent_files;  // newest first, at most kMaxRecent
   bool operator==(const Settings&) const = default;
 };

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "app/gui/settings.h"
+#include "app/view/belief_errors.h"
 
 namespace fieldlens::gui {
 namespace {
@@ -52,6 +53,34 @@ TEST(Settings, OverlayOptionsRoundTripAndOddValuesAreClamped) {
   EXPECT_EQ(odd.overlay_options.contour_levels, std::vector<double>{0.1});
   EXPECT_TRUE(odd.overlay_options.log_scale);  // the default: "yes" is not a bool
   EXPECT_FALSE(warning.empty());
+}
+
+// The Agent panel's state (levels, every player, the strip's object) is kept between runs.
+TEST(Settings, TheAgentPanelsChoicesRoundTripAndReachTheView) {
+  Settings s;
+  s.show_agent_panel = false;
+  s.agent_levels = 0x5u;
+  s.agent_every_player = true;
+  s.belief_object = 13;
+  const Settings back = settings_from_json(settings_to_json(s));
+  EXPECT_EQ(back, s);
+  view::ViewState v;
+  apply_settings(back, v);
+  EXPECT_FALSE(v.show_agent_panel);
+  EXPECT_EQ(v.agent_levels, 0x5u);
+  EXPECT_TRUE(v.agent_every_player);
+  EXPECT_EQ(v.belief_object, 13);
+  v.agent_levels = 0x30u;
+  v.belief_object = 1;
+  Settings kept;
+  remember_view(v, 0, 0, kept);
+  EXPECT_EQ(kept.agent_levels, 0x30u);
+  EXPECT_EQ(kept.belief_object, 1);
+  std::string warning;
+  const Settings odd = settings_from_json(R"({"agent": {"belief_object": 999, "levels": "all"}})", &warning);
+  EXPECT_EQ(odd.belief_object, view::kBeliefObjects - 1);
+  EXPECT_EQ(odd.agent_levels, 0xffffffffu);
+  EXPECT_NE(warning.find("'levels'"), std::string::npos) << warning;
 }
 
 TEST(Settings, BrokenOrOddFilesGiveDefaultsAndAWarning) {
