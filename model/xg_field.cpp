@@ -73,11 +73,9 @@ void xg_grid(const XgModel& model, const GridSpec& spec, const FieldGeometry& fi
   const Vec2 centre(goal_x, 0);
   // xg_sample_at and xg_probability written out (~2.5x faster: ~240 ns a cell before); the
   // tests hold it to them.
-  double c[6] = {};
-  for (std::size_t i = 0; i < model.coefficients.size() && i < 6; ++i) c[i] = model.coefficients[i];
   for (int column = 0; column < spec.columns; ++column) {
     const double x = spec.cell_x(column);
-    const double base = model.intercept + c[0] * std::abs(goal_x - x);
+    const double d = std::abs(goal_x - x);
     for (int row = 0; row < spec.rows; ++row) {
       const Vec2 p(x, spec.cell_y(row));
       const Vec2 a = posts.first - p, b = posts.second - p;
@@ -93,8 +91,9 @@ void xg_grid(const XgModel& model, const GridSpec& spec, const FieldGeometry& fi
       } else {
         line = to_shooter = (centre - p).norm();
       }
-      const double z = base + c[1] * alpha + c[2] * xi + c[3] * std::min(line, kXgFarGoalie) +
-                       c[4] * std::min(to_shooter, kXgFarGoalie) + c[5] * open;
+      const double features[6] = {d, alpha, static_cast<double>(xi), std::min(line, kXgFarGoalie),
+                                  std::min(to_shooter, kXgFarGoalie), open};
+      const double z = xg_logit(model, features, 6);
       out(row, column) = static_cast<float>(1 / (1 + std::exp(-z)));
     }
   }

@@ -1,5 +1,6 @@
 #include "model/xg_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -17,25 +18,40 @@ XgModel fit_xg_model(std::span<const ShotSample> samples) {
   m.intercept = c(0);
   m.coefficients.assign(c.data() + 1, c.data() + c.size());
   m.shots = static_cast<int>(samples.size());
+  // Each feature's extent, in a plain loop (GCC 12 warns falsely inside Eigen's AVX-512 reductions).
+  for (const ShotSample& sample : samples) {
+    const Eigen::VectorXd x = features_of(sample, FeatureSet::Xg);
+    if (m.lower.empty()) m.lower = m.upper = std::vector<double>(x.data(), x.data() + x.size());
+    for (std::size_t i = 0; i < m.lower.size(); ++i) {
+      m.lower[i] = std::min(m.lower[i], x(static_cast<Eigen::Index>(i)));
+      m.upper[i] = std::max(m.upper[i], x(static_cast<Eigen::Index>(i)));
+    }
+  }
   return m;
+}
+
+double xg_logit(const XgModel& model, const double* x, std::size_t count) {
+  const bool held = model.lower.size() == model.coefficients.size() && model.upper.size() == model.coefficients.size();
+  double z = model.intercept;
+  for (std::size_t i = 0; i < model.coefficients.size() && i < count; ++i)
+    z += model.coefficients[i] * (held ? std::clamp(x[i], model.lower[i], model.upper[i]) : x[i]);
+  return z;
 }
 
 double xg_probability(const XgModel& model, const ShotSample& sample) {
   const Eigen::VectorXd x = features_of(sample, FeatureSet::Xg);
-  double z = model.intercept;
-  for (std::size_t i = 0; i < model.coefficients.size() && i < static_cast<std::size_t>(x.size()); ++i)
-    z += model.coefficients[i] * x(static_cast<Eigen::Index>(i));
-  return 1 / (1 + std::exp(-z));
+  return 1 / (1 + std::exp(-xg_logit(model, x.data(), static_cast<std::size_t>(x.size()))));
 }
 
 std::string xg_model_json(const XgModel& m) {
   nlohmann::json j;
   j["format"] = "fieldlens-xg";
-  j["version"] = 1;
+  j["version"] = m.lower.empty() ? 1 : 2;
   j["features"] = m.features;
   j["intercept"] = m.intercept;
   j["coefficients"] = m.coefficients;
   j["fitted_on"] = {{"shots", m.shots}, {"goals", m.goals}};
+  if (!m.lower.empty()) j["range"] = {{"lower", m.lower}, {"upper", m.upper}};
   return j.dump(2) + "\n";
 }
 
@@ -47,8 +63,10 @@ std::optional<XgModel> parse_xg_model(std::string_view text, std::string* error)
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return fail("not a JSON object");
   if (j.value("format", std::string()) != "fieldlens-xg") return fail("/format: not \"fieldlens-xg\"");
-  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1)
-    return fail("/version: only version 1 is known");
+  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() < 1 ||
+      j["version"].get<int>() > 2)
+    return fail("/version: only versions 1 and 2 are known");
+  const int version = j["version"].get<int>();
   const std::vector<std::string> want = feature_names(FeatureSet::Xg);
   if (!j.contains("features") || !j["features"].is_array()) return fail("/features: missing");
   XgModel m;
@@ -72,6 +90,23 @@ std::optional<XgModel> parse_xg_model(std::string_view text, std::string* error)
     const auto& f = j["fitted_on"];
     if (f.contains("shots") && f["shots"].is_number_integer()) m.shots = f["shots"].get<int>();
     if (f.contains("goals") && f["goals"].is_number_integer()) m.goals = f["goals"].get<int>();
+  }
+  if (version >= 2) {
+    if (!j.contains("range") || !j["range"].is_object()) return fail("/range: missing (version 2)");
+    for (const char* edge : {"lower", "upper"}) {
+      const auto& r = j["range"];
+      const std::string at = std::string("/range/") + edge;
+      if (!r.contains(edge) || !r[edge].is_array() || r[edge].size() != want.size())
+        return fail(at + ": expected " + std::to_string(want.size()) + " numbers");
+      std::vector<double>& out = edge[0] == 'l' ? m.lower : m.upper;
+      for (std::size_t i = 0; i < want.size(); ++i) {
+        if (!r[edge][i].is_number() || !std::isfinite(r[edge][i].get<double>()))
+          return fail(at + "/" + std::to_string(i) + ": not a finite number");
+        out.push_back(r[edge][i].get<double>());
+      }
+    }
+    for (std::size_t i = 0; i < want.size(); ++i)
+      if (m.lower[i] > m.upper[i]) return fail("/range/lower/" + std::to_string(i) + ": above upper");
   }
   return m;
 }

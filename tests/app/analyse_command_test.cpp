@@ -140,8 +140,12 @@ TEST(Analyse, BundledXgModelIsTheCorpusFitAndLoadsByDefault) {
   EXPECT_EQ(refit->shots, bundled->shots);
   EXPECT_EQ(refit->goals, bundled->goals);
   EXPECT_NEAR(refit->intercept, bundled->intercept, 1e-9);
-  for (std::size_t i = 0; i < refit->coefficients.size(); ++i)
+  for (std::size_t i = 0; i < refit->coefficients.size(); ++i) {
     EXPECT_NEAR(refit->coefficients[i], bundled->coefficients[i], 1e-9) << refit->features[i];
+    ASSERT_EQ(bundled->lower.size(), refit->coefficients.size()) << "the bundled model has no range";
+    EXPECT_NEAR(refit->lower[i], bundled->lower[i], 1e-9) << refit->features[i];
+    EXPECT_NEAR(refit->upper[i], bundled->upper[i], 1e-9) << refit->features[i];
+  }
   for (const auto& shot : nlohmann::json::parse(r.out)["shots"]) {
     ASSERT_TRUE(shot["xg"].is_number());
     EXPECT_GT(shot["xg"].get<double>(), 0.0);

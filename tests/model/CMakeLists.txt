@@ -13,7 +13,7 @@ add_executable(model_tests
   pitch_control_test.cpp
   control_grid_test.cpp
 )
-target_link_libraries(model_tests PRIVATE fieldlens_model GTest::gtest_main fieldlens_warnings)
+target_link_libraries(model_tests PRIVATE fieldlens_model GTest::gtest_main nlohmann_json::nlohmann_json fieldlens_warnings)
 target_compile_definitions(model_tests PRIVATE FIELDLENS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(model_tests DISCOVERY_MODE PRE_TEST)
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "model/xg_field.h"
 #include "model/xg_model.h"
 
@@ -128,6 +130,64 @@ TEST(XgModel, JsonRoundTripAndErrors) {
   EXPECT_FALSE(parse_xg_model("{\"format\": \"fieldlens-xg\", \"version\": 1}", &error));
   EXPECT_NE(error.find("/features"), std::string::npos);
   EXPECT_FALSE(parse_xg_model("not json", &error));
+  EXPECT_NE(xg_model_json(m).find("\"version\": 1"), std::string::npos) << "no range: written as version 1";
+}
+
+// A fitted model keeps its shots' extent of each feature (version 2) and takes a feature outside
+// it at its edge: a shot from further than any it was fitted on is priced as the furthest one.
+TEST(XgModel, HoldsEachFeatureToTheRangeItWasFittedOn) {
+  std::vector<ShotSample> shots;
+  for (int i = 0; i < 40; ++i) {
+    ShotSample s;
+    s.goal_line_m = 4 + 0.5 * i;  // 4 .. 23.5 m
+    s.alpha = 1.2 - 0.025 * i;
+    s.xi = i % 3;
+    s.goalie_line_m = 1 + 0.1 * i;
+    s.goalie_shooter_m = 3 + 0.4 * i;
+    s.open_angle = 0.8 - 0.015 * i;
+    s.goal = i % 4 == 0 || i < 6;
+    s.game = i % 2;
+    shots.push_back(s);
+  }
+  const XgModel m = fit_xg_model(shots);
+  ASSERT_EQ(m.lower.size(), 6u);
+  EXPECT_DOUBLE_EQ(m.lower[0], 4.0);
+  EXPECT_DOUBLE_EQ(m.upper[0], 23.5);
+  EXPECT_DOUBLE_EQ(m.upper[2], 2.0);
+  std::string error;
+  const auto back = parse_xg_model(xg_model_json(m), &error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_EQ(*back, m);
+  ShotSample far = shots.back();
+  const double at_edge = xg_probability(m, far);
+  // Every feature further out than the furthest shot's, which lies on each range's edge.
+  far.goal_line_m = 60;  // from near one's own half
+  far.alpha = 0.05;
+  far.open_angle = 0.02;
+  far.goalie_line_m = 30;
+  far.goalie_shooter_m = 35;
+  EXPECT_DOUBLE_EQ(xg_probability(m, far), at_edge);
+  XgModel unheld = m;
+  unheld.lower.clear();
+  unheld.upper.clear();
+  EXPECT_NE(xg_probability(unheld, far), at_edge) << "the test must move the features out of range";
+  // A version 2 file without its range, or with a bad one, is an error naming where.
+  std::string text = xg_model_json(m);
+  nlohmann::json j = nlohmann::json::parse(text);
+  j.erase("range");
+  EXPECT_FALSE(parse_xg_model(j.dump(), &error));
+  EXPECT_NE(error.find("/range"), std::string::npos) << error;
+  j = nlohmann::json::parse(text);
+  j["range"]["upper"][3] = "far";
+  EXPECT_FALSE(parse_xg_model(j.dump(), &error));
+  EXPECT_NE(error.find("/range/upper/3"), std::string::npos) << error;
+  j = nlohmann::json::parse(text);
+  j["range"]["lower"][0] = 99.0;
+  EXPECT_FALSE(parse_xg_model(j.dump(), &error));
+  EXPECT_NE(error.find("/range/lower/0: above upper"), std::string::npos) << error;
+  j["version"] = 3;
+  EXPECT_FALSE(parse_xg_model(j.dump(), &error));
+  EXPECT_NE(error.find("/version"), std::string::npos) << error;
 }
 
 // The xG field's features at a point, by hand: the left side shoots at x = 52.5 from
@@ -163,6 +223,8 @@ TEST(XgField, TheGridIsTheModelAtEachCellCentre) {
   model.features = feature_names(FeatureSet::Xg);
   model.intercept = -2.7;
   model.coefficients = {0.05, 11.3, -1.1, 0.116, -0.037, -8.5};
+  model.lower = {2, 0.1, 0, 0, 1, 0};  // held to a range, as a fitted model is
+  model.upper = {30, 2.5, 4, 20, 30, 2};
   const FieldGeometry field;
   const GridSpec spec = pitch_grid(field, 105, 68);
   // Both goals (the posts' order flips the signed angles), with and without a goalie.
