@@ -62,7 +62,8 @@ std::optional<XgModel> parse_xg_model(std::string_view text, std::string* error)
   };
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return fail("not a JSON object");
-  if (j.value("format", std::string()) != "fieldlens-xg") return fail("/format: not \"fieldlens-xg\"");
+  if (!j.contains("format") || !j["format"].is_string() || j["format"].get<std::string>() != "fieldlens-xg")
+    return fail("/format: not \"fieldlens-xg\"");
   if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() < 1 ||
       j["version"].get<int>() > 2)
     return fail("/version: only versions 1 and 2 are known");

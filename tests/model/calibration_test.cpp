@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -131,6 +132,40 @@ TEST(XgModel, JsonRoundTripAndErrors) {
   EXPECT_NE(error.find("/features"), std::string::npos);
   EXPECT_FALSE(parse_xg_model("not json", &error));
   EXPECT_NE(xg_model_json(m).find("\"version\": 1"), std::string::npos) << "no range: written as version 1";
+}
+
+// Whatever a model file holds, reading it gives a model or an error, never an exception: every
+// field with the wrong type, and a valid file's bytes cut, flipped and replaced at random.
+TEST(XgModel, AnyFileReadsAsAModelOrAnErrorNeverAThrow) {
+  XgModel m;
+  m.features = feature_names(FeatureSet::Xg);
+  m.coefficients = {1, 2, 3, 4, 5, 6};
+  m.lower = {0, 0, 0, 0, 0, 0};
+  m.upper = {1, 1, 1, 1, 1, 1};
+  const std::string valid = xg_model_json(m);
+  std::string error;
+  for (const char* key : {"format", "version", "features", "intercept", "coefficients", "fitted_on", "range"})
+    for (const char* value : {"5", "\"x\"", "null", "[]", "{}", "[1, \"a\"]", "1e400", "-7"}) {
+      nlohmann::json j = nlohmann::json::parse(valid);
+      j[key] = nlohmann::json::parse(value, nullptr, false);
+      EXPECT_NO_THROW(parse_xg_model(j.dump(), &error)) << key << " = " << value;
+    }
+  EXPECT_FALSE(parse_xg_model(R"({"format": 5})", &error));
+  EXPECT_NE(error.find("/format"), std::string::npos) << error;
+  std::mt19937 rng(16);
+  for (int round = 0; round < 3000; ++round) {
+    std::string text = valid;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits && !text.empty(); ++e) {
+      const std::size_t at = rng() % text.size();
+      switch (rng() % 3) {
+        case 0: text[at] = static_cast<char>(rng()); break;
+        case 1: text.erase(at, 1 + rng() % 8); break;
+        default: text.insert(at, 1, "{}[]\",:0e-\"\\"[rng() % 12]);
+      }
+    }
+    EXPECT_NO_THROW(parse_xg_model(text, &error)) << text;
+  }
 }
 
 // A fitted model keeps its shots' extent of each feature (version 2) and takes a feature outside
