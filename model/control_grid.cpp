@@ -120,7 +120,8 @@ void control_grid(std::span<const SideRunner> runners, const ControlGridRequest&
     return;
   }
   // P = 1 / (1 + e^(-lead / scale)) with lead = t_defending - t_attacking, e^x as 2^(x log2 e).
-  const float k_lead = static_cast<float>((q.attacking == Side::Left ? 1.0 : -1.0) * std::numbers::log2e / q.scale);
+  const double scale = q.scale > 0 ? q.scale : kPitchControlScale;
+  const float k_lead = static_cast<float>((q.attacking == Side::Left ? 1.0 : -1.0) * std::numbers::log2e / scale);
   for (std::size_t k = 0; k < size; ++k) out[k] = 1.0f / (1.0f + exp2_approx(-(right[k] - left[k]) * k_lead));
 }
 

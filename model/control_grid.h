@@ -24,7 +24,7 @@ struct ControlGridRequest {
   int width = 105, height = 68;  // texels; texel (i, j)'s centre as FieldGrid::centre
   ControlValue value = ControlValue::Probability;
   Side attacking = Side::Left;
-  double scale = kPitchControlScale;
+  double scale = kPitchControlScale;  // cycles; not positive: kPitchControlScale
 };
 
 // The values into `out` (row-major, row j at y = -pitch_width/2 + (j + 0.5) * pitch_width / height),

@@ -26,11 +26,14 @@ inline float atan2_upper(float y, float x) {
   return r;
 }
 
-// 2^x, relative error < 2e-6; x is clamped to [-126, 126] (so 2^-126 stands for 0).
+// 2^x, relative error < 2e-6; x is clamped to [-126, 126] (so 2^-126 stands for 0), NaN taken
+// as -126 (no float-to-int conversion of a NaN).
 inline float exp2_approx(float x) {
-  x = std::clamp(x, -126.0f, 126.0f);
-  const int whole = static_cast<int>(x + 127.0f) - 127;  // floor: x + 127 > 0 truncates down
-  const float f = x - static_cast<float>(whole);          // in [0, 1)
+  x = x >= -126.0f ? std::min(x, 126.0f) : -126.0f;
+  // The whole part: x + 127 > 0 truncates down (a hair below an integer it may round up in the
+  // addition, leaving f a hair below 0, which the polynomial takes as well).
+  const int whole = static_cast<int>(x + 127.0f) - 127;
+  const float f = x - static_cast<float>(whole);
   // e^(f ln 2), Taylor to the 7th power.
   const float p = 1.0f + f * (0.693147181f + f * (0.240226507f + f * (0.0555041087f + f * (0.00961812911f +
                   f * (0.00133335581f + f * (0.000154035304f + f * 0.0000152527339f))))));

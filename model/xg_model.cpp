@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 
 namespace model {
@@ -46,12 +47,13 @@ double xg_probability(const XgModel& model, const ShotSample& sample) {
 std::string xg_model_json(const XgModel& m) {
   nlohmann::json j;
   j["format"] = "fieldlens-xg";
-  j["version"] = m.lower.empty() ? 1 : 2;
+  const bool range = m.lower.size() == m.coefficients.size() && m.upper.size() == m.coefficients.size();
+  j["version"] = range ? 2 : 1;
   j["features"] = m.features;
   j["intercept"] = m.intercept;
   j["coefficients"] = m.coefficients;
   j["fitted_on"] = {{"shots", m.shots}, {"goals", m.goals}};
-  if (!m.lower.empty()) j["range"] = {{"lower", m.lower}, {"upper", m.upper}};
+  if (range) j["range"] = {{"lower", m.lower}, {"upper", m.upper}};
   return j.dump(2) + "\n";
 }
 
@@ -64,10 +66,10 @@ std::optional<XgModel> parse_xg_model(std::string_view text, std::string* error)
   if (j.is_discarded() || !j.is_object()) return fail("not a JSON object");
   if (!j.contains("format") || !j["format"].is_string() || j["format"].get<std::string>() != "fieldlens-xg")
     return fail("/format: not \"fieldlens-xg\"");
-  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() < 1 ||
-      j["version"].get<int>() > 2)
+  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<std::int64_t>() < 1 ||
+      j["version"].get<std::int64_t>() > 2)
     return fail("/version: only versions 1 and 2 are known");
-  const int version = j["version"].get<int>();
+  const auto version = j["version"].get<std::int64_t>();
   const std::vector<std::string> want = feature_names(FeatureSet::Xg);
   if (!j.contains("features") || !j["features"].is_array()) return fail("/features: missing");
   XgModel m;

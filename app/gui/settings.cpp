@@ -2,6 +2,10 @@
 #include "app/gui/settings.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -63,16 +67,36 @@ namespace {
 
 // One field, or the fallback (and a warning) when it has the wrong type: a bad field never
 // costs the others.
+// An integer field from a number that does not fit (1e20, -1 for an unsigned) is the wrong type
+// too: converting it would be undefined or would wrap.
+template <typename T>
+bool fits(const nlohmann::json& value) {
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    if (value.is_number_float()) {
+      const double v = value.get<double>();
+      return std::isfinite(v) && v >= static_cast<double>(std::numeric_limits<T>::min()) &&
+             v <= static_cast<double>(std::numeric_limits<T>::max());
+    }
+    if (value.is_number_unsigned()) return value.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+    if (value.is_number_integer()) {
+      const auto v = value.get<std::int64_t>();
+      return v >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
+             (v < 0 || static_cast<std::uint64_t>(v) <= static_cast<std::uint64_t>(std::numeric_limits<T>::max()));
+    }
+  }
+  return true;
+}
+
 template <typename T>
 T field(const nlohmann::json& object, const char* key, T fallback, std::string& warnings) {
   const auto it = object.find(key);
   if (it == object.end()) return fallback;
   try {
-    return it->get<T>();
+    if (fits<T>(*it)) return it->get<T>();
   } catch (const nlohmann::json::exception&) {
-    warnings += std::string(warnings.empty() ? "" : "; ") + "'" + key + "' has the wrong type";
-    return fallback;
   }
+  warnings += std::string(warnings.empty() ? "" : "; ") + "'" + key + "' has the wrong type";
+  return fallback;
 }
 
 }  // namespace

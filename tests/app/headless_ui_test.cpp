@@ -400,7 +400,9 @@ TEST_F(HeadlessUi, LiveTheFieldMenuAsksForTheRefereesCallsAtTheClick) {
   view_.selected.reset();
   const model::Vec2 at = transform().to_field(s);
   const auto expect = [&](view::RefereeCall call, std::optional<model::PlayerRef> player) {
-    return view::referee_command(call, at, player);
+    const auto command = view::referee_command(call, at, player);
+    EXPECT_TRUE(command) << "no command to compare with";
+    return command;
   };
   EXPECT_EQ(choose("Drop ball here"), expect(view::RefereeCall::DropBall, std::nullopt));
   EXPECT_EQ(choose("Free kick left here"), expect(view::RefereeCall::FreeKickLeft, std::nullopt));

@@ -155,6 +155,17 @@ TEST(PitchControlSources, TheShaderAndTheCpuGridGiveTheSamePicture) {
     EXPECT_LE(worst_colour, 1);
     ASSERT_EQ(shader.boundary().size(), cpu.boundary().size());
     EXPECT_GT(cpu.boundary().size(), 0u);
+    // Every point of the CPU grid's boundary has one of the shader's within a hundredth of a texel.
+    std::vector<model::Vec2> theirs;
+    for (const ContourPath& path : shader.boundary()) theirs.insert(theirs.end(), path.points.begin(), path.points.end());
+    double worst_point = 0;
+    for (const ContourPath& path : cpu.boundary())
+      for (const model::Vec2& p : path.points) {
+        double nearest = 1e9;
+        for (const model::Vec2& q : theirs) nearest = std::min(nearest, (p - q).norm());
+        worst_point = std::max(worst_point, nearest);
+      }
+    EXPECT_LE(worst_point, 0.01 * in.cell);
   }
 }
 

@@ -81,6 +81,16 @@ TEST(Settings, TheAgentPanelsChoicesRoundTripAndReachTheView) {
   EXPECT_EQ(odd.belief_object, view::kBeliefObjects - 1);
   EXPECT_EQ(odd.agent_levels, 0xffffffffu);
   EXPECT_NE(warning.find("'levels'"), std::string::npos) << warning;
+  // Numbers an integer cannot hold are the wrong type, not a wrapped or undefined value.
+  warning.clear();
+  const Settings huge = settings_from_json(
+      R"({"agent": {"levels": -1, "belief_object": 1e20}, "window": {"width": 1e300, "height": -5e18}})", &warning);
+  EXPECT_EQ(huge.agent_levels, 0xffffffffu);
+  EXPECT_EQ(huge.belief_object, 0);
+  EXPECT_EQ(huge.window_width, Settings{}.window_width);
+  EXPECT_EQ(huge.window_height, Settings{}.window_height);
+  for (const char* key : {"'levels'", "'belief_object'", "'width'", "'height'"})
+    EXPECT_NE(warning.find(key), std::string::npos) << key << ": " << warning;
 }
 
 TEST(Settings, BrokenOrOddFilesGiveDefaultsAndAWarning) {

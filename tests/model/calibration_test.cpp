@@ -223,6 +223,12 @@ TEST(XgModel, HoldsEachFeatureToTheRangeItWasFittedOn) {
   j["version"] = 3;
   EXPECT_FALSE(parse_xg_model(j.dump(), &error));
   EXPECT_NE(error.find("/version"), std::string::npos) << error;
+  j["version"] = 4294967298LL;  // 2 in an int's low bits
+  EXPECT_FALSE(parse_xg_model(j.dump(), &error));
+  EXPECT_NE(error.find("/version"), std::string::npos) << error;
+  XgModel half = m;  // a lower edge without an upper one is no range: version 1, and it reads back
+  half.upper.clear();
+  EXPECT_TRUE(parse_xg_model(xg_model_json(half), &error)) << error;
 }
 
 // The xG field's features at a point, by hand: the left side shoots at x = 52.5 from

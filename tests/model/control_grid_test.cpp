@@ -7,6 +7,7 @@
 #include <random>
 
 #include "model/control_grid.h"
+#include "model/float_math.h"
 
 namespace model {
 namespace {
@@ -111,6 +112,15 @@ TEST(ControlGrid, SidesWithFewOrNoPlayersAndGridsOfOddSizes) {
     EXPECT_LE(compare(runners, field, 0.7, ControlValue::Margin, Side::Left).diff, 1e-4);
     EXPECT_LE(compare(runners, field, 0.7, ControlValue::Probability, Side::Right).diff, 1e-4);
   }
+  // Odd runners: no decay (every speed gone after any turn), no turning at all, one standing on a
+  // texel centre, one far off the pitch.
+  auto odd = side_runners(random_world(rng, 4, 4), types);
+  odd[0].runner.decay = 0;
+  odd[1].runner.turn_rate = 0;
+  odd[2].runner.position = {-50 + 0.5 * 100.0 / 143, -30.5 + 0.5 * 61.0 / 87};  // texel (0, 0)'s centre (143 x 87)
+  odd[3].runner.position = {400, -900};
+  for (const ControlValue value : {ControlValue::Margin, ControlValue::Probability})
+    EXPECT_LE(compare(odd, field, 0.7, value, Side::Left).diff, 1e-4);
   ControlGridRequest q;
   q.width = 3;
   q.height = 1;
@@ -118,6 +128,24 @@ TEST(ControlGrid, SidesWithFewOrNoPlayersAndGridsOfOddSizes) {
   control_grid({}, q, nobody);
   ASSERT_EQ(nobody.size(), 3u);
   EXPECT_EQ(nobody[0], 0.5f) << "nobody arrives: no lead either way";
+  q.scale = 0;  // not a scale: the default one, not a NaN
+  control_grid(side_runners(random_world(rng, 2, 2), types), q, nobody);
+  for (const float p : nobody) EXPECT_TRUE(p >= 0 && p <= 1) << p;
+}
+
+// The grid's 2^x: within 2e-6 of exp2 over the range it is used on, clamped beyond, and a NaN
+// comes out as 2^-126 (about 0), not an undefined conversion.
+TEST(FloatMath, Exp2ApproxIsCloseAndTakesAnyInput) {
+  double worst = 0;
+  for (double x = -30; x <= 30; x += 0.0137) {
+    const double want = std::exp2(x);
+    worst = std::max(worst, std::abs(exp2_approx(static_cast<float>(x)) - want) / want);
+  }
+  EXPECT_LE(worst, 2e-6);
+  EXPECT_FLOAT_EQ(exp2_approx(3.0f), 8.0f);
+  EXPECT_FLOAT_EQ(exp2_approx(-1000.0f), exp2_approx(-126.0f));
+  EXPECT_FLOAT_EQ(exp2_approx(1e30f), exp2_approx(126.0f));
+  EXPECT_LE(exp2_approx(std::nanf("")), 1e-37f);
 }
 
 }  // namespace
