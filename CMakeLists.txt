@@ -29,6 +29,19 @@ if(FIELDLENS_SANITIZE)
   set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g1 -DNDEBUG")
 endif()
 
+# CMake's unity build, 8 sources a translation unit: a clean build then compiles the heavy headers
+# (CLI11, GoogleTest, nlohmann::json, Eigen) once a batch instead of once a file. setup.sh turns it
+# on for the build folders it makes; left off, an edit recompiles its one file, not its batch.
+# Sources with options of their own (control_grid.cpp, calibration.cpp) are compiled alone.
+option(FIELDLENS_UNITY_BUILD "Compile the sources in batches of 8 (faster clean builds)" OFF)
+if(FIELDLENS_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  # A batch #includes its .cpp files, so GCC takes a test fixture in an anonymous namespace,
+  # which TEST_F derives from, as a header's type used by another file's class: a false warning.
+  target_compile_options(fieldlens_warnings INTERFACE -Wno-subobject-linkage)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

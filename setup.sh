@@ -30,9 +30,10 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc)
-# Ninja schedules the objects of every target at once (make waits target by target); a build
-# folder made earlier keeps the generator it was made with.
-generator() { [ -f "$1/CMakeCache.txt" ] || echo "-GNinja"; }
+# Ninja schedules the objects of every target at once (make waits target by target), and the
+# unity build compiles the sources 8 to a file (a clean build in about half the time); a build
+# folder made earlier keeps the generator and the setting it was made with.
+generator() { [ -f "$1/CMakeCache.txt" ] || echo "-GNinja -DFIELDLENS_UNITY_BUILD=ON"; }
 cmake -S . -B build $(generator build) -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
 

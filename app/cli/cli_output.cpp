@@ -5,7 +5,20 @@
 #include <ostream>
 #include <string>
 
+#include "app/cli/commands.h"
+#include "text/safe_text.h"
+
 namespace fieldlens::cli {
+
+int CommandErrors::bad_usage(std::ostream& err, const std::string& message) const {
+  print(err, "fieldlens %s: %s\n", command, text::terminal_safe(message).c_str());
+  return kExitBadUsage;
+}
+
+int CommandErrors::failure(std::ostream& err, const std::string& message) const {
+  print(err, "fieldlens %s: %s\n", command, text::terminal_safe(message).c_str());
+  return kExitFailure;
+}
 
 void print(std::ostream& out, const char* format, ...) {
   char small[512];

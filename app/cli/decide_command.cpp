@@ -28,17 +28,10 @@
 namespace fieldlens::cli {
 namespace {
 
+constexpr CommandErrors kDecide{"decide"};
+
 using text::terminal_safe;
 
-// Messages quote paths, arguments and log bytes: terminal_safe as a whole.
-int bad_usage(std::ostream& err, const std::string& message) {
-  print(err, "fieldlens decide: %s\n", terminal_safe(message).c_str());
-  return kExitBadUsage;
-}
-int failure(std::ostream& err, const std::string& message) {
-  print(err, "fieldlens decide: %s\n", terminal_safe(message).c_str());
-  return kExitFailure;
-}
 
 std::optional<int> parse_count(std::string_view text) {
   int value = -1;
@@ -73,7 +66,6 @@ struct Input {
   std::optional<scene::Scene> pending_scene;  // --save-scene: written once params are final
 };
 
-std::string side_text(model::Side s) { return std::string(1, model::side_char(s)); }
 
 // JSON writes a non-finite number (a broken show) as null: print it as nan, never throw.
 double num(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
@@ -131,7 +123,7 @@ std::optional<std::string> usage_problem(const DecideOptions& o) {
 // The scene file's world, field, types, parameters and formations; an exit code if it fails.
 std::optional<int> read_scene(const DecideOptions& o, Input& in, std::ostream& err) {
   auto loaded = scene::load_scene_file(o.scene_path);
-  if (!loaded) return failure(err, loaded.error());
+  if (!loaded) return kDecide.failure(err, loaded.error());
   const scene::Scene& s = *loaded;
   in.world = s.edited_world();
   in.field = s.field;
@@ -154,13 +146,13 @@ std::optional<int> read_log_show(const DecideOptions& o, Input& in, std::ostream
   const int sub = cycle.sub_step.value_or(0);
   const auto index = t.index_of(cycle.cycle, sub);
   if (!index) {
-    if (r.error) return failure(err, o.log_path + ": " + r.error->message + " (no show at cycle " + o.cycle +
+    if (r.error) return kDecide.failure(err, o.log_path + ": " + r.error->message + " (no show at cycle " + o.cycle +
                                          " before the fault)");
-    if (t.empty()) return failure(err, o.log_path + ": no shows in the log");
+    if (t.empty()) return kDecide.failure(err, o.log_path + ": no shows in the log");
     if (count > 0)
-      return bad_usage(err, "cycle " + std::to_string(cycle.cycle) + " has sub-steps 0.." +
+      return kDecide.bad_usage(err, "cycle " + std::to_string(cycle.cycle) + " has sub-steps 0.." +
                                 std::to_string(count - 1) + " only, not " + std::to_string(sub));
-    return bad_usage(err, "cycle " + std::to_string(cycle.cycle) + " is not in " + o.log_path + " (shows from cycle " +
+    return kDecide.bad_usage(err, "cycle " + std::to_string(cycle.cycle) + " is not in " + o.log_path + " (shows from cycle " +
                               std::to_string(t.key(0).cycle) + " to " + std::to_string(t.key(t.size() - 1).cycle) +
                               ")");
   }
@@ -221,19 +213,19 @@ nlohmann::json decided_json(const Input& in, const model::WorldDecisions& decisi
 }  // namespace
 
 int run_decide(const DecideOptions& o, std::ostream& out, std::ostream& err) {
-  if (const auto problem = usage_problem(o)) return bad_usage(err, *problem);
+  if (const auto problem = usage_problem(o)) return kDecide.bad_usage(err, *problem);
   Input in;
   if (const auto failed = o.scene_path.empty() ? read_log_show(o, in, err) : read_scene(o, in, err)) return *failed;
   apply_options(o, in);
   if (in.pending_scene) {
     in.pending_scene->params = in.params;
     const std::string error = scene::save_scene_file(*in.pending_scene, o.save_scene);
-    if (!error.empty()) return failure(err, error);
+    if (!error.empty()) return kDecide.failure(err, error);
   }
   const auto fl = scene::embedded_formation(in.formation_l);
   const auto fr = scene::embedded_formation(in.formation_r);
-  if (!fl) return failure(err, "formation l: " + fl.error());
-  if (!fr) return failure(err, "formation r: " + fr.error());
+  if (!fl) return kDecide.failure(err, "formation l: " + fl.error());
+  if (!fr) return kDecide.failure(err, "formation r: " + fr.error());
   const model::WorldDecisions decisions = model::decide_all(in.world, in.field, in.types, {*fl, *fr}, in.params);
   const nlohmann::json decided = decided_json(in, decisions);
   if (o.json) {

@@ -12,7 +12,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string side_text(model::Side s) { return std::string(1, model::side_char(s)); }
 json point(const model::Vec2& p) { return json::array({p.x(), p.y()}); }
 
 json pass_candidate(const model::PassCandidate& c) {
@@ -113,5 +112,7 @@ json decisions_to_json(const model::WorldState& world, const model::WorldDecisio
   out["players"] = std::move(players);
   return out;
 }
+
+std::string side_text(model::Side s) { return std::string(1, model::side_char(s)); }
 
 }  // namespace fieldlens::cli

@@ -8,10 +8,14 @@
 // d / alpha / xi / f / fmax / shooting_success are for the goal the player's side attacks,
 // defensive for its own goal, all with the params' d_unit.
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "model/world_decisions.h"
 
 namespace fieldlens::cli {
+
+// "l" or "r", as the JSON and the text write a side.
+std::string side_text(model::Side side);
 
 nlohmann::json decisions_to_json(const model::WorldState& world,
                                  const model::WorldDecisions& decisions,

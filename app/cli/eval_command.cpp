@@ -22,6 +22,8 @@
 namespace fieldlens::cli {
 namespace {
 
+constexpr CommandErrors kEval{"eval"};
+
 std::string trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
@@ -62,11 +64,6 @@ std::optional<std::vector<model::Vec2>> parse_opponents(const std::string& text,
   return out;
 }
 
-// Messages quote the arguments: terminal_safe as a whole.
-int bad_usage(std::ostream& err, const std::string& message) {
-  print(err, "fieldlens eval: %s\n", text::terminal_safe(message).c_str());
-  return kExitBadUsage;
-}
 
 // What is wrong with the numbers, or nothing.
 std::optional<std::string> usage_problem(const EvalOptions& o) {
@@ -161,13 +158,13 @@ void print_text(std::ostream& out, const EvalOptions& o, const PointEvaluation& 
 }  // namespace
 
 int run_eval(const EvalOptions& o, std::ostream& out, std::ostream& err) {
-  if (const auto problem = usage_problem(o)) return bad_usage(err, *problem);
+  if (const auto problem = usage_problem(o)) return kEval.bad_usage(err, *problem);
   const model::Side side = *model::side_from_char(o.side[0]);
   std::optional<model::Interference> interference;
   if (o.opponents) {
     std::string error;
     const auto opponents = parse_opponents(*o.opponents, error);
-    if (!opponents) return bad_usage(err, error);
+    if (!opponents) return kEval.bad_usage(err, error);
     model::ModelParams params;
     params.d_unit = o.d_unit;
     params.press_radius = o.press_radius;

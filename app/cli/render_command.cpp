@@ -30,6 +30,8 @@
 namespace fieldlens::cli {
 namespace {
 
+constexpr CommandErrors kRender{"render"};
+
 using text::terminal_safe;
 
 bool parse_size(const std::string& text, int& w, int& h) {
@@ -69,8 +71,13 @@ constexpr std::string_view kXgOverlay = "xg";
 
 std::string valid_overlays() {
   std::string list;
-  for (const auto name : view::kOverlayNames) list += (list.empty() ? "" : ",") + std::string(name);
-  return list + "," + std::string(kXgOverlay);
+  for (const auto name : view::kOverlayNames) {
+    if (!list.empty()) list += ',';
+    list += name;
+  }
+  list += ',';
+  list += kXgOverlay;
+  return list;
 }
 
 std::optional<std::string> xg_model_from_options(const RenderOptions& o, view::ViewState& view) {
@@ -81,15 +88,6 @@ std::optional<std::string> xg_model_from_options(const RenderOptions& o, view::V
   return std::nullopt;
 }
 
-// Messages quote paths, arguments and log bytes: terminal_safe as a whole.
-int bad_usage(std::ostream& err, const std::string& message) {
-  print(err, "fieldlens render: %s\n", terminal_safe(message).c_str());
-  return kExitBadUsage;
-}
-int failure(std::ostream& err, const std::string& message) {
-  print(err, "fieldlens render: %s\n", terminal_safe(message).c_str());
-  return kExitFailure;
-}
 
 void progress_bar(std::ostream& err, std::size_t done, std::size_t total, int cycle) {
   const int width = 30;
@@ -100,11 +98,11 @@ void progress_bar(std::ostream& err, std::size_t done, std::size_t total, int cy
 
 int run_scene_render(const RenderOptions& o, view::ViewState view, int width, int height, std::ostream& out,
                      std::ostream& err) {
-  if (!o.log_path.empty() || o.sample) return bad_usage(err, "--scene draws the scene's world: give no LOG or --sample");
-  if (o.cycle || !o.cycles.empty()) return bad_usage(err, "--scene has one world: give no --cycle / --cycles");
-  if (o.out.empty()) return bad_usage(err, "--scene needs --out FILE.png");
+  if (!o.log_path.empty() || o.sample) return kRender.bad_usage(err, "--scene draws the scene's world: give no LOG or --sample");
+  if (o.cycle || !o.cycles.empty()) return kRender.bad_usage(err, "--scene has one world: give no --cycle / --cycles");
+  if (o.out.empty()) return kRender.bad_usage(err, "--scene needs --out FILE.png");
   auto loaded = scene::load_scene_file(o.scene_path);
-  if (!loaded) return failure(err, loaded.error());
+  if (!loaded) return kRender.failure(err, loaded.error());
   const scene::Scene& sc = loaded.value();
   // The timeline is the scene's base world; its edits go into the what-if layer, as in the GUI.
   const std::optional<model::PlayerRef> selected = view.selected;
@@ -113,11 +111,11 @@ int run_scene_render(const RenderOptions& o, view::ViewState view, int width, in
   const view::TimelineSource source(view::world_timeline(sc.world, sc.field, sc.player_types));
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(width, height, error);
-  if (!renderer) return failure(err, "no headless OpenGL: " + error);
+  if (!renderer) return kRender.failure(err, "no headless OpenGL: " + error);
   view::FrameStatus status;
   status.source_label = o.scene_path;
   const headless::Image image = renderer->render(view, source, status, 3);
-  if (!headless::write_png(o.out, image, error)) return failure(err, error);
+  if (!headless::write_png(o.out, image, error)) return kRender.failure(err, error);
   print(out, "%s\n", terminal_safe(o.out).c_str());
   return kExitOk;
 }
@@ -163,7 +161,7 @@ std::optional<int> shows_to_draw(const RenderOptions& o, const monitor::Timeline
   if (o.cycle) {
     const auto index = index_of(*o.cycle);
     if (!index)
-      return bad_usage(err, "cycle " + std::to_string(*o.cycle) + " is not in " + label + " (" +
+      return kRender.bad_usage(err, "cycle " + std::to_string(*o.cycle) + " is not in " + label + " (" +
                                 view::describe_range(timeline) + ")");
     frames.shows.emplace_back(*o.cycle, *index);
     return std::nullopt;
@@ -171,10 +169,10 @@ std::optional<int> shows_to_draw(const RenderOptions& o, const monitor::Timeline
   for (int c = frames.first; c <= frames.last; c += frames.step)
     if (const auto index = index_of(c)) frames.shows.emplace_back(c, *index);
   if (frames.shows.empty())
-    return bad_usage(err, "no cycle of " + o.cycles + " is in " + label + " (" + view::describe_range(timeline) + ")");
+    return kRender.bad_usage(err, "no cycle of " + o.cycles + " is in " + label + " (" + view::describe_range(timeline) + ")");
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) return failure(err, "cannot create " + o.out_dir + ": " + ec.message());
+  if (ec) return kRender.failure(err, "cannot create " + o.out_dir + ": " + ec.message());
   return std::nullopt;
 }
 
@@ -191,7 +189,7 @@ bool open_agent_data(const std::string& folder, const monitor::LoadResult& loade
   std::string error;
   agent.mind = view::load_agent_mind(folder, {last.teams[0].name, last.teams[1].name}, error);
   if (!agent.mind) {
-    failure(err, "--agent-logs: " + error);
+    kRender.failure(err, "--agent-logs: " + error);
     return false;
   }
   for (const std::string& problem : agent.mind->problems()) print(err, "fieldlens render: %s\n", terminal_safe(problem).c_str());
@@ -210,7 +208,7 @@ int draw_frames(const RenderOptions& o, view::ViewState view, const monitor::Loa
                 std::ostream& err) {
   std::string error;
   auto renderer = headless::HeadlessRenderer::create(width, height, error);
-  if (!renderer) return failure(err, "no headless OpenGL: " + error);
+  if (!renderer) return kRender.failure(err, "no headless OpenGL: " + error);
   const auto source = std::make_shared<view::TimelineSource>(loaded.timeline);
   view::FrameStatus status;
   status.source_label = label;
@@ -237,7 +235,7 @@ int draw_frames(const RenderOptions& o, view::ViewState view, const monitor::Loa
     }
     if (!headless::write_png(path, image, error)) {
       if (done > 0) print(err, "\n");
-      return failure(err, error);
+      return kRender.failure(err, error);
     }
     ++done;
     if (o.cycle) print(out, "%s\n", terminal_safe(path).c_str());
@@ -252,19 +250,19 @@ int draw_frames(const RenderOptions& o, view::ViewState view, const monitor::Loa
 int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   const bool scene = !o.scene_path.empty();
   if (!scene && o.sample == !o.log_path.empty())
-    return bad_usage(err, "give a LOG, --sample or --scene FILE.json (exactly one)");
+    return kRender.bad_usage(err, "give a LOG, --sample or --scene FILE.json (exactly one)");
   if (!scene && o.cycle.has_value() == !o.cycles.empty())
-    return bad_usage(err, "give --cycle N or --cycles A:B:STEP (exactly one)");
-  if (o.cycle && o.out.empty()) return bad_usage(err, "--cycle needs --out FILE.png");
-  if (!o.cycles.empty() && o.out_dir.empty()) return bad_usage(err, "--cycles needs --out-dir DIR");
+    return kRender.bad_usage(err, "give --cycle N or --cycles A:B:STEP (exactly one)");
+  if (o.cycle && o.out.empty()) return kRender.bad_usage(err, "--cycle needs --out FILE.png");
+  if (!o.cycles.empty() && o.out_dir.empty()) return kRender.bad_usage(err, "--cycles needs --out-dir DIR");
   int width = 0, height = 0;
-  if (!parse_size(o.size, width, height)) return bad_usage(err, "--size must be WxH (16..8192), got '" + o.size + "'");
+  if (!parse_size(o.size, width, height)) return kRender.bad_usage(err, "--size must be WxH (16..8192), got '" + o.size + "'");
   Frames frames;
   if (!o.cycles.empty() && !parse_series(o.cycles, frames.first, frames.last, frames.step))
-    return bad_usage(err, "--cycles must be A:B or A:B:STEP with A <= B and STEP > 0, got '" + o.cycles + "'");
+    return kRender.bad_usage(err, "--cycles must be A:B or A:B:STEP with A <= B and STEP > 0, got '" + o.cycles + "'");
   view::ViewState view;
-  if (const auto problem = view_from_options(o, view, err)) return bad_usage(err, *problem);
-  if (scene && !o.agent_logs.empty()) return bad_usage(err, "--agent-logs draws a game log's agents: give a LOG, not --scene");
+  if (const auto problem = view_from_options(o, view, err)) return kRender.bad_usage(err, *problem);
+  if (scene && !o.agent_logs.empty()) return kRender.bad_usage(err, "--agent-logs draws a game log's agents: give a LOG, not --scene");
   if (scene) return run_scene_render(o, std::move(view), width, height, out, err);
 
   const monitor::LoadResult loaded = o.sample ? view::load_sample() : monitor::load_rcg_file(o.log_path);
@@ -272,7 +270,7 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   if (loaded.error)
     print(err, "fieldlens render: %s: %s%s\n", terminal_safe(label).c_str(), terminal_safe(loaded.error->message).c_str(),
           loaded.timeline->empty() ? "" : " (keeping the shows read before it)");
-  if (loaded.timeline->empty()) return failure(err, label + " has no shows");
+  if (loaded.timeline->empty()) return kRender.failure(err, label + " has no shows");
   if (const auto failed = shows_to_draw(o, *loaded.timeline, label, frames, err)) return *failed;
   return draw_frames(o, std::move(view), loaded, label, frames, width, height, out, err);
 }

@@ -12,12 +12,11 @@
 #include "app/view/belief_errors.h"
 #include "app/view/timeline_source.h"
 #include "monitor/rcg_reader.h"
+#include "test_support.h"
 
 namespace fieldlens {
 namespace {
 
-constexpr int kChannelTolerance = 8;
-constexpr double kMaxDifferingShare = 0.003;
 const std::string kDir = std::string(FIELDLENS_FIXTURES_DIR) + "/game5_debug";
 
 void check_golden(const std::string& name, const headless::Image& actual) {

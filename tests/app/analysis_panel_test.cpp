@@ -15,13 +15,12 @@
 #include "app/view/shot_jump.h"
 #include "app/view/timeline_source.h"
 #include "monitor/rcg_reader.h"
+#include "test_support.h"
 
 namespace fieldlens {
 namespace {
 
 constexpr int kWidth = 1280, kHeight = 1000;
-constexpr int kChannelTolerance = 8;
-constexpr double kMaxDifferingShare = 0.003;
 
 class AnalysisPanel : public ::testing::Test {
  protected:

@@ -9,13 +9,13 @@
 #include "app/view/timeline_source.h"
 #include "monitor/rcg_reader.h"
 #include "scene.h"
+#include "test_support.h"
 
 namespace fieldlens {
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kGame1 = fs::path(FIELDLENS_FIXTURES_DIR) / "game1_v6.rcg.gz";
-constexpr int kWaitMs = 20000;  // a generous bound for a loaded machine; not a timing check
 
 view::SeriesConfig config_442_433() {
   return {{scene::embedded_formation("4-4-2").value(), scene::embedded_formation("4-3-3").value()}, {}};

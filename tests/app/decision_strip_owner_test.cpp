@@ -9,11 +9,11 @@
 #include "app/view/decision_strip_owner.h"
 #include "app/view/game_loading.h"
 #include "scene.h"
+#include "test_support.h"
 
 namespace fieldlens {
 namespace {
 
-constexpr int kWaitMs = 20000;  // a generous bound for a loaded machine; not a timing check
 
 class DecisionStripOwner : public ::testing::Test {
  protected:

@@ -12,19 +12,16 @@
 #include "monitor/rcg_reader.h"
 #include "tests/monitor/loopback_server.h"
 #include "tests/monitor/test_client_support.h"
+#include "test_support.h"
 
 namespace fieldlens::gui {
 namespace {
-
-std::filesystem::path temp(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("fieldlens-" + std::to_string(::getpid()) + "-" + name);
-}
 
 TEST(GameSession, RecordingWritesTheShownTimelineAsALogThatReadsBack) {
   GameSession session;
   session.open_sample();
   ASSERT_GT(session.source().size(), 200u);
-  const auto path = temp("record.rcg.gz");
+  const auto path = temp_path("record.rcg.gz");
   std::string error;
   ASSERT_TRUE(session.start_recording(path.string(), error)) << error;
   EXPECT_TRUE(session.recording());
@@ -53,13 +50,13 @@ TEST(GameSession, ABadRecordingPathOrLogIsAnErrorNotACrash) {
 TEST(GameSession, AnEmptyFileOrADirectoryIsRefusedBeforeAnyThreadStarts) {
   GameSession session;
   session.open_sample();
-  const auto empty = temp("empty.rcg");
+  const auto empty = temp_path("empty.rcg");
   { std::ofstream touch(empty); }
   std::string error;
   EXPECT_FALSE(session.open_log(empty.string(), error));
   EXPECT_NE(error.find("is empty"), std::string::npos) << error;
   error.clear();
-  const auto dir = temp("dir.rcg");
+  const auto dir = temp_path("dir.rcg");
   std::filesystem::create_directory(dir);
   EXPECT_FALSE(session.open_log(dir.string(), error));
   EXPECT_NE(error.find(dir.string()), std::string::npos) << error;
@@ -146,7 +143,7 @@ TEST(GameSession, ANewGameOnThePortIsANewTimelineAndTheEarlierOneStaysReachable)
                               std::chrono::milliseconds(200)))
       << error;
   ASSERT_TRUE(wait_until([&] { return session.timeline().size() == want_first->size(); }));
-  const auto recording = temp("live.rcg.gz");
+  const auto recording = temp_path("live.rcg.gz");
   ASSERT_TRUE(session.start_recording(recording.string(), error)) << error;
   ASSERT_TRUE(server.wait_for_sent(first.size(), std::chrono::seconds(10)));
   server.restart_with(second);
@@ -184,7 +181,7 @@ TEST(GameSession, ANewGameOnThePortIsANewTimelineAndTheEarlierOneStaysReachable)
   const monitor::LoadResult log1 = monitor::load_rcg_file(recording.string());
   ASSERT_FALSE(log1.error) << log1.error->message;
   expect_same_shows(*log1.timeline, *want_first);
-  const auto recording2 = temp("live-2.rcg.gz");
+  const auto recording2 = temp_path("live-2.rcg.gz");
   const monitor::LoadResult log2 = monitor::load_rcg_file(recording2.string());
   ASSERT_FALSE(log2.error) << log2.error->message;
   expect_same_shows(*log2.timeline, *want_second);

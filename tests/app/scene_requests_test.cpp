@@ -11,13 +11,10 @@
 #include "app/scene/embedded_formations.h"
 #include "app/scene/scene_view.h"
 #include "app/view/game_loading.h"
+#include "test_support.h"
 
 namespace fieldlens::gui {
 namespace {
-
-std::filesystem::path temp(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("fieldlens-" + std::to_string(::getpid()) + "-" + name);
-}
 
 TEST(SceneRequests, TheSandboxIsBothTeamsAtKickOffInTheChosenFormations) {
   GameSession session;
@@ -66,7 +63,7 @@ class SceneFiles : public ::testing::Test {
 
   GameSession session_;
   view::ViewState view_;
-  const std::filesystem::path path_ = temp("scene.json");
+  const std::filesystem::path path_ = temp_path("scene.json");
 };
 
 TEST_F(SceneFiles, ASavedSceneLoadsBackWithItsWorldEditsParametersAndSelection) {

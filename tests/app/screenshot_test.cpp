@@ -13,13 +13,12 @@
 #include "app/view/decision_strip_owner.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
+#include "test_support.h"
 
 namespace fieldlens {
 namespace {
 
 constexpr int kWidth = 640, kHeight = 400;
-constexpr int kChannelTolerance = 8;    // llvmpipe is deterministic; this absorbs Mesa updates
-constexpr double kMaxDifferingShare = 0.003;
 
 struct Shot {
   const char* name;

@@ -10,8 +10,8 @@
 namespace model {
 namespace {
 
-const FieldGeometry kField;
-const GoalPosts kPosts = goal_posts(kField, 52.5);
+const FieldGeometry kPitch;
+const GoalPosts kPosts = goal_posts(kPitch, 52.5);
 
 TEST(Interference, CountsOpponentsInsideTheShotTriangle) {
   const ModelParams params;
@@ -74,8 +74,8 @@ ShooterContext random_context(std::mt19937& rng, Side side, int count) {
 
 void expect_grid_matches_oracle(const GridSpec& spec, const ShooterContext& ctx) {
   ShootingGrid grid(spec);
-  grid.evaluate_shooting(kField, ctx);
-  const ReferenceGrid ref = shooting_grid_reference(spec, kField, ctx);
+  grid.evaluate_shooting(kPitch, ctx);
+  const ReferenceGrid ref = shooting_grid_reference(spec, kPitch, ctx);
   ASSERT_EQ((grid.xi() != ref.xi).count(), 0) << "xi differs in some cells";
   const double diff = (grid.shooting().cast<double>() - ref.shooting).abs().maxCoeff();
   EXPECT_LE(diff, 1e-5);
@@ -83,14 +83,14 @@ void expect_grid_matches_oracle(const GridSpec& spec, const ShooterContext& ctx)
 
 TEST(ShootingGrid, MatchesTheScalarOracleOnTheFullGrid) {
   std::mt19937 rng(42);
-  const GridSpec spec = pitch_grid(kField, 1050, 680);
+  const GridSpec spec = pitch_grid(kPitch, 1050, 680);
   expect_grid_matches_oracle(spec, random_context(rng, Side::Left, 11));
   expect_grid_matches_oracle(spec, random_context(rng, Side::Right, 11));
 }
 
 TEST(ShootingGrid, MatchesTheOracleForManyScenesAndRules) {
   std::mt19937 rng(1);
-  const GridSpec spec = pitch_grid(kField, 211, 137);
+  const GridSpec spec = pitch_grid(kPitch, 211, 137);
   for (int scene = 0; scene < 40; ++scene) {
     ShooterContext ctx = random_context(rng, scene % 2 ? Side::Left : Side::Right, 11);
     ctx.params.press_radius = 0.5 + scene * 0.25;
@@ -124,22 +124,22 @@ TEST(ShootingGrid, MatchesTheOracleBeyondTheGoalLinesAndOnOddGrids) {
 }
 
 TEST(ShootingGrid, DefensiveMatchesTheOracle) {
-  const GridSpec spec = pitch_grid(kField, 1050, 680);
+  const GridSpec spec = pitch_grid(kPitch, 1050, 680);
   ShootingGrid grid(spec);
   for (const Side side : {Side::Left, Side::Right}) {
-    grid.evaluate_defensive(kField, side, 1.0);
-    const Eigen::ArrayXXd ref = defensive_grid_reference(spec, kField, side, 1.0);
+    grid.evaluate_defensive(kPitch, side, 1.0);
+    const Eigen::ArrayXXd ref = defensive_grid_reference(spec, kPitch, side, 1.0);
     EXPECT_LE((grid.defensive().cast<double>() - ref).abs().maxCoeff(), 1e-6);
   }
 }
 
 TEST(ShootingGrid, ReEvaluatesInPlaceWithoutReallocating) {
   std::mt19937 rng(9);
-  ShootingGrid grid(pitch_grid(kField, 105, 68));
+  ShootingGrid grid(pitch_grid(kPitch, 105, 68));
   const float* before = grid.shooting().data();
-  grid.evaluate_shooting(kField, random_context(rng, Side::Left, 11));
+  grid.evaluate_shooting(kPitch, random_context(rng, Side::Left, 11));
   const Eigen::ArrayXXf first = grid.shooting();
-  grid.evaluate_shooting(kField, random_context(rng, Side::Left, 11));
+  grid.evaluate_shooting(kPitch, random_context(rng, Side::Left, 11));
   EXPECT_EQ(grid.shooting().data(), before);
   EXPECT_TRUE((grid.shooting() != first).any());
 }

@@ -24,7 +24,7 @@ using testing::wait_until;
 const std::string kDispinit("(dispinit version 5)\0", 21);
 const std::string kDispbye("(dispbye)\0", 10);
 
-std::optional<std::vector<CaptureRecord>> load_records(const std::string& name) {
+std::optional<std::vector<CaptureRecord>> capture_records(const std::string& name) {
   const auto path = fixture_path(name);
   if (!path) return std::nullopt;
   CaptureLoad load = load_capture(*path);
@@ -33,7 +33,7 @@ std::optional<std::vector<CaptureRecord>> load_records(const std::string& name) 
 }
 
 #define REQUIRE_CAPTURE(var, name)                                                        \
-  auto var = load_records(name);                                                          \
+  auto var = capture_records(name);                                                          \
   if (!var) GTEST_SKIP() << "fixture " << name << " not found under FIELDLENS_FIXTURES_DIR"
 
 // Index and start of the first datagram that differs (or a length mismatch), for
