@@ -63,10 +63,9 @@ case "${1:-run}" in
     ctest --test-dir build --output-on-failure -j"$jobs"
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       sanitized_tests build-asan address,undefined '^fuzz_info$' "${asan_targets[@]}"
-    # TSan (FIELDLENS_TSAN=1): another 100 s, which would take the whole command past ~14 of
-    # its 15 minutes on 2 cores. Only the tests where threads meet: the spill and fault-matrix
-    # tests are single-threaded and take most of its time.
-    if [ "${FIELDLENS_TSAN:-0}" = 1 ]; then
+    # TSan (FIELDLENS_TSAN=0 leaves it out): only the tests where threads meet; the spill and
+    # fault-matrix tests are single-threaded and took most of its time.
+    if [ "${FIELDLENS_TSAN:-1}" = 1 ]; then
       TSAN_OPTIONS=halt_on_error=1 sanitized_tests build-tsan thread \
         '^fuzz_|TimelineBound\.(Spilled|ABoundSet|MemoryStays|AnUnwritable|DamagedSpilled|ADiskThat|MessagesPast)|RcgParallel\.(Cut|Corrupted)' \
         "${tsan_targets[@]}"
