@@ -61,7 +61,7 @@ class FieldRenderer {
   void use_static_field_cache(bool on) { static_field_wanted_ = on; }
   // Pitch control's values from the CPU's grid where GL renders in software (on by default:
   // control_source_for_current_context); off keeps the fragment shader everywhere.
-  void use_cpu_control_field(bool on) { cpu_control_field_ = on; }
+  void use_cpu_control_field(bool on);
   // The cache, when the last frame used it (tests).
   const StaticFieldCache* static_field() const { return pitch_cached_ ? static_field_.get() : nullptr; }
   // How many frames drew the layers the cache holds, rather than keeping the last list (tests).

@@ -17,9 +17,16 @@ void FieldRenderer::update_pitch_control(const FieldScene& scene) {
   // The world changes every show while playing, and every frame of a drag: the coarse grid then.
   const bool moving = view.playing || view.what_if.dragging().has_value();
   pitch_control_inputs_->cell = moving ? kPitchControlCellPlaying : kPitchControlCell;
-  const ControlSource source = cpu_control_field_ ? control_source_for_current_context() : ControlSource::Shader;
-  if (!pitch_control_ || pitch_control_->source() != source) pitch_control_ = std::make_unique<PitchControlRenderer>(source);
+  // The source is chosen once for the context (GL_RENDERER), not every frame.
+  if (!pitch_control_)
+    pitch_control_ = std::make_unique<PitchControlRenderer>(cpu_control_field_ ? control_source_for_current_context()
+                                                                               : ControlSource::Shader);
   pitch_control_->update(*pitch_control_inputs_);
+}
+
+void FieldRenderer::use_cpu_control_field(bool on) {
+  if (on != cpu_control_field_) pitch_control_.reset();  // made again, from the other source, when next drawn
+  cpu_control_field_ = on;
 }
 
 void FieldRenderer::compose_pitch_control(const FieldScene& scene, const view::FieldTransform& transform) {

@@ -103,4 +103,17 @@ void clear_field_background(const FieldBackground& bg, int framebuffer_height, f
   glDisable(GL_SCISSOR_TEST);
 }
 
+GLuint link_embedded_program(std::string_view vertex, std::string_view fragment, std::string_view appended) {
+  std::string source(shader_source(fragment));
+  if (!appended.empty()) source += shader_source(appended);
+  std::string error;
+  const GLuint program = link_program(shader_source(vertex), source, error);
+  if (!program) {
+    std::string files = "shaders/" + std::string(vertex) + " + " + std::string(fragment);
+    if (!appended.empty()) files += " + " + std::string(appended);
+    throw std::runtime_error(files + ": " + error);
+  }
+  return program;
+}
+
 }  // namespace fieldlens::render

@@ -16,5 +16,8 @@ GLuint link_program(std::string_view vertex_source, std::string_view fragment_so
                     std::string& error);
 // An embedded shader's text (shaders/NAME), or throws std::runtime_error naming it.
 std::string_view shader_source(std::string_view name);
+// The embedded shaders `vertex` and `fragment` linked, `appended` (e.g. colormap.glsl: GLSL has no
+// #include) added to the fragment shader's text; throws std::runtime_error naming the files.
+GLuint link_embedded_program(std::string_view vertex, std::string_view fragment, std::string_view appended = {});
 
 }  // namespace fieldlens::render

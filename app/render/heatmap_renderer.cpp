@@ -10,35 +10,14 @@
 #include <string>
 
 namespace fieldlens::render {
-namespace {
-
-// The colour shader with the colour map appended (GLSL has no #include).
-GLuint make_colour_program() {
-  std::string fragment(shader_source("heatmap_colour.frag"));
-  fragment += shader_source("colormap.glsl");
-  std::string error;
-  const GLuint program = link_program(shader_source("fullscreen.vert"), fragment, error);
-  if (!program) throw std::runtime_error("shaders/heatmap_colour.frag + colormap.glsl: " + error);
-  return program;
-}
-
-GLuint make_composite_program() {
-  std::string error;
-  const GLuint program =
-      link_program(shader_source("pitch_quad.vert"), shader_source("heatmap_composite.frag"), error);
-  if (!program) throw std::runtime_error("shaders/pitch_quad.vert + heatmap_composite.frag: " + error);
-  return program;
-}
-
-}  // namespace
 
 HeatmapRenderer::HeatmapRenderer() {
   GlStateGuard guard;
-  program_ = make_colour_program();
+  program_ = link_embedded_program("fullscreen.vert", "heatmap_colour.frag", "colormap.glsl");
   log_scale_ = glGetUniformLocation(program_, "u_log_scale");
   log_min_ = glGetUniformLocation(program_, "u_log_min");
   opacity_ = glGetUniformLocation(program_, "u_opacity");
-  composite_program_ = make_composite_program();
+  composite_program_ = link_embedded_program("pitch_quad.vert", "heatmap_composite.frag");
   composite_uv_min_ = glGetUniformLocation(composite_program_, "u_uv_min");
   composite_uv_max_ = glGetUniformLocation(composite_program_, "u_uv_max");
   // What never changes is set once: a program keeps its uniforms.

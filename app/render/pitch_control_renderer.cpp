@@ -13,15 +13,6 @@
 namespace fieldlens::render {
 namespace {
 
-GLuint make_program(std::string_view vertex, std::string_view fragment, std::string_view more, const char* what) {
-  std::string source(shader_source(fragment));
-  if (!more.empty()) source += shader_source(more);
-  std::string error;
-  const GLuint program = link_program(shader_source(vertex), source, error);
-  if (!program) throw std::runtime_error(std::string(what) + ": " + error);
-  return program;
-}
-
 void set_colour(GLint location, const Rgb& c) { glUniform3f(location, c.r, c.g, c.b); }
 
 }  // namespace
@@ -37,7 +28,7 @@ ControlSource control_source_for_current_context() {
 PitchControlRenderer::PitchControlRenderer(ControlSource source) : source_(source) {
   if (source_ == ControlSource::CpuGrid) return;
   GlStateGuard guard;
-  program_ = make_program("fullscreen.vert", "pitch_control.frag", "", "shaders/pitch_control.frag");
+  program_ = link_embedded_program("fullscreen.vert", "pitch_control.frag");
   for (const char* name : {"u_origin", "u_cell", "u_motion", "u_body", "u_run", "u_inverse", "u_pitch_control",
                            "u_attacking", "u_scale", "u_never", "u_level", "u_gain", "u_near_above",
                            "u_far_above", "u_near_below", "u_far_below"})
