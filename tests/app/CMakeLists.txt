@@ -16,7 +16,7 @@ gtest_discover_tests(app_decision_series_tests DISCOVERY_MODE PRE_TEST)
 add_executable(app_render_tests headless_ui_test.cpp heatmap_gpu_test.cpp screenshot_test.cpp static_field_cache_test.cpp
                timeline_source_test.cpp overlay_geometry_test.cpp overlay_panel_test.cpp partial_redraw_test.cpp
                player_marks_test.cpp heatmap_contour_paths_test.cpp frame_view_changed_test.cpp analysis_panel_test.cpp
-               pitch_control_gpu_test.cpp agent_layers_test.cpp)
+               pitch_control_gpu_test.cpp agent_layers_test.cpp golden_check.cpp)
 target_link_libraries(app_render_tests PRIVATE fieldlens_frame fieldlens_gui GTest::gtest_main fieldlens_warnings)
 target_compile_definitions(app_render_tests PRIVATE
   FIELDLENS_FIXTURES_DIR="${FIELDLENS_FIXTURES_DIR}"

@@ -12,33 +12,12 @@
 #include "app/view/belief_errors.h"
 #include "app/view/timeline_source.h"
 #include "monitor/rcg_reader.h"
-#include "test_support.h"
+#include "golden_check.h"
 
 namespace fieldlens {
 namespace {
 
 const std::string kDir = std::string(FIELDLENS_FIXTURES_DIR) + "/game5_debug";
-
-void check_golden(const std::string& name, const headless::Image& actual) {
-  const std::filesystem::path golden = std::filesystem::path(FIELDLENS_GOLDEN_DIR) / (name + ".png");
-  std::string error;
-  const char* update = std::getenv("FIELDLENS_UPDATE_GOLDENS");
-  if ((update && std::string(update) == "1") || !std::filesystem::exists(golden)) {
-    ASSERT_TRUE(headless::write_png(golden.string(), actual, error)) << error;
-    std::printf("wrote %s\n", golden.c_str());
-    return;
-  }
-  headless::Image expected;
-  ASSERT_TRUE(headless::read_png(golden.string(), expected, error)) << error;
-  const headless::ImageDiff diff = headless::compare_images(expected, actual, kChannelTolerance);
-  const long allowed = static_cast<long>(kMaxDifferingShare * actual.width * actual.height);
-  if (diff.differing > allowed) {
-    const std::string actual_path = (std::filesystem::path(FIELDLENS_TEST_OUTPUT_DIR) / (name + ".actual.png")).string();
-    headless::write_png(actual_path, actual, error);
-    FAIL() << name << ": " << diff.differing << " pixels differ (allowed " << allowed << ")\n  golden: " << golden
-           << "\n  actual: " << actual_path;
-  }
-}
 
 long differing(const headless::Image& a, const headless::Image& b) {
   return headless::compare_images(a, b, 0).differing;
@@ -88,15 +67,15 @@ TEST_F(AgentLayers, ARightSideAgentsDrawingsAndBeliefAndNothingWithoutDebugData)
   view.overlays.set(view::Overlay::Belief, false);
   const headless::Image drawings = r->render(view, *source_, status, 3);
   EXPECT_GT(differing(drawings, none), 50) << "the agent layer drew nothing";
-  check_golden("agent_0150_r9_drawings", drawings);
+  check_golden("agent_0150_r9_drawings", drawings, WhenAbsent::Write);
   view.overlays = {};
   view.overlays.set(view::Overlay::Belief, true);
   const headless::Image belief = r->render(view, *source_, status, 3);
   EXPECT_GT(differing(belief, none), 50) << "the belief layer drew nothing";
-  check_golden("agent_0150_r9_belief", belief);
+  check_golden("agent_0150_r9_belief", belief, WhenAbsent::Write);
   view.overlays.set(view::Overlay::Agent, true);
   view.agent_every_player = true;
-  check_golden("agent_0150_every_player", r->render(view, *source_, status, 3));
+  check_golden("agent_0150_every_player", r->render(view, *source_, status, 3), WhenAbsent::Write);
 }
 
 // The Agent panel beside the pitch: the messages of the cycle, levels, find box and the
@@ -116,7 +95,7 @@ TEST_F(AgentLayers, TheAgentPanel) {
   status.source_label = "golden";
   status.agent = mind_.get();
   status.belief_errors = &errors;
-  check_golden("agent_0150_l10_panel", r->render(view, *source_, status, 3));
+  check_golden("agent_0150_l10_panel", r->render(view, *source_, status, 3), WhenAbsent::Write);
 }
 
 }  // namespace

@@ -17,6 +17,12 @@ namespace fieldlens::gui {
 namespace {
 
 const std::string kDir = std::string(FIELDLENS_FIXTURES_DIR) + "/game5_debug";
+const std::string kGame = kDir + "/game5_v6.rcg.gz";
+
+// game5's log, or null when the fixture is absent.
+std::shared_ptr<const monitor::Timeline> game5_timeline() {
+  return std::filesystem::exists(kGame) ? monitor::load_rcg_file(kGame).timeline : nullptr;
+}
 
 // Turns of the loop until `done` or ~20 s.
 template <typename Done>
@@ -32,23 +38,22 @@ bool turn_until(AgentSession& agent, const std::shared_ptr<const monitor::Timeli
 }
 
 TEST(AgentSession, OpensTheFolderBesideTheLogAndFollowsTheSelection) {
-  const std::string game = kDir + "/game5_v6.rcg.gz";
-  if (!std::filesystem::exists(game)) GTEST_SKIP() << "fixture absent: " << game;
-  const std::shared_ptr<const monitor::Timeline> timeline = monitor::load_rcg_file(game).timeline;
+  const auto timeline = game5_timeline();
+  if (!timeline) GTEST_SKIP() << "fixture absent: " << kGame;
   AgentSession agent;
   view::ViewState view;
   view::FrameStatus status;
   // While the log loads nothing opens: the team names are not in yet.
-  agent.update(timeline, game, true, view);
+  agent.update(timeline, kGame, true, view);
   agent.fill(status);
   EXPECT_EQ(status.agent, nullptr);
   EXPECT_TRUE(agent.busy());
-  ASSERT_TRUE(turn_until(agent, timeline, game, view, status, [&] { return status.agent != nullptr; }))
+  ASSERT_TRUE(turn_until(agent, timeline, kGame, view, status, [&] { return status.agent != nullptr; }))
       << status.agent_status;
   EXPECT_EQ(status.agent->players().size(), 22u);
   EXPECT_EQ(status.agent->folder(), kDir);
   view.selected = model::PlayerRef{model::Side::Right, 4};
-  ASSERT_TRUE(turn_until(agent, timeline, game, view, status, [&] {
+  ASSERT_TRUE(turn_until(agent, timeline, kGame, view, status, [&] {
     return status.belief_errors && status.belief_errors->done();
   }));
   EXPECT_EQ(status.belief_errors->player(), *view.selected);
@@ -64,10 +69,9 @@ TEST(AgentSession, OpensTheFolderBesideTheLogAndFollowsTheSelection) {
 // Live: the debug port's store is the mind while the game has no agent files, its beliefs
 // reach the panel and the strip; agent files opened for the game then win over it.
 TEST(AgentSession, ALiveDebugPortIsTheMindUntilAgentFilesAreOpened) {
-  const std::string game = kDir + "/game5_v6.rcg.gz";
   const std::string capture = kDir + "/game5_debugserver.bin.gz";
-  if (!std::filesystem::exists(game) || !std::filesystem::exists(capture)) GTEST_SKIP() << "fixture absent: " << kDir;
-  const std::shared_ptr<const monitor::Timeline> timeline = monitor::load_rcg_file(game).timeline;
+  const auto timeline = std::filesystem::exists(capture) ? game5_timeline() : nullptr;
+  if (!timeline) GTEST_SKIP() << "fixture absent: " << kDir;
   auto store = std::make_shared<agentlog::LiveDebugStore>();
   for (const auto& record : monitor::load_capture(capture).records) store->add(record.bytes);
   ASSERT_GT(store->counts().accepted, 9000u);
@@ -103,9 +107,8 @@ TEST(AgentSession, ALiveDebugPortIsTheMindUntilAgentFilesAreOpened) {
 }
 
 TEST(AgentSession, AFolderWithoutAgentFilesSaysSoInThePanel) {
-  const std::string game = kDir + "/game5_v6.rcg.gz";
-  if (!std::filesystem::exists(game)) GTEST_SKIP() << "fixture absent: " << game;
-  const std::shared_ptr<const monitor::Timeline> timeline = monitor::load_rcg_file(game).timeline;
+  const auto timeline = game5_timeline();
+  if (!timeline) GTEST_SKIP() << "fixture absent: " << kGame;
   AgentSession agent;
   view::ViewState view;
   view::FrameStatus status;

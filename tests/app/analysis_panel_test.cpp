@@ -15,7 +15,7 @@
 #include "app/view/shot_jump.h"
 #include "app/view/timeline_source.h"
 #include "monitor/rcg_reader.h"
-#include "test_support.h"
+#include "golden_check.h"
 
 namespace fieldlens {
 namespace {
@@ -72,23 +72,7 @@ TEST_F(AnalysisPanel, ThePanelWithItsReliabilityDiagramMatchesTheGolden) {
   ASSERT_GT(p[2], 400);
   const headless::Image panel =
       crop(frame, static_cast<int>(p[0]), static_cast<int>(p[1]), static_cast<int>(p[2]), static_cast<int>(p[3]));
-  const std::filesystem::path golden = std::filesystem::path(FIELDLENS_GOLDEN_DIR) / "analysis_panel_corpus01.png";
-  std::string error;
-  const char* update = std::getenv("FIELDLENS_UPDATE_GOLDENS");
-  if ((update && std::string(update) == "1") || !std::filesystem::exists(golden)) {
-    ASSERT_TRUE(headless::write_png(golden.string(), panel, error)) << error;
-    std::printf("wrote %s\n", golden.c_str());
-    return;
-  }
-  headless::Image expected;
-  ASSERT_TRUE(headless::read_png(golden.string(), expected, error)) << error;
-  const headless::ImageDiff diff = headless::compare_images(expected, panel, kChannelTolerance);
-  const long allowed = static_cast<long>(kMaxDifferingShare * panel.width * panel.height);
-  if (diff.differing > allowed) {
-    const std::filesystem::path actual = std::filesystem::path(FIELDLENS_TEST_OUTPUT_DIR) / "analysis_panel.actual.png";
-    headless::write_png(actual.string(), panel, error);
-    FAIL() << diff.differing << " pixels differ (allowed " << allowed << "); actual: " << actual;
-  }
+  check_golden("analysis_panel_corpus01", panel, WhenAbsent::Write);
 }
 
 // A click on a shot row is a request for that shot (its log, show, cycle and shooter, the

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "app/headless/egl_context.h"
+#include "egl_test.h"
 #include "app/render/heatmap_renderer.h"
 #include "app/view/game_loading.h"
 #include "app/view/xg_models.h"
@@ -56,15 +57,7 @@ Comparison compare_with_cpu(const HeatmapInputs& in, const std::vector<float>& g
   return out;
 }
 
-class HeatmapGpu : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string error;
-    egl_ = headless::EglContext::create(error);
-    if (!egl_) GTEST_SKIP() << "no headless EGL here: " << error;
-  }
-  std::unique_ptr<headless::EglContext> egl_;
-};
+class HeatmapGpu : public WithEgl<> {};
 
 TEST_F(HeatmapGpu, MatchesTheCpuModelOnAHandBuiltAttack) {
   const model::WorldState world = testing::attack_scene();

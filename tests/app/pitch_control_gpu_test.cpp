@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "app/headless/egl_context.h"
+#include "egl_test.h"
 #include "app/headless/headless_renderer.h"
 #include "app/render/pitch_control_renderer.h"
 #include "app/view/game_loading.h"
@@ -54,15 +55,7 @@ SampleShow sample_show(int cycle) {
   return {sample.timeline->world(*index), params.geometry, params.player_types};
 }
 
-class PitchControlGpu : public ::testing::TestWithParam<ControlSource> {
- protected:
-  void SetUp() override {
-    std::string error;
-    egl_ = headless::EglContext::create(error);
-    if (!egl_) GTEST_SKIP() << "no headless EGL here: " << error;
-  }
-  std::unique_ptr<headless::EglContext> egl_;
-};
+class PitchControlGpu : public WithEgl<::testing::TestWithParam<ControlSource>> {};
 INSTANTIATE_TEST_SUITE_P(Sources, PitchControlGpu, ::testing::Values(ControlSource::Shader, ControlSource::CpuGrid),
                          [](const auto& info) { return info.param == ControlSource::Shader ? "Shader" : "CpuGrid"; });
 
@@ -129,10 +122,8 @@ TEST_P(PitchControlGpu, RendersOnlyWhenItsInputsChange) {
 
 // The two sources draw the same field: values within the reference's tolerance of each other, the
 // colours within one step of 8 bits, the same boundary to a hundredth of a texel.
-TEST(PitchControlSources, TheShaderAndTheCpuGridGiveTheSamePicture) {
-  std::string error;
-  auto egl = headless::EglContext::create(error);
-  if (!egl) GTEST_SKIP() << "no headless EGL here: " << error;
+class PitchControlSources : public WithEgl<> {};
+TEST_F(PitchControlSources, TheShaderAndTheCpuGridGiveTheSamePicture) {
   const SampleShow show = sample_show(1135);
   for (const ControlField field : {ControlField::Dominance, ControlField::PitchControl}) {
     SCOPED_TRACE(field == ControlField::Dominance ? "dominance" : "pitch control");

@@ -13,7 +13,7 @@
 #include "app/view/decision_strip_owner.h"
 #include "app/view/game_loading.h"
 #include "app/view/timeline_source.h"
-#include "test_support.h"
+#include "golden_check.h"
 
 namespace fieldlens {
 namespace {
@@ -29,31 +29,6 @@ struct Shot {
   bool arcs = false;
   bool model_overlays = false;  // gradient, decisions, zones, trust
 };
-
-void check_golden(const std::string& name, const headless::Image& actual) {
-  const std::filesystem::path golden = std::filesystem::path(FIELDLENS_GOLDEN_DIR) / (name + ".png");
-  std::string error;
-  if (const char* update = std::getenv("FIELDLENS_UPDATE_GOLDENS"); update && std::string(update) == "1") {
-    ASSERT_TRUE(headless::write_png(golden.string(), actual, error)) << error;
-    std::printf("updated %s\n", golden.c_str());
-    return;
-  }
-  headless::Image expected;
-  ASSERT_TRUE(headless::read_png(golden.string(), expected, error))
-      << error << " (regenerate with FIELDLENS_UPDATE_GOLDENS=1)";
-  const headless::ImageDiff diff = headless::compare_images(expected, actual, kChannelTolerance);
-  const long allowed = static_cast<long>(kMaxDifferingShare * actual.width * actual.height);
-  if (diff.differing > allowed) {
-    const std::filesystem::path dir = FIELDLENS_TEST_OUTPUT_DIR;
-    const std::string actual_path = (dir / (name + ".actual.png")).string();
-    const std::string diff_path = (dir / (name + ".diff.png")).string();
-    headless::write_png(actual_path, actual, error);
-    if (!diff.visual.empty()) headless::write_png(diff_path, diff.visual, error);
-    FAIL() << name << ": " << diff.differing << " pixels differ by more than " << kChannelTolerance
-           << " (allowed " << allowed << ", max channel diff " << diff.max_channel_diff << ")\n  golden: "
-           << golden.string() << "\n  actual: " << actual_path << "\n  diff:   " << diff_path;
-  }
-}
 
 void render_shots(const std::shared_ptr<monitor::Timeline>& timeline, const std::vector<Shot>& shots) {
   std::string error;
@@ -120,17 +95,25 @@ TEST(Screenshot, TheDefaultWindowFrame) {
   check_golden("sample_default_window", frame);
 }
 
+// The bundled sample headless at the goldens' size, with the status line they show.
+class SampleGoldens : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_FALSE(sample.timeline->empty()) << (sample.error ? sample.error->message : "");
+    std::string error;
+    renderer = headless::HeadlessRenderer::create(kWidth, kHeight, error);
+    if (!renderer) GTEST_SKIP() << "no headless EGL here: " << error;
+    status.source_label = "golden";
+  }
+  const monitor::LoadResult sample = view::load_sample();
+  const view::TimelineSource source{sample.timeline};
+  view::FrameStatus status;
+  std::unique_ptr<headless::HeadlessRenderer> renderer;
+};
+
 // Each analysis overlay alone, the Defensive and the fitted xG fields, and all of them together, on the
 // sample's attack before the goal at 1138 (the right side's 9 shoots), with its model numbers.
-TEST(Screenshot, EachOverlayAloneAndAllTogether) {
-  const monitor::LoadResult sample = view::load_sample();
-  ASSERT_FALSE(sample.timeline->empty()) << (sample.error ? sample.error->message : "");
-  std::string error;
-  auto renderer = headless::HeadlessRenderer::create(kWidth, kHeight, error);
-  if (!renderer) GTEST_SKIP() << "no headless EGL here: " << error;
-  const view::TimelineSource source(sample.timeline);
-  view::FrameStatus status;
-  status.source_label = "golden";
+TEST_F(SampleGoldens, EachOverlayAloneAndAllTogether) {
   const auto index = sample.timeline->index_of(1135);
   ASSERT_TRUE(index);
   const auto shot = [&](const std::string& name, const std::vector<view::Overlay>& overlays,
@@ -160,15 +143,7 @@ TEST(Screenshot, EachOverlayAloneAndAllTogether) {
 
 // The everyday tools on the sample's attack: the trails of the ball and the right side's 9
 // over the last 50 cycles; the measuring line with its readout, and the loop on the timeline.
-TEST(Screenshot, TrailsMeasureAndLoop) {
-  const monitor::LoadResult sample = view::load_sample();
-  ASSERT_FALSE(sample.timeline->empty()) << (sample.error ? sample.error->message : "");
-  std::string error;
-  auto renderer = headless::HeadlessRenderer::create(kWidth, kHeight, error);
-  if (!renderer) GTEST_SKIP() << "no headless EGL here: " << error;
-  const view::TimelineSource source(sample.timeline);
-  view::FrameStatus status;
-  status.source_label = "golden";
+TEST_F(SampleGoldens, TrailsMeasureAndLoop) {
   const auto index = sample.timeline->index_of(1137);
   ASSERT_TRUE(index);
   view::ViewState view;
